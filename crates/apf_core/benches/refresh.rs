@@ -1,0 +1,58 @@
+//! The full refresh of the paper-test1 scene (grid, isolines, streamlines, critical points,
+//! simulation) and its parts.
+#![allow(missing_docs)]
+
+use apf_core::analysis::{self, LevelSpacing};
+use apf_core::{Field, Scene, sim};
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+
+fn full_refresh(c: &mut Criterion) {
+    let scene = Scene::paper_default();
+    let field = Field::new(&scene).expect("valid");
+    let region = scene.default_region();
+    let seeds = analysis::streamline_seeds(region, 64);
+    let options = analysis::StreamlineOptions::for_region(region);
+    c.bench_function("full_refresh_512", |b| {
+        b.iter(|| {
+            let grid = analysis::Grid::sample(&field, region, 512, 512);
+            let levels = analysis::isoline_levels(&grid, 24, LevelSpacing::Quantile);
+            let lines = analysis::isolines(&grid, &levels);
+            let streams = analysis::streamlines(&field, region, &seeds, options);
+            let critical = analysis::find_critical_points(&field, region, Default::default());
+            let run = sim::simulate(&field, &scene.robot, sim::Model::Unicycle);
+            black_box((lines, streams, critical, run));
+        });
+    });
+    c.bench_function("grid_512", |b| {
+        b.iter(|| analysis::Grid::sample(&field, region, 512, 512))
+    });
+    let grid = analysis::Grid::sample(&field, region, 512, 512);
+    let levels = analysis::isoline_levels(&grid, 24, LevelSpacing::Quantile);
+    c.bench_function("isolines_512_x24", |b| {
+        b.iter(|| analysis::isolines(&grid, &levels))
+    });
+    c.bench_function("streamlines_64", |b| {
+        b.iter(|| analysis::streamlines(&field, region, &seeds, options))
+    });
+    c.bench_function("critical_points", |b| {
+        b.iter(|| analysis::find_critical_points(&field, region, Default::default()))
+    });
+    c.bench_function("simulate_unicycle", |b| {
+        b.iter(|| sim::simulate(&field, &scene.robot, sim::Model::Unicycle))
+    });
+    c.bench_function("grid_plus_isolines_1024_x24", |b| {
+        b.iter(|| {
+            let grid = analysis::Grid::sample(&field, region, 1024, 1024);
+            let levels = analysis::isoline_levels(&grid, 24, LevelSpacing::Quantile);
+            analysis::isolines(&grid, &levels)
+        })
+    });
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(20);
+    targets = full_refresh
+}
+criterion_main!(benches);

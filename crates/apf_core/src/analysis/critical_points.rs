@@ -1,0 +1,419 @@
+//! Every critical point (∇U_t = 0) of the full field in a region, obstacles included, classified by
+//! its Hessian.
+//!
+//! The search:
+//! 1. samples ∇U_t on a grid fine enough to resolve the narrowest Gaussian;
+//! 2. seeds a Levenberg–Marquardt solve of ∇U = 0 at every node where |∇U|² is a discrete local
+//!    minimum and at every cell around which ∇U winds (non-zero index);
+//! 3. descends U_t from each saddle along both unstable directions, which finds the minima that a
+//!    saddle-node bifurcation creates next to it, however close the pair is;
+//! 4. classifies by the Hessian's eigenvalues, deduplicates and sorts.
+
+use glam::DVec2;
+use serde::Serialize;
+
+use crate::field::Field;
+use crate::scene::Region;
+
+/// The type of a critical point, from the signs of the Hessian's eigenvalues.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CriticalKind {
+    /// Both eigenvalues positive.
+    Minimum,
+    /// Eigenvalues of opposite signs.
+    Saddle,
+    /// Both eigenvalues negative.
+    Maximum,
+    /// An eigenvalue is zero to within tolerance (e.g. exactly at a saddle-node bifurcation).
+    Degenerate,
+}
+
+/// A point where ∇U_t = 0.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct CriticalPoint {
+    /// Its type.
+    pub kind: CriticalKind,
+    /// Its position, in metres.
+    pub position: DVec2,
+    /// U_t there.
+    pub potential: f64,
+    /// The Hessian's eigenvalues, ascending.
+    pub eigenvalues: [f64; 2],
+}
+
+/// The result of [`find_critical_points`].
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct CriticalPoints {
+    /// Every critical point found, sorted by kind (minimum, saddle, maximum, degenerate), then x, then y.
+    pub points: Vec<CriticalPoint>,
+    /// The minimum with the lowest U_t, if any.
+    pub global_minimum: Option<DVec2>,
+    /// The number of minima other than the global one.
+    pub spurious_minima: usize,
+}
+
+impl CriticalPoints {
+    /// The number of points of `kind`.
+    pub fn count(&self, kind: CriticalKind) -> usize {
+        self.points.iter().filter(|p| p.kind == kind).count()
+    }
+
+    /// #min − #saddle + #max over the non-degenerate points. Poincaré–Hopf says it is 1 when every
+    /// critical point of U_t lies in the region (U_t grows like the quadratic bowl at infinity).
+    pub fn index_sum(&self) -> i64 {
+        self.count(CriticalKind::Minimum) as i64 - self.count(CriticalKind::Saddle) as i64
+            + self.count(CriticalKind::Maximum) as i64
+    }
+
+    /// The spurious minima: every minimum but the global one.
+    pub fn spurious(&self) -> impl Iterator<Item = &CriticalPoint> {
+        let global = self.global_minimum;
+        self.points
+            .iter()
+            .filter(move |p| p.kind == CriticalKind::Minimum && Some(p.position) != global)
+    }
+}
+
+/// Accuracy settings of [`find_critical_points`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SearchOptions {
+    /// Grid cells along the region's larger side, before refining for narrow Gaussians.
+    pub base_cells: usize,
+    /// The grid spacing is at most this fraction of the narrowest Gaussian's width 1/√γ.
+    pub width_fraction: f64,
+    /// The most grid nodes along either axis.
+    pub max_nodes_per_axis: usize,
+}
+
+impl Default for SearchOptions {
+    fn default() -> Self {
+        Self {
+            base_cells: 96,
+            width_fraction: 0.3,
+            max_nodes_per_axis: 400,
+        }
+    }
+}
+
+/// Finds, classifies, deduplicates and sorts every critical point of `field` in `region`.
+pub fn find_critical_points(
+    field: &Field,
+    region: Region,
+    options: SearchOptions,
+) -> CriticalPoints {
+    let size = region.size();
+    let extent = size.max_element();
+    let narrowest = field
+        .gaussians()
+        .map(|g| 1.0 / g.gamma.sqrt())
+        .fold(f64::INFINITY, f64::min);
+    let spacing =
+        (extent / options.base_cells.max(4) as f64).min(options.width_fraction * narrowest);
+    let max_nodes = options.max_nodes_per_axis.max(8);
+    let nx = ((size.x / spacing).ceil() as usize + 1).clamp(8, max_nodes);
+    let ny = ((size.y / spacing).ceil() as usize + 1).clamp(8, max_nodes);
+    let node = |i: usize, j: usize| {
+        region.min + size * DVec2::new(i as f64 / (nx - 1) as f64, j as f64 / (ny - 1) as f64)
+    };
+    let gradients: Vec<DVec2> = (0..ny)
+        .flat_map(|j| (0..nx).map(move |i| (i, j)))
+        .map(|(i, j)| field.gradient(node(i, j)))
+        .collect();
+    let g = |i: usize, j: usize| gradients[j * nx + i];
+    let solver = Solver::new(field, region);
+
+    let mut seeds = Vec::new();
+    for j in 1..ny - 1 {
+        for i in 1..nx - 1 {
+            let m = g(i, j).length_squared();
+            let is_local_min = (j - 1..=j + 1)
+                .flat_map(|jj| (i - 1..=i + 1).map(move |ii| (ii, jj)))
+                .all(|(ii, jj)| (ii, jj) == (i, j) || g(ii, jj).length_squared() >= m);
+            if is_local_min {
+                seeds.push(node(i, j));
+            }
+        }
+    }
+    for j in 0..ny - 1 {
+        for i in 0..nx - 1 {
+            let corners = [g(i, j), g(i + 1, j), g(i + 1, j + 1), g(i, j + 1)];
+            if winding_number(corners) != 0 {
+                seeds.push(0.5 * (node(i, j) + node(i + 1, j + 1)));
+            }
+        }
+    }
+
+    let mut found: Vec<DVec2> = seeds
+        .iter()
+        .filter_map(|&s| solver.stationary_point(s))
+        .collect();
+    let kick = (0.25 * spacing).min(1e-3 * extent);
+    let mut saddles_done = 0;
+    // Descend from each saddle along its unstable direction; new saddles found here are handled too.
+    loop {
+        let classified = classify_all(
+            field,
+            &dedupe(found.clone(), solver.merge_distance),
+            &solver,
+        );
+        let saddles: Vec<DVec2> = classified
+            .iter()
+            .filter(|p| p.kind == CriticalKind::Saddle)
+            .map(|p| p.position)
+            .collect();
+        if saddles.len() <= saddles_done {
+            break;
+        }
+        for &saddle in &saddles[saddles_done..] {
+            let unstable = field.sample(saddle).hessian.min_eigenvector();
+            for sign in [1.0, -1.0] {
+                if let Some(minimum) = solver.descend(saddle + sign * kick * unstable) {
+                    found.push(minimum);
+                }
+            }
+        }
+        saddles_done = saddles.len();
+        if saddles_done > 256 {
+            break;
+        }
+    }
+
+    let mut points = classify_all(field, &dedupe(found, solver.merge_distance), &solver);
+    points.sort_by(|a, b| {
+        a.kind
+            .cmp(&b.kind)
+            .then(a.position.x.total_cmp(&b.position.x))
+            .then(a.position.y.total_cmp(&b.position.y))
+    });
+    let global_minimum = points
+        .iter()
+        .filter(|p| p.kind == CriticalKind::Minimum)
+        .min_by(|a, b| a.potential.total_cmp(&b.potential))
+        .map(|p| p.position);
+    let spurious_minima = points
+        .iter()
+        .filter(|p| p.kind == CriticalKind::Minimum)
+        .count()
+        .saturating_sub(1);
+    CriticalPoints {
+        points,
+        global_minimum,
+        spurious_minima,
+    }
+}
+
+fn classify_all(field: &Field, positions: &[DVec2], solver: &Solver) -> Vec<CriticalPoint> {
+    positions
+        .iter()
+        .map(|&position| {
+            let sample = field.sample(position);
+            let eigenvalues = sample.hessian.eigenvalues();
+            let tolerance = solver.curvature_tolerance;
+            let kind = if eigenvalues.iter().any(|l| l.abs() <= tolerance) {
+                CriticalKind::Degenerate
+            } else if eigenvalues[0] > 0.0 {
+                CriticalKind::Minimum
+            } else if eigenvalues[1] < 0.0 {
+                CriticalKind::Maximum
+            } else {
+                CriticalKind::Saddle
+            };
+            CriticalPoint {
+                kind,
+                position,
+                potential: sample.value,
+                eigenvalues,
+            }
+        })
+        .collect()
+}
+
+/// Merges points closer than `distance`, keeping the first in (x, y) order; the result is sorted.
+fn dedupe(mut points: Vec<DVec2>, distance: f64) -> Vec<DVec2> {
+    points.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    let mut kept: Vec<DVec2> = Vec::with_capacity(points.len());
+    for p in points {
+        if !kept.iter().any(|q| q.distance(p) < distance) {
+            kept.push(p);
+        }
+    }
+    kept
+}
+
+/// The index of the cell: the number of turns ∇U makes around its four corners.
+fn winding_number(corners: [DVec2; 4]) -> i32 {
+    let mut total = 0.0;
+    for k in 0..4 {
+        let (a, b) = (corners[k], corners[(k + 1) % 4]);
+        if a.length_squared() == 0.0 || b.length_squared() == 0.0 {
+            return 0;
+        }
+        total += a.perp_dot(b).atan2(a.dot(b));
+    }
+    (total / std::f64::consts::TAU).round() as i32
+}
+
+/// Shared tolerances and the two iterative solvers.
+struct Solver<'a> {
+    field: &'a Field,
+    region: Region,
+    gradient_tolerance: f64,
+    curvature_tolerance: f64,
+    merge_distance: f64,
+    max_step: f64,
+}
+
+impl<'a> Solver<'a> {
+    fn new(field: &'a Field, region: Region) -> Self {
+        let extent = region.size().max_element();
+        let curvature = field.curvature_scale();
+        Self {
+            field,
+            region,
+            gradient_tolerance: 1e-11 * curvature * extent,
+            curvature_tolerance: 1e-9 * curvature,
+            merge_distance: 1e-6 * extent,
+            max_step: 0.05 * extent,
+        }
+    }
+
+    /// Levenberg–Marquardt on ∇U = 0 from `seed`. `None` if it does not converge inside the region.
+    fn stationary_point(&self, seed: DVec2) -> Option<DVec2> {
+        let mut p = seed;
+        let mut sample = self.field.sample(p);
+        let mut merit = sample.gradient.length_squared();
+        let h = sample.hessian;
+        let mut mu = 1e-6 * (h.xx * h.xx + 2.0 * h.xy * h.xy + h.yy * h.yy) + f64::MIN_POSITIVE;
+        for _ in 0..200 {
+            if merit.sqrt() <= self.gradient_tolerance {
+                return self.region.contains(p).then_some(p);
+            }
+            let Some(mut step) = sample.hessian.levenberg_marquardt_step(sample.gradient, mu)
+            else {
+                mu = mu.max(1e-300) * 10.0;
+                continue;
+            };
+            if step.length() > self.max_step {
+                step *= self.max_step / step.length();
+            }
+            let trial = p + step;
+            let trial_sample = self.field.sample(trial);
+            let trial_merit = trial_sample.gradient.length_squared();
+            if trial_merit < merit {
+                p = trial;
+                sample = trial_sample;
+                merit = trial_merit;
+                mu *= 0.2;
+                if !self
+                    .region
+                    .expanded(0.1 * self.region.size().max_element())
+                    .contains(p)
+                {
+                    return None;
+                }
+            } else {
+                mu = mu.max(1e-300) * 8.0;
+                if mu > 1e30 {
+                    break;
+                }
+            }
+        }
+        (merit.sqrt() <= self.gradient_tolerance && self.region.contains(p)).then_some(p)
+    }
+
+    /// Descends U_t from `start` to a minimum (Newton where the Hessian is positive definite,
+    /// steepest descent elsewhere, with an Armijo line search), then polishes it. `None` if it
+    /// leaves the region or does not converge.
+    fn descend(&self, start: DVec2) -> Option<DVec2> {
+        let mut p = start;
+        let limit = self.region.expanded(0.1 * self.region.size().max_element());
+        let max_move = 0.01 * self.region.size().max_element();
+        for _ in 0..4000 {
+            let s = self.field.sample(p);
+            let g = s.gradient;
+            if g.length() <= self.gradient_tolerance {
+                break;
+            }
+            let h = s.hessian;
+            let newton = (h.xx > 0.0 && h.determinant() > 0.0).then(|| {
+                let det = h.determinant();
+                -DVec2::new(h.yy * g.x - h.xy * g.y, h.xx * g.y - h.xy * g.x) / det
+            });
+            let mut direction = newton.filter(|d| d.dot(g) < 0.0).unwrap_or(-g);
+            if direction.length() > max_move {
+                direction *= max_move / direction.length();
+            }
+            let slope = g.dot(direction);
+            let mut t = 1.0;
+            let mut moved = false;
+            for _ in 0..60 {
+                let trial = p + t * direction;
+                if self.field.value(trial) <= s.value + 1e-4 * t * slope {
+                    p = trial;
+                    moved = true;
+                    break;
+                }
+                t *= 0.5;
+            }
+            if !moved || !limit.contains(p) {
+                break;
+            }
+        }
+        if !limit.contains(p) {
+            return None;
+        }
+        let polished = self.stationary_point(p)?;
+        let [low, _] = self.field.sample(polished).hessian.eigenvalues();
+        (low > self.curvature_tolerance).then_some(polished)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Scene;
+
+    #[test]
+    fn winding_of_a_source_and_a_saddle() {
+        let source = [
+            DVec2::new(-1.0, -1.0),
+            DVec2::new(1.0, -1.0),
+            DVec2::new(1.0, 1.0),
+            DVec2::new(-1.0, 1.0),
+        ];
+        assert_eq!(winding_number(source), 1);
+        let saddle = [
+            DVec2::new(-1.0, 1.0),
+            DVec2::new(1.0, 1.0),
+            DVec2::new(1.0, -1.0),
+            DVec2::new(-1.0, -1.0),
+        ];
+        assert_eq!(winding_number(saddle), -1);
+    }
+
+    #[test]
+    fn goal_only_has_one_minimum_at_the_goal() {
+        let scene = Scene::from_json(r#"{"goal": {"position": [1, 2]}}"#).expect("valid");
+        let field = Field::new(&scene).expect("valid");
+        let found = find_critical_points(&field, scene.default_region(), SearchOptions::default());
+        assert_eq!(found.points.len(), 1);
+        assert_eq!(found.points[0].kind, CriticalKind::Minimum);
+        assert!(found.points[0].position.distance(DVec2::new(1.0, 2.0)) < 1e-10);
+        assert_eq!(found.spurious_minima, 0);
+    }
+
+    #[test]
+    fn paper_scene_has_no_spurious_minimum_and_satisfies_poincare_hopf() {
+        let scene = Scene::paper_default();
+        let field = Field::new(&scene).expect("valid");
+        let found = find_critical_points(&field, scene.default_region(), SearchOptions::default());
+        assert_eq!(found.spurious_minima, 0, "{:?}", found.points);
+        assert_eq!(found.index_sum(), 1, "{:?}", found.points);
+        let global = found.global_minimum.expect("a minimum");
+        assert!(global.distance(scene.goal.position) < 0.01);
+        // The obstacle makes a maximum near its centre and a classical saddle beside it.
+        assert_eq!(found.count(CriticalKind::Maximum), 1);
+        assert_eq!(found.count(CriticalKind::Saddle), 1);
+    }
+}

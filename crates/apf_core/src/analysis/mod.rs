@@ -1,0 +1,25 @@
+//! Analysis of a scene: the per-attractor bounds and checks, the Table 1 procedure, the critical
+//! points of the full field and the numeric onset, plus the grid, isolines and streamlines drawn
+//! from it.
+
+pub mod critical_points;
+pub mod grid;
+pub mod isolines;
+pub mod onset;
+pub mod report;
+pub mod streamlines;
+pub mod table1;
+
+pub use critical_points::{
+    CriticalKind, CriticalPoint, CriticalPoints, SearchOptions, find_critical_points,
+};
+pub use grid::Grid;
+pub use isolines::{Isoline, LevelSpacing, Polyline, isoline_levels, isolines};
+pub use onset::{OnsetOptions, numeric_onset};
+pub use report::{
+    AnalysisOptions, AnalysisReport, AttractorReport, ObstacleReport, analyze, attractor_reports,
+};
+pub use streamlines::{
+    Streamline, StreamlineOptions, StreamlineStop, streamline, streamline_seeds, streamlines,
+};
+pub use table1::{StepStatus, Table1Step, table1};

@@ -1,0 +1,211 @@
+//! The per-obstacle and per-attractor analysis and the full report that `apf analyze` prints and
+//! the viewer shows.
+
+use glam::DVec2;
+use serde::Serialize;
+
+use crate::bounds::{self, SaddleBound};
+use crate::field::Field;
+use crate::scene::{Region, Scene, SceneError};
+
+use super::critical_points::{CriticalPoint, CriticalPoints, SearchOptions, find_critical_points};
+use super::onset::{OnsetOptions, numeric_onset};
+use super::table1::{Table1Step, table1};
+
+/// What the analysis says about one obstacle.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ObstacleReport {
+    /// x_o.
+    pub position: DVec2,
+    /// R_o*, eq. (3); `None` when |∇U_o| never reaches s_ε.
+    pub active_radius: Option<f64>,
+    /// max |∇U_o| = β_o √γ_o e^{−1/2}.
+    pub peak_gradient: f64,
+}
+
+/// What the analysis says about one local attractor. `None` marks a value that does not exist.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct AttractorReport {
+    /// x_a.
+    pub position: DVec2,
+    /// x'_a = ‖x_a − x_d‖.
+    pub x_prime: f64,
+    /// √(27/(4γ_a)), the bound of condition (18).
+    pub condition_18_limit: f64,
+    /// Condition (18): x'_a > √(27/(4γ_a)).
+    pub condition_18: bool,
+    /// x̃', eq. (19).
+    pub x_tilde_prime: Option<f64>,
+    /// α̃, eq. (20).
+    pub alpha_tilde: Option<f64>,
+    /// ε = x'_a − x̃'.
+    pub epsilon: Option<f64>,
+    /// α_a, absolute.
+    pub alpha: f64,
+    /// α_a / α̃.
+    pub alpha_ratio: Option<f64>,
+    /// R_a*, eq. (6); `None` when |∇U_a| never reaches s_ε.
+    pub active_radius: Option<f64>,
+    /// ε̃, eq. (21): ε if the segment x_a–x_d crosses some U_o*, else 0.
+    pub epsilon_tilde: Option<f64>,
+    /// Whether the segment x_a–x_d crosses any obstacle's active region U_o*.
+    pub segment_crosses_obstacle: bool,
+    /// Condition (8) against every obstacle: ‖x_a − x_o‖ > R_o* + ε̃. `None` when ε̃ does not exist.
+    pub condition_8: Option<bool>,
+    /// Condition (9): ‖x_a − x_d‖ ≥ R_a* (vacuous when there is no active region).
+    pub condition_9: bool,
+    /// The numeric onset of a spurious minimum with obstacles included, when it was computed.
+    pub numeric_alpha_onset: Option<f64>,
+}
+
+/// The obstacle reports, in scene order.
+pub fn obstacle_reports(field: &Field) -> Vec<ObstacleReport> {
+    field
+        .obstacles()
+        .iter()
+        .map(|o| ObstacleReport {
+            position: o.gaussian.center,
+            active_radius: bounds::active_radius(
+                o.gaussian.amplitude,
+                o.gaussian.gamma,
+                field.zero_threshold(),
+            ),
+            peak_gradient: o.gaussian.peak_gradient(),
+        })
+        .collect()
+}
+
+/// The attractor reports (without the numeric onset), in scene order.
+pub fn attractor_reports(field: &Field) -> Vec<AttractorReport> {
+    let obstacles = obstacle_reports(field);
+    let goal = field.goal();
+    field
+        .attractors()
+        .iter()
+        .map(|a| {
+            let alpha = -a.amplitude;
+            let x_prime = a.center.distance(goal);
+            let bound = SaddleBound::new(field.sigma(), x_prime, a.gamma);
+            let crosses = obstacles.iter().any(|o| {
+                o.active_radius
+                    .is_some_and(|r| distance_to_segment(o.position, a.center, goal) <= r)
+            });
+            let epsilon_tilde = if crosses {
+                bound.map(|b| b.epsilon)
+            } else {
+                Some(0.0)
+            };
+            let condition_8 = epsilon_tilde.map(|eps| {
+                obstacles
+                    .iter()
+                    .all(|o| a.center.distance(o.position) > o.active_radius.unwrap_or(0.0) + eps)
+            });
+            let active_radius = bounds::active_radius(alpha, a.gamma, field.zero_threshold());
+            AttractorReport {
+                position: a.center,
+                x_prime,
+                condition_18_limit: bounds::condition_18_limit(a.gamma),
+                condition_18: bounds::condition_18(x_prime, a.gamma),
+                x_tilde_prime: bound.map(|b| b.x_tilde_prime),
+                alpha_tilde: bound.map(|b| b.alpha_tilde),
+                epsilon: bound.map(|b| b.epsilon),
+                alpha,
+                alpha_ratio: bound.map(|b| alpha / b.alpha_tilde),
+                active_radius,
+                epsilon_tilde,
+                segment_crosses_obstacle: crosses,
+                condition_8,
+                condition_9: active_radius.is_none_or(|r| x_prime >= r),
+                numeric_alpha_onset: None,
+            }
+        })
+        .collect()
+}
+
+/// The distance from `p` to the segment `a`–`b`.
+pub fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> f64 {
+    let ab = b - a;
+    let length_squared = ab.length_squared();
+    if length_squared == 0.0 {
+        return p.distance(a);
+    }
+    let t = ((p - a).dot(ab) / length_squared).clamp(0.0, 1.0);
+    p.distance(a + t * ab)
+}
+
+/// What [`analyze`] computes beyond the closed forms.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AnalysisOptions {
+    /// The critical-point search.
+    pub search: SearchOptions,
+    /// The numeric onset per attractor; `None` skips it (it costs dozens of searches).
+    pub onset: Option<OnsetOptions>,
+}
+
+impl Default for AnalysisOptions {
+    fn default() -> Self {
+        Self {
+            search: SearchOptions::default(),
+            onset: Some(OnsetOptions::default()),
+        }
+    }
+}
+
+/// The full analysis: the object `apf analyze` prints.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct AnalysisReport {
+    /// One entry per attractor, in scene order.
+    pub attractors: Vec<AttractorReport>,
+    /// One entry per obstacle, in scene order.
+    pub obstacles: Vec<ObstacleReport>,
+    /// The critical points of U_t in the region, sorted (see [`CriticalPoints::points`]).
+    pub critical_points: Vec<CriticalPoint>,
+    /// The lowest minimum.
+    pub global_minimum: Option<DVec2>,
+    /// Minima other than the global one.
+    pub spurious_minima: usize,
+    /// #min − #saddle + #max; 1 by Poincaré–Hopf when the search found everything.
+    pub index_sum: i64,
+    /// The region searched.
+    pub region: Region,
+    /// The 11 steps of the paper's Table 1.
+    pub table1: Vec<Table1Step>,
+}
+
+/// Validates `scene` and runs the whole analysis.
+pub fn analyze(scene: &Scene, options: AnalysisOptions) -> Result<AnalysisReport, SceneError> {
+    let field = Field::new(scene)?;
+    Ok(analyze_field(scene, &field, options))
+}
+
+/// The whole analysis of an already validated field (`field` must be built from `scene`).
+pub fn analyze_field(scene: &Scene, field: &Field, options: AnalysisOptions) -> AnalysisReport {
+    let region = scene.default_region();
+    let obstacles = obstacle_reports(field);
+    let mut attractors = attractor_reports(field);
+    if let Some(onset) = options.onset {
+        for (index, report) in attractors.iter_mut().enumerate() {
+            report.numeric_alpha_onset =
+                numeric_onset(field, region, index, report.alpha_tilde, onset);
+        }
+    }
+    let critical: CriticalPoints = find_critical_points(field, region, options.search);
+    let table1 = table1(scene, &obstacles, &attractors, Some(&critical));
+    AnalysisReport {
+        attractors,
+        obstacles,
+        index_sum: critical.index_sum(),
+        global_minimum: critical.global_minimum,
+        spurious_minima: critical.spurious_minima,
+        critical_points: critical.points,
+        region,
+        table1,
+    }
+}
+
+impl AnalysisReport {
+    /// The report as pretty JSON.
+    pub fn to_json_pretty(&self) -> String {
+        serde_json::to_string_pretty(self).unwrap_or_default()
+    }
+}

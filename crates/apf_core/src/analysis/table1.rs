@@ -1,0 +1,431 @@
+//! The paper's Table 1 procedure as data: each of the 11 steps with its status, its numbers and a
+//! sentence, so that the viewer and the CLI can show it.
+
+use serde::Serialize;
+
+use crate::scene::Scene;
+
+use super::critical_points::CriticalPoints;
+use super::report::{AttractorReport, ObstacleReport};
+
+/// The outcome of one step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StepStatus {
+    /// A design choice was made; nothing to check.
+    Done,
+    /// The step's check holds.
+    Pass,
+    /// The step's check fails; the note says why.
+    Fail,
+    /// Nothing to do (e.g. no obstacle, no attractor).
+    NotApplicable,
+}
+
+/// A named number shown with a step. `value` is `None` where it does not exist.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StepValue {
+    /// The symbol, e.g. `R_o*[0]`.
+    pub name: String,
+    /// The number.
+    pub value: Option<f64>,
+}
+
+/// One step of Table 1.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Table1Step {
+    /// 1 to 11.
+    pub step: u8,
+    /// The paper's wording.
+    pub action: &'static str,
+    /// The equations or conditions used, e.g. `(18)`.
+    pub equations: &'static str,
+    /// The outcome.
+    pub status: StepStatus,
+    /// The numbers.
+    pub values: Vec<StepValue>,
+    /// One or two sentences: what was found, and for a failure why.
+    pub note: String,
+}
+
+fn value(name: impl Into<String>, value: impl Into<Option<f64>>) -> StepValue {
+    StepValue {
+        name: name.into(),
+        value: value.into(),
+    }
+}
+
+fn fmt(v: Option<f64>) -> String {
+    v.map_or_else(|| "none".to_owned(), |v| format!("{v:.4}"))
+}
+
+/// Builds the 11 steps. `critical` adds the numeric check of U_t to step 11.
+pub fn table1(
+    scene: &Scene,
+    obstacles: &[ObstacleReport],
+    attractors: &[AttractorReport],
+    critical: Option<&CriticalPoints>,
+) -> Vec<Table1Step> {
+    let mut steps = Vec::with_capacity(11);
+    let start = scene.robot.start;
+    let goal = scene.goal.position;
+    steps.push(Table1Step {
+        step: 1,
+        action: "define x_s and x_d",
+        equations: "",
+        status: StepStatus::Done,
+        values: vec![
+            value("x_s.x", start.x),
+            value("x_s.y", start.y),
+            value("x_d.x", goal.x),
+            value("x_d.y", goal.y),
+        ],
+        note: format!(
+            "Start at ({:.3}, {:.3}) m, goal at ({:.3}, {:.3}) m.",
+            start.x, start.y, goal.x, goal.y
+        ),
+    });
+    steps.push(Table1Step {
+        step: 2,
+        action: "choose σ",
+        equations: "(1)",
+        status: StepStatus::Done,
+        values: vec![value("σ", scene.goal.sigma)],
+        note: format!("The goal's quadratic gain is σ = {}.", scene.goal.sigma),
+    });
+    let no_obstacle = scene.obstacles.is_empty();
+    steps.push(Table1Step {
+        step: 3,
+        action: "identify the obstacle x_o, R_o",
+        equations: "",
+        status: if no_obstacle {
+            StepStatus::NotApplicable
+        } else {
+            StepStatus::Done
+        },
+        values: scene
+            .obstacles
+            .iter()
+            .enumerate()
+            .flat_map(|(i, o)| {
+                [
+                    value(format!("x_o.x[{i}]"), o.position.x),
+                    value(format!("x_o.y[{i}]"), o.position.y),
+                    value(format!("R_c[{i}]"), o.radius),
+                ]
+            })
+            .collect(),
+        note: if no_obstacle {
+            "The scene has no obstacle.".to_owned()
+        } else {
+            format!("{} obstacle(s).", scene.obstacles.len())
+        },
+    });
+    steps.push(Table1Step {
+        step: 4,
+        action: "choose γ_o, β_o and s_ε",
+        equations: "(2)",
+        status: StepStatus::Done,
+        values: scene
+            .obstacles
+            .iter()
+            .enumerate()
+            .flat_map(|(i, o)| {
+                [
+                    value(format!("γ_o[{i}]"), o.gamma),
+                    value(format!("β_o[{i}]"), o.beta),
+                ]
+            })
+            .chain([value("s_ε", scene.zero_threshold)])
+            .collect(),
+        note: format!("Zero threshold s_ε = {}.", scene.zero_threshold),
+    });
+    let missing: Vec<usize> = obstacles
+        .iter()
+        .enumerate()
+        .filter(|(_, o)| o.active_radius.is_none())
+        .map(|(i, _)| i)
+        .collect();
+    steps.push(Table1Step {
+        step: 5,
+        action: "use (3) to find R_o*",
+        equations: "(3)",
+        status: if no_obstacle {
+            StepStatus::NotApplicable
+        } else if missing.is_empty() {
+            StepStatus::Pass
+        } else {
+            StepStatus::Fail
+        },
+        values: obstacles
+            .iter()
+            .enumerate()
+            .map(|(i, o)| value(format!("R_o*[{i}]"), o.active_radius))
+            .collect(),
+        note: if no_obstacle {
+            "No obstacle, no active region.".to_owned()
+        } else if missing.is_empty() {
+            obstacles
+                .iter()
+                .enumerate()
+                .map(|(i, o)| format!("R_o*[{i}] = {} m.", fmt(o.active_radius)))
+                .collect::<Vec<_>>()
+                .join(" ")
+        } else {
+            format!(
+                "Obstacle(s) {missing:?}: |∇U_o| never reaches s_ε (s_ε² > β_o²γ_o/e), so eq. (3) has no solution; raise β_o or γ_o, or lower s_ε."
+            )
+        },
+    });
+    let no_attractor = attractors.is_empty();
+    let per_attractor =
+        |check: &dyn Fn(usize, &AttractorReport) -> Option<String>| -> (StepStatus, Vec<String>) {
+            if no_attractor {
+                return (
+                    StepStatus::NotApplicable,
+                    vec!["The scene has no local attractor.".to_owned()],
+                );
+            }
+            let failures: Vec<String> = attractors
+                .iter()
+                .enumerate()
+                .filter_map(|(i, a)| check(i, a).map(|why| format!("Attractor {i}: {why}")))
+                .collect();
+            if failures.is_empty() {
+                (StepStatus::Pass, Vec::new())
+            } else {
+                (StepStatus::Fail, failures)
+            }
+        };
+    let join = |status: StepStatus, failures: Vec<String>, ok: String| {
+        if status == StepStatus::Pass {
+            ok
+        } else {
+            failures.join(" ")
+        }
+    };
+
+    let (status, failures) = per_attractor(&|_, a| {
+        let inside: Vec<String> = obstacles
+            .iter()
+            .enumerate()
+            .filter(|(_, o)| {
+                o.active_radius
+                    .is_some_and(|r| a.position.distance(o.position) <= r)
+            })
+            .map(|(k, _)| k.to_string())
+            .collect();
+        (!inside.is_empty()).then(|| {
+            format!(
+                "it lies inside the active region of obstacle(s) {}; move it out.",
+                inside.join(", ")
+            )
+        })
+    });
+    steps.push(Table1Step {
+        step: 6,
+        action: "place the local attractor x_a outside U_o*",
+        equations: "",
+        status,
+        values: attractors
+            .iter()
+            .enumerate()
+            .flat_map(|(i, a)| {
+                [
+                    value(format!("x_a.x[{i}]"), a.position.x),
+                    value(format!("x_a.y[{i}]"), a.position.y),
+                ]
+            })
+            .collect(),
+        note: join(
+            status,
+            failures,
+            "Every attractor lies outside every U_o*.".to_owned(),
+        ),
+    });
+
+    let (status, failures) = per_attractor(&|_, a| {
+        (!a.condition_18).then(|| {
+            format!(
+                "condition (18) fails: x'_a = {:.4} m is not above √(27/(4γ_a)) = {:.4} m, so the cubic (17) has one real root and α̃ does not exist; move the attractor away from the goal or raise γ_a.",
+                a.x_prime, a.condition_18_limit
+            )
+        })
+    });
+    steps.push(Table1Step {
+        step: 7,
+        action: "obtain x'_a = ‖x_a − x_d‖, choose γ_a and verify (18)",
+        equations: "(18)",
+        status,
+        values: attractors
+            .iter()
+            .enumerate()
+            .flat_map(|(i, a)| {
+                [
+                    value(format!("x'_a[{i}]"), a.x_prime),
+                    value(format!("√(27/4γ_a)[{i}]"), a.condition_18_limit),
+                ]
+            })
+            .collect(),
+        note: join(
+            status,
+            failures,
+            "Condition (18) holds for every attractor.".to_owned(),
+        ),
+    });
+
+    let (status, failures) = per_attractor(&|_, a| match a.alpha_tilde {
+        None => Some("α̃ does not exist because condition (18) fails.".to_owned()),
+        Some(bound) if a.alpha >= bound => Some(format!(
+            "α_a = {:.4} is not below α̃ = {:.4} (ratio {:.3}): a local minimum appears near x̃'.",
+            a.alpha,
+            bound,
+            a.alpha / bound
+        )),
+        Some(_) => None,
+    });
+    steps.push(Table1Step {
+        step: 8,
+        action: "calculate α̃ with (20) and choose α_a < α̃",
+        equations: "(19), (20)",
+        status,
+        values: attractors
+            .iter()
+            .enumerate()
+            .flat_map(|(i, a)| {
+                [
+                    value(format!("x̃'[{i}]"), a.x_tilde_prime),
+                    value(format!("α̃[{i}]"), a.alpha_tilde),
+                    value(format!("α_a[{i}]"), a.alpha),
+                    value(format!("α_a/α̃[{i}]"), a.alpha_ratio),
+                ]
+            })
+            .collect(),
+        note: join(
+            status,
+            failures,
+            attractors
+                .iter()
+                .enumerate()
+                .map(|(i, a)| format!("α_a[{i}] = {:.4} < α̃ = {}.", a.alpha, fmt(a.alpha_tilde)))
+                .collect::<Vec<_>>()
+                .join(" "),
+        ),
+    });
+
+    let (status, failures) = if no_obstacle && !no_attractor {
+        (StepStatus::Pass, Vec::new())
+    } else {
+        per_attractor(&|_, a| {
+            match a.condition_8 {
+            None => Some("the segment x_a–x_d crosses an active region, so ε̃ = ε, but ε does not exist (condition (18) fails).".to_owned()),
+            Some(false) => Some(format!(
+                "condition (8) fails: the attractor is within R_o* + ε̃ (ε̃ = {}) of an obstacle, so the saddle may overlap the obstacle; move it further from the obstacle.",
+                fmt(a.epsilon_tilde)
+            )),
+            Some(true) => None,
+        }
+        })
+    };
+    steps.push(Table1Step {
+        step: 9,
+        action: "calculate ε̃ with (21) and verify (8)",
+        equations: "(21), (8)",
+        status,
+        values: attractors
+            .iter()
+            .enumerate()
+            .flat_map(|(i, a)| {
+                [
+                    value(format!("ε[{i}]"), a.epsilon),
+                    value(format!("ε̃[{i}]"), a.epsilon_tilde),
+                    value(
+                        format!("crosses U_o*[{i}]"),
+                        f64::from(u8::from(a.segment_crosses_obstacle)),
+                    ),
+                ]
+            })
+            .collect(),
+        note: join(
+            status,
+            failures,
+            "Condition (8) holds against every obstacle.".to_owned(),
+        ),
+    });
+
+    let (status, failures) = per_attractor(&|_, a| {
+        (!a.condition_9).then(|| {
+            format!(
+                "condition (9) fails: R_a* = {} m exceeds x'_a = {:.4} m, so the attractor perturbs the global minimum; lower α_a or raise γ_a.",
+                fmt(a.active_radius),
+                a.x_prime
+            )
+        })
+    });
+    steps.push(Table1Step {
+        step: 10,
+        action: "find R_a* with (6) and verify (9)",
+        equations: "(6), (9)",
+        status,
+        values: attractors
+            .iter()
+            .enumerate()
+            .map(|(i, a)| value(format!("R_a*[{i}]"), a.active_radius))
+            .collect(),
+        note: join(
+            status,
+            failures,
+            "Condition (9) holds for every attractor.".to_owned(),
+        ),
+    });
+
+    let (status, values, note) = match critical {
+        None => (
+            StepStatus::Done,
+            Vec::new(),
+            "U_t = U_d + ΣU_o + ΣU_a.".to_owned(),
+        ),
+        Some(found) => {
+            let values = vec![
+                value("spurious minima", found.spurious_minima as f64),
+                value("critical points", found.points.len() as f64),
+            ];
+            if found.spurious_minima == 0 {
+                (
+                    StepStatus::Pass,
+                    values,
+                    format!(
+                        "U_t = U_d + ΣU_o + ΣU_a has {} critical point(s) and no spurious minimum (numeric search).",
+                        found.points.len()
+                    ),
+                )
+            } else {
+                let note = if attractors.len() > 1
+                    && attractors
+                        .iter()
+                        .all(|a| a.alpha_ratio.is_some_and(|r| r < 1.0))
+                {
+                    format!(
+                        "The numeric search finds {} spurious minimum(s) although every α_a < α̃: the bound is derived for one attractor; a spurious minimum exists here.",
+                        found.spurious_minima
+                    )
+                } else {
+                    format!(
+                        "The numeric search finds {} spurious minimum(s) in U_t: a robot following −∇U_t can stop there.",
+                        found.spurious_minima
+                    )
+                };
+                (StepStatus::Fail, values, note)
+            }
+        }
+    };
+    steps.push(Table1Step {
+        step: 11,
+        action: "obtain U_t as (7)",
+        equations: "(7)",
+        status,
+        values,
+        note,
+    });
+    steps
+}

@@ -1,0 +1,224 @@
+//! The paper's closed forms: the active-region radii (eqs. 3 and 6, through Lambert W₋₁) and the
+//! saddle bound α̃ on a local attractor's intensity (eqs. 17–20).
+
+use std::f64::consts::{E, PI};
+
+/// The active-region radius R* of a Gaussian with peak `peak` and decay `gamma`: the distance
+/// beyond the gradient peak where |∇U| falls to the zero threshold s_ε. Eq. (3) for an obstacle
+/// (peak β_o), eq. (6) for an attractor (peak α_a).
+///
+/// R* = [−W₋₁(−s_ε² / (peak² γ)) / γ]^{1/2}.
+///
+/// Returns `None` when s_ε² > peak²·γ/e (the gradient never reaches s_ε, so there is no active
+/// region), or when any input is not a finite positive number.
+pub fn active_radius(peak: f64, gamma: f64, zero_threshold: f64) -> Option<f64> {
+    let peak = peak.abs();
+    if !(peak.is_finite() && gamma.is_finite() && zero_threshold.is_finite()) {
+        return None;
+    }
+    if !(peak > 0.0 && gamma > 0.0 && zero_threshold > 0.0) {
+        return None;
+    }
+    let s2 = zero_threshold * zero_threshold;
+    if s2 > peak * peak * gamma / E {
+        return None;
+    }
+    let w = lower_branch_w(-s2 / (peak * peak * gamma));
+    let radius = (-w / gamma).sqrt();
+    radius.is_finite().then_some(radius)
+}
+
+/// W₋₁(x) for x in [−1/e, 0), from the `lambert_w` crate, with the branch point −1/e (where the
+/// crate may round to NaN) mapped to −1. `NaN` outside the domain.
+pub fn lower_branch_w(x: f64) -> f64 {
+    let branch_point = -1.0 / E;
+    if x >= branch_point - 1e-15 && x <= branch_point + 1e-15 {
+        -1.0
+    } else {
+        lambert_w::lambert_wm1(x)
+    }
+}
+
+/// √(27 / (4γ_a)): condition (18) holds when x'_a is above this.
+pub fn condition_18_limit(gamma_a: f64) -> f64 {
+    (27.0 / (4.0 * gamma_a)).sqrt()
+}
+
+/// Condition (18): x'_a > √(27/(4γ_a)), so that the cubic (17) has three real roots.
+pub fn condition_18(x_prime: f64, gamma_a: f64) -> bool {
+    x_prime.is_finite() && gamma_a > 0.0 && x_prime > condition_18_limit(gamma_a)
+}
+
+/// The saddle bound of one local attractor against the goal, ignoring obstacles (eqs. 17–20).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SaddleBound {
+    /// x'_a = ‖x_a − x_d‖.
+    pub x_prime: f64,
+    /// x̃', eq. (19): where the inflection (the saddle-node) appears on the x' axis.
+    pub x_tilde_prime: f64,
+    /// α̃, eq. (20): below it U_da has no local stationary point besides the goal.
+    pub alpha_tilde: f64,
+    /// ε = x'_a − x̃'.
+    pub epsilon: f64,
+}
+
+impl SaddleBound {
+    /// Computes x̃' by eq. (19) and α̃ by eq. (20).
+    ///
+    /// Returns `None` when condition (18) fails, or when σ or γ_a is not a finite positive number.
+    pub fn new(sigma: f64, x_prime: f64, gamma_a: f64) -> Option<Self> {
+        if !(sigma.is_finite() && sigma > 0.0 && gamma_a.is_finite() && gamma_a > 0.0) {
+            return None;
+        }
+        if !condition_18(x_prime, gamma_a) {
+            return None;
+        }
+        let cos_argument = (27.0 / (2.0 * gamma_a * x_prime * x_prime) - 1.0).clamp(-1.0, 1.0);
+        let theta = cos_argument.acos();
+        let x_tilde_prime = 2.0 / 3.0 * x_prime * (((theta + 4.0 * PI) / 3.0).cos() + 1.0);
+        let offset = x_tilde_prime - x_prime;
+        let alpha_tilde =
+            -sigma * x_tilde_prime / (gamma_a * offset * (-0.5 * gamma_a * offset * offset).exp());
+        let valid = x_tilde_prime.is_finite() && alpha_tilde.is_finite() && alpha_tilde > 0.0;
+        valid.then_some(Self {
+            x_prime,
+            x_tilde_prime,
+            alpha_tilde,
+            epsilon: x_prime - x_tilde_prime,
+        })
+    }
+}
+
+/// Eq. (14): ∂U_da/∂x' on the x' axis (goal at 0, attractor at `x_prime`).
+pub fn axis_slope(sigma: f64, x_prime: f64, gamma_a: f64, alpha: f64, x: f64) -> f64 {
+    let d = x - x_prime;
+    sigma * x + alpha * gamma_a * d * (-0.5 * gamma_a * d * d).exp()
+}
+
+/// Eq. (16): ∂²U_da/∂x'² on the x' axis.
+pub fn axis_curvature(sigma: f64, x_prime: f64, gamma_a: f64, alpha: f64, x: f64) -> f64 {
+    let d = x - x_prime;
+    sigma + (1.0 / gamma_a - d * d) * alpha * gamma_a * gamma_a * (-0.5 * gamma_a * d * d).exp()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// The α that makes x a stationary point of U_da on the axis, from eq. (14) alone.
+    fn alpha_for_stationary(sigma: f64, x_prime: f64, gamma_a: f64, x: f64) -> f64 {
+        let d = x - x_prime;
+        -sigma * x / (gamma_a * d * (-0.5 * gamma_a * d * d).exp())
+    }
+
+    /// An independent tangency solve: the tangency of eqs. (14) and (16) is a local minimum of
+    /// α(x) on (x'_a/3, x'_a), found by a dense scan refined by golden-section search. No cubic.
+    fn numeric_tangency(sigma: f64, x_prime: f64, gamma_a: f64) -> Option<(f64, f64)> {
+        let f = |x: f64| alpha_for_stationary(sigma, x_prime, gamma_a, x);
+        let n = 4000;
+        let (lo, hi) = (1e-9, x_prime * (1.0 - 1e-9));
+        let xs: Vec<f64> = (0..=n)
+            .map(|i| lo + (hi - lo) * i as f64 / n as f64)
+            .collect();
+        let mut best = None;
+        for i in 1..n {
+            let (a, b, c) = (f(xs[i - 1]), f(xs[i]), f(xs[i + 1]));
+            if b <= a && b <= c && b > 0.0 {
+                best = Some(i);
+            }
+        }
+        let i = best?;
+        let (mut a, mut b) = (xs[i - 1], xs[i + 1]);
+        let phi = (5f64.sqrt() - 1.0) / 2.0;
+        for _ in 0..200 {
+            let c = b - phi * (b - a);
+            let d = a + phi * (b - a);
+            if f(c) < f(d) {
+                b = d;
+            } else {
+                a = c;
+            }
+        }
+        let x = 0.5 * (a + b);
+        Some((x, f(x)))
+    }
+
+    #[test]
+    fn paper_test1_bound() {
+        let x_prime = (0.64f64 - 2.5).hypot(-0.46);
+        let bound = SaddleBound::new(0.5, x_prime, 17.02).expect("condition (18) holds");
+        assert!(
+            (0.8 * bound.alpha_tilde - 0.266).abs() < 5e-4,
+            "0.8 α̃ = {}",
+            0.8 * bound.alpha_tilde
+        );
+        // The tangency: both (14) and (16) vanish at x̃' for α = α̃.
+        let slope = axis_slope(0.5, x_prime, 17.02, bound.alpha_tilde, bound.x_tilde_prime);
+        let curvature = axis_curvature(0.5, x_prime, 17.02, bound.alpha_tilde, bound.x_tilde_prime);
+        assert!(
+            slope.abs() < 1e-12 && curvature.abs() < 1e-12,
+            "{slope} {curvature}"
+        );
+    }
+
+    #[test]
+    fn condition_18_fails_gives_none() {
+        assert_eq!(SaddleBound::new(0.5, 0.5, 17.02), None);
+        assert_eq!(SaddleBound::new(0.5, 0.0, 17.02), None);
+        assert_eq!(SaddleBound::new(-1.0, 2.0, 17.02), None);
+        assert!(!condition_18(condition_18_limit(17.02), 17.02));
+    }
+
+    #[test]
+    fn active_radius_gradient_is_zero_threshold() {
+        for &(peak, gamma, s) in &[(1.0, 80.35, 0.01), (0.266, 17.02, 0.01), (2.0, 3.0, 0.2)] {
+            let r = active_radius(peak, gamma, s).expect("exists");
+            let grad = peak * gamma * r * (-0.5 * gamma * r * r).exp();
+            assert!(
+                (grad - s).abs() < 1e-9 * s.max(1.0),
+                "|∇U(R*)| = {grad}, s = {s}"
+            );
+            assert!(r > 1.0 / gamma.sqrt(), "R* lies beyond the gradient peak");
+        }
+    }
+
+    #[test]
+    fn active_radius_none_above_the_peak() {
+        // s² > peak²γ/e: with peak 0.01, γ = 1 the peak gradient is 0.0061 < s = 0.01.
+        assert_eq!(active_radius(0.01, 1.0, 0.01), None);
+        assert_eq!(active_radius(0.0, 1.0, 0.01), None);
+        assert_eq!(active_radius(1.0, 0.0, 0.01), None);
+    }
+
+    proptest! {
+        #[test]
+        fn alpha_tilde_matches_numeric_tangency(
+            sigma in 0.05f64..5.0,
+            gamma_a in 1.0f64..200.0,
+            stretch in 1.05f64..6.0,
+        ) {
+            let x_prime = stretch * condition_18_limit(gamma_a);
+            let bound = SaddleBound::new(sigma, x_prime, gamma_a).expect("condition (18) holds");
+            let (x_num, alpha_num) = numeric_tangency(sigma, x_prime, gamma_a).expect("a tangency");
+            prop_assert!((bound.alpha_tilde - alpha_num).abs() <= 1e-7 * alpha_num,
+                "α̃ = {}, numeric {}", bound.alpha_tilde, alpha_num);
+            prop_assert!((bound.x_tilde_prime - x_num).abs() <= 1e-4 * x_prime,
+                "x̃' = {}, numeric {}", bound.x_tilde_prime, x_num);
+            prop_assert!(bound.epsilon > 0.0 && bound.x_tilde_prime > x_prime / 3.0);
+        }
+
+        #[test]
+        fn active_radius_solves_its_equation(
+            peak in 0.01f64..10.0, gamma in 0.5f64..500.0, s in 1e-4f64..0.1,
+        ) {
+            match active_radius(peak, gamma, s) {
+                Some(r) => {
+                    let grad = peak * gamma * r * (-0.5 * gamma * r * r).exp();
+                    prop_assert!((grad - s).abs() <= 1e-8 * s, "|∇U(R*)| = {}, s = {}", grad, s);
+                }
+                None => prop_assert!(s * s > peak * peak * gamma / E),
+            }
+        }
+    }
+}

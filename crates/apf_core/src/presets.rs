@@ -1,0 +1,70 @@
+//! The preset scenes, compiled in from `assets/scenes/*.json` (no run-time I/O).
+
+use crate::scene::Scene;
+
+/// A named preset scene.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Preset {
+    /// The name used by `apf preset NAME` and the viewer.
+    pub name: &'static str,
+    /// A one-line description.
+    pub description: &'static str,
+    /// The scene file.
+    pub json: &'static str,
+}
+
+macro_rules! preset {
+    ($name:literal, $description:literal) => {
+        Preset {
+            name: $name,
+            description: $description,
+            json: include_str!(concat!("../../../assets/scenes/", $name, ".json")),
+        }
+    };
+}
+
+/// Every preset, sorted by name.
+pub const PRESETS: &[Preset] = &[
+    preset!(
+        "paper-fig2b-local-minimum",
+        "Figure 2b: α_a = 1.5 α̃, above the bound, so a local minimum traps the robot."
+    ),
+    preset!(
+        "paper-test1",
+        "Test 1: x_s = (0, 0.05), attractor at (0.64, −0.46) with α_a = 0.8 α̃."
+    ),
+    preset!("paper-test1-ys010", "Test 1 with y_s = 0.10 m."),
+    preset!("paper-test1-ys015", "Test 1 with y_s = 0.15 m."),
+    preset!("paper-test2", "Test 2: test 1 without the local attractor."),
+    preset!("paper-test3", "Test 3: α_a = 0.9 α̃."),
+    preset!("paper-test3-alpha040", "Test 3: α_a = 0.4 α̃."),
+    preset!("paper-test3-alpha060", "Test 3: α_a = 0.6 α̃."),
+];
+
+/// The preset called `name`.
+pub fn preset(name: &str) -> Option<&'static Preset> {
+    PRESETS.iter().find(|p| p.name == name)
+}
+
+impl Preset {
+    /// The parsed scene. Every preset is valid (a test checks it), so this only fails if the
+    /// compiled-in file is broken.
+    pub fn scene(&self) -> Result<Scene, crate::SceneError> {
+        Scene::from_json(self.json)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn presets_parse_and_are_sorted() {
+        assert!(PRESETS.windows(2).all(|w| w[0].name < w[1].name));
+        for p in PRESETS {
+            p.scene().unwrap_or_else(|e| panic!("{}: {e}", p.name));
+        }
+        assert_eq!(preset("paper-test1").map(|p| p.name), Some("paper-test1"));
+        assert_eq!(preset("nope"), None);
+    }
+}

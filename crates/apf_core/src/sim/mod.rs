@@ -1,0 +1,251 @@
+//! Robot simulation on the field, deterministic, stepped at the fixed control rate with time passed
+//! in (no clock).
+//!
+//! - [`Model::Unicycle`]: a differential-drive robot with gradient tracking, eqs. (22)–(24).
+//! - [`Model::Point`]: a holonomic point moving along −∇U/|∇U| with the same speed law, for comparison.
+
+mod outcome;
+mod point;
+mod side;
+mod unicycle;
+
+pub use outcome::{Outcome, ProgressMonitor, STUCK_WINDOW};
+pub use side::{Side, passing_side, side_of};
+
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+
+use crate::field::Field;
+use crate::scene::Robot;
+
+/// Which robot model to simulate.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Model {
+    /// Differential drive with gradient tracking, eqs. (22)–(24).
+    #[default]
+    Unicycle,
+    /// A holonomic point along −∇U/|∇U|.
+    Point,
+}
+
+impl Model {
+    /// The name used in the CLI and the JSON (`unicycle` or `point`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Unicycle => "unicycle",
+            Self::Point => "point",
+        }
+    }
+
+    /// Parses `unicycle` or `point`.
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "unicycle" => Some(Self::Unicycle),
+            "point" => Some(Self::Point),
+            _ => None,
+        }
+    }
+}
+
+/// The robot's state and command at one control tick.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Tick {
+    /// Time, in seconds.
+    pub t: f64,
+    /// Position, in metres.
+    pub position: DVec2,
+    /// Heading θ, radians counter-clockwise from +x.
+    pub heading: f64,
+    /// The linear speed commanded for the next interval, eq. (24).
+    pub v: f64,
+    /// The angular speed commanded for the next interval, eq. (22).
+    pub omega: f64,
+    /// φ, the heading error to −∇U_t, wrapped to (−π, π].
+    pub heading_error: f64,
+}
+
+/// The result of one simulation.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Simulation {
+    /// The model simulated.
+    pub model: Model,
+    /// How it ended.
+    pub outcome: Outcome,
+    /// The time at the end, in seconds.
+    pub time: f64,
+    /// Where it ended.
+    pub final_position: DVec2,
+    /// The distance travelled, in metres.
+    pub path_length: f64,
+    /// The smallest gap between the robot's disc and any obstacle's physical disc (negative on
+    /// collision); `None` when there is no obstacle.
+    pub min_clearance: Option<f64>,
+    /// The number of control intervals integrated.
+    pub steps: usize,
+    /// One entry per control tick, from the start.
+    #[serde(skip)]
+    pub ticks: Vec<Tick>,
+}
+
+impl Simulation {
+    /// The tick at time `t` or just before it (the first tick for negative `t`).
+    pub fn tick_at(&self, t: f64) -> Option<&Tick> {
+        let index = self.ticks.partition_point(|tick| tick.t <= t);
+        self.ticks.get(index.saturating_sub(1))
+    }
+
+    /// The path as a CSV with header `t,x,y,theta,v,omega`, one row per control tick.
+    pub fn to_csv(&self) -> String {
+        let mut csv = String::from("t,x,y,theta,v,omega\n");
+        for tick in &self.ticks {
+            csv.push_str(&format!(
+                "{:.6},{:.9},{:.9},{:.9},{:.9},{:.9}\n",
+                tick.t, tick.position.x, tick.position.y, tick.heading, tick.v, tick.omega
+            ));
+        }
+        csv
+    }
+}
+
+/// Wraps an angle to (−π, π].
+pub fn wrap_angle(angle: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    let r = angle.rem_euclid(TAU);
+    if r > PI { r - TAU } else { r }
+}
+
+/// Eq. (24): v = min(a₀t, v₀, √(2a₀d)).
+pub fn speed_law(robot: &Robot, t: f64, distance_to_goal: f64) -> f64 {
+    (robot.max_acceleration * t)
+        .min(robot.max_speed)
+        .min((2.0 * robot.max_acceleration * distance_to_goal.max(0.0)).sqrt())
+        .max(0.0)
+}
+
+/// The start heading: `robot.heading`, or the direction of −∇U_t at the start (0 where ∇U_t = 0).
+pub fn start_heading(field: &Field, robot: &Robot) -> f64 {
+    robot.heading.unwrap_or_else(|| {
+        let g = field.gradient(robot.start);
+        if g.length_squared() > 0.0 {
+            (-g.y).atan2(-g.x)
+        } else {
+            0.0
+        }
+    })
+}
+
+/// One control interval of a model: the command for the interval and the state after it.
+struct Step {
+    v: f64,
+    omega: f64,
+    heading_error: f64,
+    position: DVec2,
+    heading: f64,
+}
+
+/// Simulates `model` on `field` from `robot.start` until it reaches the goal, gets stuck, collides
+/// or runs out of time. Never loops more than `max_time × control_rate + 1` times.
+pub fn simulate(field: &Field, robot: &Robot, model: Model) -> Simulation {
+    let dt = 1.0 / robot.control_rate;
+    let max_ticks = (robot.max_time * robot.control_rate).ceil().clamp(0.0, 1e7) as usize;
+    let goal = field.goal();
+    let clearance = |p: DVec2| {
+        field
+            .obstacles()
+            .iter()
+            .map(|o| p.distance(o.gaussian.center) - o.radius - robot.radius)
+            .reduce(f64::min)
+    };
+    let mut position = robot.start;
+    let mut heading = wrap_angle(start_heading(field, robot));
+    let mut ticks: Vec<Tick> = Vec::with_capacity(max_ticks.min(20_000) + 1);
+    let mut monitor = ProgressMonitor::new(field.value(position));
+    let mut path_length = 0.0;
+    let mut min_clearance: Option<f64> = None;
+    let mut steps = 0;
+    let outcome = loop {
+        let t = steps as f64 * dt;
+        let gap = clearance(position);
+        if let Some(gap) = gap {
+            min_clearance = Some(min_clearance.map_or(gap, |m: f64| m.min(gap)));
+        }
+        let distance = position.distance(goal);
+        let stop = if gap.is_some_and(|g| g < 0.0) {
+            Some(Outcome::Collision)
+        } else if distance <= robot.goal_tolerance {
+            Some(Outcome::Reached)
+        } else if steps >= max_ticks {
+            Some(Outcome::Timeout)
+        } else if monitor.is_stuck(t, distance, field.value(position)) {
+            Some(Outcome::Stuck)
+        } else {
+            None
+        };
+        if let Some(outcome) = stop {
+            ticks.push(Tick {
+                t,
+                position,
+                heading,
+                v: 0.0,
+                omega: 0.0,
+                heading_error: 0.0,
+            });
+            break outcome;
+        }
+        let v = speed_law(robot, t, distance);
+        let step = match model {
+            Model::Unicycle => unicycle::step(field, robot, position, heading, v, dt),
+            Model::Point => point::step(field, position, heading, v, dt),
+        };
+        ticks.push(Tick {
+            t,
+            position,
+            heading,
+            v: step.v,
+            omega: step.omega,
+            heading_error: step.heading_error,
+        });
+        if !(step.position.is_finite() && step.heading.is_finite()) {
+            // Unreachable for a validated field; stop rather than propagate NaN.
+            break Outcome::Stuck;
+        }
+        path_length += step.position.distance(position);
+        position = step.position;
+        heading = step.heading;
+        steps += 1;
+    };
+    Simulation {
+        model,
+        outcome,
+        time: steps as f64 * dt,
+        final_position: position,
+        path_length,
+        min_clearance,
+        steps,
+        ticks,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn wrap_angle_is_half_open() {
+        assert!((wrap_angle(PI) - PI).abs() < 1e-15);
+        assert!((wrap_angle(-PI) - PI).abs() < 1e-15);
+        assert!((wrap_angle(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
+        assert!(wrap_angle(0.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn speed_law_takes_the_minimum() {
+        let robot = Robot::default();
+        assert_eq!(speed_law(&robot, 0.0, 1.0), 0.0);
+        assert!((speed_law(&robot, 0.5, 1.0) - 0.075).abs() < 1e-15);
+        assert!((speed_law(&robot, 10.0, 1.0) - 0.1).abs() < 1e-15);
+        assert!((speed_law(&robot, 10.0, 0.01) - (0.003f64).sqrt()).abs() < 1e-15);
+    }
+}
