@@ -4,9 +4,9 @@
 //! - Segments are joined into polylines through the cell edges they share.
 //! - A line cut by the domain edge stays open there; no segment is ever drawn along the border.
 //!
-//! Every level is handled in one pass over the cells: each cell looks up, by binary search in the
-//! sorted levels, the few levels that cross it, so the cost grows with the number of crossings
-//! rather than with cells × levels.
+//! Every level is handled in one pass over the cells: each node's band (how many levels lie below
+//! it) is found once, and a cell visits only the levels between its corners' bands, so the cost
+//! grows with the number of crossings rather than with cells × levels.
 
 use glam::DVec2;
 use serde::Serialize;
@@ -45,6 +45,9 @@ pub enum LevelSpacing {
     Log,
 }
 
+/// The most grid values sorted to estimate quantile levels.
+const QUANTILE_SAMPLES: usize = 1 << 12;
+
 /// `count` levels strictly inside the sampled range of `grid`, sorted and without duplicates.
 pub fn isoline_levels(grid: &Grid, count: usize, spacing: LevelSpacing) -> Vec<f64> {
     let (lo, hi) = grid.range();
@@ -55,9 +58,13 @@ pub fn isoline_levels(grid: &Grid, count: usize, spacing: LevelSpacing) -> Vec<f
     let mut levels: Vec<f64> = match spacing {
         LevelSpacing::Linear => (0..count).map(|k| lo + (hi - lo) * fraction(k)).collect(),
         LevelSpacing::Quantile => {
+            // A strided subsample of at most QUANTILE_SAMPLES values estimates the quantiles well
+            // without sorting the whole grid.
+            let stride = grid.values.len().div_ceil(QUANTILE_SAMPLES).max(1);
             let mut sorted: Vec<f64> = grid
                 .values
                 .iter()
+                .step_by(stride)
                 .copied()
                 .filter(|v| v.is_finite())
                 .collect();
@@ -88,24 +95,37 @@ pub fn isolines(grid: &Grid, levels: &[f64]) -> Vec<Isoline> {
     let mut levels: Vec<f64> = levels.iter().copied().filter(|l| l.is_finite()).collect();
     levels.sort_by(f64::total_cmp);
     levels.dedup();
+    levels.truncate(usize::from(u16::MAX));
     let (nx, ny) = (grid.nx, grid.ny);
     let horizontal_edges = (nx - 1) * ny;
     let h_edge = |i: usize, j: usize| (j * (nx - 1) + i) as u32;
     let v_edge = |i: usize, j: usize| (horizontal_edges + j * nx + i) as u32;
     let mut segments: Vec<Vec<[u32; 2]>> = vec![Vec::new(); levels.len()];
     let v = &grid.values;
+    // The band of each node: how many levels lie at or below its value. Neighbouring nodes mostly
+    // share a band, so walking from the previous node's band costs O(1) with predictable branches.
+    let mut bands: Vec<u16> = Vec::with_capacity(v.len());
+    let mut band = 0usize;
+    for &value in v {
+        while band < levels.len() && levels[band] <= value {
+            band += 1;
+        }
+        while band > 0 && levels[band - 1] > value {
+            band -= 1;
+        }
+        bands.push(band as u16);
+    }
     for j in 0..ny - 1 {
         let row = j * nx;
         let above = row + nx;
         for i in 0..nx - 1 {
-            let c = [v[row + i], v[row + i + 1], v[above + i + 1], v[above + i]];
-            let lo = c[0].min(c[1]).min(c[2].min(c[3]));
-            let hi = c[0].max(c[1]).max(c[2].max(c[3]));
-            let first = levels.partition_point(|&l| l <= lo);
-            let last = levels.partition_point(|&l| l <= hi);
+            let b = [bands[row + i], bands[row + i + 1], bands[above + i + 1], bands[above + i]];
+            let first = b[0].min(b[1]).min(b[2].min(b[3])) as usize;
+            let last = b[0].max(b[1]).max(b[2].max(b[3])) as usize;
             if first >= last {
                 continue;
             }
+            let c = [v[row + i], v[row + i + 1], v[above + i + 1], v[above + i]];
             // Edges: bottom, right, top, left.
             let edges = [
                 h_edge(i, j),
@@ -157,11 +177,12 @@ pub fn isolines(grid: &Grid, levels: &[f64]) -> Vec<Isoline> {
         let t = ((level - va) / (vb - va)).clamp(0.0, 1.0);
         grid.node(a.0, a.1).lerp(grid.node(b.0, b.1), t)
     };
+    let mut slots = vec![u32::MAX; horizontal_edges + nx * (ny - 1)];
     levels
         .iter()
         .zip(segments)
         .map(|(&level, segs)| {
-            let mut polylines: Vec<Polyline> = join_segments(&segs)
+            let mut polylines: Vec<Polyline> = join_segments(&segs, &mut slots)
                 .into_iter()
                 .map(|(edges, closed)| Polyline {
                     points: edges.into_iter().map(|e| crossing(e, level)).collect(),
@@ -178,21 +199,26 @@ pub fn isolines(grid: &Grid, levels: &[f64]) -> Vec<Isoline> {
 }
 
 /// Joins segments (pairs of edge ids) into chains of edge ids. Each edge is shared by at most two
-/// segments. Returns each chain with whether it closes on itself.
-fn join_segments(segments: &[[u32; 2]]) -> Vec<(Vec<u32>, bool)> {
-    // Ends sorted by edge: the two segments touching an edge become neighbours.
-    let mut ends: Vec<(u32, u32)> = segments
-        .iter()
-        .enumerate()
-        .flat_map(|(s, [a, b])| [(*a, 2 * s as u32), (*b, 2 * s as u32 + 1)])
-        .collect();
-    ends.sort_unstable();
+/// segments. `slots` maps an edge id to the first segment end seen on it; it must hold `u32::MAX`
+/// everywhere on entry and is restored so on return. Returns each chain with whether it closes.
+fn join_segments(segments: &[[u32; 2]], slots: &mut [u32]) -> Vec<(Vec<u32>, bool)> {
     // partner[end] = the end of another segment on the same edge.
     let mut partner = vec![u32::MAX; 2 * segments.len()];
-    for pair in ends.windows(2) {
-        if pair[0].0 == pair[1].0 {
-            partner[pair[0].1 as usize] = pair[1].1;
-            partner[pair[1].1 as usize] = pair[0].1;
+    for (s, edges) in segments.iter().enumerate() {
+        for (k, &edge) in edges.iter().enumerate() {
+            let end = (2 * s + k) as u32;
+            let slot = &mut slots[edge as usize];
+            if *slot == u32::MAX {
+                *slot = end;
+            } else {
+                partner[end as usize] = *slot;
+                partner[*slot as usize] = end;
+            }
+        }
+    }
+    for edges in segments {
+        for &edge in edges {
+            slots[edge as usize] = u32::MAX;
         }
     }
     let mut used = vec![false; segments.len()];

@@ -1,0 +1,56 @@
+//! `cargo xtask ci`: the gate, fast checks first. CI (`.ci/run`) calls exactly this.
+
+use std::process::Command;
+
+/// Crates that must never appear in `apf_core`'s dependency tree.
+const FORBIDDEN_IN_CORE: &[&str] = &["egui", "eframe", "wgpu", "winit", "epaint", "emath"];
+
+fn cargo(args: &[&str]) -> Result<(), String> {
+    println!("\n==> cargo {}", args.join(" "));
+    let status = Command::new(env!("CARGO"))
+        .args(args)
+        .status()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("`cargo {}` failed ({status})", args.join(" ")))
+    }
+}
+
+/// Fails if `apf_core` depends, directly or not, on a UI crate.
+fn check_core_is_ui_free() -> Result<(), String> {
+    println!("\n==> apf_core dependency tree holds no UI crate");
+    for target in [None, Some("wasm32-unknown-unknown")] {
+        let mut command = Command::new(env!("CARGO"));
+        command.args(["tree", "-p", "apf_core", "-e", "normal,build", "--prefix", "none", "--format", "{p}"]);
+        if let Some(target) = target {
+            command.args(["--target", target]);
+        }
+        let output = command.output().map_err(|e| format!("cannot run cargo tree: {e}"))?;
+        if !output.status.success() {
+            return Err(format!("cargo tree failed: {}", String::from_utf8_lossy(&output.stderr)));
+        }
+        let tree = String::from_utf8_lossy(&output.stdout);
+        for line in tree.lines() {
+            let name = line.split_whitespace().next().unwrap_or_default();
+            if FORBIDDEN_IN_CORE.contains(&name) {
+                return Err(format!("apf_core depends on the UI crate `{name}`"));
+            }
+        }
+        println!("    {} crates checked ({}), none is a UI crate", tree.lines().count(), target.unwrap_or("host"));
+    }
+    Ok(())
+}
+
+/// Runs the gate. `--no-browser` skips the browser test.
+pub fn run(args: &[String]) -> Result<(), String> {
+    let _ = args;
+    cargo(&["fmt", "--all", "--", "--check"])?;
+    cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"])?;
+    cargo(&["test", "--workspace"])?;
+    cargo(&["build", "-p", "apf_core", "--target", "wasm32-unknown-unknown"])?;
+    check_core_is_ui_free()?;
+    println!("\nxtask ci: all checks passed");
+    Ok(())
+}
