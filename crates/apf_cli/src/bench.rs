@@ -37,9 +37,16 @@ fn time<T>(f: impl FnOnce() -> T) -> (T, f64) {
 }
 
 /// Runs the refresh `repeat` times on one thread.
-pub fn run(grid_size: usize, level_count: usize, streamline_count: usize, repeat: usize) -> Result<BenchReport, CliError> {
+pub fn run(
+    grid_size: usize,
+    level_count: usize,
+    streamline_count: usize,
+    repeat: usize,
+) -> Result<BenchReport, CliError> {
     if !(2..=4096).contains(&grid_size) {
-        return Err(CliError::Usage("--grid: must be between 2 and 4096".to_owned()));
+        return Err(CliError::Usage(
+            "--grid: must be between 2 and 4096".to_owned(),
+        ));
     }
     let repeat = repeat.max(1);
     let scene = Scene::paper_default();
@@ -58,20 +65,40 @@ pub fn run(grid_size: usize, level_count: usize, streamline_count: usize, repeat
             (levels, lines)
         });
         let (_, streamlines_ms) = time(|| analysis::streamlines(&field, region, &seeds, options));
-        let (_, critical_ms) = time(|| analysis::find_critical_points(&field, region, Default::default()));
+        let (_, critical_ms) =
+            time(|| analysis::find_critical_points(&field, region, Default::default()));
         let (_, simulation_ms) = time(|| sim::simulate(&field, &scene.robot, sim::Model::Unicycle));
-        vertices = lines.iter().flat_map(|l| &l.polylines).map(|p| p.points.len()).sum();
+        vertices = lines
+            .iter()
+            .flat_map(|l| &l.polylines)
+            .map(|p| p.points.len())
+            .sum();
         last_levels = levels;
         let total = grid_ms + isolines_ms + streamlines_ms + critical_ms + simulation_ms;
-        for (column, value) in columns
-            .iter_mut()
-            .zip([grid_ms, isolines_ms, streamlines_ms, critical_ms, simulation_ms, total])
-        {
+        for (column, value) in columns.iter_mut().zip([
+            grid_ms,
+            isolines_ms,
+            streamlines_ms,
+            critical_ms,
+            simulation_ms,
+            total,
+        ]) {
             column.push(value);
         }
     }
-    let [grid_ms, isolines_ms, streamlines_ms, critical_ms, simulation_ms, total] = columns;
-    let grid_plus_isolines: Vec<f64> = grid_ms.iter().zip(&isolines_ms).map(|(a, b)| a + b).collect();
+    let [
+        grid_ms,
+        isolines_ms,
+        streamlines_ms,
+        critical_ms,
+        simulation_ms,
+        total,
+    ] = columns;
+    let grid_plus_isolines: Vec<f64> = grid_ms
+        .iter()
+        .zip(&isolines_ms)
+        .map(|(a, b)| a + b)
+        .collect();
     Ok(BenchReport {
         grid: grid_size,
         repeat,

@@ -99,23 +99,34 @@ fn main() -> ExitCode {
 
 fn run(command: Command) -> Result<(), CliError> {
     match command {
-        Command::Analyze { scene, no_onset } => {
-            let scene = load_scene(&scene)?;
+        Command::Analyze {
+            scene: path,
+            no_onset,
+        } => {
+            let scene = load_scene(&path)?;
             let options = AnalysisOptions {
                 onset: (!no_onset).then(Default::default),
                 ..AnalysisOptions::default()
             };
-            let report = analysis::analyze(&scene, options).map_err(|e| CliError::scene(&PathBuf::new(), e))?;
+            let report =
+                analysis::analyze(&scene, options).map_err(|e| CliError::scene(&path, e))?;
             println!("{}", report.to_json_pretty());
         }
-        Command::Simulate { scene: path, model, csv } => {
+        Command::Simulate {
+            scene: path,
+            model,
+            csv,
+        } => {
             let scene = load_scene(&path)?;
             let field = Field::new(&scene).map_err(|e| CliError::scene(&path, e))?;
             let run = sim::simulate(&field, &scene.robot, model.into());
             if let Some(csv) = csv {
                 std::fs::write(&csv, run.to_csv()).map_err(|e| CliError::write(&csv, &e))?;
             }
-            println!("{}", serde_json::to_string_pretty(&run).map_err(CliError::internal)?);
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&run).map_err(CliError::internal)?
+            );
         }
         Command::Presets => {
             for preset in presets::PRESETS {
@@ -123,12 +134,21 @@ fn run(command: Command) -> Result<(), CliError> {
             }
         }
         Command::Preset { name } => {
-            let preset = presets::preset(&name).ok_or_else(|| CliError::UnknownPreset(name.clone()))?;
+            let preset =
+                presets::preset(&name).ok_or_else(|| CliError::UnknownPreset(name.clone()))?;
             print!("{}", preset.json);
         }
-        Command::Bench { grid, levels, streamlines, repeat } => {
+        Command::Bench {
+            grid,
+            levels,
+            streamlines,
+            repeat,
+        } => {
             let report = bench::run(grid, levels, streamlines, repeat)?;
-            println!("{}", serde_json::to_string_pretty(&report).map_err(CliError::internal)?);
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&report).map_err(CliError::internal)?
+            );
         }
     }
     Ok(())

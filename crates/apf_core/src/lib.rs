@@ -19,6 +19,7 @@ pub mod field;
 pub mod presets;
 pub mod scene;
 pub mod sim;
+pub mod sweep;
 
 pub use field::{Field, FieldSample, Hessian};
 pub use glam::DVec2;

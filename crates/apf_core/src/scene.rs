@@ -351,7 +351,8 @@ impl Scene {
     pub fn from_json(text: &str) -> Result<Self, SceneError> {
         let mut deserializer = serde_json::Deserializer::from_str(text);
         let scene: Self = serde_path_to_error::deserialize(&mut deserializer).map_err(|error| {
-            let path = error.path().to_string();
+            // serde_path_to_error writes `?` for a segment it could not name (e.g. at EOF).
+            let path = error.path().to_string().replace(".?", "").replace('?', "");
             let field = if path == "." || path.is_empty() {
                 "scene".to_owned()
             } else {

@@ -4,10 +4,12 @@
 //! The search:
 //! 1. samples ∇U_t on a grid fine enough to resolve the narrowest Gaussian;
 //! 2. seeds a Levenberg–Marquardt solve of ∇U = 0 at every node where |∇U|² is a discrete local
-//!    minimum and at every cell around which ∇U winds (non-zero index);
+//!    minimum, at every cell around which ∇U winds (non-zero index) and at every cell where both
+//!    components of ∇U change sign;
 //! 3. descends U_t from each saddle along both unstable directions, which finds the minima that a
 //!    saddle-node bifurcation creates next to it, however close the pair is;
-//! 4. classifies by the Hessian's eigenvalues, deduplicates and sorts.
+//! 4. classifies by the Hessian's eigenvalues, deduplicates and sorts;
+//! 5. checks Poincaré–Hopf and, if it fails, searches again on a finer grid.
 
 use glam::DVec2;
 use serde::Serialize;
@@ -97,20 +99,40 @@ impl Default for SearchOptions {
 }
 
 /// Finds, classifies, deduplicates and sorts every critical point of `field` in `region`.
+///
+/// When the points found break Poincaré–Hopf (#min − #saddle + #max ≠ 1), a point was missed
+/// (two points of opposite index in one cell cancel in the winding count): the search is
+/// repeated on a grid twice as fine, at most twice, and the best result is kept.
 pub fn find_critical_points(
     field: &Field,
     region: Region,
     options: SearchOptions,
 ) -> CriticalPoints {
-    let size = region.size();
-    let extent = size.max_element();
+    let extent = region.size().max_element();
     let narrowest = field
         .gaussians()
         .map(|g| 1.0 / g.gamma.sqrt())
         .fold(f64::INFINITY, f64::min);
-    let spacing =
+    let mut spacing =
         (extent / options.base_cells.max(4) as f64).min(options.width_fraction * narrowest);
-    let max_nodes = options.max_nodes_per_axis.max(8);
+    let mut found = search_on_grid(field, region, spacing, options.max_nodes_per_axis);
+    for _ in 0..2 {
+        if found.index_sum() == 1 && found.count(CriticalKind::Degenerate) == 0 {
+            break;
+        }
+        spacing *= 0.5;
+        let finer = search_on_grid(field, region, spacing, options.max_nodes_per_axis * 2);
+        if finer.points.len() >= found.points.len() {
+            found = finer;
+        }
+    }
+    found
+}
+
+fn search_on_grid(field: &Field, region: Region, spacing: f64, max_nodes: usize) -> CriticalPoints {
+    let size = region.size();
+    let extent = size.max_element();
+    let max_nodes = max_nodes.max(8);
     let nx = ((size.x / spacing).ceil() as usize + 1).clamp(8, max_nodes);
     let ny = ((size.y / spacing).ceil() as usize + 1).clamp(8, max_nodes);
     let node = |i: usize, j: usize| {
@@ -138,7 +160,12 @@ pub fn find_critical_points(
     for j in 0..ny - 1 {
         for i in 0..nx - 1 {
             let corners = [g(i, j), g(i + 1, j), g(i + 1, j + 1), g(i, j + 1)];
-            if winding_number(corners) != 0 {
+            // Seed where ∇U winds, or where both components change sign (their zero lines cross).
+            let changes = |f: fn(DVec2) -> f64| {
+                let values = corners.map(f);
+                values.iter().any(|v| *v <= 0.0) && values.iter().any(|v| *v >= 0.0)
+            };
+            if winding_number(corners) != 0 || (changes(|v| v.x) && changes(|v| v.y)) {
                 seeds.push(0.5 * (node(i, j) + node(i + 1, j + 1)));
             }
         }

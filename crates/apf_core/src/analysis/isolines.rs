@@ -51,7 +51,7 @@ const QUANTILE_SAMPLES: usize = 1 << 12;
 /// `count` levels strictly inside the sampled range of `grid`, sorted and without duplicates.
 pub fn isoline_levels(grid: &Grid, count: usize, spacing: LevelSpacing) -> Vec<f64> {
     let (lo, hi) = grid.range();
-    if count == 0 || !(hi > lo) {
+    if count == 0 || lo.is_nan() || hi.is_nan() || hi <= lo {
         return Vec::new();
     }
     let fraction = |k: usize| (k as f64 + 0.5) / count as f64;
@@ -119,7 +119,12 @@ pub fn isolines(grid: &Grid, levels: &[f64]) -> Vec<Isoline> {
         let row = j * nx;
         let above = row + nx;
         for i in 0..nx - 1 {
-            let b = [bands[row + i], bands[row + i + 1], bands[above + i + 1], bands[above + i]];
+            let b = [
+                bands[row + i],
+                bands[row + i + 1],
+                bands[above + i + 1],
+                bands[above + i],
+            ];
             let first = b[0].min(b[1]).min(b[2].min(b[3])) as usize;
             let last = b[0].max(b[1]).max(b[2].max(b[3])) as usize;
             if first >= last {

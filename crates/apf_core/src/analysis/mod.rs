@@ -6,6 +6,7 @@ pub mod critical_points;
 pub mod grid;
 pub mod isolines;
 pub mod onset;
+pub mod onset_search;
 pub mod report;
 pub mod streamlines;
 pub mod table1;

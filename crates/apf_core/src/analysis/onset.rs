@@ -5,12 +5,13 @@
 use crate::field::Field;
 use crate::scene::Region;
 
-use super::critical_points::{SearchOptions, find_critical_points};
+use super::critical_points::SearchOptions;
+use super::onset_search::OnsetSearch;
 
 /// The ladder of trial intensities, as multiples of the reference α, climbed before bisecting.
-const LADDER: [f64; 27] = [
-    0.02, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 1.0, 1.02, 1.05, 1.1, 1.2,
-    1.35, 1.5, 1.75, 2.0, 2.5, 3.0, 4.0, 6.0, 8.0,
+pub(super) const LADDER: [f64; 27] = [
+    0.02, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 1.01, 1.03, 1.05, 1.1,
+    1.2, 1.35, 1.5, 1.75, 2.0, 2.5, 3.0, 4.0, 6.0, 8.0,
 ];
 
 /// Settings of [`numeric_onset`].
@@ -36,7 +37,9 @@ impl Default for OnsetOptions {
 ///
 /// `reference_alpha` scales the search: pass α̃ when it exists. Otherwise the scale is
 /// σ x'_a² / 2, the goal potential at the attractor. The ladder of trial values runs from 0.02 to
-/// 8 times the reference; the bracket found is then bisected.
+/// 8 times the reference; the bracket found is then bisected. This runs an
+/// [`OnsetSearch`](super::onset_search::OnsetSearch) to the end; interactive callers step one
+/// instead.
 ///
 /// Returns `None` for an out-of-range index or when no trial value up to 8× the reference makes a
 /// spurious minimum.
@@ -47,41 +50,10 @@ pub fn numeric_onset(
     reference_alpha: Option<f64>,
     options: OnsetOptions,
 ) -> Option<f64> {
-    let attractor = field.attractors().get(index)?;
-    let reference = reference_alpha
-        .filter(|a| a.is_finite() && *a > 0.0)
-        .unwrap_or_else(|| 0.5 * field.sigma() * attractor.center.distance_squared(field.goal()));
-    if !(reference.is_finite() && reference > 0.0) {
-        return None;
-    }
-    let spurious = |alpha: f64| {
-        find_critical_points(
-            &field.with_attractor_alpha(index, alpha),
-            region,
-            options.search,
-        )
-        .spurious_minima
-    };
-    let baseline = spurious(0.0);
-    let has_excess = |alpha: f64| spurious(alpha) > baseline;
-    let mut low = 0.0;
-    let mut high = None;
-    for ratio in LADDER {
-        let alpha = ratio * reference;
-        if has_excess(alpha) {
-            high = Some(alpha);
-            break;
-        }
-        low = alpha;
-    }
-    let mut high = high?;
-    while high - low > options.relative_tolerance * high {
-        let mid = 0.5 * (low + high);
-        if has_excess(mid) {
-            high = mid;
-        } else {
-            low = mid;
+    let mut search = OnsetSearch::new(field, region, index, reference_alpha, options)?;
+    loop {
+        if let Some(result) = search.step() {
+            return result;
         }
     }
-    Some(high)
 }

@@ -4,11 +4,13 @@
 //! - [`Model::Unicycle`]: a differential-drive robot with gradient tracking, eqs. (22)–(24).
 //! - [`Model::Point`]: a holonomic point moving along −∇U/|∇U| with the same speed law, for comparison.
 
+mod metrics;
 mod outcome;
 mod point;
 mod side;
 mod unicycle;
 
+pub use metrics::max_curvature;
 pub use outcome::{Outcome, ProgressMonitor, STUCK_WINDOW};
 pub use side::{Side, passing_side, side_of};
 

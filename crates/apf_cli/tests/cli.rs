@@ -1,0 +1,253 @@
+//! The `apf` command line, end to end: JSON out, CSV out, and every kind of bad input.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn apf(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_apf"))
+        .args(args)
+        .output()
+        .expect("apf runs")
+}
+
+fn stdout_json(output: &Output) -> serde_json::Value {
+    assert!(
+        output.status.success(),
+        "stderr: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    serde_json::from_slice(&output.stdout).expect("stdout is JSON")
+}
+
+fn scratch(name: &str, contents: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("apf-cli-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let path = dir.join(name);
+    std::fs::write(&path, contents).expect("write scene");
+    path
+}
+
+fn preset_file(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../assets/scenes")
+        .join(format!("{name}.json"))
+}
+
+#[test]
+fn analyze_prints_the_report() {
+    let path = preset_file("paper-test1");
+    let report = stdout_json(&apf(&["analyze", path.to_str().expect("utf-8")]));
+    let attractor = &report["attractors"][0];
+    for key in [
+        "x_prime",
+        "condition_18",
+        "x_tilde_prime",
+        "alpha_tilde",
+        "epsilon",
+        "alpha",
+        "alpha_ratio",
+        "active_radius",
+        "epsilon_tilde",
+        "segment_crosses_obstacle",
+        "condition_8",
+        "condition_9",
+        "numeric_alpha_onset",
+    ] {
+        assert!(attractor.get(key).is_some(), "missing {key}");
+    }
+    assert!((attractor["alpha"].as_f64().expect("number") - 0.266).abs() < 5e-4);
+    assert!((attractor["alpha_ratio"].as_f64().expect("number") - 0.8).abs() < 1e-12);
+    let onset = attractor["numeric_alpha_onset"].as_f64().expect("number");
+    let alpha_tilde = attractor["alpha_tilde"].as_f64().expect("number");
+    assert!((onset / alpha_tilde - 1.0).abs() < 1e-3);
+    assert!(
+        report["obstacles"][0]["active_radius"]
+            .as_f64()
+            .expect("number")
+            > 0.25
+    );
+    assert_eq!(report["spurious_minima"], 0);
+    assert_eq!(report["table1"].as_array().expect("steps").len(), 11);
+    let first = &report["critical_points"][0];
+    assert_eq!(first["kind"], "minimum");
+    assert_eq!(first["position"].as_array().expect("pair").len(), 2);
+    let global = report["global_minimum"].as_array().expect("pair");
+    assert!((global[0].as_f64().expect("x") - 2.5).abs() < 1e-3);
+}
+
+#[test]
+fn analyze_writes_null_where_a_value_does_not_exist() {
+    let path = scratch(
+        "near.json",
+        r#"{"goal": {"position": [0, 0]}, "attractors": [{"position": [0.2, 0], "alpha": 0.1}]}"#,
+    );
+    let report = stdout_json(&apf(&[
+        "analyze",
+        "--no-onset",
+        path.to_str().expect("utf-8"),
+    ]));
+    let attractor = &report["attractors"][0];
+    assert_eq!(attractor["condition_18"], false);
+    for key in [
+        "alpha_tilde",
+        "x_tilde_prime",
+        "epsilon",
+        "alpha_ratio",
+        "numeric_alpha_onset",
+    ] {
+        assert!(attractor[key].is_null(), "{key} should be null");
+    }
+}
+
+#[test]
+fn simulate_prints_json_and_writes_csv() {
+    let path = preset_file("paper-test1");
+    let csv = std::env::temp_dir().join(format!("apf-cli-test-{}.csv", std::process::id()));
+    let out = apf(&[
+        "simulate",
+        path.to_str().expect("utf-8"),
+        "--csv",
+        csv.to_str().expect("utf-8"),
+    ]);
+    let run = stdout_json(&out);
+    assert_eq!(run["model"], "unicycle");
+    assert_eq!(run["outcome"], "reached");
+    for key in [
+        "time",
+        "final_position",
+        "path_length",
+        "min_clearance",
+        "steps",
+    ] {
+        assert!(run.get(key).is_some(), "missing {key}");
+    }
+    let text = std::fs::read_to_string(&csv).expect("csv written");
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("t,x,y,theta,v,omega"));
+    let first: Vec<f64> = lines
+        .next()
+        .expect("a row")
+        .split(',')
+        .map(|v| v.parse().expect("number"))
+        .collect();
+    assert_eq!(first[..3], [0.0, 0.0, 0.05]);
+    let rows = text.lines().count() - 1;
+    assert_eq!(rows as u64, run["steps"].as_u64().expect("steps") + 1);
+
+    let point = stdout_json(&apf(&[
+        "simulate",
+        path.to_str().expect("utf-8"),
+        "--model",
+        "point",
+    ]));
+    assert_eq!(point["model"], "point");
+    assert_eq!(point["outcome"], "reached");
+}
+
+#[test]
+fn presets_list_and_print() {
+    let out = apf(&["presets"]);
+    assert!(out.status.success());
+    let list = String::from_utf8_lossy(&out.stdout);
+    for name in [
+        "paper-test1",
+        "paper-test1-ys010",
+        "paper-test1-ys015",
+        "paper-test2",
+        "paper-test3",
+        "paper-test3-alpha060",
+        "paper-test3-alpha040",
+        "paper-fig2b-local-minimum",
+    ] {
+        assert!(
+            list.lines().any(|l| l.starts_with(name)),
+            "{name} not listed"
+        );
+        let scene = stdout_json(&apf(&["preset", name]));
+        assert!(scene["goal"]["position"].is_array());
+    }
+    let unknown = apf(&["preset", "nope"]);
+    assert_eq!(unknown.status.code(), Some(2));
+}
+
+#[test]
+fn bench_prints_timings() {
+    let report = stdout_json(&apf(&["bench", "--grid", "64", "--repeat", "1"]));
+    for key in [
+        "grid_ms",
+        "isolines_ms",
+        "streamlines_ms",
+        "critical_points_ms",
+        "simulation_ms",
+        "total_ms",
+    ] {
+        assert!(report[key].as_f64().expect("number") >= 0.0, "{key}");
+    }
+}
+
+/// Each bad input exits with 2 and one stderr line naming the file, the field and the problem.
+#[test]
+fn bad_input_is_one_line_naming_file_and_field() {
+    let cases = [
+        (
+            "broken.json",
+            r#"{"goal": {"position": [0, 0]"#,
+            "goal: EOF while parsing an object",
+        ),
+        (
+            "nogoal.json",
+            r#"{"obstacles": []}"#,
+            "scene: missing field `goal`",
+        ),
+        (
+            "gamma.json",
+            r#"{"goal": {"position": [0, 0]}, "obstacles": [{"position": [1, 0], "gamma": -3}]}"#,
+            "obstacles[0].gamma: must be a finite number greater than zero, got -3",
+        ),
+        (
+            "zerogamma.json",
+            r#"{"goal": {"position": [0, 0]}, "attractors": [{"position": [1, 0], "gamma": 0, "alpha": 1}]}"#,
+            "attractors[0].gamma: must be a finite number greater than zero, got 0",
+        ),
+        (
+            "sigma.json",
+            r#"{"goal": {"position": [0, 0], "sigma": 0}}"#,
+            "goal.sigma: must be a finite number greater than zero, got 0",
+        ),
+        (
+            "both.json",
+            r#"{"goal": {"position": [0, 0]}, "attractors": [{"position": [3, 0], "alpha": 0.1, "alpha_ratio": 0.5}]}"#,
+            "attractors[0]: give exactly one of `alpha` and `alpha_ratio`",
+        ),
+        (
+            "ratio.json",
+            r#"{"goal": {"position": [0, 0]}, "attractors": [{"position": [0.1, 0], "alpha_ratio": 0.5}]}"#,
+            "attractors[0].alpha_ratio: alpha_ratio needs the bound α̃",
+        ),
+    ];
+    for (file, contents, expected) in cases {
+        let path = scratch(file, contents);
+        let path_text = path.to_str().expect("utf-8");
+        for command in ["analyze", "simulate"] {
+            let out = apf(&[command, path_text]);
+            assert_eq!(out.status.code(), Some(2), "{command} {file}");
+            assert!(out.stdout.is_empty());
+            let stderr = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(stderr.lines().count(), 1, "{command} {file}: {stderr}");
+            let want = format!("apf: {path_text}: {expected}");
+            assert!(
+                stderr.starts_with(&want),
+                "{command} {file}:\n  gave {stderr}  want {want}"
+            );
+            assert!(!stderr.contains("panicked") && !stderr.contains("backtrace"));
+        }
+    }
+    let missing = apf(&["analyze", "/no/such/scene.json"]);
+    assert_eq!(missing.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&missing.stderr);
+    assert_eq!(stderr.lines().count(), 1);
+    assert!(
+        stderr.starts_with("apf: /no/such/scene.json: cannot read the file:"),
+        "{stderr}"
+    );
+}

@@ -1,0 +1,305 @@
+//! Parameter sweeps: one scene, one field path, a range of values, one simulation per value.
+//!
+//! The core only defines the family of scenes and the measure of one run; running the family (in
+//! parallel on native, across frames in the browser) is the caller's business.
+
+use glam::DVec2;
+use serde::Serialize;
+
+use crate::field::Field;
+use crate::scene::{Scene, SceneError};
+use crate::sim::{self, Model, Outcome, Side};
+
+/// The virtual parameter that moves the start around the goal, keeping its distance: the angle
+/// of x_s − x_d, in degrees counter-clockwise from +x.
+pub const START_ANGLE: &str = "robot.start_angle";
+
+/// Why a sweep cannot run.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SweepError {
+    /// The parameter path does not name a number in the scene.
+    #[error("--param {path}: {problem}")]
+    BadPath {
+        /// The path given.
+        path: String,
+        /// What is wrong with it.
+        problem: String,
+    },
+    /// The range is empty or not finite.
+    #[error("--count: {0}")]
+    BadRange(String),
+    /// A swept value makes the scene invalid.
+    #[error("{path} = {value}: {error}")]
+    Scene {
+        /// The path swept.
+        path: String,
+        /// The value that broke the scene.
+        value: f64,
+        /// Why.
+        error: SceneError,
+    },
+}
+
+/// `count` evenly spaced values from `from` to `to`, both included (`from` alone when `count` is 1).
+pub fn sweep_values(from: f64, to: f64, count: usize) -> Result<Vec<f64>, SweepError> {
+    if count == 0 || count > 100_000 {
+        return Err(SweepError::BadRange(format!(
+            "must be between 1 and 100000, got {count}"
+        )));
+    }
+    if !(from.is_finite() && to.is_finite()) {
+        return Err(SweepError::BadRange(
+            "--from and --to must be finite numbers".to_owned(),
+        ));
+    }
+    Ok((0..count)
+        .map(|k| {
+            if count == 1 {
+                from
+            } else {
+                from + (to - from) * k as f64 / (count - 1) as f64
+            }
+        })
+        .collect())
+}
+
+/// A copy of `scene` with the number at `path` set to `value`, validated.
+///
+/// `path` is a dotted field path in the scene schema, with list indices as numbers:
+/// `robot.start.1`, `obstacles.0.gamma`, `attractors.0.alpha_ratio`, `goal.sigma`. Setting an
+/// attractor's `alpha_ratio` drops its `alpha` and vice versa. [`START_ANGLE`] is also accepted.
+pub fn apply_parameter(scene: &Scene, path: &str, value: f64) -> Result<Scene, SweepError> {
+    let bad = |problem: String| SweepError::BadPath {
+        path: path.to_owned(),
+        problem,
+    };
+    if path == START_ANGLE {
+        let mut out = scene.clone();
+        let radius = scene.robot.start.distance(scene.goal.position);
+        let angle = value.to_radians();
+        out.robot.start = scene.goal.position + radius * DVec2::new(angle.cos(), angle.sin());
+        return validated(out, path, value);
+    }
+    let mut json = serde_json::to_value(scene).map_err(|e| bad(e.to_string()))?;
+    let keys: Vec<&str> = path.split('.').collect();
+    if keys.iter().any(|k| k.is_empty()) {
+        return Err(bad(
+            "empty path segment; write e.g. `robot.start.1`".to_owned()
+        ));
+    }
+    let (last, parents) = keys
+        .split_last()
+        .ok_or_else(|| bad("empty path".to_owned()))?;
+    let mut node = &mut json;
+    let mut walked = String::new();
+    for key in parents {
+        node = step(node, key, &walked).map_err(bad)?;
+        walked = if walked.is_empty() {
+            (*key).to_owned()
+        } else {
+            format!("{walked}.{key}")
+        };
+    }
+    let number = serde_json::Number::from_f64(value)
+        .ok_or_else(|| bad(format!("{value} is not a finite number")))?;
+    match node {
+        serde_json::Value::Object(map) => {
+            if let Some(existing) = map.get(*last)
+                && !existing.is_number()
+            {
+                return Err(bad(format!("`{last}` is not a number")));
+            }
+            if walked.starts_with("attractors.") {
+                match *last {
+                    "alpha" => drop(map.remove("alpha_ratio")),
+                    "alpha_ratio" => drop(map.remove("alpha")),
+                    _ => {}
+                }
+            }
+            map.insert((*last).to_owned(), serde_json::Value::Number(number));
+        }
+        serde_json::Value::Array(items) => {
+            let index: usize = last
+                .parse()
+                .map_err(|_| bad(format!("`{last}` is not a list index")))?;
+            let slot = items
+                .get_mut(index)
+                .ok_or_else(|| bad(format!("index {index} is out of range")))?;
+            if !slot.is_number() {
+                return Err(bad(format!("element {index} is not a number")));
+            }
+            *slot = serde_json::Value::Number(number);
+        }
+        _ => return Err(bad(format!("`{walked}` has no fields"))),
+    }
+    let text = json.to_string();
+    match Scene::from_json(&text) {
+        Ok(out) => Ok(out),
+        Err(SceneError::Syntax { field, message }) => Err(bad(format!("{field}: {message}"))),
+        Err(error) => Err(SweepError::Scene {
+            path: path.to_owned(),
+            value,
+            error,
+        }),
+    }
+}
+
+fn validated(scene: Scene, path: &str, value: f64) -> Result<Scene, SweepError> {
+    scene
+        .validate()
+        .map(|()| scene)
+        .map_err(|error| SweepError::Scene {
+            path: path.to_owned(),
+            value,
+            error,
+        })
+}
+
+fn step<'v>(
+    node: &'v mut serde_json::Value,
+    key: &str,
+    walked: &str,
+) -> Result<&'v mut serde_json::Value, String> {
+    let place = if walked.is_empty() {
+        "the scene".to_owned()
+    } else {
+        format!("`{walked}`")
+    };
+    match node {
+        serde_json::Value::Object(map) => map
+            .get_mut(key)
+            .ok_or_else(|| format!("{place} has no field `{key}`")),
+        serde_json::Value::Array(items) => {
+            let len = items.len();
+            let index: usize = key
+                .parse()
+                .map_err(|_| format!("`{key}` is not a list index for {place}"))?;
+            items
+                .get_mut(index)
+                .ok_or_else(|| format!("index {index} is out of range: {place} has {len} entries"))
+        }
+        _ => Err(format!("{place} has no fields")),
+    }
+}
+
+/// The measures of one run of a sweep.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SweepRow {
+    /// The run's index, from 0.
+    pub index: usize,
+    /// The parameter's value.
+    pub value: f64,
+    /// How the run ended.
+    pub outcome: Outcome,
+    /// The side on which the path passes the first obstacle; `None` without obstacles.
+    pub side: Option<Side>,
+    /// The final time, in seconds.
+    pub time: f64,
+    /// The distance travelled, in metres.
+    pub path_length: f64,
+    /// The smallest clearance to an obstacle, in metres.
+    pub min_clearance: Option<f64>,
+    /// The largest path curvature, in 1/m.
+    pub max_curvature: f64,
+    /// Where the run ended.
+    pub final_position: DVec2,
+}
+
+/// Simulates one member of a sweep and measures it. `scene` must be valid (as returned by
+/// [`apply_parameter`]); an invalid one gives a [`SceneError`].
+pub fn run_member(
+    scene: &Scene,
+    model: Model,
+    index: usize,
+    value: f64,
+) -> Result<(SweepRow, sim::Simulation), SceneError> {
+    let field = Field::new(scene)?;
+    let run = sim::simulate(&field, &scene.robot, model);
+    let side = scene.obstacles.first().and_then(|o| {
+        sim::passing_side(
+            run.ticks.iter().map(|t| t.position),
+            o.position,
+            scene.robot.start,
+            scene.goal.position,
+        )
+    });
+    let row = SweepRow {
+        index,
+        value,
+        outcome: run.outcome,
+        side,
+        time: run.time,
+        path_length: run.path_length,
+        min_clearance: run.min_clearance,
+        max_curvature: sim::max_curvature(run.ticks.iter().map(|t| t.position), 1e-3),
+        final_position: run.final_position,
+    };
+    Ok((row, run))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paths_set_numbers() {
+        let scene = Scene::paper_default();
+        let moved = apply_parameter(&scene, "robot.start.1", 0.15).expect("valid");
+        assert_eq!(moved.robot.start.y, 0.15);
+        let gamma = apply_parameter(&scene, "obstacles.0.gamma", 50.0).expect("valid");
+        assert_eq!(gamma.obstacles[0].gamma, 50.0);
+        let absolute = apply_parameter(&scene, "attractors.0.alpha", 0.2).expect("valid");
+        assert_eq!(
+            (
+                absolute.attractors[0].alpha,
+                absolute.attractors[0].alpha_ratio
+            ),
+            (Some(0.2), None)
+        );
+        let around = apply_parameter(&scene, START_ANGLE, 90.0).expect("valid");
+        let r = scene.robot.start.distance(scene.goal.position);
+        assert!((around.robot.start - DVec2::new(2.5, r)).length() < 1e-12);
+    }
+
+    #[test]
+    fn bad_paths_say_what_is_wrong() {
+        let scene = Scene::paper_default();
+        let message = |path: &str| {
+            apply_parameter(&scene, path, 1.0)
+                .expect_err("bad")
+                .to_string()
+        };
+        assert_eq!(
+            message("robot.strat.1"),
+            "--param robot.strat.1: `robot` has no field `strat`"
+        );
+        assert_eq!(
+            message("obstacles.3.gamma"),
+            "--param obstacles.3.gamma: index 3 is out of range: `obstacles` has 1 entries"
+        );
+        assert!(
+            message("goal").contains("has no fields") || message("goal").contains("not a number"),
+            "{}",
+            message("goal")
+        );
+        assert!(
+            message("goal.colour")
+                .starts_with("--param goal.colour: goal.colour: unknown field `colour`"),
+            "{}",
+            message("goal.colour")
+        );
+        assert!(
+            apply_parameter(&scene, "goal.sigma", -1.0)
+                .expect_err("invalid")
+                .to_string()
+                .starts_with("goal.sigma = -1: goal.sigma: must be")
+        );
+    }
+
+    #[test]
+    fn values_include_both_ends() {
+        assert_eq!(sweep_values(0.0, 1.0, 3).expect("ok"), vec![0.0, 0.5, 1.0]);
+        assert_eq!(sweep_values(2.0, 5.0, 1).expect("ok"), vec![2.0]);
+        assert!(sweep_values(0.0, 1.0, 0).is_err());
+    }
+}

@@ -1,0 +1,178 @@
+//! Critical points of the full field: the shallow pair above α̃, and Poincaré–Hopf on random scenes.
+
+use apf_core::analysis::{CriticalKind, SearchOptions, find_critical_points};
+use apf_core::{Attractor, DVec2, Field, Goal, Obstacle, Region, Scene};
+
+fn attractor_only(ratio: f64) -> Scene {
+    Scene::from_json(&format!(
+        r#"{{"goal": {{"position": [2.5, 0.0]}},
+            "attractors": [{{"position": [0.64, -0.46], "alpha_ratio": {ratio}}}],
+            "robot": {{"start": [0.0, 0.05]}}}}"#
+    ))
+    .expect("valid")
+}
+
+fn search(scene: &Scene) -> apf_core::analysis::CriticalPoints {
+    let field = Field::new(scene).expect("valid");
+    find_critical_points(&field, scene.default_region(), SearchOptions::default())
+}
+
+#[test]
+fn the_shallow_pair_just_above_the_bound_is_found() {
+    for with_obstacle in [false, true] {
+        let mut scene = attractor_only(1.05);
+        if with_obstacle {
+            scene = {
+                let mut s = Scene::paper_default();
+                s.attractors[0].alpha_ratio = Some(1.05);
+                s
+            };
+        }
+        let found = search(&scene);
+        assert_eq!(
+            found.spurious_minima, 1,
+            "obstacle {with_obstacle}: {:?}",
+            found.points
+        );
+        assert_eq!(found.index_sum(), 1);
+        let minimum = found
+            .spurious()
+            .next()
+            .expect("one spurious minimum")
+            .position;
+        let saddle = found
+            .points
+            .iter()
+            .filter(|p| p.kind == CriticalKind::Saddle)
+            .map(|p| p.position)
+            .min_by(|a, b| a.distance(minimum).total_cmp(&b.distance(minimum)))
+            .expect("the saddle of the pair");
+        let gap = minimum.distance(saddle);
+        assert!(gap > 0.05 && gap < 0.25, "the pair is {gap} m apart");
+        // Both lie between the goal and the attractor, near the x' axis.
+        let goal = scene.goal.position;
+        let attractor = scene.attractors[0].position;
+        for p in [minimum, saddle] {
+            assert!(p.distance(attractor) < 0.4 && p.distance(goal) < attractor.distance(goal));
+        }
+    }
+}
+
+#[test]
+fn just_below_the_bound_there_is_no_spurious_minimum() {
+    for ratio in [0.5, 0.9, 0.99] {
+        let found = search(&attractor_only(ratio));
+        assert_eq!(
+            found.spurious_minima, 0,
+            "ratio {ratio}: {:?}",
+            found.points
+        );
+        assert_eq!(found.points.len(), 1);
+    }
+}
+
+/// A small deterministic generator (64-bit LCG), so the random scenes are the same on every run.
+struct Lcg(u64);
+
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+}
+
+fn random_scene(rng: &mut Lcg) -> Scene {
+    let point = |rng: &mut Lcg| DVec2::new(rng.range(-1.5, 1.5), rng.range(-1.5, 1.5));
+    let obstacles = (0..1 + (rng.next() * 3.0) as usize)
+        .map(|_| Obstacle {
+            position: point(rng),
+            radius: 0.1,
+            beta: rng.range(0.2, 2.0),
+            gamma: rng.range(5.0, 80.0),
+        })
+        .collect();
+    let attractors = (0..(rng.next() * 3.0) as usize)
+        .map(|_| Attractor {
+            position: point(rng),
+            gamma: rng.range(5.0, 40.0),
+            alpha: Some(rng.range(0.05, 1.0)),
+            alpha_ratio: None,
+        })
+        .collect();
+    let mut scene = Scene {
+        goal: Goal {
+            position: point(rng),
+            sigma: rng.range(0.2, 2.0),
+        },
+        obstacles,
+        attractors,
+        ..Scene::paper_default()
+    };
+    scene.robot.start = point(rng);
+    // Every feature sits well inside the region, so every critical point does too.
+    scene.region = Some(Region {
+        min: DVec2::splat(-3.5),
+        max: DVec2::splat(3.5),
+    });
+    scene
+}
+
+#[test]
+fn poincare_hopf_holds_on_random_scenes() {
+    let mut rng = Lcg(0x5eed_2026);
+    let mut totals = [0usize; 4];
+    for case in 0..120 {
+        let scene = random_scene(&mut rng);
+        let found = search(&scene);
+        assert_eq!(
+            found.count(CriticalKind::Degenerate),
+            0,
+            "case {case}: {:?}",
+            found.points
+        );
+        assert_eq!(
+            found.index_sum(),
+            1,
+            "case {case}: {}\n{:?}",
+            scene.to_json(),
+            found.points
+        );
+        let field = Field::new(&scene).expect("valid");
+        for p in &found.points {
+            let tolerance = 1e-9 * field.curvature_scale() * 7.0;
+            assert!(
+                field.gradient(p.position).length() < tolerance,
+                "case {case}: not stationary"
+            );
+        }
+        // Sorted by kind, then x, then y; no duplicates.
+        assert!(
+            found
+                .points
+                .windows(2)
+                .all(|w| (w[0].kind, w[0].position.x) <= (w[1].kind, w[1].position.x))
+        );
+        for (i, a) in found.points.iter().enumerate() {
+            for b in &found.points[i + 1..] {
+                assert!(
+                    a.position.distance(b.position) > 1e-5,
+                    "case {case}: duplicate"
+                );
+            }
+        }
+        for p in &found.points {
+            totals[p.kind as usize] += 1;
+        }
+    }
+    // The random scenes exercise every kind of point.
+    assert!(
+        totals[0] > 120 && totals[1] > 50 && totals[2] > 50,
+        "{totals:?}"
+    );
+}

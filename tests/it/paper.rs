@@ -1,0 +1,190 @@
+//! The paper's numbered claims: the design rule, the bound, and tests 1–3.
+
+use apf_core::analysis::{self, AnalysisOptions};
+use apf_core::bounds::SaddleBound;
+use apf_core::field::{Gaussian, gamma_for_gradient_fraction};
+use apf_core::sim::{Model, Outcome, Side, passing_side, side_of};
+use apf_core::{DVec2, Scene};
+use apf_tests::{preset, run};
+
+/// Section 3: γ_o = 80.35 puts 30% of the peak gradient at R_o = 0.135 + 0.105 + 0.01 = 0.25 m.
+#[test]
+fn obstacle_gamma_gives_30_percent_of_peak_gradient_at_025_m() {
+    let gaussian = Gaussian::new(DVec2::ZERO, 1.0, 80.35);
+    let ratio = gaussian.gradient(DVec2::new(0.25, 0.0)).length() / gaussian.peak_gradient();
+    assert!((ratio - 0.3).abs() < 1e-4, "ratio {ratio}");
+    let gamma = gamma_for_gradient_fraction(0.135 + 0.105 + 0.01, 0.3).expect("defined");
+    assert!((gamma - 80.35).abs() < 5e-3, "γ_o = {gamma}");
+}
+
+/// Section 3: α_a = 0.266 is 0.8 α̃ for x_a = (0.64, −0.46), x_d = (2.5, 0), σ = 0.5, γ_a = 17.02.
+#[test]
+fn paper_alpha_is_08_alpha_tilde() {
+    let x_prime = DVec2::new(0.64, -0.46).distance(DVec2::new(2.5, 0.0));
+    let bound = SaddleBound::new(0.5, x_prime, 17.02).expect("condition (18) holds");
+    assert!(
+        (0.266 / bound.alpha_tilde - 0.8).abs() < 2e-3,
+        "0.266/α̃ = {}",
+        0.266 / bound.alpha_tilde
+    );
+    let report = analysis::analyze(
+        &preset("paper-test1"),
+        AnalysisOptions {
+            onset: None,
+            ..Default::default()
+        },
+    )
+    .expect("valid");
+    let attractor = &report.attractors[0];
+    assert!(
+        (attractor.alpha - 0.266).abs() < 5e-4,
+        "α_a = {}",
+        attractor.alpha
+    );
+    assert_eq!(attractor.condition_8, Some(true));
+    assert!(attractor.condition_9 && attractor.condition_18);
+}
+
+fn attractor_side(scene: &Scene) -> Side {
+    side_of(
+        scene.attractors[0].position,
+        scene.obstacles[0].position,
+        scene.robot.start,
+        scene.goal.position,
+    )
+    .expect("the attractor is off the line")
+}
+
+fn path_side(scene: &Scene, model: Model) -> (Outcome, Option<Side>, Option<f64>) {
+    let sim = run(scene, model);
+    let side = passing_side(
+        sim.ticks.iter().map(|t| t.position),
+        scene.obstacles[0].position,
+        scene.robot.start,
+        scene.goal.position,
+    );
+    (sim.outcome, side, sim.min_clearance)
+}
+
+/// Test 1: from y_s = 0.05, 0.10 and 0.15 the robot reaches the goal, passing the obstacle on the
+/// attractor's side, without collision.
+#[test]
+fn test1_passes_on_the_attractor_side() {
+    for name in ["paper-test1", "paper-test1-ys010", "paper-test1-ys015"] {
+        let scene = preset(name);
+        let (outcome, side, clearance) = path_side(&scene, Model::Unicycle);
+        assert_eq!(outcome, Outcome::Reached, "{name}");
+        assert_eq!(side, Some(attractor_side(&scene)), "{name}");
+        assert_eq!(
+            side,
+            Some(Side::Right),
+            "{name}: the attractor is at y = −0.46"
+        );
+        assert!(clearance.expect("one obstacle") > 0.0, "{name}");
+    }
+}
+
+/// Test 2: without the attractor, the robot from y_s = 0.05 passes on the other side.
+#[test]
+fn test2_passes_on_the_other_side() {
+    let scene = preset("paper-test2");
+    assert!(scene.attractors.is_empty());
+    let (outcome, side, clearance) = path_side(&scene, Model::Unicycle);
+    assert_eq!(outcome, Outcome::Reached);
+    assert_eq!(side, Some(Side::Left));
+    assert!(clearance.expect("one obstacle") > 0.0);
+    let with_attractor = preset("paper-test1");
+    assert_ne!(side, Some(attractor_side(&with_attractor)));
+}
+
+/// Test 3: the path changes with α_a. The attractor still guides the robot to its side at
+/// 0.4 α̃. The higher α_a, the closer the path passes to the point x̃ where the saddle would
+/// appear at α_a = α̃; at 0.9 α̃ the path's sharpest bend lies right there (Figure 12), while at
+/// 0.6 and 0.4 α̃ the sharpest bend is the swerve at the obstacle.
+#[test]
+fn test3_paths_depend_on_alpha() {
+    let mut closest_to_x_tilde = Vec::new();
+    let mut sharpest_bend_to_x_tilde = Vec::new();
+    for name in [
+        "paper-test3",
+        "paper-test3-alpha060",
+        "paper-test3-alpha040",
+    ] {
+        let scene = preset(name);
+        let sim = run(&scene, Model::Unicycle);
+        assert_eq!(sim.outcome, Outcome::Reached, "{name}");
+        let (_, side, _) = path_side(&scene, Model::Unicycle);
+        assert_eq!(side, Some(Side::Right), "{name}");
+        let goal = scene.goal.position;
+        let attractor = scene.attractors[0].position;
+        let x_prime = attractor.distance(goal);
+        let bound = SaddleBound::new(scene.goal.sigma, x_prime, scene.attractors[0].gamma)
+            .expect("α̃ exists");
+        let x_tilde = goal + (attractor - goal) * (bound.x_tilde_prime / x_prime);
+        let path: Vec<DVec2> = sim.ticks.iter().map(|t| t.position).collect();
+        closest_to_x_tilde.push(
+            path.iter()
+                .map(|p| p.distance(x_tilde))
+                .fold(f64::INFINITY, f64::min),
+        );
+        // Where the path bends hardest: the vertex whose 2 cm window has the largest curvature.
+        let sharpest = path
+            .iter()
+            .step_by(3)
+            .map(|&p| (max_curvature_near(&path, p, 0.02), p))
+            .max_by(|a, b| a.0.total_cmp(&b.0))
+            .expect("a path");
+        sharpest_bend_to_x_tilde.push(sharpest.1.distance(x_tilde));
+    }
+    let d = &closest_to_x_tilde;
+    assert!(
+        d[0] < d[1] && d[1] < d[2],
+        "closest approach to x̃ per α (0.9, 0.6, 0.4 α̃): {d:?}"
+    );
+    let s = &sharpest_bend_to_x_tilde;
+    assert!(
+        s[0] < 0.15,
+        "at 0.9 α̃ the sharpest bend is {} m from x̃",
+        s[0]
+    );
+    assert!(
+        s[1] > 0.2 && s[2] > 0.2,
+        "at 0.6 and 0.4 α̃ the sharpest bends are {s:?} m from x̃"
+    );
+}
+
+fn max_curvature_near(path: &[DVec2], center: DVec2, radius: f64) -> f64 {
+    apf_core::sim::max_curvature(
+        path.iter().copied().filter(|p| p.distance(center) < radius),
+        1e-3,
+    )
+}
+
+/// Figure 2b: above α̃ a local minimum appears and the robot is trapped in it.
+#[test]
+fn above_the_bound_a_local_minimum_traps_the_robot() {
+    let scene = preset("paper-fig2b-local-minimum");
+    let report = analysis::analyze(
+        &scene,
+        AnalysisOptions {
+            onset: None,
+            ..Default::default()
+        },
+    )
+    .expect("valid");
+    assert_eq!(report.spurious_minima, 1);
+    let spurious = report
+        .critical_points
+        .iter()
+        .find(|p| {
+            p.kind == analysis::CriticalKind::Minimum && Some(p.position) != report.global_minimum
+        })
+        .expect("a spurious minimum");
+    assert!(spurious.position.distance(scene.attractors[0].position) < 0.4);
+    let sim = run(&scene, Model::Unicycle);
+    assert_eq!(sim.outcome, Outcome::Stuck);
+    assert!(sim.final_position.distance(spurious.position) < 0.2);
+    let point = run(&scene, Model::Point);
+    assert_eq!(point.outcome, Outcome::Stuck);
+    assert!(point.final_position.distance(spurious.position) < 0.05);
+}
