@@ -4,6 +4,7 @@
 
 mod bench;
 mod cli_error;
+mod sweep;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -42,6 +43,47 @@ enum Command {
         /// Also write the path, one row per control tick, as CSV.
         #[arg(long)]
         csv: Option<PathBuf>,
+    },
+    /// Run one simulation per value of a scene parameter, in parallel; one row per run.
+    Sweep {
+        /// The scene file (JSON), or `-` for standard input.
+        scene: PathBuf,
+        /// The field path to vary, e.g. `robot.start.1`, `attractors.0.alpha_ratio`,
+        /// `obstacles.0.position.0`, or `robot.start_angle` (degrees around the goal).
+        #[arg(long)]
+        param: String,
+        /// The first value.
+        #[arg(long, allow_negative_numbers = true)]
+        from: f64,
+        /// The last value.
+        #[arg(long, allow_negative_numbers = true)]
+        to: f64,
+        /// The number of runs.
+        #[arg(long)]
+        count: usize,
+        /// The robot model.
+        #[arg(long, value_enum, default_value_t = ModelArg::Unicycle)]
+        model: ModelArg,
+        /// Write the rows to this file (`.csv` or `.json`) instead of printing JSON.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Render a publication figure (SVG or PNG): axes in metres, colorbar, legend.
+    Render {
+        /// The scene file (JSON), or `-` for standard input.
+        scene: PathBuf,
+        /// The output file; `.svg` or `.png`.
+        #[arg(long)]
+        out: PathBuf,
+        /// Comma-separated layers: heatmap, isolines, streamlines, path, critical.
+        #[arg(long, default_value = "heatmap,isolines,streamlines,path,critical")]
+        layers: String,
+        /// The size in pixels, WIDTHxHEIGHT.
+        #[arg(long, default_value = "1600x1200")]
+        size: String,
+        /// A title above the plot.
+        #[arg(long)]
+        title: Option<String>,
     },
     /// List the preset scenes.
     Presets,
@@ -127,6 +169,54 @@ fn run(command: Command) -> Result<(), CliError> {
                 "{}",
                 serde_json::to_string_pretty(&run).map_err(CliError::internal)?
             );
+        }
+        Command::Sweep {
+            scene: path,
+            param,
+            from,
+            to,
+            count,
+            model,
+            out,
+        } => {
+            let scene = load_scene(&path)?;
+            let rows = sweep::run(&scene, &param, from, to, count, model.into())?;
+            sweep::write(&param, &rows, out.as_deref())?;
+        }
+        Command::Render {
+            scene: path,
+            out,
+            layers,
+            size,
+            title,
+        } => {
+            let scene = load_scene(&path)?;
+            let (width, height) =
+                apf_figure::parse_size(&size).map_err(|e| CliError::Usage(e.to_string()))?;
+            let layers =
+                apf_figure::Layers::parse(&layers).map_err(|e| CliError::Usage(e.to_string()))?;
+            let figure = apf_figure::Figure {
+                width,
+                height,
+                layers,
+                title,
+                ..Default::default()
+            };
+            let svg = apf_figure::figure_svg(&scene, &figure)
+                .map_err(|e| CliError::Usage(e.to_string()))?;
+            let bytes = match out.extension().and_then(|e| e.to_str()) {
+                Some("svg") => svg.into_bytes(),
+                Some("png") => {
+                    apf_figure::svg_to_png(&svg).map_err(|e| CliError::Usage(e.to_string()))?
+                }
+                _ => {
+                    return Err(CliError::Usage(format!(
+                        "--out {}: the file must end in .svg or .png",
+                        out.display()
+                    )));
+                }
+            };
+            std::fs::write(&out, bytes).map_err(|e| CliError::write(&out, &e))?;
         }
         Command::Presets => {
             for preset in presets::PRESETS {

@@ -251,3 +251,147 @@ fn bad_input_is_one_line_naming_file_and_field() {
         "{stderr}"
     );
 }
+
+#[test]
+fn render_writes_an_svg_with_the_expected_elements_and_a_png_of_the_asked_size() {
+    let scene = preset_file("paper-test1");
+    let dir = std::env::temp_dir().join(format!("apf-cli-render-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let svg_path = dir.join("fig.svg");
+    let out = apf(&[
+        "render",
+        scene.to_str().expect("utf-8"),
+        "--out",
+        svg_path.to_str().expect("utf-8"),
+        "--size",
+        "900x700",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let svg = std::fs::read_to_string(&svg_path).expect("svg written");
+    assert!(svg.starts_with("<svg ") && svg.trim_end().ends_with("</svg>"));
+    assert!(svg.contains(r#"width="900" height="700""#));
+    assert!(svg.contains("data:image/png;base64,"), "the heatmap raster");
+    assert!(
+        svg.contains("x [m]") && svg.contains("y [m]"),
+        "axes in metres"
+    );
+    assert!(svg.contains("U_t (log)"), "the colorbar");
+    assert!(svg.contains(r#"id="legend""#) && svg.contains("unicycle path (reached)"));
+    assert!(
+        svg.matches("<path ").count() > 50,
+        "isolines and streamlines"
+    );
+
+    let png_path = dir.join("fig.png");
+    let out = apf(&[
+        "render",
+        scene.to_str().expect("utf-8"),
+        "--out",
+        png_path.to_str().expect("utf-8"),
+        "--size",
+        "640x480",
+        "--layers",
+        "heatmap,path",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let png = std::fs::read(&png_path).expect("png written");
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    let width = u32::from_be_bytes([png[16], png[17], png[18], png[19]]);
+    let height = u32::from_be_bytes([png[20], png[21], png[22], png[23]]);
+    assert_eq!((width, height), (640, 480));
+
+    let bad = apf(&[
+        "render",
+        scene.to_str().expect("utf-8"),
+        "--out",
+        png_path.to_str().expect("utf-8"),
+        "--layers",
+        "heatmap,colour",
+    ]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&bad.stderr).starts_with("apf: --layers: unknown layer `colour`")
+    );
+}
+
+#[test]
+fn sweep_gives_one_row_per_run_deterministically() {
+    let scene = preset_file("paper-test1");
+    let path = scene.to_str().expect("utf-8");
+    let args = [
+        "sweep",
+        path,
+        "--param",
+        "robot.start.1",
+        "--from",
+        "0.05",
+        "--to",
+        "0.15",
+        "--count",
+        "5",
+    ];
+    let first = stdout_json(&apf(&args));
+    let second = stdout_json(&apf(&args));
+    assert_eq!(first, second, "parallel runs give the same rows");
+    let runs = first["runs"].as_array().expect("rows");
+    assert_eq!(runs.len(), 5);
+    for (k, run) in runs.iter().enumerate() {
+        assert_eq!(run["index"], k);
+        assert_eq!(run["outcome"], "reached");
+        assert_eq!(run["side"], "right");
+    }
+    assert!((runs[4]["value"].as_f64().expect("value") - 0.15).abs() < 1e-12);
+
+    let csv = std::env::temp_dir().join(format!("apf-sweep-{}.csv", std::process::id()));
+    let out = apf(&[
+        "sweep",
+        path,
+        "--param",
+        "attractors.0.alpha_ratio",
+        "--from",
+        "0.4",
+        "--to",
+        "0.9",
+        "--count",
+        "3",
+        "--model",
+        "point",
+        "--out",
+        csv.to_str().expect("utf-8"),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&csv).expect("csv");
+    assert_eq!(text.lines().count(), 4);
+    assert!(text.starts_with("index,attractors.0.alpha_ratio,outcome,side,"));
+
+    let bad = apf(&[
+        "sweep",
+        path,
+        "--param",
+        "robot.strat.1",
+        "--from",
+        "0",
+        "--to",
+        "1",
+        "--count",
+        "3",
+    ]);
+    assert_eq!(bad.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&bad.stderr);
+    assert_eq!(
+        stderr.trim_end(),
+        "apf: --param robot.strat.1: `robot` has no field `strat`"
+    );
+}

@@ -1,0 +1,590 @@
+//! Lays a scene out as an SVG figure: plot frame with equal axes in metres, layers, colorbar and
+//! legend.
+
+use std::fmt::Write as _;
+
+use apf_core::analysis::{self, CriticalKind, LevelSpacing};
+use apf_core::bounds::{self, SaddleBound};
+use apf_core::sim::{self, Model};
+use apf_core::{DVec2, Field, Region, Scene};
+use base64::Engine as _;
+
+use crate::colormap::viridis;
+use crate::ticks::{nice_ticks, tick_label};
+use crate::{FigureError, Layers};
+
+/// What to draw and how large.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Figure {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// The layers.
+    pub layers: Layers,
+    /// The number of isolines.
+    pub isolines: usize,
+    /// The number of streamline seeds.
+    pub streamlines: usize,
+    /// An optional title above the plot.
+    pub title: Option<String>,
+}
+
+impl Default for Figure {
+    fn default() -> Self {
+        Self {
+            width: 1600,
+            height: 1200,
+            layers: Layers::default(),
+            isolines: 20,
+            streamlines: 48,
+            title: None,
+        }
+    }
+}
+
+const MARGIN_LEFT: f64 = 78.0;
+const MARGIN_RIGHT: f64 = 120.0;
+const MARGIN_TOP: f64 = 44.0;
+const MARGIN_BOTTOM: f64 = 64.0;
+
+/// World (metres, y up) to SVG pixels (y down), with equal scales on both axes.
+struct Frame {
+    world: Region,
+    left: f64,
+    top: f64,
+    scale: f64,
+}
+
+impl Frame {
+    fn px(&self, p: DVec2) -> (f64, f64) {
+        (
+            self.left + (p.x - self.world.min.x) * self.scale,
+            self.top + (self.world.max.y - p.y) * self.scale,
+        )
+    }
+    fn width(&self) -> f64 {
+        self.world.size().x * self.scale
+    }
+    fn height(&self) -> f64 {
+        self.world.size().y * self.scale
+    }
+}
+
+fn polyline(out: &mut String, frame: &Frame, points: &[DVec2], closed: bool, style: &str) {
+    if points.len() < 2 {
+        return;
+    }
+    let mut d = String::with_capacity(points.len() * 16);
+    for (k, p) in points.iter().enumerate() {
+        let (x, y) = frame.px(*p);
+        let _ = write!(d, "{}{x:.2},{y:.2}", if k == 0 { "M" } else { " L" });
+    }
+    if closed {
+        d.push_str(" Z");
+    }
+    let _ = writeln!(out, r#"<path d="{d}" {style}/>"#);
+}
+
+fn circle(out: &mut String, frame: &Frame, center: DVec2, radius_m: f64, style: &str) {
+    let (x, y) = frame.px(center);
+    let _ = writeln!(
+        out,
+        r#"<circle cx="{x:.2}" cy="{y:.2}" r="{:.2}" {style}/>"#,
+        radius_m * frame.scale
+    );
+}
+
+/// The heatmap's value scaling: log of the height above the minimum, so that the quadratic bowl
+/// does not wash out the detail near obstacles and attractors.
+struct ColorScale {
+    lo: f64,
+    hi: f64,
+    knee: f64,
+}
+
+impl ColorScale {
+    fn t(&self, value: f64) -> f64 {
+        ((value - self.lo).max(0.0) / self.knee).ln_1p() / ((self.hi - self.lo) / self.knee).ln_1p()
+    }
+}
+
+/// The figure of `scene` as a self-contained SVG document.
+pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError> {
+    let field = Field::new(scene)?;
+    let (width, height) = (f64::from(figure.width), f64::from(figure.height));
+    let plot_w = (width - MARGIN_LEFT - MARGIN_RIGHT).max(50.0);
+    let plot_h = (height - MARGIN_TOP - MARGIN_BOTTOM).max(50.0);
+    // Grow the scene's region to the plot's aspect ratio, about its centre.
+    let region = scene.default_region();
+    let scale = (plot_w / region.size().x).min(plot_h / region.size().y);
+    let half = DVec2::new(plot_w, plot_h) / scale * 0.5;
+    let world = Region {
+        min: region.center() - half,
+        max: region.center() + half,
+    };
+    let frame = Frame {
+        world,
+        left: MARGIN_LEFT,
+        top: MARGIN_TOP,
+        scale,
+    };
+
+    let mut svg = String::with_capacity(1 << 20);
+    let _ = writeln!(
+        svg,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" viewBox="0 0 {} {}" font-family="DejaVu Sans, sans-serif" font-size="14">"#,
+        figure.width, figure.height, figure.width, figure.height
+    );
+    let _ = writeln!(svg, r#"<rect width="100%" height="100%" fill="white"/>"#);
+    let _ = writeln!(
+        svg,
+        r#"<defs><clipPath id="plot"><rect x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}"/></clipPath></defs>"#,
+        frame.left,
+        frame.top,
+        frame.width(),
+        frame.height()
+    );
+    if let Some(title) = &figure.title {
+        let _ = writeln!(
+            svg,
+            r#"<text x="{:.1}" y="28" font-size="18" text-anchor="middle">{}</text>"#,
+            frame.left + frame.width() / 2.0,
+            escape(title)
+        );
+    }
+    let _ = writeln!(svg, r#"<g clip-path="url(#plot)">"#);
+
+    let resolution = (plot_w.max(plot_h) / 3.0).clamp(64.0, 480.0) as usize;
+    let nx = ((resolution as f64) * plot_w / plot_w.max(plot_h)).max(16.0) as usize;
+    let ny = ((resolution as f64) * plot_h / plot_w.max(plot_h)).max(16.0) as usize;
+    let grid = analysis::Grid::sample(&field, world, nx, ny);
+    let (lo, hi) = grid.range();
+    let color = ColorScale {
+        lo,
+        hi: hi.max(lo + 1e-12),
+        knee: ((hi - lo) / 40.0).max(1e-12),
+    };
+    let mut legend: Vec<(String, String)> = Vec::new();
+
+    if figure.layers.heatmap {
+        let mut rgb = Vec::with_capacity(nx * ny * 3);
+        for j in (0..ny).rev() {
+            for i in 0..nx {
+                rgb.extend(viridis(color.t(grid.value(i, j))));
+            }
+        }
+        let png = encode_png(&rgb, nx as u32, ny as u32)?;
+        // The grid's nodes span the world region; each pixel is centred on a node.
+        let (dx, dy) = (
+            frame.width() / (nx - 1) as f64,
+            frame.height() / (ny - 1) as f64,
+        );
+        let _ = writeln!(
+            svg,
+            r#"<image x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" preserveAspectRatio="none" style="image-rendering:optimizeQuality" href="data:image/png;base64,{}"/>"#,
+            frame.left - dx / 2.0,
+            frame.top - dy / 2.0,
+            frame.width() + dx,
+            frame.height() + dy,
+            base64::engine::general_purpose::STANDARD.encode(png)
+        );
+    }
+    if figure.layers.isolines {
+        let levels = analysis::isoline_levels(&grid, figure.isolines, LevelSpacing::Quantile);
+        let style = if figure.layers.heatmap {
+            r#"fill="none" stroke="white" stroke-opacity="0.6" stroke-width="0.9""#
+        } else {
+            r##"fill="none" stroke="#555" stroke-width="0.9""##
+        };
+        for isoline in analysis::isolines(&grid, &levels) {
+            for line in &isoline.polylines {
+                polyline(&mut svg, &frame, &line.points, line.closed, style);
+            }
+        }
+        legend.push((
+            "isoline (quantile levels)".to_owned(),
+            r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#888" stroke-width="1.2"/>"##.to_owned(),
+        ));
+    }
+    if figure.layers.streamlines {
+        let seeds = analysis::streamline_seeds(world, figure.streamlines);
+        let options = analysis::StreamlineOptions::for_region(world);
+        let style = r##"fill="none" stroke="#202020" stroke-opacity="0.55" stroke-width="0.8""##;
+        for line in analysis::streamlines(&field, world, &seeds, options) {
+            polyline(&mut svg, &frame, &line.points, false, style);
+            arrow_head(&mut svg, &frame, &line.points);
+        }
+        legend.push((
+            "streamline of −∇U".to_owned(),
+            format!(r#"<line x1="0" y1="0" x2="22" y2="0" {style}/>"#),
+        ));
+    }
+
+    // The x' axis of each attractor, with x̃ marked.
+    for attractor in &scene.attractors {
+        let goal = scene.goal.position;
+        polyline(
+            &mut svg,
+            &frame,
+            &[goal, attractor.position],
+            false,
+            r##"fill="none" stroke="#1b7837" stroke-width="1" stroke-dasharray="2 4""##,
+        );
+        let x_prime = attractor.position.distance(goal);
+        if let Some(bound) = SaddleBound::new(scene.goal.sigma, x_prime, attractor.gamma) {
+            let x_tilde = goal + (attractor.position - goal) * (bound.x_tilde_prime / x_prime);
+            let (x, y) = frame.px(x_tilde);
+            let _ = writeln!(
+                svg,
+                r##"<path d="M{:.2},{:.2} l8,8 M{:.2},{:.2} l-8,8" stroke="#1b7837" stroke-width="2"/>"##,
+                x - 4.0,
+                y - 4.0,
+                x + 4.0,
+                y - 4.0
+            );
+            let _ = writeln!(
+                svg,
+                r##"<text x="{:.1}" y="{:.1}" fill="#1b7837" font-size="13">x̃</text>"##,
+                x + 7.0,
+                y - 6.0
+            );
+        }
+    }
+    let zero = scene.zero_threshold;
+    for obstacle in &scene.obstacles {
+        circle(
+            &mut svg,
+            &frame,
+            obstacle.position,
+            obstacle.radius,
+            r##"fill="#3a3a3a" stroke="black" stroke-width="1""##,
+        );
+        if let Some(r) = bounds::active_radius(obstacle.beta, obstacle.gamma, zero) {
+            circle(
+                &mut svg,
+                &frame,
+                obstacle.position,
+                r,
+                r##"fill="none" stroke="#b2182b" stroke-width="1.5" stroke-dasharray="7 5""##,
+            );
+        }
+    }
+    if !scene.obstacles.is_empty() {
+        legend.push((
+            "obstacle R_c".to_owned(),
+            r##"<circle cx="11" cy="0" r="6" fill="#3a3a3a"/>"##.to_owned(),
+        ));
+        legend.push(("active region R_o*".to_owned(), r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#b2182b" stroke-width="1.5" stroke-dasharray="7 5"/>"##.to_owned()));
+    }
+    for (attractor, gaussian) in scene.attractors.iter().zip(field.attractors()) {
+        if let Some(r) = bounds::active_radius(gaussian.amplitude, gaussian.gamma, zero) {
+            circle(
+                &mut svg,
+                &frame,
+                attractor.position,
+                r,
+                r##"fill="none" stroke="#00441b" stroke-width="2" stroke-dasharray="3 4""##,
+            );
+        }
+        let (x, y) = frame.px(attractor.position);
+        let _ = writeln!(
+            svg,
+            r##"<path d="M{x:.2},{:.2} l7,7 l-7,7 l-7,-7 Z" fill="#5aae61" stroke="black" stroke-width="1"/>"##,
+            y - 7.0
+        );
+    }
+    if !scene.attractors.is_empty() {
+        legend.push((
+            "local attractor, R_a*".to_owned(),
+            r##"<path d="M11,-7 l7,7 l-7,7 l-7,-7 Z" fill="#5aae61" stroke="black"/>"##.to_owned(),
+        ));
+    }
+    if figure.layers.path {
+        let point = sim::simulate(&field, &scene.robot, Model::Point);
+        let path: Vec<DVec2> = point.ticks.iter().map(|t| t.position).collect();
+        polyline(
+            &mut svg,
+            &frame,
+            &path,
+            false,
+            r##"fill="none" stroke="#fdb863" stroke-width="1.6" stroke-dasharray="6 3""##,
+        );
+        let unicycle = sim::simulate(&field, &scene.robot, Model::Unicycle);
+        let path: Vec<DVec2> = unicycle.ticks.iter().map(|t| t.position).collect();
+        polyline(
+            &mut svg,
+            &frame,
+            &path,
+            false,
+            r##"fill="none" stroke="#e66101" stroke-width="3""##,
+        );
+        legend.push((
+            format!("unicycle path ({})", unicycle.outcome.name()),
+            r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#e66101" stroke-width="3"/>"##
+                .to_owned(),
+        ));
+        legend.push((format!("holonomic path ({})", point.outcome.name()), r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#fdb863" stroke-width="1.6" stroke-dasharray="6 3"/>"##.to_owned()));
+    }
+    // The goal and the start with its heading.
+    let (gx, gy) = frame.px(scene.goal.position);
+    let _ = writeln!(svg, "{}", star(gx, gy, 11.0));
+    let (sx, sy) = frame.px(scene.robot.start);
+    let heading = sim::start_heading(&field, &scene.robot);
+    let _ = writeln!(
+        svg,
+        r##"<circle cx="{sx:.2}" cy="{sy:.2}" r="6" fill="white" stroke="black" stroke-width="2"/><line x1="{sx:.2}" y1="{sy:.2}" x2="{:.2}" y2="{:.2}" stroke="black" stroke-width="2"/>"##,
+        sx + 18.0 * heading.cos(),
+        sy - 18.0 * heading.sin()
+    );
+    legend.push(("goal x_d".to_owned(), star(11.0, 0.0, 8.0)));
+    legend.push((
+        "start x_s, heading".to_owned(),
+        r##"<circle cx="11" cy="0" r="5" fill="white" stroke="black" stroke-width="2"/>"##
+            .to_owned(),
+    ));
+    if figure.layers.critical {
+        let found =
+            analysis::find_critical_points(&field, scene.default_region(), Default::default());
+        for p in &found.points {
+            let (x, y) = frame.px(p.position);
+            let _ = writeln!(svg, "{}", critical_marker(p.kind, x, y));
+        }
+        for (kind, name) in [
+            (CriticalKind::Minimum, "minimum"),
+            (CriticalKind::Saddle, "saddle"),
+            (CriticalKind::Maximum, "maximum"),
+        ] {
+            if found.count(kind) > 0 {
+                legend.push((name.to_owned(), critical_marker(kind, 11.0, 0.0)));
+            }
+        }
+    }
+    let _ = writeln!(svg, "</g>");
+
+    axes(&mut svg, &frame);
+    if figure.layers.heatmap {
+        colorbar(&mut svg, &frame, &color);
+    }
+    draw_legend(&mut svg, &frame, &legend);
+    svg.push_str("</svg>\n");
+    Ok(svg)
+}
+
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+fn encode_png(rgb: &[u8], width: u32, height: u32) -> Result<Vec<u8>, FigureError> {
+    let mut bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut bytes, width, height);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder
+        .write_header()
+        .map_err(|e| FigureError::Render(e.to_string()))?;
+    writer
+        .write_image_data(rgb)
+        .map_err(|e| FigureError::Render(e.to_string()))?;
+    writer
+        .finish()
+        .map_err(|e| FigureError::Render(e.to_string()))?;
+    Ok(bytes)
+}
+
+fn arrow_head(out: &mut String, frame: &Frame, points: &[DVec2]) {
+    if points.len() < 8 {
+        return;
+    }
+    let mid = points.len() / 2;
+    let (a, b) = (frame.px(points[mid - 1]), frame.px(points[mid + 1]));
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let length = dx.hypot(dy);
+    if length < 1e-9 {
+        return;
+    }
+    let (ux, uy) = (dx / length, dy / length);
+    let (tip_x, tip_y) = frame.px(points[mid]);
+    let (bx, by) = (tip_x - 7.0 * ux, tip_y - 7.0 * uy);
+    let _ = writeln!(
+        out,
+        r##"<path d="M{tip_x:.2},{tip_y:.2} L{:.2},{:.2} L{:.2},{:.2} Z" fill="#202020" fill-opacity="0.6"/>"##,
+        bx - 3.5 * uy,
+        by + 3.5 * ux,
+        bx + 3.5 * uy,
+        by - 3.5 * ux
+    );
+}
+
+fn critical_marker(kind: CriticalKind, x: f64, y: f64) -> String {
+    match kind {
+        CriticalKind::Minimum => format!(
+            r##"<circle cx="{x:.2}" cy="{y:.2}" r="6" fill="#2166ac" stroke="white" stroke-width="2"/>"##
+        ),
+        CriticalKind::Saddle => format!(
+            r##"<path d="M{:.2},{:.2} l12,12 M{:.2},{:.2} l-12,12" stroke="#d6604d" stroke-width="3"/>"##,
+            x - 6.0,
+            y - 6.0,
+            x + 6.0,
+            y - 6.0
+        ),
+        CriticalKind::Maximum => format!(
+            r##"<path d="M{x:.2},{:.2} l7,12 l-14,0 Z" fill="#d6604d" stroke="white" stroke-width="1.5"/>"##,
+            y - 8.0
+        ),
+        CriticalKind::Degenerate => format!(
+            r##"<rect x="{:.2}" y="{:.2}" width="10" height="10" fill="#999" stroke="black"/>"##,
+            x - 5.0,
+            y - 5.0
+        ),
+    }
+}
+
+fn star(x: f64, y: f64, r: f64) -> String {
+    let mut d = String::new();
+    for k in 0..10 {
+        let angle = std::f64::consts::FRAC_PI_2 + k as f64 * std::f64::consts::PI / 5.0;
+        let radius = if k % 2 == 0 { r } else { 0.45 * r };
+        let _ = write!(
+            d,
+            "{}{:.2},{:.2}",
+            if k == 0 { "M" } else { " L" },
+            x + radius * angle.cos(),
+            y - radius * angle.sin()
+        );
+    }
+    format!(r##"<path d="{d} Z" fill="#ffd92f" stroke="black" stroke-width="1.2"/>"##)
+}
+
+fn axes(out: &mut String, frame: &Frame) {
+    let (w, h) = (frame.width(), frame.height());
+    let _ = writeln!(
+        out,
+        r#"<rect x="{:.2}" y="{:.2}" width="{w:.2}" height="{h:.2}" fill="none" stroke="black" stroke-width="1.2"/>"#,
+        frame.left, frame.top
+    );
+    let bottom = frame.top + h;
+    let xs = nice_ticks(
+        frame.world.min.x,
+        frame.world.max.x,
+        (w / 110.0).max(2.0) as usize,
+    );
+    let step_x = xs.get(1).zip(xs.first()).map_or(1.0, |(b, a)| b - a);
+    for x in &xs {
+        let (px, _) = frame.px(DVec2::new(*x, 0.0));
+        let _ = writeln!(
+            out,
+            r#"<line x1="{px:.2}" y1="{bottom:.2}" x2="{px:.2}" y2="{:.2}" stroke="black"/><text x="{px:.2}" y="{:.2}" text-anchor="middle">{}</text>"#,
+            bottom + 6.0,
+            bottom + 24.0,
+            tick_label(*x, step_x)
+        );
+    }
+    let ys = nice_ticks(
+        frame.world.min.y,
+        frame.world.max.y,
+        (h / 90.0).max(2.0) as usize,
+    );
+    let step_y = ys.get(1).zip(ys.first()).map_or(1.0, |(b, a)| b - a);
+    for y in &ys {
+        let (_, py) = frame.px(DVec2::new(0.0, *y));
+        let _ = writeln!(
+            out,
+            r#"<line x1="{:.2}" y1="{py:.2}" x2="{:.2}" y2="{py:.2}" stroke="black"/><text x="{:.2}" y="{:.2}" text-anchor="end">{}</text>"#,
+            frame.left - 6.0,
+            frame.left,
+            frame.left - 10.0,
+            py + 5.0,
+            tick_label(*y, step_y)
+        );
+    }
+    let _ = writeln!(
+        out,
+        r#"<text x="{:.2}" y="{:.2}" text-anchor="middle" font-size="16">x [m]</text>"#,
+        frame.left + w / 2.0,
+        bottom + 50.0
+    );
+    let (cx, cy) = (24.0, frame.top + h / 2.0);
+    let _ = writeln!(
+        out,
+        r#"<text x="{cx:.2}" y="{cy:.2}" text-anchor="middle" font-size="16" transform="rotate(-90 {cx:.2} {cy:.2})">y [m]</text>"#
+    );
+}
+
+fn colorbar(out: &mut String, frame: &Frame, color: &ColorScale) {
+    let x = frame.left + frame.width() + 24.0;
+    let (top, height, width) = (frame.top, frame.height(), 22.0);
+    let steps = 64;
+    for k in 0..steps {
+        let t0 = k as f64 / steps as f64;
+        let [r, g, b] = viridis(1.0 - t0 - 0.5 / steps as f64);
+        let _ = writeln!(
+            out,
+            r#"<rect x="{x:.2}" y="{:.2}" width="{width}" height="{:.2}" fill="rgb({r},{g},{b})"/>"#,
+            top + t0 * height,
+            height / steps as f64 + 0.5
+        );
+    }
+    let _ = writeln!(
+        out,
+        r#"<rect x="{x:.2}" y="{top:.2}" width="{width}" height="{height:.2}" fill="none" stroke="black"/>"#
+    );
+    // Ticks at nice values of U, placed through the same log scaling.
+    let ticks = nice_ticks(color.lo, color.hi, 6);
+    let step = ticks.get(1).zip(ticks.first()).map_or(1.0, |(b, a)| b - a);
+    let mut last_y = f64::INFINITY;
+    for value in ticks.iter().chain(std::iter::once(&color.lo)) {
+        let y = top + (1.0 - color.t(*value)) * height;
+        if (last_y - y).abs() < 16.0 {
+            continue;
+        }
+        last_y = y;
+        let _ = writeln!(
+            out,
+            r#"<line x1="{:.2}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" stroke="black"/><text x="{:.2}" y="{:.2}" font-size="12">{}</text>"#,
+            x + width,
+            x + width + 5.0,
+            x + width + 8.0,
+            y + 4.0,
+            tick_label(*value, step.min(0.1))
+        );
+    }
+    let _ = writeln!(
+        out,
+        r#"<text x="{:.2}" y="{:.2}" font-size="14">U_t (log)</text>"#,
+        x - 6.0,
+        top - 10.0
+    );
+}
+
+fn draw_legend(out: &mut String, frame: &Frame, entries: &[(String, String)]) {
+    let (x, y) = (frame.left + 12.0, frame.top + 12.0);
+    let row = 22.0;
+    let width = 16.0
+        + 30.0
+        + entries
+            .iter()
+            .map(|(label, _)| label.chars().count())
+            .max()
+            .unwrap_or(0) as f64
+            * 7.6;
+    let _ = writeln!(
+        out,
+        r##"<g id="legend"><rect x="{x:.2}" y="{y:.2}" width="{width:.2}" height="{:.2}" fill="white" fill-opacity="0.85" stroke="#444" rx="4"/>"##,
+        10.0 + row * entries.len() as f64
+    );
+    for (k, (label, symbol)) in entries.iter().enumerate() {
+        let cy = y + 16.0 + row * k as f64;
+        let _ = writeln!(
+            out,
+            r#"<g transform="translate({:.2} {cy:.2})">{symbol}</g><text x="{:.2}" y="{:.2}" font-size="13">{}</text>"#,
+            x + 8.0,
+            x + 40.0,
+            cy + 5.0,
+            escape(label)
+        );
+    }
+    let _ = writeln!(out, "</g>");
+}
