@@ -2,7 +2,9 @@
 //! points of the full field and the numeric onset, plus the grid, isolines and streamlines drawn
 //! from it.
 
+pub mod bifurcation;
 pub mod critical_points;
+pub mod cross_section;
 pub mod grid;
 pub mod isolines;
 pub mod onset;
