@@ -188,3 +188,49 @@ fn above_the_bound_a_local_minimum_traps_the_robot() {
     assert_eq!(point.outcome, Outcome::Stuck);
     assert!(point.final_position.distance(spurious.position) < 0.05);
 }
+
+/// Beyond the paper: two attractors route the robot below two obstacles in a row, a corridor it
+/// does not take without them, with every Table 1 check passing and no spurious minimum.
+#[test]
+fn two_attractors_choose_the_corridor() {
+    let scene = preset("corridor-two-attractors");
+    let sides = |scene: &Scene| {
+        let sim = run(scene, Model::Unicycle);
+        assert_eq!(sim.outcome, Outcome::Reached);
+        assert!(sim.min_clearance.expect("obstacles") > 0.0);
+        scene
+            .obstacles
+            .iter()
+            .map(|o| {
+                passing_side(
+                    sim.ticks.iter().map(|t| t.position),
+                    o.position,
+                    scene.robot.start,
+                    scene.goal.position,
+                )
+            })
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(sides(&scene), vec![Some(Side::Right), Some(Side::Right)]);
+    let mut without = scene.clone();
+    without.attractors.clear();
+    assert_eq!(sides(&without), vec![Some(Side::Left), Some(Side::Left)]);
+    let report = analysis::analyze(
+        &scene,
+        AnalysisOptions {
+            onset: None,
+            ..Default::default()
+        },
+    )
+    .expect("valid");
+    assert_eq!(report.spurious_minima, 0);
+    for step in &report.table1 {
+        assert_ne!(
+            step.status,
+            analysis::StepStatus::Fail,
+            "step {}: {}",
+            step.step,
+            step.note
+        );
+    }
+}

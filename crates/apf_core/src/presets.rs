@@ -26,6 +26,10 @@ macro_rules! preset {
 /// Every preset, sorted by name.
 pub const PRESETS: &[Preset] = &[
     preset!(
+        "corridor-two-attractors",
+        "Two obstacles in a row and two attractors that route the robot below both (beyond the paper)."
+    ),
+    preset!(
         "paper-fig2b-local-minimum",
         "Figure 2b: α_a = 1.5 α̃, above the bound, so a local minimum traps the robot."
     ),
