@@ -1,5 +1,6 @@
 //! Shared helpers for the workspace tests (see `it/`).
 
+use apf_core::analysis::{self, AnalysisOptions, AnalysisReport};
 use apf_core::sim::{self, Model, Simulation};
 use apf_core::{Field, Scene, presets};
 
@@ -13,4 +14,13 @@ pub fn preset(name: &str) -> Scene {
 pub fn run(scene: &Scene, model: Model) -> Simulation {
     let field = Field::new(scene).unwrap_or_else(|e| panic!("invalid scene: {e}"));
     sim::simulate(&field, &scene.robot, model)
+}
+
+/// The analysis of `scene` without the numeric onset (the slow part).
+pub fn analyze_without_onset(scene: &Scene) -> AnalysisReport {
+    let options = AnalysisOptions {
+        onset: None,
+        ..Default::default()
+    };
+    analysis::analyze(scene, options).unwrap_or_else(|e| panic!("invalid scene: {e}"))
 }

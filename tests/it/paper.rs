@@ -1,11 +1,11 @@
 //! The paper's numbered claims: the design rule, the bound, and tests 1–3.
 
-use apf_core::analysis::{self, AnalysisOptions};
+use apf_core::analysis;
 use apf_core::bounds::SaddleBound;
 use apf_core::field::{Gaussian, gamma_for_gradient_fraction};
 use apf_core::sim::{Model, Outcome, Side, passing_side, side_of};
 use apf_core::{DVec2, Scene};
-use apf_tests::{preset, run};
+use apf_tests::{analyze_without_onset, preset, run};
 
 /// Section 3: γ_o = 80.35 puts 30% of the peak gradient at R_o = 0.135 + 0.105 + 0.01 = 0.25 m.
 #[test]
@@ -27,14 +27,7 @@ fn paper_alpha_is_08_alpha_tilde() {
         "0.266/α̃ = {}",
         0.266 / bound.alpha_tilde
     );
-    let report = analysis::analyze(
-        &preset("paper-test1"),
-        AnalysisOptions {
-            onset: None,
-            ..Default::default()
-        },
-    )
-    .expect("valid");
+    let report = analyze_without_onset(&preset("paper-test1"));
     let attractor = &report.attractors[0];
     assert!(
         (attractor.alpha - 0.266).abs() < 5e-4,
@@ -164,14 +157,7 @@ fn max_curvature_near(path: &[DVec2], center: DVec2, radius: f64) -> f64 {
 #[test]
 fn above_the_bound_a_local_minimum_traps_the_robot() {
     let scene = preset("paper-fig2b-local-minimum");
-    let report = analysis::analyze(
-        &scene,
-        AnalysisOptions {
-            onset: None,
-            ..Default::default()
-        },
-    )
-    .expect("valid");
+    let report = analyze_without_onset(&scene);
     assert_eq!(report.spurious_minima, 1);
     let spurious = report
         .critical_points
@@ -215,14 +201,7 @@ fn two_attractors_choose_the_corridor() {
     let mut without = scene.clone();
     without.attractors.clear();
     assert_eq!(sides(&without), vec![Some(Side::Left), Some(Side::Left)]);
-    let report = analysis::analyze(
-        &scene,
-        AnalysisOptions {
-            onset: None,
-            ..Default::default()
-        },
-    )
-    .expect("valid");
+    let report = analyze_without_onset(&scene);
     assert_eq!(report.spurious_minima, 0);
     for step in &report.table1 {
         assert_ne!(
