@@ -23,13 +23,28 @@ fn check_core_is_ui_free() -> Result<(), String> {
     println!("\n==> apf_core dependency tree holds no UI crate");
     for target in [None, Some("wasm32-unknown-unknown")] {
         let mut command = Command::new(env!("CARGO"));
-        command.args(["tree", "-p", "apf_core", "-e", "normal,build", "--prefix", "none", "--format", "{p}"]);
+        command.args([
+            "tree",
+            "-p",
+            "apf_core",
+            "-e",
+            "normal,build",
+            "--prefix",
+            "none",
+            "--format",
+            "{p}",
+        ]);
         if let Some(target) = target {
             command.args(["--target", target]);
         }
-        let output = command.output().map_err(|e| format!("cannot run cargo tree: {e}"))?;
+        let output = command
+            .output()
+            .map_err(|e| format!("cannot run cargo tree: {e}"))?;
         if !output.status.success() {
-            return Err(format!("cargo tree failed: {}", String::from_utf8_lossy(&output.stderr)));
+            return Err(format!(
+                "cargo tree failed: {}",
+                String::from_utf8_lossy(&output.stderr)
+            ));
         }
         let tree = String::from_utf8_lossy(&output.stdout);
         for line in tree.lines() {
@@ -38,19 +53,63 @@ fn check_core_is_ui_free() -> Result<(), String> {
                 return Err(format!("apf_core depends on the UI crate `{name}`"));
             }
         }
-        println!("    {} crates checked ({}), none is a UI crate", tree.lines().count(), target.unwrap_or("host"));
+        println!(
+            "    {} crates checked ({}), none is a UI crate",
+            tree.lines().count(),
+            target.unwrap_or("host")
+        );
     }
     Ok(())
 }
 
-/// Runs the gate. `--no-browser` skips the browser test.
+/// Builds `dist/` and runs the browser test in real Chromium (web/tests, playwright-core).
+fn browser_test() -> Result<(), String> {
+    println!("\n==> cargo xtask web");
+    crate::web::build()?;
+    let tests = crate::web::workspace_root().join("web").join("tests");
+    if !tests.join("node_modules").exists() {
+        return Err(format!(
+            "{}: node_modules is missing; run `npm ci` there first (.ci/run does)",
+            tests.display()
+        ));
+    }
+    println!("\n==> node browser.test.mjs (web/tests)");
+    let status = Command::new("node")
+        .arg("browser.test.mjs")
+        .current_dir(&tests)
+        .status()
+        .map_err(|e| format!("cannot run node: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("the browser test failed ({status})"))
+    }
+}
+
+/// Runs the gate, fast checks first. `--no-browser` skips the browser test.
 pub fn run(args: &[String]) -> Result<(), String> {
-    let _ = args;
+    let browser = !args.iter().any(|a| a == "--no-browser");
     cargo(&["fmt", "--all", "--", "--check"])?;
-    cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"])?;
+    cargo(&[
+        "clippy",
+        "--workspace",
+        "--all-targets",
+        "--",
+        "-D",
+        "warnings",
+    ])?;
     cargo(&["test", "--workspace"])?;
-    cargo(&["build", "-p", "apf_core", "--target", "wasm32-unknown-unknown"])?;
+    cargo(&[
+        "build",
+        "-p",
+        "apf_core",
+        "--target",
+        "wasm32-unknown-unknown",
+    ])?;
     check_core_is_ui_free()?;
+    if browser {
+        browser_test()?;
+    }
     println!("\nxtask ci: all checks passed");
     Ok(())
 }

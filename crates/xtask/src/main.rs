@@ -2,6 +2,8 @@
 #![allow(clippy::print_stdout)]
 
 mod ci;
+mod serve;
+mod web;
 
 use std::process::ExitCode;
 
@@ -10,7 +12,10 @@ cargo xtask <command>
 
 Commands:
   ci      the whole gate: fmt, clippy -D warnings, tests, the wasm32 build of apf_core,
-          the check that apf_core's dependency tree holds no UI crate
+          the check that apf_core's dependency tree holds no UI crate, then `web` and the
+          browser test in Chromium [--no-browser skips it]
+  web     the release wasm build of apf_viewer, bindgen, and a self-contained dist/
+  serve   `web`, then serve dist/ on 127.0.0.1 [--port 8080] [--no-build]
   help    this text
 ";
 
@@ -18,6 +23,8 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         Some("ci") => ci::run(&args[1..]),
+        Some("web") => web::run(&args[1..]),
+        Some("serve") => serve::run(&args[1..]),
         Some("help") | None => {
             print!("{HELP}");
             Ok(())

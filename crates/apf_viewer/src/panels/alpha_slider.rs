@@ -1,0 +1,168 @@
+//! The α_a slider: a custom-painted track that shows α̃ (eq. 20) as a line with its value, tints
+//! the band above it where a local minimum appears, marks the numeric onset with obstacles
+//! included, and reads out α/α̃. When condition (18) fails it says so in words instead.
+
+use apf_core::analysis::AttractorReport;
+use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, pos2, vec2};
+
+/// The accessible label of the slider; tests find it by this label and the slider role.
+pub const LABEL: &str = "α_a";
+
+/// The slider's upper end for this attractor: room above α̃ and above the onset.
+pub fn range_max(report: &AttractorReport, sigma: f64) -> f64 {
+    let reference = report
+        .alpha_tilde
+        .unwrap_or(0.5 * sigma * report.x_prime * report.x_prime);
+    let mut top = 2.0 * reference;
+    if let Some(onset) = report.numeric_alpha_onset {
+        top = top.max(1.25 * onset);
+    }
+    top.max(1.2 * report.alpha).max(1e-6)
+}
+
+/// Shows the slider for one attractor. Returns the new α when the user changed it.
+pub fn ui(ui: &mut egui::Ui, report: &AttractorReport, sigma: f64) -> Option<f64> {
+    let max = range_max(report, sigma);
+    let width = ui.available_width().clamp(180.0, 420.0);
+    let (rect, response) = ui.allocate_exact_size(vec2(width, 52.0), Sense::click_and_drag());
+    let id = response.id;
+    let track = Rect::from_min_max(
+        pos2(rect.left() + 8.0, rect.top() + 6.0),
+        pos2(rect.right() - 8.0, rect.top() + 20.0),
+    );
+    let x_of = |a: f64| track.left() + (a / max).clamp(0.0, 1.0) as f32 * track.width();
+    let a_of = |x: f32| f64::from(((x - track.left()) / track.width()).clamp(0.0, 1.0)) * max;
+
+    let mut value = report.alpha;
+    let mut changed = None;
+    if let Some(p) = response.interact_pointer_pos() {
+        let v = a_of(p.x);
+        if (v - value).abs() > 0.0 {
+            changed = Some(v);
+            value = v;
+        }
+    }
+    // Keyboard and screen-reader control, as egui's own slider offers.
+    let step = max / 200.0;
+    if response.has_focus() {
+        let (left, right) = ui.input(|i| {
+            (
+                i.num_presses(egui::Key::ArrowLeft),
+                i.num_presses(egui::Key::ArrowRight),
+            )
+        });
+        let steps = right as f64 - left as f64;
+        if steps != 0.0 {
+            value = (value + steps * step).clamp(0.0, max);
+            changed = Some(value);
+        }
+    }
+    let requested = ui.input(|input| {
+        use egui::accesskit::{Action, ActionData};
+        input
+            .accesskit_action_requests(id, Action::SetValue)
+            .filter_map(|request| match request.data {
+                Some(ActionData::NumericValue(v)) => Some(v),
+                _ => None,
+            })
+            .last()
+    });
+    if let Some(v) = requested.filter(|v| v.is_finite()) {
+        value = v.max(0.0);
+        changed = Some(value);
+    }
+    let increments = ui.input(|input| {
+        use egui::accesskit::Action;
+        input.num_accesskit_action_requests(id, Action::Increment) as f64
+            - input.num_accesskit_action_requests(id, Action::Decrement) as f64
+    });
+    if increments != 0.0 {
+        value = (value + increments * step).clamp(0.0, max);
+        changed = Some(value);
+    }
+    response.widget_info(|| egui::WidgetInfo::slider(true, value, LABEL));
+    ui.ctx().accesskit_node_builder(id, |builder| {
+        use egui::accesskit::Action;
+        builder.set_min_numeric_value(0.0);
+        builder.set_max_numeric_value(max);
+        builder.set_numeric_value_step(step);
+        builder.add_action(Action::SetValue);
+        builder.add_action(Action::Increment);
+        builder.add_action(Action::Decrement);
+    });
+
+    let painter = ui.painter_at(rect.expand(2.0));
+    let visuals = ui.visuals();
+    painter.rect_filled(track, 4.0, visuals.extreme_bg_color);
+    let text = visuals.text_color();
+    let font = FontId::proportional(11.0);
+    if let Some(alpha_tilde) = report.alpha_tilde {
+        // The band above α̃: a spurious minimum appears on the x' axis there.
+        let band = Rect::from_min_max(pos2(x_of(alpha_tilde), track.top()), track.right_bottom());
+        painter.rect_filled(band, 4.0, Color32::from_rgba_unmultiplied(230, 60, 40, 90));
+        let x = x_of(alpha_tilde);
+        painter.line_segment(
+            [pos2(x, track.top() - 4.0), pos2(x, track.bottom() + 4.0)],
+            Stroke::new(2.0, Color32::from_rgb(230, 60, 40)),
+        );
+        painter.text(
+            pos2(x, track.bottom() + 5.0),
+            Align2::CENTER_TOP,
+            format!("α˜ = {alpha_tilde:.4}"),
+            font.clone(),
+            Color32::from_rgb(240, 100, 80),
+        );
+    }
+    if let Some(onset) = report.numeric_alpha_onset {
+        let x = x_of(onset);
+        let stroke = Stroke::new(2.0, Color32::from_rgb(180, 120, 255));
+        painter.line_segment(
+            [pos2(x, track.top() - 4.0), pos2(x, track.bottom() + 4.0)],
+            stroke,
+        );
+        painter.add(egui::Shape::convex_polygon(
+            vec![
+                pos2(x, track.top() - 1.0),
+                pos2(x - 4.0, track.top() - 7.0),
+                pos2(x + 4.0, track.top() - 7.0),
+            ],
+            Color32::from_rgb(180, 120, 255),
+            Stroke::NONE,
+        ));
+        painter.text(
+            pos2(x, track.bottom() + 18.0),
+            Align2::CENTER_TOP,
+            format!("onset {onset:.4}"),
+            font.clone(),
+            Color32::from_rgb(190, 150, 255),
+        );
+    }
+    // The handle.
+    let hx = x_of(value);
+    let handle_color = if response.dragged() || response.has_focus() {
+        visuals.selection.bg_fill
+    } else {
+        text
+    };
+    painter.circle(
+        pos2(hx, track.center().y),
+        8.0,
+        handle_color,
+        Stroke::new(1.5, visuals.extreme_bg_color),
+    );
+    painter.text(
+        pos2(track.left(), track.bottom() + 5.0),
+        Align2::LEFT_TOP,
+        "0",
+        font,
+        text,
+    );
+    if response.hovered() {
+        response.clone().on_hover_text(
+            "α_a, eq. (5): the depth of the local attractor. Above α˜ (red band) the attractor \
+             creates a local minimum and a saddle on the x' axis; the purple mark is where the \
+             numeric search with obstacles finds the onset.",
+        );
+    }
+    changed
+}

@@ -1,0 +1,263 @@
+//! The parameters section: σ, s_ε, each obstacle (position, R_c, β_o, γ_o, with the paper's
+//! design rule for γ_o) and each attractor (position, α_a, γ_a). Each control shows its symbol,
+//! its equation number and a one-line tooltip; values can be dragged or typed exactly.
+
+use apf_core::field::gamma_for_gradient_fraction;
+
+use super::number;
+use crate::app::{App, Command, Selection};
+
+/// Shows the section; edits become [`Command::Edit`]s grouped by widget.
+pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) {
+    let mut scene = app.state.scene.clone();
+    let mut group = None;
+    let note = |r: egui::Response, group: &mut Option<egui::Id>| {
+        if r.changed() {
+            *group = Some(r.id);
+        }
+    };
+    ui.label(egui::RichText::new("Goal").strong());
+    note(
+        number(
+            ui,
+            "x_d.x",
+            "The goal (global attractor) x_d, x in metres",
+            &mut scene.goal.position.x,
+            0.01,
+            -1e4..=1e4,
+        ),
+        &mut group,
+    );
+    note(
+        number(
+            ui,
+            "x_d.y",
+            "The goal x_d, y in metres",
+            &mut scene.goal.position.y,
+            0.01,
+            -1e4..=1e4,
+        ),
+        &mut group,
+    );
+    note(
+        number(
+            ui,
+            "σ  (1)",
+            "Gain of the goal's quadratic bowl U_d = σ/2 ‖x − x_d‖², eq. (1)",
+            &mut scene.goal.sigma,
+            0.01,
+            1e-6..=1e3,
+        ),
+        &mut group,
+    );
+    note(
+        number(
+            ui,
+            "s_ε  (3), (6)",
+            "Zero threshold: |∇U| below s_ε counts as zero; it defines R_o* and R_a*",
+            &mut scene.zero_threshold,
+            0.001,
+            1e-9..=10.0,
+        ),
+        &mut group,
+    );
+
+    let mut delete = None;
+    for (i, o) in scene.obstacles.iter_mut().enumerate() {
+        ui.separator();
+        ui.horizontal(|ui| {
+            ui.label(egui::RichText::new(format!("Obstacle o{i}")).strong());
+            if ui.small_button("delete").clicked() {
+                delete = Some(Selection::Obstacle(i));
+            }
+        });
+        note(
+            number(
+                ui,
+                "x_o.x",
+                "The obstacle's centre x_o, x in metres",
+                &mut o.position.x,
+                0.01,
+                -1e4..=1e4,
+            ),
+            &mut group,
+        );
+        note(
+            number(
+                ui,
+                "x_o.y",
+                "The obstacle's centre x_o, y in metres",
+                &mut o.position.y,
+                0.01,
+                -1e4..=1e4,
+            ),
+            &mut group,
+        );
+        note(
+            number(
+                ui,
+                "R_c",
+                "The physical radius of the obstacle's disc, in metres",
+                &mut o.radius,
+                0.005,
+                0.0..=1e3,
+            ),
+            &mut group,
+        );
+        note(
+            number(
+                ui,
+                "β_o  (2)",
+                "The peak of the obstacle's Gaussian U_o = β_o e^{−γ_o/2 ‖x − x_o‖²}, eq. (2)",
+                &mut o.beta,
+                0.01,
+                1e-6..=1e3,
+            ),
+            &mut group,
+        );
+        note(
+            number(
+                ui,
+                "γ_o  (2)",
+                "The decay of the obstacle's Gaussian, in 1/m², eq. (2)",
+                &mut o.gamma,
+                0.1,
+                1e-6..=1e6,
+            ),
+            &mut group,
+        );
+    }
+    ui.separator();
+    ui.label(egui::RichText::new("Design rule for γ_o (A2)").strong())
+        .on_hover_text("Choose γ_o so that |∇U_o| at distance R from the centre is p % of its peak; the paper gets 80.35 from 30 % at 0.25 m");
+    number(
+        ui,
+        "R",
+        "The distance from the obstacle centre, in metres",
+        &mut app.state.design_distance,
+        0.005,
+        1e-4..=100.0,
+    );
+    number(
+        ui,
+        "p [%]",
+        "|∇U_o|(R) as a percentage of max |∇U_o|",
+        &mut app.state.design_percent,
+        0.5,
+        0.01..=100.0,
+    );
+    match gamma_for_gradient_fraction(app.state.design_distance, app.state.design_percent / 100.0) {
+        Some(gamma) => {
+            let target = match app.selection {
+                Some(Selection::Obstacle(i)) => Some(i),
+                _ if scene.obstacles.len() == 1 => Some(0),
+                _ => None,
+            };
+            ui.horizontal(|ui| {
+                ui.monospace(format!("γ_o = {gamma:.4}"));
+                let label = target.map_or("select an obstacle".to_owned(), |i| {
+                    format!("apply to o{i}")
+                });
+                if ui
+                    .add_enabled(target.is_some(), egui::Button::new(label))
+                    .clicked()
+                    && let Some(o) = target.and_then(|i| scene.obstacles.get_mut(i))
+                {
+                    o.gamma = gamma;
+                    group = None;
+                    commands.push(Command::Edit {
+                        scene: Box::new(scene.clone()),
+                        group: None,
+                    });
+                }
+            });
+        }
+        None => {
+            ui.weak("No γ_o: R must be > 0 and 0 < p ≤ 100.");
+        }
+    }
+
+    let alphas: Vec<f64> = app
+        .cache
+        .scene
+        .as_ref()
+        .map(|s| s.report.attractors.iter().map(|a| a.alpha).collect())
+        .unwrap_or_default();
+    for (i, a) in scene.attractors.iter_mut().enumerate() {
+        ui.separator();
+        ui.horizontal(|ui| {
+            ui.label(egui::RichText::new(format!("Attractor a{i}")).strong());
+            if ui.small_button("delete").clicked() {
+                delete = Some(Selection::Attractor(i));
+            }
+        });
+        note(
+            number(
+                ui,
+                "x_a.x",
+                "The local attractor x_a, x in metres",
+                &mut a.position.x,
+                0.01,
+                -1e4..=1e4,
+            ),
+            &mut group,
+        );
+        note(
+            number(
+                ui,
+                "x_a.y",
+                "The local attractor x_a, y in metres",
+                &mut a.position.y,
+                0.01,
+                -1e4..=1e4,
+            ),
+            &mut group,
+        );
+        note(
+            number(
+                ui,
+                "γ_a  (5)",
+                "The width parameter of the attractor's Gaussian, in 1/m², eq. (5)",
+                &mut a.gamma,
+                0.1,
+                1e-6..=1e6,
+            ),
+            &mut group,
+        );
+        if let Some(ratio) = a.alpha_ratio.as_mut() {
+            note(
+                number(
+                    ui,
+                    "α_a/α˜  (20)",
+                    "The depth as a fraction of the bound α˜ of eq. (20)",
+                    ratio,
+                    0.01,
+                    0.0..=100.0,
+                ),
+                &mut group,
+            );
+        } else {
+            let mut alpha = a
+                .alpha
+                .unwrap_or_else(|| alphas.get(i).copied().unwrap_or(0.0));
+            let r = number(
+                ui,
+                "α_a  (5)",
+                "The depth of the attractor's negative Gaussian, eq. (5)",
+                &mut alpha,
+                0.001,
+                0.0..=1e3,
+            );
+            a.alpha = Some(alpha);
+            note(r, &mut group);
+        }
+    }
+    if let Some(selection) = delete {
+        commands.push(Command::Delete(selection));
+    } else if group.is_some() {
+        commands.push(Command::Edit {
+            scene: Box::new(scene),
+            group,
+        });
+    }
+}

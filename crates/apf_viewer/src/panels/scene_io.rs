@@ -1,0 +1,47 @@
+//! Presets (one click each) and scene I/O: export and import JSON, paste, and share links.
+
+use apf_core::presets::PRESETS;
+
+use crate::app::{App, Command};
+
+/// One button per preset of `apf presets`.
+pub(super) fn presets(ui: &mut egui::Ui, commands: &mut Vec<Command>) {
+    ui.horizontal_wrapped(|ui| {
+        for preset in PRESETS {
+            let label = preset.name.trim_start_matches("paper-");
+            if ui.button(label).on_hover_text(preset.description).clicked()
+                && let Ok(scene) = preset.scene()
+            {
+                commands.push(Command::Load(Box::new(scene)));
+            }
+        }
+    });
+}
+
+/// Export, import, paste and share.
+pub(super) fn io(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) {
+    ui.horizontal_wrapped(|ui| {
+        let export = if cfg!(target_arch = "wasm32") {
+            "⬇ Export JSON"
+        } else {
+            "⬇ Export to apf-scene.json"
+        };
+        if ui.button(export).clicked() {
+            commands.push(Command::Export);
+        }
+        if ui.button("⬆ Import JSON").clicked() {
+            commands.push(Command::Import);
+        }
+        if ui.button("📋 Paste JSON").clicked() {
+            commands.push(Command::TogglePaste);
+        }
+        if ui.button("🔗 Copy share link").clicked() {
+            commands.push(Command::CopyShareLink);
+        }
+    });
+    if let Some(link) = &app.share_link {
+        let mut shown = link.clone();
+        ui.add(egui::TextEdit::singleline(&mut shown).desired_width(f32::INFINITY))
+            .on_hover_text("Copied to the clipboard");
+    }
+}

@@ -1,0 +1,156 @@
+//! What differs between the browser and a native window: downloads, uploads, the URL fragment.
+//! Text that arrives asynchronously (an uploaded file, a changed `#scene=` fragment) is put in an
+//! [`Inbox`] that the app polls each frame.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+/// Text delivered from outside the frame loop (only the browser delivers any).
+#[cfg_attr(not(target_arch = "wasm32"), allow(dead_code))]
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Delivery {
+    /// The content of an uploaded scene file.
+    Upload(String),
+    /// A new URL fragment (with its `#`).
+    Fragment(String),
+}
+
+/// A slot that browser callbacks fill and the app drains.
+pub type Inbox = Rc<RefCell<Vec<Delivery>>>;
+
+#[cfg(target_arch = "wasm32")]
+mod imp {
+    use super::{Delivery, Inbox};
+    use wasm_bindgen::JsCast as _;
+    use wasm_bindgen::closure::Closure;
+
+    /// The page's URL fragment, with its `#`.
+    pub fn location_hash() -> Option<String> {
+        web_sys::window()?.location().hash().ok()
+    }
+
+    /// The page's URL without its fragment, to build share links on.
+    pub fn base_url() -> String {
+        web_sys::window()
+            .and_then(|w| w.location().href().ok())
+            .map(|href| href.split('#').next().unwrap_or_default().to_owned())
+            .unwrap_or_default()
+    }
+
+    /// Puts `fragment` in the address bar without reloading.
+    pub fn set_hash(fragment: &str) {
+        if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
+            let _ =
+                history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(fragment));
+        }
+    }
+
+    /// Offers `text` as a file download called `name`.
+    pub fn download(name: &str, text: &str) -> Result<(), String> {
+        let fail = |_| format!("export: the browser refused the download of {name}");
+        let window = web_sys::window().ok_or("export: no window")?;
+        let document = window.document().ok_or("export: no document")?;
+        let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text));
+        let options = web_sys::BlobPropertyBag::new();
+        options.set_type("application/json");
+        let blob =
+            web_sys::Blob::new_with_str_sequence_and_options(&parts, &options).map_err(fail)?;
+        let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(fail)?;
+        let anchor: web_sys::HtmlAnchorElement = document
+            .create_element("a")
+            .map_err(fail)?
+            .dyn_into()
+            .map_err(|_| "export: no anchor".to_owned())?;
+        anchor.set_href(&url);
+        anchor.set_download(name);
+        anchor.click();
+        let _ = web_sys::Url::revoke_object_url(&url);
+        Ok(())
+    }
+
+    /// Opens the browser's file picker; the chosen file's text lands in `inbox`.
+    pub fn upload(inbox: &Inbox, ctx: &egui::Context) -> Result<(), String> {
+        let fail = |_| "import: the browser refused the file picker".to_owned();
+        let document = web_sys::window()
+            .and_then(|w| w.document())
+            .ok_or("import: no document")?;
+        let input: web_sys::HtmlInputElement = document
+            .create_element("input")
+            .map_err(fail)?
+            .dyn_into()
+            .map_err(|_| "import: no input element".to_owned())?;
+        input.set_type("file");
+        input.set_accept(".json,application/json");
+        let inbox = inbox.clone();
+        let ctx = ctx.clone();
+        let picker = input.clone();
+        let on_change = Closure::<dyn FnMut()>::new(move || {
+            let Some(file) = picker.files().and_then(|files| files.get(0)) else {
+                return;
+            };
+            let inbox = inbox.clone();
+            let ctx = ctx.clone();
+            wasm_bindgen_futures::spawn_local(async move {
+                let text = wasm_bindgen_futures::JsFuture::from(file.text())
+                    .await
+                    .ok()
+                    .and_then(|v| v.as_string())
+                    .unwrap_or_default();
+                inbox.borrow_mut().push(Delivery::Upload(text));
+                ctx.request_repaint();
+            });
+        });
+        input.set_onchange(Some(on_change.as_ref().unchecked_ref()));
+        on_change.forget();
+        input.click();
+        Ok(())
+    }
+
+    /// Delivers every `hashchange` of the page into `inbox`.
+    pub fn watch_hash(inbox: &Inbox, ctx: &egui::Context) {
+        let Some(window) = web_sys::window() else {
+            return;
+        };
+        let inbox = inbox.clone();
+        let ctx = ctx.clone();
+        let on_hash = Closure::<dyn FnMut()>::new(move || {
+            if let Some(hash) = location_hash() {
+                inbox.borrow_mut().push(Delivery::Fragment(hash));
+                ctx.request_repaint();
+            }
+        });
+        let _ =
+            window.add_event_listener_with_callback("hashchange", on_hash.as_ref().unchecked_ref());
+        on_hash.forget();
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+mod imp {
+    use super::Inbox;
+
+    /// Share links made natively point at the local server of `cargo xtask serve`.
+    pub fn base_url() -> String {
+        "http://127.0.0.1:8080/".to_owned()
+    }
+
+    /// No address bar natively.
+    pub fn set_hash(_fragment: &str) {}
+
+    /// Natively the export is written to a file in the working directory.
+    pub fn download(name: &str, text: &str) -> Result<(), String> {
+        std::fs::write(name, text).map_err(|e| format!("export: cannot write {name}: {e}"))
+    }
+
+    /// Natively there is no picker: the app opens its paste window instead.
+    pub fn upload(_inbox: &Inbox, _ctx: &egui::Context) -> Result<(), String> {
+        Err("import: paste the scene JSON into the paste window".to_owned())
+    }
+
+    /// No URL natively.
+    pub fn watch_hash(_inbox: &Inbox, _ctx: &egui::Context) {}
+}
+
+#[cfg(target_arch = "wasm32")]
+pub use imp::location_hash;
+pub use imp::{base_url, download, set_hash, upload, watch_hash};

@@ -1,0 +1,234 @@
+//! Feature tests of the viewer through egui_kittest: widgets are found by role and label, and the
+//! assertions are on the app's state. Everything but the snapshot runs without a GPU.
+
+use apf_core::presets::PRESETS;
+use apf_core::sim::Outcome;
+use apf_viewer::App;
+use apf_viewer::panels::alpha_slider;
+use egui::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+
+const SIZE: egui::Vec2 = egui::vec2(1280.0, 800.0);
+
+fn harness(app: App) -> Harness<'static, App> {
+    let mut harness = Harness::builder()
+        .with_size(SIZE)
+        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), app);
+    harness.run_steps(3);
+    harness
+}
+
+fn report(harness: &Harness<'_, App>) -> apf_core::analysis::AnalysisReport {
+    harness
+        .state()
+        .cache
+        .scene
+        .as_ref()
+        .expect("computed")
+        .report
+        .clone()
+}
+
+fn load_preset(harness: &mut Harness<'_, App>, name: &str) {
+    let label = name.trim_start_matches("paper-");
+    harness.get_by_role_and_label(Role::Button, label).click();
+    harness.run_steps(3);
+    assert_eq!(
+        harness.state().state.scene,
+        apf_core::presets::preset(name)
+            .expect("preset")
+            .scene()
+            .expect("valid"),
+        "{name}"
+    );
+}
+
+#[test]
+fn smoke_the_app_starts_and_draws_without_a_gpu() {
+    let harness = harness(App::from_stored(None));
+    let app = harness.state();
+    assert!(app.cache.grid.is_some() && app.cache.streams.is_some());
+    assert!(app.transform.is_some());
+    let json: serde_json::Value =
+        serde_json::from_str(&harness.state().clone_state_json()).expect("json");
+    for key in ["scene", "analysis", "simulation", "frame"] {
+        assert!(json.get(key).is_some(), "{key}");
+    }
+    assert_eq!(json["simulation"]["outcome"], "reached");
+}
+
+#[test]
+fn the_alpha_slider_makes_and_removes_the_spurious_minimum() {
+    let mut harness = harness(App::from_stored(None));
+    let alpha_tilde = report(&harness).attractors[0]
+        .alpha_tilde
+        .expect("α̃ exists in test 1");
+    assert_eq!(
+        report(&harness).spurious_minima,
+        0,
+        "test 1 is below the bound"
+    );
+
+    harness
+        .get_by_role_and_label(Role::Slider, alpha_slider::LABEL)
+        .set_value_accesskit(1.5 * alpha_tilde);
+    harness.run_steps(3);
+    let above = report(&harness);
+    assert!((above.attractors[0].alpha / alpha_tilde - 1.5).abs() < 1e-9);
+    assert_eq!(above.spurious_minima, 1, "above α̃ a local minimum appears");
+    assert!(
+        above
+            .critical_points
+            .iter()
+            .any(|p| p.kind == apf_core::analysis::CriticalKind::Saddle)
+    );
+
+    harness
+        .get_by_role_and_label(Role::Slider, alpha_slider::LABEL)
+        .set_value_accesskit(0.5 * alpha_tilde);
+    harness.run_steps(3);
+    assert_eq!(report(&harness).spurious_minima, 0, "below α̃ it disappears");
+
+    // Every slider move is one undo step.
+    harness.state_mut().apply(apf_viewer::app::Command::Undo);
+    assert_eq!(
+        harness
+            .state()
+            .cache
+            .scene
+            .as_ref()
+            .map(|s| s.report.spurious_minima),
+        Some(1)
+    );
+}
+
+#[test]
+fn every_preset_loads_with_one_click_and_has_its_outcome() {
+    let mut harness = harness(App::from_stored(None));
+    for preset in PRESETS {
+        load_preset(&mut harness, preset.name);
+        let outcome = harness
+            .state()
+            .cache
+            .scene
+            .as_ref()
+            .expect("computed")
+            .unicycle
+            .outcome;
+        let expected = if preset.name == "paper-fig2b-local-minimum" {
+            Outcome::Stuck
+        } else {
+            Outcome::Reached
+        };
+        assert_eq!(outcome, expected, "{}", preset.name);
+    }
+}
+
+#[test]
+fn dragging_the_attractor_changes_the_analysis() {
+    let mut harness = harness(App::from_stored(None));
+    let before = report(&harness);
+    let from = before.attractors[0].position;
+    let to = from + apf_core::DVec2::new(0.0, -0.35);
+    let screen = |h: &Harness<'_, App>, p: apf_core::DVec2| {
+        let [x, y] = h.state().world_to_screen(p.x, p.y).expect("drawn");
+        egui::pos2(x as f32, y as f32)
+    };
+    let start = screen(&harness, from);
+    let end = screen(&harness, to);
+    harness.hover_at(start);
+    harness.step();
+    harness.drag_at(start);
+    harness.step();
+    for k in 1..=6 {
+        harness.hover_at(start + (end - start) * (k as f32 / 6.0));
+        harness.step();
+    }
+    harness.drop_at(end);
+    harness.run_steps(3);
+    let after = report(&harness);
+    let moved = after.attractors[0].position;
+    assert!(
+        moved.distance(to) < 0.02,
+        "the attractor followed the mouse: {moved:?}"
+    );
+    assert!((after.attractors[0].x_prime - before.attractors[0].x_prime).abs() > 1e-3);
+    assert_ne!(
+        after.attractors[0].alpha_tilde,
+        before.attractors[0].alpha_tilde
+    );
+    // The whole drag is one undo step.
+    harness.state_mut().apply(apf_viewer::app::Command::Undo);
+    assert_eq!(harness.state().state.scene.attractors[0].position, from);
+}
+
+#[test]
+fn corrupt_stored_state_gives_the_default_scene_and_a_notice() {
+    let harness = harness(App::from_stored(Some("{\"scene\": {\"goal\": 42")));
+    assert_eq!(
+        harness.state().state.scene,
+        apf_core::Scene::paper_default()
+    );
+    let notice = harness.state().notice.clone().expect("a notice");
+    assert!(notice.contains("default scene"), "{notice}");
+    // The notice is on screen.
+    let _ = harness.get_by_label_contains("could not be read");
+}
+
+#[test]
+fn bad_json_keeps_the_scene_and_says_why() {
+    let mut harness = harness(App::from_stored(None));
+    let before = harness.state().state.scene.clone();
+    let error = harness
+        .state_mut()
+        .load_text("{\"goal\": {\"position\": [1, 2], \"sigma\": -1}}")
+        .expect_err("invalid");
+    assert_eq!(
+        error,
+        "goal.sigma: must be a finite number greater than zero, got -1"
+    );
+    harness.run_steps(2);
+    assert_eq!(harness.state().state.scene, before);
+    let _ = harness.get_by_label_contains("goal.sigma");
+}
+
+/// One small image of the default scene, rendered with wgpu (lavapipe in CI). Skipped with a
+/// message when no wgpu adapter exists, unless `APF_REQUIRE_GPU` is set.
+#[test]
+fn snapshot_of_the_default_scene() {
+    let built = std::panic::catch_unwind(|| {
+        let mut harness = Harness::builder()
+            .with_size(egui::vec2(1100.0, 700.0))
+            .wgpu()
+            .build_ui_state(|ui, app: &mut App| app.ui_root(ui), App::from_stored(None));
+        harness.run_steps(4);
+        harness.render().map(|_| harness)
+    });
+    let mut harness = match built {
+        Ok(Ok(harness)) => harness,
+        Ok(Err(e)) if std::env::var_os("APF_REQUIRE_GPU").is_none() => {
+            eprintln!("skipping the snapshot: no wgpu renderer ({e})");
+            return;
+        }
+        Err(_) if std::env::var_os("APF_REQUIRE_GPU").is_none() => {
+            eprintln!("skipping the snapshot: no wgpu adapter");
+            return;
+        }
+        _ => panic!("APF_REQUIRE_GPU is set but wgpu rendering failed"),
+    };
+    // Finish the numeric onset so the α slider shows its second mark.
+    for _ in 0..120 {
+        if harness.state().cache.onset_done() {
+            break;
+        }
+        harness.step();
+    }
+    harness.run_steps(2);
+    // The status bar shows measured timings, which differ from run to run.
+    harness.mask(egui::Rect::from_min_max(
+        egui::pos2(0.0, 655.0),
+        egui::pos2(1100.0, 700.0),
+    ));
+    harness.snapshot("default_scene");
+}

@@ -1,0 +1,93 @@
+//! `cargo xtask web`: the release wasm build of `apf_viewer`, bindgen through the
+//! `wasm-bindgen-cli-support` library (no CLI to install), and a self-contained `dist/`.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The viewer crate, and the basename of its wasm and JS glue.
+const CRATE: &str = "apf_viewer";
+
+/// The static files copied from `web/` into `dist/`.
+const STATIC_FILES: &[&str] = &["manifest.json", "icon.svg", "sw.js"];
+
+/// The workspace root (two levels above this crate's manifest).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .ancestors()
+        .nth(2)
+        .map_or_else(|| PathBuf::from("."), Path::to_path_buf)
+}
+
+/// Where `dist/` goes.
+pub fn dist_dir() -> PathBuf {
+    workspace_root().join("dist")
+}
+
+fn target_dir(root: &Path) -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from)
+}
+
+/// Builds the wasm, runs bindgen and writes `dist/`. Returns the `dist/` path.
+pub fn build() -> Result<PathBuf, String> {
+    let root = workspace_root();
+    let args = [
+        "build",
+        "--release",
+        "--target",
+        "wasm32-unknown-unknown",
+        "-p",
+        CRATE,
+        "--lib",
+    ];
+    println!("==> cargo {}", args.join(" "));
+    let status = Command::new(env!("CARGO"))
+        .args(args)
+        .current_dir(&root)
+        .status()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    if !status.success() {
+        return Err(format!("the wasm build failed ({status})"));
+    }
+    let wasm = target_dir(&root)
+        .join("wasm32-unknown-unknown/release")
+        .join(format!("{CRATE}.wasm"));
+    let dist = dist_dir();
+    if dist.exists() {
+        std::fs::remove_dir_all(&dist)
+            .map_err(|e| format!("cannot clear {}: {e}", dist.display()))?;
+    }
+    std::fs::create_dir_all(&dist).map_err(|e| format!("cannot create {}: {e}", dist.display()))?;
+    println!("==> wasm-bindgen {} -> {}", wasm.display(), dist.display());
+    let started = std::time::Instant::now();
+    wasm_bindgen_cli_support::Bindgen::new()
+        .input_path(&wasm)
+        .out_name(CRATE)
+        .web(true)
+        .map_err(|e| format!("bindgen: {e}"))?
+        .typescript(false)
+        .omit_default_module_path(false)
+        .generate(&dist)
+        .map_err(|e| format!("bindgen: {e}"))?;
+    println!("    bindgen took {:.1} s", started.elapsed().as_secs_f64());
+    copy(&root.join("index.html"), &dist.join("index.html"))?;
+    for file in STATIC_FILES {
+        copy(&root.join("web").join(file), &dist.join(file))?;
+    }
+    let size = std::fs::metadata(dist.join(format!("{CRATE}_bg.wasm"))).map_or(0, |m| m.len());
+    println!("==> dist/ ready ({:.1} MB of wasm)", size as f64 / 1e6);
+    Ok(dist)
+}
+
+fn copy(from: &Path, to: &Path) -> Result<(), String> {
+    std::fs::copy(from, to)
+        .map(|_| ())
+        .map_err(|e| format!("cannot copy {} to {}: {e}", from.display(), to.display()))
+}
+
+/// `cargo xtask web`.
+pub fn run(args: &[String]) -> Result<(), String> {
+    if let Some(other) = args.first() {
+        return Err(format!("`xtask web` takes no argument, got `{other}`"));
+    }
+    build().map(|_| ())
+}
