@@ -11,6 +11,7 @@ Each side reports the median of its repetitions; the ratio is printed last.
 """
 import argparse
 import json
+import os
 import statistics
 import subprocess
 import sys
@@ -21,7 +22,7 @@ import contourpy
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-APF = ROOT / "target" / "release" / "apf"
+APF = Path(os.environ.get("APF_BIN", ROOT / "target" / "release" / "apf"))
 
 
 def main() -> int:

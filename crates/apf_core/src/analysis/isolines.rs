@@ -118,18 +118,15 @@ pub fn isolines(grid: &Grid, levels: &[f64]) -> Vec<Isoline> {
     for j in 0..ny - 1 {
         let row = j * nx;
         let above = row + nx;
+        let (lower, upper) = (&bands[row..row + nx], &bands[above..above + nx]);
         for i in 0..nx - 1 {
-            let b = [
-                bands[row + i],
-                bands[row + i + 1],
-                bands[above + i + 1],
-                bands[above + i],
-            ];
-            let first = b[0].min(b[1]).min(b[2].min(b[3])) as usize;
-            let last = b[0].max(b[1]).max(b[2].max(b[3])) as usize;
-            if first >= last {
+            let b = [lower[i], lower[i + 1], upper[i + 1], upper[i]];
+            // Most cells lie inside one band: a branch-free test skips them.
+            if (b[0] ^ b[1]) | (b[0] ^ b[2]) | (b[0] ^ b[3]) == 0 {
                 continue;
             }
+            let first = b[0].min(b[1]).min(b[2].min(b[3])) as usize;
+            let last = b[0].max(b[1]).max(b[2].max(b[3])) as usize;
             let c = [v[row + i], v[row + i + 1], v[above + i + 1], v[above + i]];
             // Edges: bottom, right, top, left.
             let edges = [
