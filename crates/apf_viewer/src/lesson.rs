@@ -1,6 +1,6 @@
 //! The guided lesson: the paper's Table 1 step by step on the live scene, then its three tests as
-//! short experiments. Pure data and checks (no egui); the lesson panel draws it and the canvas
-//! highlights what [`LessonStep::highlight`] names.
+//! short experiments. Pure data and checks (no egui); `panels::lesson` draws it and names, in
+//! words, what [`LessonStep::highlight`] points at.
 
 use apf_core::Scene;
 use apf_core::analysis::AnalysisReport;
@@ -163,8 +163,7 @@ pub const LESSON: &[LessonStep] = &[
     },
 ];
 
-/// What the task checks see: the live scene, its analysis, its unicycle run, and the name of the
-/// last preset loaded.
+/// What the task checks see: the live scene, its analysis and its unicycle run.
 pub struct LessonContext<'a> {
     /// The scene.
     pub scene: &'a Scene,
@@ -172,8 +171,23 @@ pub struct LessonContext<'a> {
     pub report: &'a AnalysisReport,
     /// Its unicycle run.
     pub run: &'a Simulation,
-    /// The last preset loaded, if the scene came from one.
-    pub preset: Option<&'a str>,
+}
+
+impl Highlight {
+    /// Where to look, in words.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Self::Goal => "the goal x_d (the star) and the bowl of isolines around it",
+            Self::Obstacles => "the obstacle's disc and the hill of isolines around it",
+            Self::ObstacleActiveRegion => "the dashed circle R_o* around the obstacle",
+            Self::Attractors => "the attractor's diamond",
+            Self::Axis => "the dotted x' axis from the goal through the attractor, with x̃ marked",
+            Self::AlphaBand => "the α_a slider: the α̃ mark and the tinted band above it",
+            Self::AttractorActiveRegion => "the dashed circle R_a* around the attractor",
+            Self::CriticalPoints => "the critical-point markers (minimum, saddle, maximum)",
+            Self::Path => "the robot's path and the outcome badge",
+        }
+    }
 }
 
 fn passing_side(context: &LessonContext<'_>) -> Option<Side> {
@@ -202,7 +216,9 @@ impl Task {
             Self::LowerAlphaBelowBound => {
                 ratio.is_some_and(|r| r < 1.0) && context.report.spurious_minima == 0
             }
-            Self::LoadPreset(name) => context.preset == Some(name),
+            Self::LoadPreset(name) => apf_core::presets::preset(name)
+                .and_then(|p| p.scene().ok())
+                .is_some_and(|scene| &scene == context.scene),
             Self::PassOnAttractorSide => {
                 let scene = context.scene;
                 let (Some(obstacle), Some(attractor)) =
@@ -240,7 +256,7 @@ mod tests {
     use apf_core::sim::Model;
     use apf_core::{Field, presets};
 
-    fn context_check(scene: &Scene, preset: Option<&str>, task: Task) -> bool {
+    fn context_check(scene: &Scene, task: Task) -> bool {
         let field = Field::new(scene).expect("valid");
         let report = analysis::analyze(
             scene,
@@ -255,7 +271,6 @@ mod tests {
             scene,
             report: &report,
             run: &run,
-            preset,
         })
     }
 
@@ -269,33 +284,26 @@ mod tests {
     #[test]
     fn the_tasks_check_what_they_say() {
         let test1 = preset("paper-test1");
-        assert!(context_check(
-            &test1,
-            Some("paper-test1"),
-            Task::LoadPreset("paper-test1")
-        ));
+        assert!(context_check(&test1, Task::LoadPreset("paper-test1")));
         assert!(!context_check(
-            &test1,
-            None,
+            &preset("paper-test2"),
             Task::LoadPreset("paper-test1")
         ));
-        assert!(context_check(&test1, None, Task::PassOnAttractorSide));
-        assert!(context_check(&test1, None, Task::LowerAlphaBelowBound));
-        assert!(!context_check(&test1, None, Task::RaiseAlphaAboveBound));
+        assert!(context_check(&test1, Task::PassOnAttractorSide));
+        assert!(context_check(&test1, Task::LowerAlphaBelowBound));
+        assert!(!context_check(&test1, Task::RaiseAlphaAboveBound));
         let above = preset("paper-fig2b-local-minimum");
-        assert!(context_check(&above, None, Task::RaiseAlphaAboveBound));
+        assert!(context_check(&above, Task::RaiseAlphaAboveBound));
         assert!(context_check(
             &preset("paper-test2"),
-            None,
             Task::RemoveAttractors
         ));
-        assert!(!context_check(&test1, None, Task::RemoveAttractors));
+        assert!(!context_check(&test1, Task::RemoveAttractors));
         assert!(context_check(
             &preset("paper-test3-alpha040"),
-            None,
             Task::SetAlphaRatio(0.4)
         ));
-        assert!(!context_check(&test1, None, Task::SetAlphaRatio(0.4)));
+        assert!(!context_check(&test1, Task::SetAlphaRatio(0.4)));
     }
 
     #[test]

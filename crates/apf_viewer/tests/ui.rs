@@ -232,3 +232,34 @@ fn snapshot_of_the_default_scene() {
     ));
     harness.snapshot("default_scene");
 }
+
+#[test]
+fn the_lesson_steps_through_and_ticks_its_tasks() {
+    let mut harness = harness(App::from_stored(None));
+    harness.get_by_label("Lesson: Table 1 step by step").click();
+    harness.run_steps(3);
+    // Step 1 asks to load paper-test1; the default scene is that scene but for the heading.
+    harness.get_by_label("Step 1 of 12");
+    harness
+        .get_by_role_and_label(Role::Button, "Load paper-test1")
+        .click();
+    harness.run_steps(3);
+    assert!(
+        harness.query_by_label_contains("✔ Done").is_some(),
+        "the task ticks itself"
+    );
+    for _ in 0..4 {
+        harness
+            .get_by_role_and_label(Role::Button, "Next ▶")
+            .click();
+        harness.run_steps(2);
+    }
+    // Step 5: raise α above α̃; not done at 0.8 α̃.
+    harness.get_by_label("Step 5 of 12");
+    assert!(harness.query_by_label_contains("☐ Try it").is_some());
+    harness
+        .get_by_role_and_label(Role::Button, "◀ Back")
+        .click();
+    harness.run_steps(2);
+    harness.get_by_label("Step 4 of 12");
+}

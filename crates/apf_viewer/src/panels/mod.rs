@@ -3,6 +3,7 @@
 //! [`Command`]s it wants; none edits the scene directly.
 
 pub mod alpha_slider;
+mod lesson;
 mod parameters;
 mod scene_io;
 mod simulation;
@@ -223,6 +224,9 @@ pub fn side_panel(ui: &mut egui::Ui, app: &mut App) -> Vec<Command> {
         .show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
                 alpha_section(ui, app, &mut commands);
+                egui::CollapsingHeader::new("Lesson: Table 1 step by step")
+                    .default_open(false)
+                    .show(ui, |ui| lesson::ui(ui, app, &mut commands));
                 egui::CollapsingHeader::new("Presets")
                     .default_open(true)
                     .show(ui, |ui| scene_io::presets(ui, &mut commands));

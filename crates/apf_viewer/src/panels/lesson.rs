@@ -1,0 +1,71 @@
+//! The guided lesson panel: one step of [`crate::lesson::LESSON`] at a time, with its equation,
+//! its explanation, where to look, and a task that ticks itself once the live scene satisfies it.
+
+use crate::app::{App, Command};
+use crate::lesson::{LESSON, LessonContext, Task};
+
+use super::notation;
+
+/// The lesson's section of the side panel. The current step lives in egui's memory.
+pub(super) fn ui(ui: &mut egui::Ui, app: &App, commands: &mut Vec<Command>) {
+    let id = ui.make_persistent_id("lesson_step");
+    let mut step = ui
+        .data_mut(|d| *d.get_persisted_mut_or_default::<usize>(id))
+        .min(LESSON.len() - 1);
+    ui.horizontal(|ui| {
+        if ui
+            .add_enabled(step > 0, egui::Button::new("◀ Back"))
+            .clicked()
+        {
+            step -= 1;
+        }
+        ui.label(format!("Step {} of {}", step + 1, LESSON.len()));
+        if ui
+            .add_enabled(step + 1 < LESSON.len(), egui::Button::new("Next ▶"))
+            .clicked()
+        {
+            step += 1;
+        }
+    });
+    let lesson = &LESSON[step];
+    ui.strong(notation(lesson.title));
+    ui.label(egui::RichText::new(notation(lesson.equation)).monospace());
+    ui.label(notation(lesson.explanation));
+    ui.label(
+        egui::RichText::new(format!(
+            "Look at {}.",
+            notation(lesson.highlight.describe())
+        ))
+        .italics(),
+    );
+    if let Some(task) = lesson.task {
+        let done = app.cache.scene.as_ref().is_some_and(|outputs| {
+            task.is_done(&LessonContext {
+                scene: &outputs.scene,
+                report: &outputs.report,
+                run: &outputs.unicycle,
+            })
+        });
+        let (mark, color) = if done {
+            ("✔ Done: ", egui::Color32::from_rgb(90, 200, 120))
+        } else {
+            ("☐ Try it: ", ui.visuals().warn_fg_color)
+        };
+        ui.label(
+            egui::RichText::new(format!("{mark}{}", notation(lesson.instruction))).color(color),
+        );
+        let preset = match task {
+            Task::LoadPreset(name) => Some(name),
+            Task::RemoveAttractors => Some("paper-test2"),
+            Task::SetAlphaRatio(_) | Task::PassOnAttractorSide => Some("paper-test1"),
+            Task::RaiseAlphaAboveBound | Task::LowerAlphaBelowBound => None,
+        };
+        if let Some(name) = preset
+            && ui.button(format!("Load {name}")).clicked()
+            && let Some(scene) = apf_core::presets::preset(name).and_then(|p| p.scene().ok())
+        {
+            commands.push(Command::Load(Box::new(scene)));
+        }
+    }
+    ui.data_mut(|d| d.insert_persisted(id, step));
+}
