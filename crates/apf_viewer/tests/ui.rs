@@ -263,3 +263,19 @@ fn the_lesson_steps_through_and_ticks_its_tasks() {
     harness.run_steps(2);
     harness.get_by_label("Step 4 of 12");
 }
+
+#[test]
+fn the_plots_open_with_the_cross_section_bifurcation_and_time_plots() {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1280.0, 1600.0))
+        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), App::from_stored(None));
+    harness.run_steps(3);
+    assert!(harness.query_by_label_contains("click to set α").is_none());
+    harness
+        .get_by_label("Plots: cross-section, bifurcation, time")
+        .click();
+    harness.run_steps(4);
+    harness.get_by_label_contains("Attractor 0: along x' (goal at 0, attractor at x'_a = 1.916 m)");
+    harness.get_by_label_contains("click to set α");
+    harness.get_by_label_contains("The unicycle run against time");
+}

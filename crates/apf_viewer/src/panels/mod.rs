@@ -5,6 +5,7 @@
 pub mod alpha_slider;
 mod lesson;
 mod parameters;
+mod plots;
 mod scene_io;
 mod simulation;
 mod table1;
@@ -215,6 +216,27 @@ pub fn status_bar(ui: &mut egui::Ui, app: &mut App) -> Vec<Command> {
     Vec::new()
 }
 
+/// A copy of `scene` with attractor `index` at intensity `alpha`, kept in the form the scene
+/// gives it (`alpha_ratio` when α̃ exists, otherwise an absolute `alpha`).
+pub(crate) fn scene_with_alpha(
+    scene: &apf_core::Scene,
+    index: usize,
+    alpha: f64,
+    alpha_tilde: Option<f64>,
+) -> apf_core::Scene {
+    let mut scene = scene.clone();
+    if let Some(a) = scene.attractors.get_mut(index) {
+        match (a.alpha_ratio, alpha_tilde) {
+            (Some(_), Some(bound)) if bound > 0.0 => a.alpha_ratio = Some(alpha / bound),
+            _ => {
+                a.alpha = Some(alpha);
+                a.alpha_ratio = None;
+            }
+        }
+    }
+    scene
+}
+
 /// The side panel with every section.
 pub fn side_panel(ui: &mut egui::Ui, app: &mut App) -> Vec<Command> {
     let mut commands = Vec::new();
@@ -227,6 +249,9 @@ pub fn side_panel(ui: &mut egui::Ui, app: &mut App) -> Vec<Command> {
                 egui::CollapsingHeader::new("Lesson: Table 1 step by step")
                     .default_open(false)
                     .show(ui, |ui| lesson::ui(ui, app, &mut commands));
+                egui::CollapsingHeader::new("Plots: cross-section, bifurcation, time")
+                    .default_open(false)
+                    .show(ui, |ui| plots::ui(ui, app, &mut commands));
                 egui::CollapsingHeader::new("Presets")
                     .default_open(true)
                     .show(ui, |ui| scene_io::presets(ui, &mut commands));
@@ -289,18 +314,13 @@ fn alpha_section(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
     });
     let sigma = app.state.scene.goal.sigma;
     if let Some(alpha) = alpha_slider::ui(ui, report, sigma) {
-        let mut scene = app.state.scene.clone();
-        if let Some(a) = scene.attractors.get_mut(index) {
-            match (a.alpha_ratio, report.alpha_tilde) {
-                (Some(_), Some(bound)) if bound > 0.0 => a.alpha_ratio = Some(alpha / bound),
-                _ => {
-                    a.alpha = Some(alpha);
-                    a.alpha_ratio = None;
-                }
-            }
-        }
         commands.push(Command::Edit {
-            scene: Box::new(scene),
+            scene: Box::new(scene_with_alpha(
+                &app.state.scene,
+                index,
+                alpha,
+                report.alpha_tilde,
+            )),
             group: Some(egui::Id::NULL.with("alpha_slider")),
         });
     }
