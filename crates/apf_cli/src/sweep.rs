@@ -6,7 +6,7 @@ use std::path::Path;
 
 use apf_core::Scene;
 use apf_core::sim::Model;
-use apf_core::sweep::{self, SweepRow};
+use apf_core::sweep::{self, SweepRow, rows_to_csv};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
@@ -55,38 +55,6 @@ pub fn run(
     Ok(rows)
 }
 
-fn csv_number(value: Option<f64>) -> String {
-    value.map_or_else(String::new, |v| format!("{v}"))
-}
-
-/// The rows as CSV, one per run.
-pub fn to_csv(param: &str, rows: &[SweepRow]) -> String {
-    let mut out = format!(
-        "index,{param},outcome,side,time,path_length,min_clearance,max_curvature,final_x,final_y\n"
-    );
-    for row in rows {
-        let side = match row.side {
-            Some(apf_core::sim::Side::Left) => "left",
-            Some(apf_core::sim::Side::Right) => "right",
-            None => "",
-        };
-        out.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{}\n",
-            row.index,
-            row.value,
-            row.outcome.name(),
-            side,
-            row.time,
-            row.path_length,
-            csv_number(row.min_clearance),
-            row.max_curvature,
-            row.final_position.x,
-            row.final_position.y
-        ));
-    }
-    out
-}
-
 /// Writes the rows to `out` (`.csv` or `.json`) or prints them as JSON.
 pub fn write(param: &str, rows: &[SweepRow], out: Option<&Path>) -> Result<(), CliError> {
     let json =
@@ -98,7 +66,7 @@ pub fn write(param: &str, rows: &[SweepRow], out: Option<&Path>) -> Result<(), C
         }
         Some(path) => {
             let text = match path.extension().and_then(|e| e.to_str()) {
-                Some("csv") => to_csv(param, rows),
+                Some("csv") => rows_to_csv(param, rows),
                 Some("json") => json().map_err(CliError::internal)?,
                 _ => {
                     return Err(CliError::Usage(format!(

@@ -237,6 +237,39 @@ pub fn run_member(
     Ok((row, run))
 }
 
+fn csv_number(value: Option<f64>) -> String {
+    value.map_or_else(String::new, |v| format!("{v}"))
+}
+
+/// The rows as CSV, one per run, with the parameter's path as the second column's name.
+/// Missing values (no obstacle: no side, no clearance) are empty cells.
+pub fn rows_to_csv(param: &str, rows: &[SweepRow]) -> String {
+    let mut out = format!(
+        "index,{param},outcome,side,time,path_length,min_clearance,max_curvature,final_x,final_y\n"
+    );
+    for row in rows {
+        let side = match row.side {
+            Some(Side::Left) => "left",
+            Some(Side::Right) => "right",
+            None => "",
+        };
+        out.push_str(&format!(
+            "{},{},{},{},{},{},{},{},{},{}\n",
+            row.index,
+            row.value,
+            row.outcome.name(),
+            side,
+            row.time,
+            row.path_length,
+            csv_number(row.min_clearance),
+            row.max_curvature,
+            row.final_position.x,
+            row.final_position.y
+        ));
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -9,9 +9,12 @@ use web_time::Instant;
 
 use crate::canvas::{self, ViewTransform};
 use crate::compute::{Cache, Detail, HeatScale};
+use crate::export::{self, ExportFile, FigureFormat};
+use crate::lesson::LessonState;
 use crate::panels;
 use crate::platform::{self, Delivery, Inbox};
 use crate::share;
+use crate::sweep::{SweepJob, SweepSettings};
 
 /// The eframe storage key of [`State`], stored as JSON.
 pub const STORAGE_KEY: &str = "apf_lab_state";
@@ -117,6 +120,14 @@ pub struct State {
     pub design_distance: f64,
     /// The design rule's percentage p.
     pub design_percent: f64,
+    /// The size of exported figures, in pixels.
+    pub export_size: [u32; 2],
+    /// The sweep panel's settings.
+    pub sweep: SweepSettings,
+    /// Where the guided lesson is.
+    pub lesson: LessonState,
+    /// The free cross-section line drawn on the canvas, from and to, in metres.
+    pub section: Option<[DVec2; 2]>,
 }
 
 impl Default for State {
@@ -133,6 +144,10 @@ impl Default for State {
             slider_attractor: 0,
             design_distance: 0.25,
             design_percent: 30.0,
+            export_size: [1600, 1200],
+            sweep: SweepSettings::default(),
+            lesson: LessonState::default(),
+            section: None,
         }
     }
 }
@@ -192,6 +207,20 @@ pub enum Command {
     ResetPlayback,
     /// Jump to simulated time t.
     Seek(f64),
+    /// Export the figure of the scene (the `apf render` figure of the visible layers).
+    ExportFigure(FigureFormat),
+    /// Export the path of the shown run as CSV.
+    ExportPathCsv,
+    /// Export the rows of the sweep as CSV.
+    ExportSweepCsv,
+    /// Start a sweep of the current scene with these settings (they become the panel's).
+    StartSweep(SweepSettings),
+    /// Drop the sweep and its overlay.
+    ClearSweep,
+    /// Open or close the lesson, at a step.
+    Lesson(LessonState),
+    /// Set or clear the free cross-section line.
+    SetSection(Option<[DVec2; 2]>),
 }
 
 /// Undo and redo stacks of whole scenes.
@@ -305,6 +334,10 @@ pub struct App {
     pub share_link: Option<String>,
     /// The cursor's world position over the canvas.
     pub hover_world: Option<DVec2>,
+    /// The sweep under way or finished.
+    pub sweep: Option<SweepJob>,
+    /// The name and size in bytes of the last file exported.
+    pub last_export: Option<(String, usize)>,
     edit_group: Option<egui::Id>,
     fonts_installed: bool,
     inbox: Inbox,
@@ -372,6 +405,8 @@ impl App {
             paste: None,
             share_link: None,
             hover_world: None,
+            sweep: None,
+            last_export: None,
             edit_group: None,
             fonts_installed: false,
             inbox: Inbox::default(),
@@ -545,15 +580,50 @@ impl App {
             }
             Command::Fit => self.state.view.scale = 0.0,
             Command::SetView(view) => self.state.view = view,
-            Command::Export => {
-                if let Err(e) =
-                    platform::download("apf-scene.json", &self.state.scene.to_json_pretty())
-                {
-                    self.error = Some(e);
-                } else if cfg!(not(target_arch = "wasm32")) {
-                    self.notice = Some("Exported the scene to apf-scene.json.".to_owned());
-                }
+            Command::Export => self.deliver(Ok(ExportFile {
+                name: "apf-scene.json",
+                mime: "application/json",
+                bytes: self.state.scene.to_json_pretty().into_bytes(),
+            })),
+            Command::ExportFigure(format) => {
+                let file = export::figure(
+                    &self.state.scene,
+                    &self.state.layers,
+                    self.state.export_size,
+                    format,
+                );
+                self.deliver(file);
             }
+            Command::ExportPathCsv => {
+                let file = self
+                    .cache
+                    .scene
+                    .as_ref()
+                    .map(|s| export::path_csv(s.simulation(self.state.model)))
+                    .ok_or_else(|| "export: the scene is invalid; there is no path".to_owned());
+                self.deliver(file);
+            }
+            Command::ExportSweepCsv => {
+                let file = self
+                    .sweep
+                    .as_ref()
+                    .map(|job| export::sweep_csv(&job.param, &job.rows()))
+                    .ok_or_else(|| "export: run a sweep first".to_owned());
+                self.deliver(file);
+            }
+            Command::StartSweep(settings) => {
+                match SweepJob::new(&self.state.scene, &settings, self.state.model) {
+                    Ok(job) => {
+                        self.sweep = Some(job);
+                        self.error = None;
+                    }
+                    Err(message) => self.error = Some(format!("sweep: {message}")),
+                }
+                self.state.sweep = settings;
+            }
+            Command::ClearSweep => self.sweep = None,
+            Command::Lesson(lesson) => self.state.lesson = lesson.clamped(),
+            Command::SetSection(section) => self.state.section = section,
             Command::Import => {
                 let uploaded = self
                     .ctx
@@ -596,6 +666,34 @@ impl App {
         }
     }
 
+    /// Offers a file for download (a file in the working directory natively), or shows why not.
+    fn deliver(&mut self, file: Result<ExportFile, String>) {
+        let delivered = file.and_then(|f| platform::download(f.name, f.mime, &f.bytes).map(|()| f));
+        match delivered {
+            Ok(file) => {
+                if cfg!(not(target_arch = "wasm32")) {
+                    self.notice = Some(format!("Exported {}.", file.name));
+                }
+                self.last_export = Some((file.name.to_owned(), file.bytes.len()));
+            }
+            Err(message) => self.error = Some(message),
+        }
+    }
+
+    /// Runs sweep members for up to `budget_ms` of this frame. Returns whether runs remain.
+    fn step_sweep(&mut self, budget_ms: f64) -> bool {
+        let Some(job) = self.sweep.as_mut().filter(|job| !job.is_done()) else {
+            return false;
+        };
+        let start = Instant::now();
+        if let Err(message) = job.step(|| start.elapsed().as_secs_f64() * 1e3 < budget_ms) {
+            self.error = Some(format!("sweep: {message}"));
+            self.sweep = None;
+            return false;
+        }
+        !job.is_done()
+    }
+
     /// The end time of the shown simulation.
     pub fn simulation_end(&self) -> f64 {
         self.cache
@@ -623,7 +721,22 @@ impl App {
                 "playing": self.playing,
                 "error": self.error,
                 "notice": self.notice,
+                "last_export": self.last_export.as_ref().map(|(name, bytes)| {
+                    serde_json::json!({ "name": name, "bytes": bytes })
+                }),
             },
+            "lesson": {
+                "open": self.state.lesson.open,
+                "step": self.state.lesson.step,
+                "title": crate::lesson::LESSON[self.state.lesson.clamped().step].title,
+                "highlight": format!("{:?}", crate::lesson::LESSON[self.state.lesson.clamped().step].highlight),
+            },
+            "sweep": self.sweep.as_ref().map(|job| serde_json::json!({
+                "param": job.param,
+                "total": job.total(),
+                "done": job.members.len(),
+                "rows": job.rows(),
+            })),
         });
         value.to_string()
     }
@@ -782,6 +895,10 @@ impl App {
             self.edit_group = None;
         }
         self.interacting = pointer_down && (self.canvas.dragging() || ctx.dragged_id().is_some());
+        // A sweep runs a few members a frame, so the UI stays live in the browser too.
+        if self.step_sweep(8.0) {
+            ctx.request_repaint();
+        }
         // Refine after a drag, then spend idle frames on the numeric onset, one search a frame.
         if self.interacting || self.frame.draft {
             ctx.request_repaint();

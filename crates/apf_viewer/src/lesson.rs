@@ -5,6 +5,32 @@
 use apf_core::Scene;
 use apf_core::analysis::AnalysisReport;
 use apf_core::sim::{self, Outcome, Side, Simulation};
+use serde::{Deserialize, Serialize};
+
+/// Where the learner is: whether the lesson is open, and at which step of [`LESSON`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct LessonState {
+    /// Whether the lesson section is open (the canvas highlights only then).
+    pub open: bool,
+    /// The step, from 0.
+    pub step: usize,
+}
+
+impl LessonState {
+    /// The same state with `step` inside the lesson.
+    pub fn clamped(self) -> Self {
+        Self {
+            step: self.step.min(LESSON.len() - 1),
+            ..self
+        }
+    }
+
+    /// The highlight of the current step, when the lesson is open.
+    pub fn highlight(self) -> Option<Highlight> {
+        self.open.then(|| LESSON[self.clamped().step].highlight)
+    }
+}
 
 /// What the canvas or the side panel emphasises during a step.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -6,6 +6,9 @@
 //! - [`canvas`]: the world↔screen transform, the layers and the mouse interaction;
 //! - [`panels`]: the side panel (parameters, the α_a slider, Table 1, simulation, presets, I/O);
 //! - [`share`]: `#scene=` share links and scene-text loading with size limits;
+//! - [`sweep`]: parameter sweeps run a few members per frame, for the overlay and the plots;
+//! - [`export`]: figure (SVG, PNG via `apf_figure`) and CSV exports;
+//! - [`lesson`]: the guided lesson's steps, tasks and state;
 //! - `web` (wasm32 only): the `WebHandle` that `index.html` starts, with the test hook.
 //!
 //! Coordinates: the world frame is metres with y up and angles counter-clockwise from +x; the
@@ -14,10 +17,12 @@
 pub mod app;
 pub mod canvas;
 pub mod compute;
+pub mod export;
 pub mod lesson;
 pub mod panels;
 mod platform;
 pub mod share;
+pub mod sweep;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 

@@ -45,16 +45,17 @@ mod imp {
         }
     }
 
-    /// Offers `text` as a file download called `name`.
-    pub fn download(name: &str, text: &str) -> Result<(), String> {
+    /// Offers `bytes` as a file download called `name`, of MIME type `mime`. The object URL is
+    /// revoked a minute later, once the browser has surely read it.
+    pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
         let fail = |_| format!("export: the browser refused the download of {name}");
         let window = web_sys::window().ok_or("export: no window")?;
         let document = window.document().ok_or("export: no document")?;
-        let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text));
+        let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
         let options = web_sys::BlobPropertyBag::new();
-        options.set_type("application/json");
-        let blob =
-            web_sys::Blob::new_with_str_sequence_and_options(&parts, &options).map_err(fail)?;
+        options.set_type(mime);
+        let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)
+            .map_err(fail)?;
         let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(fail)?;
         let anchor: web_sys::HtmlAnchorElement = document
             .create_element("a")
@@ -64,7 +65,11 @@ mod imp {
         anchor.set_href(&url);
         anchor.set_download(name);
         anchor.click();
-        let _ = web_sys::Url::revoke_object_url(&url);
+        let revoke = Closure::once_into_js(move || {
+            let _ = web_sys::Url::revoke_object_url(&url);
+        });
+        let _ = window
+            .set_timeout_with_callback_and_timeout_and_arguments_0(revoke.unchecked_ref(), 60_000);
         Ok(())
     }
 
@@ -137,9 +142,9 @@ mod imp {
     /// No address bar natively.
     pub fn set_hash(_fragment: &str) {}
 
-    /// Natively the export is written to a file in the working directory.
-    pub fn download(name: &str, text: &str) -> Result<(), String> {
-        std::fs::write(name, text).map_err(|e| format!("export: cannot write {name}: {e}"))
+    /// Natively the export is written to a file called `name` in the working directory.
+    pub fn download(name: &str, _mime: &str, bytes: &[u8]) -> Result<(), String> {
+        std::fs::write(name, bytes).map_err(|e| format!("export: cannot write {name}: {e}"))
     }
 
     /// Natively there is no picker: the app opens its paste window instead.

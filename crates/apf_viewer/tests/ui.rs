@@ -264,18 +264,249 @@ fn the_lesson_steps_through_and_ticks_its_tasks() {
     harness.get_by_label("Step 4 of 12");
 }
 
-#[test]
-fn the_plots_open_with_the_cross_section_bifurcation_and_time_plots() {
+fn tall_harness(app: App) -> Harness<'static, App> {
     let mut harness = Harness::builder()
         .with_size(egui::vec2(1280.0, 1600.0))
-        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), App::from_stored(None));
+        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), app);
     harness.run_steps(3);
+    harness
+}
+
+/// A press and a release at `pos`, each in its own frame, with the pointer moved there first.
+fn click_at(harness: &mut Harness<'_, App>, pos: egui::Pos2) {
+    harness.hover_at(pos);
+    harness.step();
+    harness.drag_at(pos);
+    harness.step();
+    harness.drop_at(pos);
+    harness.run_steps(3);
+}
+
+#[test]
+fn the_plots_open_and_clicking_the_bifurcation_diagram_sets_alpha() {
+    let mut harness = tall_harness(App::from_stored(None));
     assert!(harness.query_by_label_contains("click to set α").is_none());
     harness
         .get_by_label("Plots: cross-section, bifurcation, time")
         .click();
     harness.run_steps(4);
     harness.get_by_label_contains("Attractor 0: along x' (goal at 0, attractor at x'_a = 1.916 m)");
-    harness.get_by_label_contains("click to set α");
     harness.get_by_label_contains("The unicycle run against time");
+    let title = harness.get_by_label_contains("click to set α").rect();
+    // The plot is the 170-point-high widget right below its title; click at its left and its
+    // right third: α/α̃ must follow, low then high.
+    let y = title.bottom() + 90.0;
+    let before = report(&harness).attractors[0].alpha_ratio.expect("ratio");
+    click_at(&mut harness, egui::pos2(title.left() + 0.2 * 340.0, y));
+    let low = report(&harness).attractors[0].alpha_ratio.expect("ratio");
+    click_at(&mut harness, egui::pos2(title.left() + 0.85 * 340.0, y));
+    let high = report(&harness).attractors[0].alpha_ratio.expect("ratio");
+    assert!(
+        low < before && high > 1.0 && high <= 1.5,
+        "clicks set α/α̃: {before} -> {low} -> {high}"
+    );
+}
+
+#[test]
+fn shift_drag_draws_a_cross_section_and_its_plot() {
+    let mut harness = tall_harness(App::from_stored(None));
+    harness
+        .get_by_label("Plots: cross-section, bifurcation, time")
+        .click();
+    harness.run_steps(3);
+    harness.get_by_label_contains("Draw a cross-section on the canvas");
+    let screen = |h: &Harness<'_, App>, x: f64, y: f64| {
+        let [px, py] = h.state().world_to_screen(x, y).expect("drawn");
+        egui::pos2(px as f32, py as f32)
+    };
+    let (a, b) = (screen(&harness, 0.3, 0.6), screen(&harness, 2.2, -0.6));
+    let view = harness.state().state.view;
+    harness.event(egui::Event::ModifiersChanged(egui::Modifiers::SHIFT));
+    harness.hover_at(a);
+    harness.step();
+    harness.event(egui::Event::PointerButton {
+        pos: a,
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: egui::Modifiers::SHIFT,
+    });
+    harness.step();
+    for k in 1..=5 {
+        harness.hover_at(a + (b - a) * (k as f32 / 5.0));
+        harness.step();
+    }
+    harness.drop_at(b);
+    harness.event(egui::Event::ModifiersChanged(egui::Modifiers::NONE));
+    harness.run_steps(3);
+    let [from, to] = harness.state().state.section.expect("a section was drawn");
+    assert!(
+        from.distance(apf_core::DVec2::new(0.3, 0.6)) < 0.02,
+        "{from:?}"
+    );
+    assert!(
+        to.distance(apf_core::DVec2::new(2.2, -0.6)) < 0.02,
+        "{to:?}"
+    );
+    assert_eq!(harness.state().state.view, view, "Shift+drag does not pan");
+    harness.get_by_label_contains("U_t along the section A (0.30, 0.60)");
+}
+
+#[test]
+fn the_figure_12a_sweep_runs_across_frames_and_plots_its_measures() {
+    let mut harness = tall_harness(App::from_stored(None));
+    harness.get_by_label("Sweep: a family of runs").click();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::Button, "Figure 12a: test 3, α/α˜ 0.4–0.9")
+        .click();
+    harness.step();
+    let mut frames = 0;
+    while harness.state().sweep.as_ref().is_some_and(|j| !j.is_done()) {
+        harness.step();
+        frames += 1;
+        assert!(frames < 200, "the sweep finishes");
+    }
+    harness.run_steps(2);
+    let job = harness.state().sweep.as_ref().expect("a sweep");
+    assert_eq!(job.param, "attractors.0.alpha_ratio");
+    let values: Vec<f64> = job.members.iter().map(|m| m.row.value).collect();
+    assert_eq!(values.len(), 6);
+    assert!((values[2] - 0.6).abs() < 1e-12 && (values[5] - 0.9).abs() < 1e-12);
+    assert!(
+        job.members
+            .iter()
+            .all(|m| m.row.outcome == Outcome::Reached)
+    );
+    for name in [
+        "outcome",
+        "side of o0",
+        "path length [m]",
+        "min clearance [m]",
+        "max curvature [1/m]",
+    ] {
+        harness.get_by_label(&format!("{name} against attractors.0.alpha_ratio"));
+    }
+    // A bad path: one line, and the finished family is kept.
+    harness.state_mut().state.sweep.path = "robot.strat.1".to_owned();
+    harness
+        .get_by_role_and_label(Role::Button, "▶ Run sweep")
+        .click();
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().error.as_deref(),
+        Some("sweep: --param robot.strat.1: `robot` has no field `strat`")
+    );
+    assert_eq!(
+        harness.state().sweep.as_ref().map(|j| j.members.len()),
+        Some(6)
+    );
+}
+
+#[test]
+fn the_lesson_step_drives_the_canvas_highlight() {
+    let mut harness = harness(App::from_stored(None));
+    assert_eq!(harness.state().state.lesson.highlight(), None);
+    harness.get_by_label("Lesson: Table 1 step by step").click();
+    harness.run_steps(3);
+    use apf_viewer::lesson::Highlight;
+    assert_eq!(
+        harness.state().state.lesson.highlight(),
+        Some(Highlight::Goal)
+    );
+    for _ in 0..2 {
+        harness
+            .get_by_role_and_label(Role::Button, "Next ▶")
+            .click();
+        harness.run_steps(2);
+    }
+    assert_eq!(
+        harness.state().state.lesson.highlight(),
+        Some(Highlight::ObstacleActiveRegion)
+    );
+    // Closing the lesson removes the highlight but keeps the step.
+    harness.get_by_label("Lesson: Table 1 step by step").click();
+    harness.run_steps(3);
+    assert_eq!(harness.state().state.lesson.highlight(), None);
+    assert_eq!(harness.state().state.lesson.step, 2);
+}
+
+#[test]
+fn two_attractors_below_their_bounds_are_flagged_when_they_make_a_minimum() {
+    let mut scene = apf_core::presets::preset("paper-test1")
+        .and_then(|p| p.scene().ok())
+        .expect("preset");
+    let mut second = scene.attractors[0].clone();
+    second.position.y -= 0.1;
+    scene.attractors.push(second);
+    let mut harness = tall_harness(App::from_stored(None));
+    harness
+        .state_mut()
+        .apply(apf_viewer::app::Command::Load(Box::new(scene)));
+    harness.run_steps(3);
+    let report = report(&harness);
+    assert!(
+        report
+            .attractors
+            .iter()
+            .all(|a| a.alpha_ratio.is_some_and(|r| r < 1.0))
+    );
+    assert!(report.spurious_minima > 0);
+    assert!(
+        harness
+            .query_all_by_label_contains(
+                "The bound is derived for one attractor; a spurious minimum exists here"
+            )
+            .count()
+            >= 1
+    );
+    // Each attractor has its own slider and its own column.
+    harness.get_by_role_and_label(Role::Slider, &alpha_slider::label(0));
+    harness.get_by_role_and_label(Role::Slider, &alpha_slider::label(1));
+    harness.get_by_label("a1");
+}
+
+#[test]
+fn the_figure_and_path_exports_write_the_cli_figure() {
+    // Tall enough for the side panel's last section, "Scene file and sharing", to be in view.
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1280.0, 2600.0))
+        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), App::from_stored(None));
+    harness.run_steps(3);
+    harness
+        .get_by_role_and_label(Role::Button, "⬇ Figure SVG")
+        .click();
+    harness.run_steps(2);
+    let (name, bytes) = harness
+        .state()
+        .last_export
+        .clone()
+        .unwrap_or_else(|| panic!("exported: {:?}", harness.state().error));
+    assert_eq!(name, "apf-figure.svg");
+    let written = std::fs::read_to_string(&name).expect("written natively");
+    std::fs::remove_file(&name).expect("removed");
+    assert_eq!(written.len(), bytes);
+    let expected = apf_viewer::export::figure(
+        &apf_core::Scene::paper_default(),
+        &apf_viewer::app::Layers::default(),
+        [1600, 1200],
+        apf_viewer::export::FigureFormat::Svg,
+    )
+    .expect("figure");
+    assert_eq!(written.as_bytes(), expected.bytes.as_slice());
+    assert!(written.contains("<svg") && written.contains("U_t"));
+    harness
+        .get_by_role_and_label(Role::Button, "⬇ Path CSV")
+        .click();
+    harness.run_steps(2);
+    let csv = std::fs::read_to_string("apf-path.csv").expect("written natively");
+    std::fs::remove_file("apf-path.csv").expect("removed");
+    assert!(csv.starts_with("t,x,y,theta,v,omega\n"));
+    let rows = harness
+        .state()
+        .cache
+        .scene
+        .as_ref()
+        .map(|s| s.unicycle.ticks.len())
+        .expect("run");
+    assert_eq!(csv.lines().count(), rows + 1);
 }

@@ -1,31 +1,12 @@
-//! Viridis, a perceptually uniform colour map that stays readable with colour-vision deficiency.
+//! Viridis for the canvas: `apf_figure`'s colormap (the one exported figures use) as egui colours,
+//! so that the canvas and the figures share one colour scale.
 
 use egui::Color32;
 
-/// Viridis sampled at eleven evenly spaced stops (matplotlib's table).
-const VIRIDIS: [[u8; 3]; 11] = [
-    [68, 1, 84],
-    [72, 36, 117],
-    [65, 68, 135],
-    [53, 95, 141],
-    [42, 120, 142],
-    [33, 145, 140],
-    [34, 168, 132],
-    [68, 191, 112],
-    [122, 209, 81],
-    [189, 223, 38],
-    [253, 231, 37],
-];
-
 /// The viridis colour at `t` in [0, 1] (clamped; NaN gives the low end).
 pub fn viridis(t: f64) -> Color32 {
-    let t = if t.is_nan() { 0.0 } else { t.clamp(0.0, 1.0) };
-    let x = t * (VIRIDIS.len() - 1) as f64;
-    let i = (x.floor() as usize).min(VIRIDIS.len() - 2);
-    let f = x - i as f64;
-    let lerp = |a: u8, b: u8| (f64::from(a) + (f64::from(b) - f64::from(a)) * f).round() as u8;
-    let (a, b) = (VIRIDIS[i], VIRIDIS[i + 1]);
-    Color32::from_rgb(lerp(a[0], b[0]), lerp(a[1], b[1]), lerp(a[2], b[2]))
+    let [r, g, b] = apf_figure::colormap::viridis(t);
+    Color32::from_rgb(r, g, b)
 }
 
 #[cfg(test)]
@@ -34,8 +15,15 @@ mod tests {
 
     #[test]
     fn ends_and_clamping() {
-        assert_eq!(viridis(0.0), Color32::from_rgb(68, 1, 84));
-        assert_eq!(viridis(1.0), Color32::from_rgb(253, 231, 37));
+        // Matplotlib's ends, to within the polynomial fit's few 1/255.
+        let close = |c: Color32, rgb: [u8; 3]| {
+            [c.r(), c.g(), c.b()]
+                .iter()
+                .zip(rgb)
+                .all(|(a, b)| a.abs_diff(b) <= 4)
+        };
+        assert!(close(viridis(0.0), [68, 1, 84]), "{:?}", viridis(0.0));
+        assert!(close(viridis(1.0), [253, 231, 37]), "{:?}", viridis(1.0));
         assert_eq!(viridis(7.0), viridis(1.0));
         assert_eq!(viridis(f64::NAN), viridis(0.0));
     }

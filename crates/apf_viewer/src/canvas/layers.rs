@@ -286,6 +286,7 @@ pub(super) fn paint(
             GOAL,
         );
     }
+    super::overlays::sweep_family(painter, app, t);
     if layers.holonomic {
         let points: Vec<Pos2> = outputs
             .point

@@ -3,9 +3,11 @@
 
 mod colormap;
 mod layers;
+mod overlays;
 mod transform;
 
 pub use colormap::viridis;
+pub use overlays::HALO as LESSON_HALO;
 pub use transform::ViewTransform;
 
 use apf_core::{DVec2, Scene, bounds, sim};
@@ -40,6 +42,21 @@ pub enum Drag {
     },
     /// Panning the view.
     Pan,
+    /// Drawing the free cross-section line from this world point.
+    Section {
+        /// Where the drag started, in metres.
+        from: DVec2,
+    },
+}
+
+/// What a drag on empty canvas does.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Tool {
+    /// Drag markers; drag empty space to pan (Shift+drag draws a cross-section).
+    #[default]
+    Move,
+    /// Every drag draws the free cross-section line.
+    Section,
 }
 
 /// The canvas's runtime state (never persisted).
@@ -51,6 +68,8 @@ pub struct CanvasState {
     pub menu_at: Option<DVec2>,
     /// The heatmap texture and the grid it shows.
     pub(crate) heat: Option<layers::HeatTexture>,
+    /// What a drag does.
+    pub tool: Tool,
 }
 
 impl CanvasState {
@@ -197,7 +216,9 @@ pub fn ui(ui: &mut egui::Ui, app: &mut App) -> Vec<Command> {
         let origin = ui
             .input(|i| i.pointer.press_origin())
             .unwrap_or(rect.center());
-        app.canvas.drag = Some(match hit(app, &t, origin) {
+        let shift = ui.input(|i| i.modifiers.shift);
+        let drawing = app.canvas.tool == Tool::Section || shift;
+        app.canvas.drag = Some(match hit(app, &t, origin).filter(|_| !drawing) {
             Some(handle) => {
                 let offset = handle_position(app, handle, &t) - t.to_world(origin);
                 if let Handle::Obstacle(i) = handle {
@@ -207,6 +228,9 @@ pub fn ui(ui: &mut egui::Ui, app: &mut App) -> Vec<Command> {
                 }
                 Drag::Handle { handle, offset }
             }
+            None if drawing => Drag::Section {
+                from: t.to_world(origin),
+            },
             None => Drag::Pan,
         });
     }
@@ -224,6 +248,13 @@ pub fn ui(ui: &mut egui::Ui, app: &mut App) -> Vec<Command> {
             Some(Drag::Pan) => {
                 let d = response.drag_delta();
                 t.center -= DVec2::new(f64::from(d.x), -f64::from(d.y)) / t.scale;
+            }
+            Some(Drag::Section { from }) => {
+                if let Some(p) = response.interact_pointer_pos() {
+                    let to = t.to_world(p);
+                    let section = overlays::is_drawn_section(&t, from, to).then_some([from, to]);
+                    app.apply(Command::SetSection(section));
+                }
             }
             None => {}
         }
@@ -272,6 +303,9 @@ pub fn ui(ui: &mut egui::Ui, app: &mut App) -> Vec<Command> {
     app.recompute(t.visible_region());
     let painter = ui.painter_at(rect);
     layers::paint(ui, &painter, &response, app, &t);
+    overlays::section_line(&painter, app, &t);
+    overlays::lesson_halo(&painter, app, &t);
+    overlays::sweep_legend(&painter, app, &t);
 
     let selection = app.selection;
     let menu_at = app

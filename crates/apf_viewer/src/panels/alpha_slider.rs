@@ -20,8 +20,17 @@ pub fn range_max(report: &AttractorReport, sigma: f64) -> f64 {
     top.max(1.2 * report.alpha).max(1e-6)
 }
 
-/// Shows the slider for one attractor. Returns the new α when the user changed it.
-pub fn ui(ui: &mut egui::Ui, report: &AttractorReport, sigma: f64) -> Option<f64> {
+/// The accessible label of attractor `index`'s slider: [`LABEL`] for the first, `α_a[i]` after.
+pub fn label(index: usize) -> String {
+    if index == 0 {
+        LABEL.to_owned()
+    } else {
+        format!("{LABEL}[{index}]")
+    }
+}
+
+/// Shows the slider for attractor `index`. Returns the new α when the user changed it.
+pub fn ui(ui: &mut egui::Ui, report: &AttractorReport, index: usize, sigma: f64) -> Option<f64> {
     let max = range_max(report, sigma);
     let width = ui.available_width().clamp(180.0, 420.0);
     let (rect, response) = ui.allocate_exact_size(vec2(width, 52.0), Sense::click_and_drag());
@@ -80,7 +89,7 @@ pub fn ui(ui: &mut egui::Ui, report: &AttractorReport, sigma: f64) -> Option<f64
         value = (value + increments * step).clamp(0.0, max);
         changed = Some(value);
     }
-    response.widget_info(|| egui::WidgetInfo::slider(true, value, LABEL));
+    response.widget_info(|| egui::WidgetInfo::slider(true, value, label(index)));
     ui.ctx().accesskit_node_builder(id, |builder| {
         use egui::accesskit::Action;
         builder.set_min_numeric_value(0.0);

@@ -2,16 +2,15 @@
 //! its explanation, where to look, and a task that ticks itself once the live scene satisfies it.
 
 use crate::app::{App, Command};
-use crate::lesson::{LESSON, LessonContext, Task};
+use crate::lesson::{LESSON, LessonContext, LessonState, Task};
 
 use super::notation;
 
-/// The lesson's section of the side panel. The current step lives in egui's memory.
+/// The lesson's section of the side panel. The current step is `app.state.lesson`, persisted,
+/// and the canvas highlights what the step points at.
 pub(super) fn ui(ui: &mut egui::Ui, app: &App, commands: &mut Vec<Command>) {
-    let id = ui.make_persistent_id("lesson_step");
-    let mut step = ui
-        .data_mut(|d| *d.get_persisted_mut_or_default::<usize>(id))
-        .min(LESSON.len() - 1);
+    let current = app.state.lesson.clamped().step;
+    let mut step = current;
     ui.horizontal(|ui| {
         if ui
             .add_enabled(step > 0, egui::Button::new("◀ Back"))
@@ -33,7 +32,7 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &App, commands: &mut Vec<Command>) {
     ui.label(notation(lesson.explanation));
     ui.label(
         egui::RichText::new(format!(
-            "Look at {}.",
+            "Look at {} (highlighted in magenta).",
             notation(lesson.highlight.describe())
         ))
         .italics(),
@@ -67,5 +66,7 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &App, commands: &mut Vec<Command>) {
             commands.push(Command::Load(Box::new(scene)));
         }
     }
-    ui.data_mut(|d| d.insert_persisted(id, step));
+    if step != current {
+        commands.push(Command::Lesson(LessonState { open: true, step }));
+    }
 }

@@ -8,6 +8,7 @@ mod parameters;
 mod plots;
 mod scene_io;
 mod simulation;
+mod sweep;
 mod table1;
 
 use apf_core::analysis::LevelSpacing;
@@ -15,6 +16,7 @@ use egui::{Color32, RichText};
 
 use crate::app::{App, Command};
 use crate::compute::HeatScale;
+use crate::lesson::{Highlight, LessonState};
 
 /// Text from the core in the paper's notation, made drawable: egui does not compose combining
 /// marks, so the combining tilde of α̃ becomes the spacing tilde (α˜).
@@ -103,6 +105,18 @@ pub fn toolbar(ui: &mut egui::Ui, app: &mut App) -> Vec<Command> {
                 commands.push(Command::Redo);
             }
             ui.separator();
+            let drawing = app.canvas.tool == crate::canvas::Tool::Section;
+            if ui
+                .selectable_label(drawing, "📏 Section")
+                .on_hover_text("Drag on the canvas to draw a cross-section line (or Shift+drag); U_t along it is in Plots")
+                .clicked()
+            {
+                app.canvas.tool = if drawing {
+                    crate::canvas::Tool::Move
+                } else {
+                    crate::canvas::Tool::Section
+                };
+            }
             ui.menu_button("Layers", |ui| {
                 let l = &mut app.state.layers;
                 ui.checkbox(&mut l.heatmap, "Heatmap of U_t");
@@ -246,12 +260,22 @@ pub fn side_panel(ui: &mut egui::Ui, app: &mut App) -> Vec<Command> {
         .show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
                 alpha_section(ui, app, &mut commands);
-                egui::CollapsingHeader::new("Lesson: Table 1 step by step")
-                    .default_open(false)
+                let lesson_state = app.state.lesson;
+                let lesson = egui::CollapsingHeader::new("Lesson: Table 1 step by step")
+                    .open(Some(lesson_state.open))
                     .show(ui, |ui| lesson::ui(ui, app, &mut commands));
+                if lesson.header_response.clicked() {
+                    commands.push(Command::Lesson(LessonState {
+                        open: !lesson_state.open,
+                        ..lesson_state
+                    }));
+                }
                 egui::CollapsingHeader::new("Plots: cross-section, bifurcation, time")
                     .default_open(false)
                     .show(ui, |ui| plots::ui(ui, app, &mut commands));
+                egui::CollapsingHeader::new("Sweep: a family of runs")
+                    .default_open(false)
+                    .show(ui, |ui| sweep::ui(ui, app, &mut commands));
                 egui::CollapsingHeader::new("Presets")
                     .default_open(true)
                     .show(ui, |ui| scene_io::presets(ui, &mut commands));
@@ -260,7 +284,12 @@ pub fn side_panel(ui: &mut egui::Ui, app: &mut App) -> Vec<Command> {
                     .show(ui, |ui| simulation::ui(ui, app, &mut commands));
                 egui::CollapsingHeader::new("Table 1 checklist")
                     .default_open(true)
-                    .show(ui, |ui| table1::ui(ui, app));
+                    .show(ui, |ui| {
+                        table1::ui(ui, app);
+                        ui.separator();
+                        ui.strong("Per attractor");
+                        table1::per_attractor(ui, app);
+                    });
                 egui::CollapsingHeader::new("Parameters")
                     .default_open(false)
                     .show(ui, |ui| parameters::ui(ui, app, &mut commands));
@@ -283,19 +312,77 @@ fn alpha_section(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
         ui.separator();
         return;
     }
-    let index = app.state.slider_attractor.min(reports.len() - 1);
     if reports.len() > 1 {
-        egui::ComboBox::from_label("attractor")
-            .selected_text(format!("a{index}"))
+        egui::ComboBox::from_label("plots and x' axis for")
+            .selected_text(format!("a{}", app.state.slider_attractor))
             .show_ui(ui, |ui| {
                 for i in 0..reports.len() {
                     ui.selectable_value(&mut app.state.slider_attractor, i, format!("a{i}"));
                 }
             });
     }
-    let report = &reports[index];
+    let highlighted = app.state.lesson.highlight() == Some(Highlight::AlphaBand);
+    let stroke = if highlighted {
+        egui::Stroke::new(3.0, crate::canvas::LESSON_HALO)
+    } else {
+        egui::Stroke::NONE
+    };
+    egui::Frame::new()
+        .stroke(stroke)
+        .inner_margin(4)
+        .show(ui, |ui| {
+            for (index, report) in reports.iter().enumerate() {
+                attractor_slider(ui, app, report, index, commands);
+            }
+        });
+    let spurious = outputs.report.spurious_minima;
+    if spurious == 0 {
+        ui.colored_label(
+            Color32::from_rgb(120, 220, 120),
+            "No spurious minimum in U_t.",
+        );
+    } else {
+        ui.colored_label(
+            Color32::from_rgb(255, 110, 100),
+            format!("{spurious} spurious local minimum(s) in U_t."),
+        );
+        if let Some(message) = interaction_flag(&outputs.report) {
+            ui.colored_label(Color32::from_rgb(255, 110, 100), message);
+        }
+    }
+    ui.separator();
+}
+
+/// The flag for a spurious minimum that the single-attractor bound does not explain: several
+/// attractors, each below its own α̃, and still a spurious minimum found numerically.
+pub fn interaction_flag(report: &apf_core::analysis::AnalysisReport) -> Option<String> {
+    let all_below = report
+        .attractors
+        .iter()
+        .all(|a| a.alpha_ratio.is_some_and(|r| r < 1.0));
+    (report.attractors.len() > 1 && all_below && report.spurious_minima > 0).then(|| {
+        format!(
+            "⚠ The bound is derived for one attractor; a spurious minimum exists here. Every attractor is below its own α˜, so the minimum comes from their interaction (found by the critical-point search; {} spurious).",
+            report.spurious_minima
+        )
+    })
+}
+
+/// One attractor's line (α_a, α/α̃) and its slider with its own α̃ mark and band.
+fn attractor_slider(
+    ui: &mut egui::Ui,
+    app: &App,
+    report: &apf_core::analysis::AttractorReport,
+    index: usize,
+    commands: &mut Vec<Command>,
+) {
     ui.horizontal(|ui| {
-        ui.label(RichText::new("α_a  (5)").strong())
+        let name = if index == 0 && app.state.scene.attractors.len() == 1 {
+            "α_a  (5)".to_owned()
+        } else {
+            format!("a{index}: α_a  (5)")
+        };
+        ui.label(RichText::new(name).strong())
             .on_hover_text("The depth α_a of the local attractor's negative Gaussian, eq. (5)");
         ui.monospace(format!("= {:.5}", report.alpha));
         match report.alpha_ratio {
@@ -313,7 +400,7 @@ fn alpha_section(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
         }
     });
     let sigma = app.state.scene.goal.sigma;
-    if let Some(alpha) = alpha_slider::ui(ui, report, sigma) {
+    if let Some(alpha) = alpha_slider::ui(ui, report, index, sigma) {
         commands.push(Command::Edit {
             scene: Box::new(scene_with_alpha(
                 &app.state.scene,
@@ -321,7 +408,7 @@ fn alpha_section(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
                 alpha,
                 report.alpha_tilde,
             )),
-            group: Some(egui::Id::NULL.with("alpha_slider")),
+            group: Some(egui::Id::NULL.with(("alpha_slider", index))),
         });
     }
     if report.alpha_tilde.is_none() {
@@ -333,19 +420,6 @@ fn alpha_section(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
             ),
         );
     }
-    let spurious = outputs.report.spurious_minima;
-    if spurious == 0 {
-        ui.colored_label(
-            Color32::from_rgb(120, 220, 120),
-            "No spurious minimum in U_t.",
-        );
-    } else {
-        ui.colored_label(
-            Color32::from_rgb(255, 110, 100),
-            format!("{spurious} spurious local minimum(s) in U_t."),
-        );
-    }
-    ui.separator();
 }
 
 /// The paste window, when open.

@@ -67,6 +67,7 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &App, commands: &mut Vec<Command>) {
     }
 
     bifurcation_plot(ui, app, outputs, index, commands);
+    section_plot(ui, app, outputs, commands);
 
     let run = &outputs.unicycle;
     if run.ticks.len() > 1 {
@@ -112,6 +113,37 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &App, commands: &mut Vec<Command>) {
                 });
         }
     }
+}
+
+/// U_t along the free cross-section line drawn on the canvas.
+fn section_plot(
+    ui: &mut egui::Ui,
+    app: &App,
+    outputs: &crate::compute::SceneOutputs,
+    commands: &mut Vec<Command>,
+) {
+    let Some([from, to]) = app.state.section else {
+        ui.weak("Draw a cross-section on the canvas (📏 Section in the toolbar, or Shift+drag) to plot U_t along it.");
+        return;
+    };
+    ui.label(format!(
+        "U_t along the section A ({:.2}, {:.2}) → B ({:.2}, {:.2}), {:.3} m",
+        from.x,
+        from.y,
+        to.x,
+        to.y,
+        from.distance(to)
+    ));
+    if ui.small_button("✖ Clear the section").clicked() {
+        commands.push(Command::SetSection(None));
+    }
+    let profile = cross_section::line_profile(&outputs.field, from, to, 400);
+    Plot::new("free_section")
+        .height(HEIGHT)
+        .x_axis_label("distance from A [m]")
+        .show(ui, |plot| {
+            plot.line(Line::new("U_t", PlotPoints::from(profile)));
+        });
 }
 
 fn bifurcation_plot(
@@ -199,7 +231,11 @@ fn bifurcation_plot(
             plot.vline(VLine::new("current α", current).color(Color32::from_gray(220)));
         });
     let clicked = response.response.clicked();
-    if let Some(pos) = response.response.interact_pointer_pos().filter(|_| clicked) {
+    let pointer = response
+        .response
+        .interact_pointer_pos()
+        .or(response.response.hover_pos());
+    if let Some(pos) = pointer.filter(|_| clicked) {
         let point = response.transform.value_from_position(pos);
         let ratio = point.x.clamp(0.0, 1.5);
         commands.push(Command::Edit {

@@ -1,8 +1,10 @@
-//! Presets (one click each) and scene I/O: export and import JSON, paste, and share links.
+//! Presets (one click each) and scene I/O: export and import JSON, paste, share links, and the
+//! figure (SVG, PNG) and path (CSV) exports.
 
 use apf_core::presets::PRESETS;
 
 use crate::app::{App, Command};
+use crate::export::FigureFormat;
 
 /// One button per preset of `apf presets`.
 pub(super) fn presets(ui: &mut egui::Ui, commands: &mut Vec<Command>) {
@@ -38,6 +40,35 @@ pub(super) fn io(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
         if ui.button("🔗 Copy share link").clicked() {
             commands.push(Command::CopyShareLink);
         }
+    });
+    ui.horizontal_wrapped(|ui| {
+        if ui
+            .button("⬇ Figure SVG")
+            .on_hover_text(
+                "The figure of `apf render`: axes in metres, colorbar, legend; the visible layers",
+            )
+            .clicked()
+        {
+            commands.push(Command::ExportFigure(FigureFormat::Svg));
+        }
+        if ui.button("⬇ Figure PNG").clicked() {
+            commands.push(Command::ExportFigure(FigureFormat::Png));
+        }
+        if ui
+            .button("⬇ Path CSV")
+            .on_hover_text("t, x, y, θ, v, ω of the shown run, one row per control tick")
+            .clicked()
+        {
+            commands.push(Command::ExportPathCsv);
+        }
+    });
+    ui.horizontal(|ui| {
+        let name = ui.label("figure size");
+        let [width, height] = &mut app.state.export_size;
+        ui.add(egui::DragValue::new(width).range(200..=8000).suffix(" px"))
+            .labelled_by(name.id);
+        ui.label("×");
+        ui.add(egui::DragValue::new(height).range(200..=8000).suffix(" px"));
     });
     if let Some(link) = &app.share_link {
         let mut shown = link.clone();

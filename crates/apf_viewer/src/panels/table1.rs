@@ -1,7 +1,8 @@
 //! The Table 1 checklist: the paper's 11 design steps from `report.table1`, each with ✓ or ✗, its
-//! numbers and its sentence.
+//! numbers and its sentence; then the attractor checks with one column per attractor, since each
+//! has its own x'_a, α̃ and conditions.
 
-use apf_core::analysis::StepStatus;
+use apf_core::analysis::{AttractorReport, StepStatus};
 use egui::{Color32, RichText};
 
 use super::notation;
@@ -48,5 +49,102 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &App) {
             note.weak()
         });
         ui.add_space(3.0);
+    }
+}
+
+/// A cell of the per-attractor grid: a verdict (`Some(true)` passes) and its text.
+type Cell = (Option<bool>, String);
+
+fn number(value: Option<f64>) -> String {
+    value.map_or_else(|| "none".to_owned(), |v| format!("{v:.4}"))
+}
+
+/// The rows of the per-attractor checklist: (label, cell of one attractor).
+#[allow(clippy::type_complexity)]
+const ROWS: [(&str, fn(&AttractorReport) -> Cell); 8] = [
+    ("x'_a [m]", |a| (None, format!("{:.4}", a.x_prime))),
+    ("(18) x'_a > √(27/(4γ_a))", |a| {
+        (
+            Some(a.condition_18),
+            format!("{:.4} > {:.4}", a.x_prime, a.condition_18_limit),
+        )
+    }),
+    ("α˜ (20)", |a| {
+        (a.alpha_tilde.map(|_| true), number(a.alpha_tilde))
+    }),
+    ("α_a < α˜", |a| {
+        (
+            a.alpha_ratio.map(|r| r < 1.0),
+            a.alpha_ratio
+                .map_or_else(|| "no bound".to_owned(), |r| format!("{r:.3} α˜")),
+        )
+    }),
+    ("ε̃ (21)", |a| (None, number(a.epsilon_tilde))),
+    ("(8) clear of every U_o*", |a| {
+        (
+            a.condition_8,
+            match a.condition_8 {
+                Some(true) => "holds".to_owned(),
+                Some(false) => "fails".to_owned(),
+                None => "no ε̃".to_owned(),
+            },
+        )
+    }),
+    ("(9) ‖x_a − x_d‖ ≥ R_a*", |a| {
+        (
+            Some(a.condition_9),
+            format!("R_a* = {}", number(a.active_radius)),
+        )
+    }),
+    ("numeric onset / α˜", |a| {
+        let ratio = a
+            .numeric_alpha_onset
+            .zip(a.alpha_tilde)
+            .map(|(onset, bound)| onset / bound);
+        (
+            None,
+            ratio.map_or_else(|| "…".to_owned(), |r| format!("{r:.4}")),
+        )
+    }),
+];
+
+/// The attractor checks in a grid, one column per attractor.
+pub(super) fn per_attractor(ui: &mut egui::Ui, app: &App) {
+    let Some(outputs) = app.cache.scene.as_ref() else {
+        return;
+    };
+    let attractors = &outputs.report.attractors;
+    if attractors.is_empty() {
+        ui.weak("No attractor: nothing to check per attractor.");
+        return;
+    }
+    egui::Grid::new("per_attractor_checklist")
+        .striped(true)
+        .show(ui, |ui| {
+            ui.strong("check");
+            for i in 0..attractors.len() {
+                ui.strong(format!("a{i}"));
+            }
+            ui.end_row();
+            for (label, cell) in ROWS {
+                ui.label(notation(label));
+                for attractor in attractors {
+                    let (verdict, text) = cell(attractor);
+                    let text = notation(&text);
+                    match verdict {
+                        Some(true) => {
+                            ui.colored_label(Color32::from_rgb(110, 220, 110), format!("✔ {text}"))
+                        }
+                        Some(false) => {
+                            ui.colored_label(Color32::from_rgb(255, 100, 90), format!("✖ {text}"))
+                        }
+                        None => ui.label(text),
+                    };
+                }
+                ui.end_row();
+            }
+        });
+    if let Some(message) = super::interaction_flag(&outputs.report) {
+        ui.colored_label(Color32::from_rgb(255, 100, 90), message);
     }
 }

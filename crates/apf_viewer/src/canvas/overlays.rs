@@ -1,0 +1,197 @@
+//! Overlays on top of the field layers: the family of paths of a sweep with its colour legend,
+//! the free cross-section line, and the halo on what the current lesson step points at. Like the
+//! layers, they only draw what is already computed.
+
+use apf_core::DVec2;
+use egui::{Align2, Color32, FontId, Painter, Pos2, Shape, Stroke, pos2, vec2};
+
+use super::{ViewTransform, viridis};
+use crate::app::App;
+use crate::lesson::Highlight;
+
+/// The colour of the lesson's halo.
+pub const HALO: Color32 = Color32::from_rgba_premultiplied(200, 40, 170, 170);
+const SECTION: Color32 = Color32::from_rgb(120, 255, 230);
+
+/// The sweep's paths, each coloured by where its value lies in the swept range. A family made
+/// from another scene than the one shown is drawn faded.
+pub fn sweep_family(painter: &Painter, app: &App, t: &ViewTransform) {
+    let Some(job) = &app.sweep else {
+        return;
+    };
+    let current = job.base == app.state.scene;
+    for member in &job.members {
+        let color = viridis(job.position_in_range(member.row.value));
+        let color = if current {
+            color
+        } else {
+            color.gamma_multiply(0.35)
+        };
+        let points: Vec<Pos2> = member.path.iter().map(|&p| t.to_screen(p)).collect();
+        painter.add(Shape::line(points, Stroke::new(1.8, color)));
+        if let Some(&end) = member.path.last() {
+            painter.circle_filled(t.to_screen(end), 3.0, color);
+        }
+    }
+}
+
+/// The legend of the sweep, in the canvas's top-left corner: the parameter, a colour bar from
+/// the first to the last value, and the progress.
+pub fn sweep_legend(painter: &Painter, app: &App, t: &ViewTransform) {
+    let Some(job) = &app.sweep else {
+        return;
+    };
+    let origin = t.rect.left_top() + vec2(12.0, 12.0);
+    let bar = egui::Rect::from_min_size(origin + vec2(0.0, 22.0), vec2(180.0, 10.0));
+    let panel = egui::Rect::from_min_max(origin - vec2(6.0, 6.0), bar.max + vec2(6.0, 36.0));
+    painter.rect_filled(panel, 4.0, Color32::from_black_alpha(170));
+    painter.text(
+        origin,
+        Align2::LEFT_TOP,
+        format!("sweep of {}", job.param),
+        FontId::proportional(13.0),
+        Color32::WHITE,
+    );
+    let steps = 48;
+    for k in 0..steps {
+        let f = k as f32 / steps as f32;
+        let x0 = bar.left() + f * bar.width();
+        let x1 = bar.left() + (k + 1) as f32 / steps as f32 * bar.width();
+        painter.rect_filled(
+            egui::Rect::from_min_max(pos2(x0, bar.top()), pos2(x1 + 0.5, bar.bottom())),
+            0.0,
+            viridis(f64::from(f)),
+        );
+    }
+    let (first, last) = job.range();
+    let label = |p: Pos2, align: Align2, text: String| {
+        painter.text(p, align, text, FontId::monospace(11.0), Color32::WHITE);
+    };
+    label(
+        bar.left_bottom() + vec2(0.0, 3.0),
+        Align2::LEFT_TOP,
+        format!("{first:.4}"),
+    );
+    label(
+        bar.right_bottom() + vec2(0.0, 3.0),
+        Align2::RIGHT_TOP,
+        format!("{last:.4}"),
+    );
+    let reached = job
+        .members
+        .iter()
+        .filter(|m| m.row.outcome == apf_core::sim::Outcome::Reached)
+        .count();
+    let stale = if job.base == app.state.scene {
+        ""
+    } else {
+        "  (scene changed)"
+    };
+    label(
+        bar.left_bottom() + vec2(0.0, 18.0),
+        Align2::LEFT_TOP,
+        format!(
+            "{}/{} runs, {reached} reached{stale}",
+            job.members.len(),
+            job.total()
+        ),
+    );
+}
+
+/// The free cross-section line, with its ends marked A and B.
+pub fn section_line(painter: &Painter, app: &App, t: &ViewTransform) {
+    let Some([from, to]) = app.state.section else {
+        return;
+    };
+    let (a, b) = (t.to_screen(from), t.to_screen(to));
+    painter.line_segment([a, b], Stroke::new(2.0, SECTION));
+    for (p, name) in [(a, "A"), (b, "B")] {
+        painter.circle_filled(p, 4.0, SECTION);
+        painter.text(
+            p + vec2(6.0, -6.0),
+            Align2::LEFT_BOTTOM,
+            name,
+            FontId::proportional(13.0),
+            SECTION,
+        );
+    }
+}
+
+fn ring(painter: &Painter, center: Pos2, radius: f32) {
+    painter.circle_stroke(center, radius, Stroke::new(5.0, HALO));
+}
+
+/// The halo on what the lesson's current step points at (nothing when the lesson is closed).
+pub fn lesson_halo(painter: &Painter, app: &App, t: &ViewTransform) {
+    let Some(highlight) = app.state.lesson.highlight() else {
+        return;
+    };
+    let Some(outputs) = app.cache.scene.as_ref() else {
+        return;
+    };
+    let scene = &app.state.scene;
+    let report = &outputs.report;
+    let goal = scene.goal.position;
+    match highlight {
+        Highlight::Goal => ring(painter, t.to_screen(goal), 16.0),
+        Highlight::Obstacles => {
+            for o in &scene.obstacles {
+                ring(painter, t.to_screen(o.position), t.length(o.radius) + 6.0);
+            }
+        }
+        Highlight::ObstacleActiveRegion => {
+            for (o, r) in scene.obstacles.iter().zip(&report.obstacles) {
+                if let Some(active) = r.active_radius {
+                    ring(painter, t.to_screen(o.position), t.length(active));
+                }
+            }
+        }
+        Highlight::Attractors => {
+            for a in &scene.attractors {
+                ring(painter, t.to_screen(a.position), 14.0);
+            }
+        }
+        Highlight::AttractorActiveRegion => {
+            for (a, r) in scene.attractors.iter().zip(&report.attractors) {
+                if let Some(active) = r.active_radius {
+                    ring(painter, t.to_screen(a.position), t.length(active));
+                }
+            }
+        }
+        Highlight::Axis | Highlight::AlphaBand => {
+            for a in &report.attractors {
+                let dir = (a.position - goal).normalize_or_zero();
+                let end = goal + dir * a.x_prime * 1.25;
+                painter.line_segment(
+                    [t.to_screen(goal), t.to_screen(end)],
+                    Stroke::new(6.0, HALO),
+                );
+                if let Some(x_tilde) = a.x_tilde_prime {
+                    ring(painter, t.to_screen(goal + dir * x_tilde), 10.0);
+                }
+            }
+        }
+        Highlight::CriticalPoints => {
+            for p in &report.critical_points {
+                ring(painter, t.to_screen(p.position), 12.0);
+            }
+        }
+        Highlight::Path => {
+            let run = outputs.simulation(app.state.model);
+            let points: Vec<Pos2> = run.ticks.iter().map(|k| t.to_screen(k.position)).collect();
+            painter.add(Shape::line(points, Stroke::new(7.0, HALO)));
+        }
+    }
+    painter.text(
+        t.rect.left_bottom() + vec2(12.0, -12.0),
+        Align2::LEFT_BOTTOM,
+        "lesson: the highlighted part is what this step explains",
+        FontId::proportional(12.0),
+        HALO,
+    );
+}
+
+/// Whether `p` is far enough from `q` on screen for a drawn section to count (3 points).
+pub fn is_drawn_section(t: &ViewTransform, from: DVec2, to: DVec2) -> bool {
+    t.to_screen(from).distance(t.to_screen(to)) > 3.0
+}

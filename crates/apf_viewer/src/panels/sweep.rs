@@ -1,0 +1,198 @@
+//! The sweep section: pick a parameter, a range and a count; the runs go a few per frame, their
+//! paths are overlaid on the canvas and their measures plotted against the parameter (outcome,
+//! side passed, path length, minimum clearance, maximum curvature). The paper's Figures 10a and
+//! 12a are one click each.
+
+use apf_core::sim::{Outcome, Side};
+use egui_plot::{Plot, Points};
+
+use crate::app::{App, Command};
+use crate::canvas::viridis;
+use crate::sweep::{SweepSettings, parameter_choices};
+
+use super::notation;
+
+const PLOT_HEIGHT: f32 = 110.0;
+
+fn outcome_code(outcome: Outcome) -> f64 {
+    match outcome {
+        Outcome::Reached => 3.0,
+        Outcome::Stuck => 2.0,
+        Outcome::Collision => 1.0,
+        Outcome::Timeout => 0.0,
+    }
+}
+
+fn outcome_label(code: f64) -> &'static str {
+    match code.round() as i64 {
+        3 => "reached",
+        2 => "stuck",
+        1 => "collision",
+        0 => "timeout",
+        _ => "",
+    }
+}
+
+fn side_code(side: Option<Side>) -> f64 {
+    match side {
+        Some(Side::Left) => 1.0,
+        Some(Side::Right) => -1.0,
+        None => 0.0,
+    }
+}
+
+fn side_label(code: f64) -> &'static str {
+    match code.round() as i64 {
+        1 => "left",
+        -1 => "right",
+        0 => "none",
+        _ => "",
+    }
+}
+
+/// Shows the section.
+pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) {
+    ui.horizontal_wrapped(|ui| {
+        for (label, preset, settings) in [
+            (
+                "Figure 10a: test 1, y_s 0.05–0.15 m",
+                "paper-test1",
+                SweepSettings::figure_10a(),
+            ),
+            (
+                "Figure 12a: test 3, α/α˜ 0.4–0.9",
+                "paper-test3",
+                SweepSettings::figure_12a(),
+            ),
+        ] {
+            if ui.button(label).clicked()
+                && let Some(scene) = apf_core::presets::preset(preset).and_then(|p| p.scene().ok())
+            {
+                commands.push(Command::Load(Box::new(scene)));
+                commands.push(Command::StartSweep(settings));
+            }
+        }
+    });
+    let settings = &mut app.state.sweep;
+    let choices = parameter_choices(&app.state.scene);
+    let selected = choices
+        .iter()
+        .find(|(path, _)| *path == settings.path)
+        .map_or_else(|| settings.path.clone(), |(_, d)| notation(d));
+    egui::ComboBox::from_label("parameter")
+        .selected_text(selected)
+        .show_ui(ui, |ui| {
+            for (path, description) in &choices {
+                ui.selectable_value(
+                    &mut settings.path,
+                    path.clone(),
+                    format!("{}  ({path})", notation(description)),
+                );
+            }
+        });
+    ui.horizontal(|ui| {
+        let name = ui.label("path");
+        ui.add(egui::TextEdit::singleline(&mut settings.path).desired_width(200.0))
+            .labelled_by(name.id)
+            .on_hover_text(
+                "Any number in the scene schema, e.g. obstacles.0.gamma or goal.sigma, or robot.start_angle",
+            );
+    });
+    ui.horizontal(|ui| {
+        let name = ui.label("from");
+        ui.add(egui::DragValue::new(&mut settings.from).speed(0.01))
+            .labelled_by(name.id);
+        let name = ui.label("to");
+        ui.add(egui::DragValue::new(&mut settings.to).speed(0.01))
+            .labelled_by(name.id);
+        let name = ui.label("runs");
+        ui.add(egui::DragValue::new(&mut settings.count).range(1..=1000))
+            .labelled_by(name.id);
+    });
+    let settings = settings.clone();
+    ui.horizontal(|ui| {
+        if ui.button("▶ Run sweep").clicked() {
+            commands.push(Command::StartSweep(settings));
+        }
+        if ui
+            .add_enabled(app.sweep.is_some(), egui::Button::new("✖ Clear"))
+            .clicked()
+        {
+            commands.push(Command::ClearSweep);
+        }
+        if ui
+            .add_enabled(
+                app.sweep.as_ref().is_some_and(|j| j.is_done()),
+                egui::Button::new("⬇ Sweep CSV"),
+            )
+            .clicked()
+        {
+            commands.push(Command::ExportSweepCsv);
+        }
+    });
+    let Some(job) = &app.sweep else {
+        ui.weak("No sweep yet. The family of paths is drawn on the canvas, coloured by value.");
+        return;
+    };
+    if !job.is_done() {
+        let done = job.members.len() as f32 / job.total().max(1) as f32;
+        ui.add(egui::ProgressBar::new(done).text(format!(
+            "{}/{} runs",
+            job.members.len(),
+            job.total()
+        )));
+    }
+    if job.base != app.state.scene {
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            "The scene changed since this sweep: its paths are faded. Run it again.",
+        );
+    }
+    let param = job.param.clone();
+    let series = |f: &dyn Fn(&apf_core::sweep::SweepRow) -> Option<f64>| -> Vec<[f64; 2]> {
+        job.members
+            .iter()
+            .filter_map(|m| f(&m.row).map(|y| [m.row.value, y]))
+            .collect()
+    };
+    type Measure<'a> = (&'a str, Vec<[f64; 2]>, Option<fn(f64) -> &'static str>);
+    let measures: [Measure<'_>; 5] = [
+        (
+            "outcome",
+            series(&|r| Some(outcome_code(r.outcome))),
+            Some(outcome_label),
+        ),
+        (
+            "side of o0",
+            series(&|r| Some(side_code(r.side))),
+            Some(side_label),
+        ),
+        ("path length [m]", series(&|r| Some(r.path_length)), None),
+        ("min clearance [m]", series(&|r| r.min_clearance), None),
+        (
+            "max curvature [1/m]",
+            series(&|r| Some(r.max_curvature)),
+            None,
+        ),
+    ];
+    for (name, points, labels) in measures {
+        ui.label(format!("{name} against {param}"));
+        let mut plot = Plot::new(("sweep_plot", name))
+            .height(PLOT_HEIGHT)
+            .x_axis_label(param.clone())
+            .allow_drag(false)
+            .allow_scroll(false);
+        if let Some(labels) = labels {
+            plot = plot
+                .y_axis_formatter(move |mark, _| labels(mark.value).to_owned())
+                .include_y(-1.2)
+                .include_y(3.2);
+        }
+        plot.show(ui, |plot| {
+            for point in points {
+                let color = viridis(job.position_in_range(point[0]));
+                plot.points(Points::new(name, vec![point]).radius(3.5).color(color));
+            }
+        });
+    }
+}
