@@ -187,6 +187,108 @@ try {
   writeFileSync(screenshotPath, await page.screenshot());
   console.log(`  info screenshot saved to ${screenshotPath}`);
 
+  // The lesson, clicked through with the mouse on the real widgets (window.apf.widget says
+  // where egui drew them; the side panel is scrolled with the wheel until they are in view).
+  const widget = async (name) => JSON.parse((await page.evaluate((n) => window.apf.widget(n), name)) ?? "null");
+  async function clickWidget(name) {
+    let w = await widget(name);
+    for (let k = 0; k < 40 && w && (w.y > 820 || w.y < 40 || !w.visible); k++) {
+      await page.mouse.move(1250, 420);
+      await page.mouse.wheel(0, w.y < 40 ? -250 : 250);
+      await frames(4);
+      w = await widget(name);
+    }
+    if (!w || !w.visible) throw new Error(`the widget ${name} is not in view: ${JSON.stringify(w)}`);
+    await page.mouse.click(w.x, w.y);
+    await frames(4);
+  }
+  const magentaNear = async (x, y, r) => {
+    const img = PNG.sync.read(await page.screenshot());
+    let n = 0;
+    for (let dy = -r; dy <= r; dy += 1) for (let dx = -r; dx <= r; dx += 1) {
+      const i = (Math.round(y + dy) * img.width + Math.round(x + dx)) * 4;
+      const [cr, cg, cb] = [img.data[i], img.data[i + 1], img.data[i + 2]];
+      if (cr > 140 && cb > 110 && cr - cg > 70 && cb - cg > 50) n += 1;
+    }
+    return n;
+  };
+  s = await state();
+  const goal = s.scene.goal.position;
+  const [gx, gy] = await toScreen(goal[0], goal[1]);
+  const haloBefore = await magentaNear(gx, gy, 22);
+  check(s.lesson.open === false, "the lesson starts closed");
+  await clickWidget("lesson_header");
+  s = await state();
+  check(s.lesson.open && s.lesson.step === 0 && s.lesson.highlight === "Goal", `a click opens the lesson at step 1 (${s.lesson.title}, highlight ${s.lesson.highlight})`);
+  const haloAfter = await magentaNear(gx, gy, 22);
+  check(haloAfter > haloBefore + 40, `the canvas highlights the goal for step 1 (${haloBefore} -> ${haloAfter} halo pixels)`);
+  const lessonSteps = [s.lesson.step];
+  const highlights = new Set([s.lesson.highlight]);
+  for (let k = 1; k < 12; k++) {
+    await clickWidget("lesson_next");
+    s = await state();
+    lessonSteps.push(s.lesson.step);
+    highlights.add(s.lesson.highlight);
+  }
+  check(lessonSteps.join(",") === "0,1,2,3,4,5,6,7,8,9,10,11", `"Next" steps through all 12 steps (${lessonSteps.join(",")}; last: ${s.lesson.title})`);
+  check(highlights.size >= 6, `the steps highlight ${highlights.size} different things (${[...highlights].join(", ")})`);
+  await clickWidget("lesson_header");
+  check((await state()).lesson.open === false, "a second click closes the lesson");
+
+  // Export the figure: a real click on the button, a real download, compared with `apf render`.
+  const [svgDownload] = await Promise.all([page.waitForEvent("download", { timeout: 60000 }), clickWidget("export_svg")]);
+  const svg = readFileSync(await svgDownload.path(), "utf8");
+  const count = (text, tag) => text.split(tag).length - 1;
+  check(svgDownload.suggestedFilename() === "apf-figure.svg" && svg.startsWith("<svg") && svg.trimEnd().endsWith("</svg>"), `the SVG export downloads apf-figure.svg (${svg.length} bytes)`);
+  check(count(svg, "<image") === 1 && svg.includes("U_t") && count(svg, "<text") > 20, `the SVG has the heatmap, the colorbar label and ${count(svg, "<text")} text elements`);
+  if (process.env.APF_BIN) {
+    const dir = mkdtempSync(join(tmpdir(), "apf-render-"));
+    writeFileSync(join(dir, "scene.json"), JSON.stringify((await state()).scene));
+    execSync(`"${process.env.APF_BIN}" render scene.json --out cli.svg --size 1600x1200`, { cwd: dir });
+    const cli = readFileSync(join(dir, "cli.svg"), "utf8");
+    const tags = ["<path", "<text", "<circle", "<line", "<image", "<polygon"];
+    const same = tags.every((t) => count(cli, t) === count(svg, t));
+    check(same, `the viewer's SVG has the elements of \`apf render\` of the same scene (${tags.map((t) => `${t.slice(1)} ${count(svg, t)}/${count(cli, t)}`).join(", ")})`);
+    console.log(`  info the two SVGs are ${cli === svg ? "byte-identical" : `not byte-identical (${svg.length} vs ${cli.length} bytes; wasm and native libm may differ in the last bit)`}`);
+  } else {
+    console.log("  info APF_BIN is not set: the comparison with `apf render` was not run");
+  }
+  const [pngDownload] = await Promise.all([page.waitForEvent("download", { timeout: 60000 }), clickWidget("export_png")]);
+  const png = readFileSync(await pngDownload.path());
+  const pngSize = PNG.sync.read(png);
+  check(pngDownload.suggestedFilename() === "apf-figure.png" && pngSize.width === 1600 && pngSize.height === 1200, `the PNG export is ${pngSize.width}x${pngSize.height}`);
+
+  // Figure 12a with one click, then a 300-run sweep: the runs spread over frames, the UI keeps drawing.
+  await clickWidget("sweep_header");
+  await clickWidget("sweep_figure_12a");
+  await page.waitForFunction(() => { const s = JSON.parse(window.apf.state_json()).sweep; return s && s.done === s.total; }, null, { timeout: 60000 });
+  s = await state();
+  check(s.scene.attractors[0].alpha_ratio === 0.9 && s.sweep.param === "attractors.0.alpha_ratio" && s.sweep.total === 6, `the Figure 12a button loads test 3 and sweeps α/α̃ (${s.sweep.rows.map((r) => r.value.toFixed(2)).join(", ")})`);
+  check(s.sweep.rows.every((r) => r.outcome === "reached" && r.side === "right"), `all six runs reach the goal on the attractor's side (${s.sweep.rows.map((r) => `${r.outcome}/${r.side}`).join(", ")})`);
+  const started = await page.evaluate(() => window.apf.start_sweep("robot.start.1", -0.3, 0.3, 300));
+  check(started === null, `start_sweep accepts a 300-run sweep (${started})`);
+  const progress = [];
+  const intervals = await page.evaluate(() => new Promise((resolve) => {
+    const out = [];
+    let last = performance.now();
+    const tick = (now) => {
+      const s = JSON.parse(window.apf.state_json()).sweep;
+      out.push([now - last, s.done]);
+      last = now;
+      if (s.done < s.total && out.length < 2000) requestAnimationFrame(tick); else resolve(out);
+    };
+    requestAnimationFrame(tick);
+  }));
+  for (const [, done] of intervals) progress.push(done);
+  const partial = new Set(progress.filter((d) => d > 0 && d < 300)).size;
+  const frameMs = intervals.slice(1).map(([dt]) => dt);
+  s = await state();
+  check(s.sweep.done === 300 && partial >= 3, `the sweep finished over ${intervals.length} frames with ${partial} partial states (incremental, not one blocking call)`);
+  console.log(`  info sweep: at most ${s.frame.sweep_step_ms.toFixed(1)} ms of sweep runs in one frame (budget 8 ms + one run); frames ${median(frameMs).toFixed(0)} ms apart (median), ${Math.max(...frameMs).toFixed(0)} ms at most: with SwiftShader (software GL) a full repaint costs most of that`);
+  const sides = new Set(s.sweep.rows.map((r) => r.side));
+  check(sides.has("left") && sides.has("right"), `across start heights the family passes o0 on both sides (${[...sides].join(", ")})`);
+  check(typeof (await state()).frame.error !== "string", "no error after the exports and sweeps");
+
   check(!(await page.evaluate(() => window.apf.has_panicked())), "no panic at the end");
   check(consoleErrors.length === 0, `no console error${consoleErrors.length ? `: ${consoleErrors.join(" | ")}` : ""}`);
 } catch (error) {

@@ -265,6 +265,8 @@ pub struct FrameStats {
     pub grid_nodes: [usize; 2],
     /// The time of the last onset step, in ms.
     pub onset_step_ms: f64,
+    /// The longest time one frame spent on sweep runs, in ms, since the sweep started.
+    pub sweep_step_ms: f64,
     /// Whether the last frame drew at the draft detail (so a refined frame must follow).
     pub draft: bool,
 }
@@ -616,6 +618,7 @@ impl App {
                     Ok(job) => {
                         self.sweep = Some(job);
                         self.error = None;
+                        self.frame.sweep_step_ms = 0.0;
                     }
                     Err(message) => self.error = Some(format!("sweep: {message}")),
                 }
@@ -686,7 +689,10 @@ impl App {
             return false;
         };
         let start = Instant::now();
-        if let Err(message) = job.step(|| start.elapsed().as_secs_f64() * 1e3 < budget_ms) {
+        let result = job.step(|| start.elapsed().as_secs_f64() * 1e3 < budget_ms);
+        let spent = start.elapsed().as_secs_f64() * 1e3;
+        self.frame.sweep_step_ms = self.frame.sweep_step_ms.max(spent);
+        if let Err(message) = result {
             self.error = Some(format!("sweep: {message}"));
             self.sweep = None;
             return false;
@@ -716,6 +722,7 @@ impl App {
                 "fps": self.frame.fps(),
                 "grid_nodes": self.frame.grid_nodes,
                 "onset_step_ms": self.frame.onset_step_ms,
+                "sweep_step_ms": self.frame.sweep_step_ms,
                 "onset_done": self.cache.onset_done(),
                 "time": self.time,
                 "playing": self.playing,
@@ -762,6 +769,11 @@ impl App {
         self.ctx
             .as_ref()
             .map_or(1.0, |ctx| f64::from(ctx.zoom_factor()))
+    }
+
+    /// The egui context, once the app has run a frame.
+    pub fn egui_ctx(&self) -> Option<egui::Context> {
+        self.ctx.clone()
     }
 
     /// Asks for a new frame (after a change from outside the frame loop).

@@ -14,6 +14,7 @@
 //! Coordinates: the world frame is metres with y up and angles counter-clockwise from +x; the
 //! screen is egui points with y down. Only [`canvas::ViewTransform`] converts between them.
 
+pub mod anchors;
 pub mod app;
 pub mod canvas;
 pub mod compute;

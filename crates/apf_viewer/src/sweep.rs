@@ -8,7 +8,7 @@ use apf_core::{DVec2, Scene};
 use serde::{Deserialize, Serialize};
 
 /// The most points kept per path for the overlay (the run's ticks are decimated evenly).
-const OVERLAY_POINTS: usize = 400;
+const OVERLAY_POINTS: usize = 160;
 
 /// What to sweep: the persisted settings of the sweep panel.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

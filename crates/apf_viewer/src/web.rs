@@ -71,6 +71,26 @@ impl WebHandle {
         }
     }
 
+    /// Starts a sweep of the current scene, as the sweep panel's "Run sweep" button does.
+    /// Returns `null` or the one-line error; the runs then go a few per frame.
+    pub fn start_sweep(&self, path: &str, from: f64, to: f64, count: usize) -> JsValue {
+        let Some(mut app) = self.runner.app_mut::<App>() else {
+            return JsValue::from_str("the app is not running");
+        };
+        app.apply(crate::app::Command::StartSweep(
+            crate::sweep::SweepSettings {
+                path: path.to_owned(),
+                from,
+                to,
+                count,
+            },
+        ));
+        let error = app.error.clone();
+        drop(app);
+        self.request_repaint();
+        error.map_or(JsValue::NULL, |e| JsValue::from_str(&e))
+    }
+
     /// Where world point `(x, y)` (metres) was last drawn, as `[px, py]` in CSS pixels relative
     /// to the page viewport; `null` before the first frame.
     pub fn world_to_screen(&self, x: f64, y: f64) -> JsValue {
@@ -78,9 +98,29 @@ impl WebHandle {
             .runner
             .app_mut::<App>()
             .and_then(|app| app.world_to_screen(x, y));
-        let Some([px, py]) = point else {
+        let Some(point) = point else {
             return JsValue::NULL;
         };
+        let [x, y] = self.to_page(point);
+        let array = js_sys::Array::new();
+        array.push(&JsValue::from_f64(x));
+        array.push(&JsValue::from_f64(y));
+        array.into()
+    }
+
+    /// The centre of the named widget (one of [`crate::anchors::NAMES`]) in CSS pixels relative
+    /// to the page viewport, and whether it is in view: `{"x", "y", "visible"}` as JSON, `null` if
+    /// it was never drawn. The browser test clicks real widgets there.
+    pub fn widget(&self, name: &str) -> Option<String> {
+        let ctx = self.runner.app_mut::<App>()?.egui_ctx()?;
+        let (rect, visible) = crate::anchors::get(&ctx, name)?;
+        let center = rect.center();
+        let [x, y] = self.to_page([f64::from(center.x), f64::from(center.y)]);
+        Some(serde_json::json!({ "x": x, "y": y, "visible": visible }).to_string())
+    }
+
+    /// egui points from the app's top-left to CSS pixels relative to the page viewport.
+    fn to_page(&self, [px, py]: [f64; 2]) -> [f64; 2] {
         let (left, top) = web_sys::window()
             .and_then(|w| w.document())
             .and_then(|d| d.get_element_by_id(crate::CANVAS_ID))
@@ -93,10 +133,7 @@ impl WebHandle {
             .runner
             .app_mut::<App>()
             .map_or(1.0, |app| app.zoom_factor());
-        let array = js_sys::Array::new();
-        array.push(&JsValue::from_f64(left + px * zoom));
-        array.push(&JsValue::from_f64(top + py * zoom));
-        array.into()
+        [left + px * zoom, top + py * zoom]
     }
 
     fn request_repaint(&self) {

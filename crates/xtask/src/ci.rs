@@ -73,9 +73,21 @@ fn browser_test() -> Result<(), String> {
             tests.display()
         ));
     }
+    // The browser test compares the viewer's SVG export with `apf render` of the same scene.
+    println!("\n==> cargo build -p apf_cli (for the figure comparison)");
+    let built = Command::new(env!("CARGO"))
+        .args(["build", "-p", "apf_cli"])
+        .status()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    if !built.success() {
+        return Err(format!("the apf build failed ({built})"));
+    }
+    let root = crate::web::workspace_root();
+    let apf = crate::web::target_dir(&root).join("debug").join("apf");
     println!("\n==> node browser.test.mjs (web/tests)");
     let status = Command::new("node")
         .arg("browser.test.mjs")
+        .env("APF_BIN", &apf)
         .current_dir(&tests)
         .status()
         .map_err(|e| format!("cannot run node: {e}"))?;

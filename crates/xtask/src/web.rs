@@ -23,7 +23,8 @@ pub fn dist_dir() -> PathBuf {
     workspace_root().join("dist")
 }
 
-fn target_dir(root: &Path) -> PathBuf {
+/// Cargo's target directory: `$CARGO_TARGET_DIR` or `target/` in the workspace.
+pub fn target_dir(root: &Path) -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from)
 }
 

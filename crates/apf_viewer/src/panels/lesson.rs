@@ -19,10 +19,9 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &App, commands: &mut Vec<Command>) {
             step -= 1;
         }
         ui.label(format!("Step {} of {}", step + 1, LESSON.len()));
-        if ui
-            .add_enabled(step + 1 < LESSON.len(), egui::Button::new("Next ▶"))
-            .clicked()
-        {
+        let next = ui.add_enabled(step + 1 < LESSON.len(), egui::Button::new("Next ▶"));
+        crate::anchors::record(ui, "lesson_next", &next);
+        if next.clicked() {
             step += 1;
         }
     });

@@ -264,6 +264,7 @@ pub fn side_panel(ui: &mut egui::Ui, app: &mut App) -> Vec<Command> {
                 let lesson = egui::CollapsingHeader::new("Lesson: Table 1 step by step")
                     .open(Some(lesson_state.open))
                     .show(ui, |ui| lesson::ui(ui, app, &mut commands));
+                crate::anchors::record(ui, "lesson_header", &lesson.header_response);
                 if lesson.header_response.clicked() {
                     commands.push(Command::Lesson(LessonState {
                         open: !lesson_state.open,
@@ -273,9 +274,10 @@ pub fn side_panel(ui: &mut egui::Ui, app: &mut App) -> Vec<Command> {
                 egui::CollapsingHeader::new("Plots: cross-section, bifurcation, time")
                     .default_open(false)
                     .show(ui, |ui| plots::ui(ui, app, &mut commands));
-                egui::CollapsingHeader::new("Sweep: a family of runs")
+                let sweep = egui::CollapsingHeader::new("Sweep: a family of runs")
                     .default_open(false)
                     .show(ui, |ui| sweep::ui(ui, app, &mut commands));
+                crate::anchors::record(ui, "sweep_header", &sweep.header_response);
                 egui::CollapsingHeader::new("Presets")
                     .default_open(true)
                     .show(ui, |ui| scene_io::presets(ui, &mut commands));

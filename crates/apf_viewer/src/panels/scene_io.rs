@@ -42,16 +42,16 @@ pub(super) fn io(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
         }
     });
     ui.horizontal_wrapped(|ui| {
-        if ui
-            .button("⬇ Figure SVG")
-            .on_hover_text(
-                "The figure of `apf render`: axes in metres, colorbar, legend; the visible layers",
-            )
-            .clicked()
-        {
+        let svg = ui.button("⬇ Figure SVG").on_hover_text(
+            "The figure of `apf render`: axes in metres, colorbar, legend; the visible layers",
+        );
+        crate::anchors::record(ui, "export_svg", &svg);
+        if svg.clicked() {
             commands.push(Command::ExportFigure(FigureFormat::Svg));
         }
-        if ui.button("⬇ Figure PNG").clicked() {
+        let png = ui.button("⬇ Figure PNG");
+        crate::anchors::record(ui, "export_png", &png);
+        if png.clicked() {
             commands.push(Command::ExportFigure(FigureFormat::Png));
         }
         if ui

@@ -65,7 +65,11 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
                 SweepSettings::figure_12a(),
             ),
         ] {
-            if ui.button(label).clicked()
+            let button = ui.button(label);
+            if preset == "paper-test3" {
+                crate::anchors::record(ui, "sweep_figure_12a", &button);
+            }
+            if button.clicked()
                 && let Some(scene) = apf_core::presets::preset(preset).and_then(|p| p.scene().ok())
             {
                 commands.push(Command::Load(Box::new(scene)));
