@@ -223,6 +223,15 @@ pub enum Command {
     SetSection(Option<[DVec2; 2]>),
 }
 
+/// A direction through the undo history.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Travel {
+    /// Undo.
+    Back,
+    /// Redo.
+    Forward,
+}
+
 /// Undo and redo stacks of whole scenes.
 #[derive(Clone, Debug, Default)]
 pub struct History {
@@ -427,21 +436,18 @@ impl App {
     /// Loads scene text (file content or pasted JSON). On failure the message is shown and
     /// returned, and the scene is left untouched.
     pub fn load_text(&mut self, text: &str) -> Result<(), String> {
-        match share::scene_from_text(text) {
-            Ok(scene) => {
-                self.load(scene);
-                Ok(())
-            }
-            Err(message) => {
-                self.error = Some(message.clone());
-                Err(message)
-            }
-        }
+        let parsed = share::scene_from_text(text);
+        self.load_parsed(parsed)
     }
 
     /// Loads the scene of a share-link fragment; on failure shows the message and keeps the scene.
     pub fn load_fragment(&mut self, fragment: &str) -> Result<(), String> {
-        match share::scene_from_fragment(fragment) {
+        let parsed = share::scene_from_fragment(fragment);
+        self.load_parsed(parsed)
+    }
+
+    fn load_parsed(&mut self, parsed: Result<Scene, String>) -> Result<(), String> {
+        match parsed {
             Ok(scene) => {
                 self.load(scene);
                 Ok(())
@@ -510,22 +516,8 @@ impl App {
                     self.paste = None;
                 }
             }
-            Command::Undo => {
-                if let Some(scene) = self.history.undo.pop() {
-                    let current = std::mem::replace(&mut self.state.scene, scene);
-                    self.history.redo.push(current);
-                    self.edit_group = None;
-                    self.after_scene_change();
-                }
-            }
-            Command::Redo => {
-                if let Some(scene) = self.history.redo.pop() {
-                    let current = std::mem::replace(&mut self.state.scene, scene);
-                    self.history.undo.push(current);
-                    self.edit_group = None;
-                    self.after_scene_change();
-                }
-            }
+            Command::Undo => self.travel(Travel::Back),
+            Command::Redo => self.travel(Travel::Forward),
             Command::AddObstacle(at) => {
                 let mut scene = self.state.scene.clone();
                 let mut obstacle = scene
@@ -666,6 +658,20 @@ impl App {
                 self.time = t.clamp(0.0, self.simulation_end());
                 self.playing = false;
             }
+        }
+    }
+
+    /// Undoes (back) or redoes (forward) one edit: the scene moves from one stack to the other.
+    fn travel(&mut self, direction: Travel) {
+        let History { undo, redo } = &mut self.history;
+        let (from, to) = match direction {
+            Travel::Back => (undo, redo),
+            Travel::Forward => (redo, undo),
+        };
+        if let Some(scene) = from.pop() {
+            to.push(std::mem::replace(&mut self.state.scene, scene));
+            self.edit_group = None;
+            self.after_scene_change();
         }
     }
 

@@ -4,127 +4,128 @@
 
 use apf_core::field::gamma_for_gradient_fraction;
 
+use std::ops::RangeInclusive;
+
 use super::number;
 use crate::app::{App, Command, Selection};
+
+/// One numeric control: its label, its tooltip, the value, the drag step and the range.
+type Row<'a> = (
+    &'static str,
+    &'static str,
+    &'a mut f64,
+    f64,
+    RangeInclusive<f64>,
+);
+
+/// The range of any coordinate, in metres.
+const COORDINATE: RangeInclusive<f64> = -1e4..=1e4;
+
+/// Shows the rows; the last one changed names the undo group (one group per widget).
+fn rows(ui: &mut egui::Ui, group: &mut Option<egui::Id>, rows: Vec<Row<'_>>) {
+    for (label, tooltip, value, speed, range) in rows {
+        let response = number(ui, label, tooltip, value, speed, range);
+        if response.changed() {
+            *group = Some(response.id);
+        }
+    }
+}
+
+/// An element's title with its delete button; returns whether the button was clicked.
+fn element_header(ui: &mut egui::Ui, title: String) -> bool {
+    ui.separator();
+    ui.horizontal(|ui| {
+        ui.label(egui::RichText::new(title).strong());
+        ui.small_button("delete").clicked()
+    })
+    .inner
+}
 
 /// Shows the section; edits become [`Command::Edit`]s grouped by widget.
 pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) {
     let mut scene = app.state.scene.clone();
     let mut group = None;
-    let note = |r: egui::Response, group: &mut Option<egui::Id>| {
-        if r.changed() {
-            *group = Some(r.id);
-        }
-    };
     ui.label(egui::RichText::new("Goal").strong());
-    note(
-        number(
-            ui,
-            "x_d.x",
-            "The goal (global attractor) x_d, x in metres",
-            &mut scene.goal.position.x,
-            0.01,
-            -1e4..=1e4,
-        ),
+    rows(
+        ui,
         &mut group,
-    );
-    note(
-        number(
-            ui,
-            "x_d.y",
-            "The goal x_d, y in metres",
-            &mut scene.goal.position.y,
-            0.01,
-            -1e4..=1e4,
-        ),
-        &mut group,
-    );
-    note(
-        number(
-            ui,
-            "σ  (1)",
-            "Gain of the goal's quadratic bowl U_d = σ/2 ‖x − x_d‖², eq. (1)",
-            &mut scene.goal.sigma,
-            0.01,
-            1e-6..=1e3,
-        ),
-        &mut group,
-    );
-    note(
-        number(
-            ui,
-            "s_ε  (3), (6)",
-            "Zero threshold: |∇U| below s_ε counts as zero; it defines R_o* and R_a*",
-            &mut scene.zero_threshold,
-            0.001,
-            1e-9..=10.0,
-        ),
-        &mut group,
+        vec![
+            (
+                "x_d.x",
+                "The goal (global attractor) x_d, x in metres",
+                &mut scene.goal.position.x,
+                0.01,
+                COORDINATE,
+            ),
+            (
+                "x_d.y",
+                "The goal x_d, y in metres",
+                &mut scene.goal.position.y,
+                0.01,
+                COORDINATE,
+            ),
+            (
+                "σ  (1)",
+                "Gain of the goal's quadratic bowl U_d = σ/2 ‖x − x_d‖², eq. (1)",
+                &mut scene.goal.sigma,
+                0.01,
+                1e-6..=1e3,
+            ),
+            (
+                "s_ε  (3), (6)",
+                "Zero threshold: |∇U| below s_ε counts as zero; it defines R_o* and R_a*",
+                &mut scene.zero_threshold,
+                0.001,
+                1e-9..=10.0,
+            ),
+        ],
     );
 
     let mut delete = None;
     for (i, o) in scene.obstacles.iter_mut().enumerate() {
-        ui.separator();
-        ui.horizontal(|ui| {
-            ui.label(egui::RichText::new(format!("Obstacle o{i}")).strong());
-            if ui.small_button("delete").clicked() {
-                delete = Some(Selection::Obstacle(i));
-            }
-        });
-        note(
-            number(
-                ui,
-                "x_o.x",
-                "The obstacle's centre x_o, x in metres",
-                &mut o.position.x,
-                0.01,
-                -1e4..=1e4,
-            ),
+        if element_header(ui, format!("Obstacle o{i}")) {
+            delete = Some(Selection::Obstacle(i));
+        }
+        rows(
+            ui,
             &mut group,
-        );
-        note(
-            number(
-                ui,
-                "x_o.y",
-                "The obstacle's centre x_o, y in metres",
-                &mut o.position.y,
-                0.01,
-                -1e4..=1e4,
-            ),
-            &mut group,
-        );
-        note(
-            number(
-                ui,
-                "R_c",
-                "The physical radius of the obstacle's disc, in metres",
-                &mut o.radius,
-                0.005,
-                0.0..=1e3,
-            ),
-            &mut group,
-        );
-        note(
-            number(
-                ui,
-                "β_o  (2)",
-                "The peak of the obstacle's Gaussian U_o = β_o e^{−γ_o/2 ‖x − x_o‖²}, eq. (2)",
-                &mut o.beta,
-                0.01,
-                1e-6..=1e3,
-            ),
-            &mut group,
-        );
-        note(
-            number(
-                ui,
-                "γ_o  (2)",
-                "The decay of the obstacle's Gaussian, in 1/m², eq. (2)",
-                &mut o.gamma,
-                0.1,
-                1e-6..=1e6,
-            ),
-            &mut group,
+            vec![
+                (
+                    "x_o.x",
+                    "The obstacle's centre x_o, x in metres",
+                    &mut o.position.x,
+                    0.01,
+                    COORDINATE,
+                ),
+                (
+                    "x_o.y",
+                    "The obstacle's centre x_o, y in metres",
+                    &mut o.position.y,
+                    0.01,
+                    COORDINATE,
+                ),
+                (
+                    "R_c",
+                    "The physical radius of the obstacle's disc, in metres",
+                    &mut o.radius,
+                    0.005,
+                    0.0..=1e3,
+                ),
+                (
+                    "β_o  (2)",
+                    "The peak of the obstacle's Gaussian U_o = β_o e^{−γ_o/2 ‖x − x_o‖²}, eq. (2)",
+                    &mut o.beta,
+                    0.01,
+                    1e-6..=1e3,
+                ),
+                (
+                    "γ_o  (2)",
+                    "The decay of the obstacle's Gaussian, in 1/m², eq. (2)",
+                    &mut o.gamma,
+                    0.1,
+                    1e-6..=1e6,
+                ),
+            ],
         );
     }
     ui.separator();
@@ -184,72 +185,64 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
         .map(|s| s.report.attractors.iter().map(|a| a.alpha).collect())
         .unwrap_or_default();
     for (i, a) in scene.attractors.iter_mut().enumerate() {
-        ui.separator();
-        ui.horizontal(|ui| {
-            ui.label(egui::RichText::new(format!("Attractor a{i}")).strong());
-            if ui.small_button("delete").clicked() {
-                delete = Some(Selection::Attractor(i));
-            }
-        });
-        note(
-            number(
-                ui,
-                "x_a.x",
-                "The local attractor x_a, x in metres",
-                &mut a.position.x,
-                0.01,
-                -1e4..=1e4,
-            ),
+        if element_header(ui, format!("Attractor a{i}")) {
+            delete = Some(Selection::Attractor(i));
+        }
+        rows(
+            ui,
             &mut group,
-        );
-        note(
-            number(
-                ui,
-                "x_a.y",
-                "The local attractor x_a, y in metres",
-                &mut a.position.y,
-                0.01,
-                -1e4..=1e4,
-            ),
-            &mut group,
-        );
-        note(
-            number(
-                ui,
-                "γ_a  (5)",
-                "The width parameter of the attractor's Gaussian, in 1/m², eq. (5)",
-                &mut a.gamma,
-                0.1,
-                1e-6..=1e6,
-            ),
-            &mut group,
+            vec![
+                (
+                    "x_a.x",
+                    "The local attractor x_a, x in metres",
+                    &mut a.position.x,
+                    0.01,
+                    COORDINATE,
+                ),
+                (
+                    "x_a.y",
+                    "The local attractor x_a, y in metres",
+                    &mut a.position.y,
+                    0.01,
+                    COORDINATE,
+                ),
+                (
+                    "γ_a  (5)",
+                    "The width parameter of the attractor's Gaussian, in 1/m², eq. (5)",
+                    &mut a.gamma,
+                    0.1,
+                    1e-6..=1e6,
+                ),
+            ],
         );
         if let Some(ratio) = a.alpha_ratio.as_mut() {
-            note(
-                number(
-                    ui,
+            rows(
+                ui,
+                &mut group,
+                vec![(
                     "α_a/α˜  (20)",
                     "The depth as a fraction of the bound α˜ of eq. (20)",
                     ratio,
                     0.01,
                     0.0..=100.0,
-                ),
-                &mut group,
+                )],
             );
         } else {
             let mut alpha = a
                 .alpha
                 .unwrap_or_else(|| alphas.get(i).copied().unwrap_or(0.0));
-            let r = number(
+            rows(
                 ui,
-                "α_a  (5)",
-                "The depth of the attractor's negative Gaussian, eq. (5)",
-                &mut alpha,
-                0.001,
-                0.0..=1e3,
+                &mut group,
+                vec![(
+                    "α_a  (5)",
+                    "The depth of the attractor's negative Gaussian, eq. (5)",
+                    &mut alpha,
+                    0.001,
+                    0.0..=1e3,
+                )],
             );
             a.alpha = Some(alpha);
-            note(r, &mut group);
         }
     }
     if let Some(selection) = delete {
