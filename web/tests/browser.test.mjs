@@ -265,6 +265,19 @@ try {
   s = await state();
   check(s.scene.attractors[0].alpha_ratio === 0.9 && s.sweep.param === "attractors.0.alpha_ratio" && s.sweep.total === 6, `the Figure 12a button loads test 3 and sweeps α/α̃ (${s.sweep.rows.map((r) => r.value.toFixed(2)).join(", ")})`);
   check(s.sweep.rows.every((r) => r.outcome === "reached" && r.side === "right"), `all six runs reach the goal on the attractor's side (${s.sweep.rows.map((r) => `${r.outcome}/${r.side}`).join(", ")})`);
+  // The figure now carries the family: the figure of `apf render --sweep` with the same settings.
+  const [familyDownload] = await Promise.all([page.waitForEvent("download", { timeout: 60000 }), clickWidget("export_svg")]);
+  const familySvg = readFileSync(await familyDownload.path(), "utf8");
+  const familyGroup = familySvg.split('<g id="family">')[1]?.split("</g>")[0] ?? "";
+  check(count(familyGroup, "<path") === 12 && familySvg.includes("attractors.0.alpha_ratio from 0.4000 to 0.9000 (6 runs)"), `the SVG export of the sweep draws its six paths with the legend entry (${count(familyGroup, "<path")} paths in the family group)`);
+  if (process.env.APF_BIN) {
+    const dir = mkdtempSync(join(tmpdir(), "apf-render-"));
+    writeFileSync(join(dir, "scene.json"), JSON.stringify((await state()).scene));
+    execSync(`"${process.env.APF_BIN}" render scene.json --out cli.svg --sweep attractors.0.alpha_ratio --from 0.4 --to 0.9 --count 6`, { cwd: dir });
+    const cli = readFileSync(join(dir, "cli.svg"), "utf8");
+    check(count(cli, "<path") === count(familySvg, "<path"), `the same family from \`apf render --sweep\` has as many paths (${count(familySvg, "<path")}/${count(cli, "<path")})`);
+    console.log(`  info the two Figure 12a SVGs are ${cli === familySvg ? "byte-identical" : "not byte-identical"}`);
+  }
   const started = await page.evaluate(() => window.apf.start_sweep("robot.start.1", -0.3, 0.3, 300));
   check(started === null, `start_sweep accepts a 300-run sweep (${started})`);
   const progress = [];

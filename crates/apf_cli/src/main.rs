@@ -84,6 +84,22 @@ enum Command {
         /// A title above the plot.
         #[arg(long)]
         title: Option<String>,
+        /// Overlay a family of paths, one per value of this scene field path (as `apf sweep
+        /// --param`), e.g. `attractors.0.alpha_ratio` for the paper's Figure 12a.
+        #[arg(long, requires_all = ["from", "to", "count"])]
+        sweep: Option<String>,
+        /// The family's first value.
+        #[arg(long, allow_negative_numbers = true, requires = "sweep")]
+        from: Option<f64>,
+        /// The family's last value.
+        #[arg(long, allow_negative_numbers = true, requires = "sweep")]
+        to: Option<f64>,
+        /// The number of paths in the family.
+        #[arg(long, requires = "sweep")]
+        count: Option<usize>,
+        /// The robot model of the family.
+        #[arg(long, value_enum, default_value_t = ModelArg::Unicycle)]
+        model: ModelArg,
     },
     /// List the preset scenes.
     Presets,
@@ -189,8 +205,20 @@ fn run(command: Command) -> Result<(), CliError> {
             layers,
             size,
             title,
+            sweep,
+            from,
+            to,
+            count,
+            model,
         } => {
             let scene = load_scene(&path)?;
+            let family = match (sweep, from, to, count) {
+                (Some(param), Some(from), Some(to), Some(count)) => Some(
+                    apf_figure::PathFamily::simulate(&scene, &param, from, to, count, model.into())
+                        .map_err(|e| CliError::Usage(e.to_string()))?,
+                ),
+                _ => None,
+            };
             let (width, height) =
                 apf_figure::parse_size(&size).map_err(|e| CliError::Usage(e.to_string()))?;
             let layers =
@@ -200,6 +228,7 @@ fn run(command: Command) -> Result<(), CliError> {
                 height,
                 layers,
                 title,
+                family,
                 ..Default::default()
             };
             let svg = apf_figure::figure_svg(&scene, &figure)

@@ -395,3 +395,85 @@ fn sweep_gives_one_row_per_run_deterministically() {
         "apf: --param robot.strat.1: `robot` has no field `strat`"
     );
 }
+
+#[test]
+fn render_overlays_a_sweep_family_as_in_figure_12a() {
+    let scene = preset_file("paper-test3");
+    let dir = std::env::temp_dir().join(format!("apf-cli-family-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let svg_path = dir.join("fig12a.svg");
+    let out = apf(&[
+        "render",
+        scene.to_str().expect("utf-8"),
+        "--out",
+        svg_path.to_str().expect("utf-8"),
+        "--layers",
+        "isolines,path",
+        "--sweep",
+        "attractors.0.alpha_ratio",
+        "--from",
+        "0.4",
+        "--to",
+        "0.9",
+        "--count",
+        "6",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let svg = std::fs::read_to_string(&svg_path).expect("svg written");
+    let family = svg
+        .split(r#"<g id="family">"#)
+        .nth(1)
+        .and_then(|rest| rest.split("</g>").next())
+        .expect("a family group");
+    // Each member: a black outline and its coloured line.
+    assert_eq!(family.matches("<path ").count(), 12);
+    assert!(
+        svg.contains("attractors.0.alpha_ratio from 0.4000 to 0.9000 (6 runs)"),
+        "the family's legend entry"
+    );
+    // The same family, drawn twice, is the same figure.
+    let again = dir.join("again.svg");
+    let out = apf(&[
+        "render",
+        scene.to_str().expect("utf-8"),
+        "--out",
+        again.to_str().expect("utf-8"),
+        "--layers",
+        "isolines,path",
+        "--sweep",
+        "attractors.0.alpha_ratio",
+        "--from",
+        "0.4",
+        "--to",
+        "0.9",
+        "--count",
+        "6",
+    ]);
+    assert!(out.status.success());
+    assert_eq!(std::fs::read_to_string(&again).expect("svg"), svg);
+
+    let bad = apf(&[
+        "render",
+        scene.to_str().expect("utf-8"),
+        "--out",
+        svg_path.to_str().expect("utf-8"),
+        "--sweep",
+        "attractors.7.alpha_ratio",
+        "--from",
+        "0.4",
+        "--to",
+        "0.9",
+        "--count",
+        "6",
+    ]);
+    assert_eq!(bad.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&bad.stderr);
+    assert_eq!(
+        stderr.trim_end(),
+        "apf: --param attractors.7.alpha_ratio: index 7 is out of range: `attractors` has 1 entries"
+    );
+}

@@ -26,6 +26,21 @@ pub fn viridis(t: f64) -> [u8; 3] {
     rgb.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8)
 }
 
+/// The colour of a path-family member at `t` in [0, 1] (clamped; NaN gives the low end): "cool",
+/// cyan to magenta, which stays apart from viridis so that the family reads over the heatmap.
+pub fn family(t: f64) -> [u8; 3] {
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    [
+        (255.0 * t).round() as u8,
+        (255.0 * (1.0 - t)).round() as u8,
+        255,
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -9,7 +9,8 @@ use apf_core::sim::{self, Model};
 use apf_core::{DVec2, Field, Region, Scene};
 use base64::Engine as _;
 
-use crate::colormap::viridis;
+use crate::colormap::{family, viridis};
+use crate::family::PathFamily;
 use crate::ticks::{nice_ticks, tick_label};
 use crate::{FigureError, Layers};
 
@@ -28,6 +29,8 @@ pub struct Figure {
     pub streamlines: usize,
     /// An optional title above the plot.
     pub title: Option<String>,
+    /// A family of paths (a sweep) drawn over the layers, coloured by value, with the legend.
+    pub family: Option<PathFamily>,
 }
 
 impl Default for Figure {
@@ -39,6 +42,7 @@ impl Default for Figure {
             isolines: 20,
             streamlines: 48,
             title: None,
+            family: None,
         }
     }
 }
@@ -166,6 +170,13 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
         knee: ((hi - lo) / 40.0).max(1e-12),
     };
     let mut legend: Vec<(String, String)> = Vec::new();
+    // What the legend must not hide: the markers, then the paths.
+    let markers: Vec<DVec2> = [scene.goal.position, scene.robot.start]
+        .into_iter()
+        .chain(scene.obstacles.iter().map(|o| o.position))
+        .chain(scene.attractors.iter().map(|a| a.position))
+        .collect();
+    let mut keep_clear: Vec<DVec2> = Vec::new();
 
     if figure.layers.heatmap {
         let mut rgb = Vec::with_capacity(nx * ny * 3);
@@ -312,6 +323,7 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
         );
         let unicycle = sim::simulate(&field, &scene.robot, Model::Unicycle);
         let path: Vec<DVec2> = unicycle.ticks.iter().map(|t| t.position).collect();
+        keep_clear.extend(&path);
         polyline(
             &mut svg,
             &frame,
@@ -325,6 +337,15 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
                 .to_owned(),
         ));
         legend.push((format!("holonomic path ({})", point.outcome.name()), r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#fdb863" stroke-width="1.6" stroke-dasharray="6 3"/>"##.to_owned()));
+    }
+    if let Some(paths) = &figure.family {
+        family_paths(&mut svg, &frame, paths, &mut legend);
+        keep_clear.extend(
+            paths
+                .members
+                .iter()
+                .flat_map(|(_, path)| path.iter().copied()),
+        );
     }
     // The goal and the start with its heading.
     let (gx, gy) = frame.px(scene.goal.position);
@@ -366,9 +387,67 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
     if figure.layers.heatmap {
         colorbar(&mut svg, &frame, &color);
     }
-    draw_legend(&mut svg, &frame, &legend);
+    draw_legend(&mut svg, &frame, &legend, &markers, &keep_clear);
     svg.push_str("</svg>\n");
     Ok(svg)
+}
+
+/// Each member of the family, outlined in black under its colour; the legend lists up to three
+/// members by value, or gives the range with a swatch of the family's colours.
+fn family_paths(
+    out: &mut String,
+    frame: &Frame,
+    paths: &PathFamily,
+    legend: &mut Vec<(String, String)>,
+) {
+    let _ = writeln!(out, r#"<g id="family">"#);
+    for (value, path) in &paths.members {
+        let [r, g, b] = family(paths.position(*value));
+        polyline(
+            out,
+            frame,
+            path,
+            false,
+            r#"fill="none" stroke="black" stroke-opacity="0.6" stroke-width="3.6""#,
+        );
+        polyline(
+            out,
+            frame,
+            path,
+            false,
+            &format!(r#"fill="none" stroke="rgb({r},{g},{b})" stroke-width="2""#),
+        );
+    }
+    let _ = writeln!(out, "</g>");
+    let count = paths.members.len();
+    if count <= 3 {
+        for (value, _) in &paths.members {
+            let [r, g, b] = family(paths.position(*value));
+            legend.push((
+                format!("{} = {value:.4}", paths.param),
+                format!(
+                    r#"<line x1="0" y1="0" x2="22" y2="0" stroke="rgb({r},{g},{b})" stroke-width="3"/>"#
+                ),
+            ));
+        }
+    } else {
+        // One entry: a swatch running through the family's colours, first to last value.
+        let stops: String = (0..=4)
+            .map(|k| {
+                let t = f64::from(k) / 4.0;
+                let [r, g, b] = family(t);
+                format!(r#"<stop offset="{t}" stop-color="rgb({r},{g},{b})"/>"#)
+            })
+            .collect();
+        let first = paths.members.first().map_or(0.0, |m| m.0);
+        let last = paths.members.last().map_or(0.0, |m| m.0);
+        legend.push((
+            format!("{} from {first:.4} to {last:.4} ({count} runs)", paths.param),
+            format!(
+                r#"<defs><linearGradient id="family-swatch">{stops}</linearGradient></defs><rect x="0" y="-2.5" width="22" height="5" fill="url(#family-swatch)"/>"#
+            ),
+        ));
+    }
 }
 
 fn escape(text: &str) -> String {
@@ -559,8 +638,16 @@ fn colorbar(out: &mut String, frame: &Frame, color: &ColorScale) {
     );
 }
 
-fn draw_legend(out: &mut String, frame: &Frame, entries: &[(String, String)]) {
-    let (x, y) = (frame.left + 12.0, frame.top + 12.0);
+/// The legend box, in the corner of the plot that hides the fewest `markers` (the goal, the
+/// start, obstacles, attractors), then the fewest of `keep_clear`'s path points (top-left,
+/// top-right, bottom-left, bottom-right on a tie).
+fn draw_legend(
+    out: &mut String,
+    frame: &Frame,
+    entries: &[(String, String)],
+    markers: &[DVec2],
+    keep_clear: &[DVec2],
+) {
     let row = 22.0;
     let width = 16.0
         + 30.0
@@ -570,10 +657,39 @@ fn draw_legend(out: &mut String, frame: &Frame, entries: &[(String, String)]) {
             .max()
             .unwrap_or(0) as f64
             * 7.6;
+    let height = 10.0 + row * entries.len() as f64;
+    let (left, top) = (frame.left + 12.0, frame.top + 12.0);
+    let right = frame.left + frame.width() - 12.0 - width;
+    let bottom = frame.top + frame.height() - 12.0 - height;
+    let hidden = |(x, y): (f64, f64)| {
+        keep_clear
+            .iter()
+            .map(|&p| frame.px(p))
+            .filter(|&(px, py)| {
+                px >= x - 8.0 && px <= x + width + 8.0 && py >= y - 8.0 && py <= y + height + 8.0
+            })
+            .count()
+    };
+    let hidden_markers = |(x, y): (f64, f64)| {
+        markers
+            .iter()
+            .map(|&p| frame.px(p))
+            .filter(|&(px, py)| {
+                px >= x - 12.0
+                    && px <= x + width + 12.0
+                    && py >= y - 12.0
+                    && py <= y + height + 12.0
+            })
+            .count()
+    };
+    let corners = [(left, top), (right, top), (left, bottom), (right, bottom)];
+    let (x, y) = corners
+        .into_iter()
+        .min_by_key(|&corner| (hidden_markers(corner), hidden(corner)))
+        .unwrap_or((left, top));
     let _ = writeln!(
         out,
-        r##"<g id="legend"><rect x="{x:.2}" y="{y:.2}" width="{width:.2}" height="{:.2}" fill="white" fill-opacity="0.85" stroke="#444" rx="4"/>"##,
-        10.0 + row * entries.len() as f64
+        r##"<g id="legend"><rect x="{x:.2}" y="{y:.2}" width="{width:.2}" height="{height:.2}" fill="white" fill-opacity="0.85" stroke="#444" rx="4"/>"##
     );
     for (k, (label, symbol)) in entries.iter().enumerate() {
         let cy = y + 16.0 + row * k as f64;

@@ -6,11 +6,13 @@
 //! and no clock.
 
 pub mod colormap;
+mod family;
 mod layout;
 #[cfg(feature = "png")]
 mod raster;
 mod ticks;
 
+pub use family::{MAX_MEMBERS, PathFamily};
 pub use layout::{Figure, figure_svg};
 #[cfg(feature = "png")]
 pub use raster::svg_to_png;
@@ -92,6 +94,9 @@ pub enum FigureError {
     /// Rasterisation failed.
     #[error("rendering the PNG failed: {0}")]
     Render(String),
+    /// The family of paths cannot be built (bad parameter path, range or count).
+    #[error("{0}")]
+    Sweep(String),
 }
 
 /// Parses `WxH`, e.g. `1600x1200`; each side between 200 and 8000 pixels.

@@ -580,12 +580,23 @@ impl App {
                 bytes: self.state.scene.to_json_pretty().into_bytes(),
             })),
             Command::ExportFigure(format) => {
-                let file = export::figure(
-                    &self.state.scene,
-                    &self.state.layers,
-                    self.state.export_size,
-                    format,
-                );
+                // A finished sweep of the scene shown goes into the figure, as in `apf render
+                // --sweep`.
+                let family = self
+                    .sweep
+                    .as_ref()
+                    .filter(|job| job.base == self.state.scene)
+                    .and_then(SweepJob::figure_family)
+                    .transpose();
+                let file = family.and_then(|family| {
+                    export::figure(
+                        &self.state.scene,
+                        &self.state.layers,
+                        self.state.export_size,
+                        family,
+                        format,
+                    )
+                });
                 self.deliver(file);
             }
             Command::ExportPathCsv => {

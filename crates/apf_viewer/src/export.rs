@@ -50,25 +50,32 @@ pub fn figure_layers(layers: &Layers) -> apf_figure::Layers {
     }
 }
 
-/// The figure options for a scene shown with `layers`, at `size` pixels: `apf render` with
-/// `--layers` set to the same layers and `--size WxH` makes the same figure, byte for byte.
-pub fn figure_options(layers: &Layers, size: [u32; 2]) -> apf_figure::Figure {
+/// The figure options for a scene shown with `layers`, at `size` pixels, with a sweep's family:
+/// `apf render` with `--layers` set to the same layers, `--size WxH` and the same `--sweep`
+/// makes the same figure, byte for byte.
+pub fn figure_options(
+    layers: &Layers,
+    size: [u32; 2],
+    family: Option<apf_figure::PathFamily>,
+) -> apf_figure::Figure {
     apf_figure::Figure {
         width: size[0],
         height: size[1],
         layers: figure_layers(layers),
+        family,
         ..apf_figure::Figure::default()
     }
 }
 
-/// The figure of `scene` as a file.
+/// The figure of `scene` as a file, with a sweep's family if given.
 pub fn figure(
     scene: &Scene,
     layers: &Layers,
     size: [u32; 2],
+    family: Option<apf_figure::PathFamily>,
     format: FigureFormat,
 ) -> Result<ExportFile, String> {
-    let svg = apf_figure::figure_svg(scene, &figure_options(layers, size))
+    let svg = apf_figure::figure_svg(scene, &figure_options(layers, size, family))
         .map_err(|e| format!("export: {e}"))?;
     Ok(match format {
         FigureFormat::Svg => ExportFile {
@@ -113,7 +120,7 @@ mod tests {
             streamlines: false,
             ..Layers::default()
         };
-        let file = figure(&scene, &layers, [800, 600], FigureFormat::Svg).expect("svg");
+        let file = figure(&scene, &layers, [800, 600], None, FigureFormat::Svg).expect("svg");
         let cli = apf_figure::figure_svg(
             &scene,
             &apf_figure::Figure {
@@ -125,7 +132,7 @@ mod tests {
         )
         .expect("svg");
         assert_eq!(String::from_utf8(file.bytes).expect("utf-8"), cli);
-        let png = figure(&scene, &layers, [400, 300], FigureFormat::Png).expect("png");
+        let png = figure(&scene, &layers, [400, 300], None, FigureFormat::Png).expect("png");
         assert_eq!(&png.bytes[..8], b"\x89PNG\r\n\x1a\n");
         // The IHDR chunk holds the width and height, big-endian, at bytes 16..24.
         assert_eq!(&png.bytes[16..24], &[0, 0, 1, 144, 0, 0, 1, 44]);

@@ -100,6 +100,8 @@ pub struct SweepMember {
 pub struct SweepJob {
     /// The path swept.
     pub param: String,
+    /// The settings it was started with.
+    pub settings: SweepSettings,
     /// The scene the family was made from.
     pub base: Scene,
     /// The robot model.
@@ -129,6 +131,7 @@ impl SweepJob {
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Self {
             param: settings.path.trim().to_owned(),
+            settings: settings.clone(),
             base: base.clone(),
             model,
             scenes,
@@ -189,6 +192,22 @@ impl SweepJob {
             }
         }
         Ok(())
+    }
+
+    /// The family at full resolution for a figure (`apf render --sweep` with these settings
+    /// draws the same), when the sweep is finished.
+    pub fn figure_family(&self) -> Option<Result<apf_figure::PathFamily, String>> {
+        self.is_done().then(|| {
+            apf_figure::PathFamily::simulate(
+                &self.base,
+                &self.param,
+                self.settings.from,
+                self.settings.to,
+                self.settings.count,
+                self.model,
+            )
+            .map_err(|e| format!("export: {e}"))
+        })
     }
 
     /// The finished rows.

@@ -4,6 +4,7 @@
 use apf_core::presets::PRESETS;
 use apf_core::sim::Outcome;
 use apf_viewer::App;
+use apf_viewer::app::Command;
 use apf_viewer::panels::alpha_slider;
 use egui::Role;
 use egui_kittest::Harness;
@@ -91,7 +92,7 @@ fn the_alpha_slider_makes_and_removes_the_spurious_minimum() {
     assert_eq!(report(&harness).spurious_minima, 0, "below α̃ it disappears");
 
     // Every slider move is one undo step.
-    harness.state_mut().apply(apf_viewer::app::Command::Undo);
+    harness.state_mut().apply(Command::Undo);
     assert_eq!(
         harness
             .state()
@@ -159,7 +160,7 @@ fn dragging_the_attractor_changes_the_analysis() {
         before.attractors[0].alpha_tilde
     );
     // The whole drag is one undo step.
-    harness.state_mut().apply(apf_viewer::app::Command::Undo);
+    harness.state_mut().apply(Command::Undo);
     assert_eq!(harness.state().state.scene.attractors[0].position, from);
 }
 
@@ -439,9 +440,7 @@ fn two_attractors_below_their_bounds_are_flagged_when_they_make_a_minimum() {
     second.position.y -= 0.1;
     scene.attractors.push(second);
     let mut harness = tall_harness(App::from_stored(None));
-    harness
-        .state_mut()
-        .apply(apf_viewer::app::Command::Load(Box::new(scene)));
+    harness.state_mut().apply(Command::Load(Box::new(scene)));
     harness.run_steps(3);
     let report = report(&harness);
     assert!(
@@ -489,6 +488,7 @@ fn the_figure_and_path_exports_write_the_cli_figure() {
         &apf_core::Scene::paper_default(),
         &apf_viewer::app::Layers::default(),
         [1600, 1200],
+        None,
         apf_viewer::export::FigureFormat::Svg,
     )
     .expect("figure");
@@ -509,4 +509,48 @@ fn the_figure_and_path_exports_write_the_cli_figure() {
         .map(|s| s.unicycle.ticks.len())
         .expect("run");
     assert_eq!(csv.lines().count(), rows + 1);
+
+    // With a finished sweep of the scene shown, the figure carries its family: the figure of
+    // `apf render --sweep attractors.0.alpha_ratio --from 0.4 --to 0.9 --count 6`.
+    let test3 = apf_core::presets::preset("paper-test3")
+        .and_then(|p| p.scene().ok())
+        .expect("preset");
+    let settings = apf_viewer::sweep::SweepSettings::figure_12a();
+    harness
+        .state_mut()
+        .apply(Command::Load(Box::new(test3.clone())));
+    harness
+        .state_mut()
+        .apply(Command::StartSweep(settings.clone()));
+    for _ in 0..200 {
+        if harness.state().sweep.as_ref().is_some_and(|j| j.is_done()) {
+            break;
+        }
+        harness.step();
+    }
+    harness
+        .state_mut()
+        .apply(Command::ExportFigure(apf_viewer::export::FigureFormat::Svg));
+    let written = std::fs::read_to_string("apf-figure.svg").expect("written natively");
+    std::fs::remove_file("apf-figure.svg").expect("removed");
+    let family = apf_figure::PathFamily::simulate(
+        &test3,
+        &settings.path,
+        settings.from,
+        settings.to,
+        settings.count,
+        apf_core::sim::Model::Unicycle,
+    )
+    .expect("family");
+    assert_eq!(family.members.len(), 6);
+    let cli = apf_figure::figure_svg(
+        &test3,
+        &apf_figure::Figure {
+            family: Some(family),
+            ..apf_figure::Figure::default()
+        },
+    )
+    .expect("figure");
+    assert!(written.contains(r#"<g id="family">"#));
+    assert_eq!(written, cli);
 }

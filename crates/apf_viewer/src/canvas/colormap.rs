@@ -1,11 +1,18 @@
-//! Viridis for the canvas: `apf_figure`'s colormap (the one exported figures use) as egui colours,
-//! so that the canvas and the figures share one colour scale.
+//! The canvas's colour maps: `apf_figure`'s (the ones exported figures use) as egui colours, so
+//! that the canvas and the figures share their colour scales.
 
 use egui::Color32;
 
 /// The viridis colour at `t` in [0, 1] (clamped; NaN gives the low end).
 pub fn viridis(t: f64) -> Color32 {
     let [r, g, b] = apf_figure::colormap::viridis(t);
+    Color32::from_rgb(r, g, b)
+}
+
+/// The colour of a sweep member at `t` in [0, 1]: `apf_figure`'s family map (cyan to magenta),
+/// which the exported figures use too and which stays apart from the viridis heatmap.
+pub fn family(t: f64) -> Color32 {
+    let [r, g, b] = apf_figure::colormap::family(t);
     Color32::from_rgb(r, g, b)
 }
 

@@ -6,7 +6,7 @@ mod layers;
 mod overlays;
 mod transform;
 
-pub use colormap::viridis;
+pub use colormap::{family as family_color, viridis};
 pub use overlays::HALO as LESSON_HALO;
 pub use transform::ViewTransform;
 

@@ -5,7 +5,7 @@
 use apf_core::DVec2;
 use egui::{Align2, Color32, FontId, Painter, Pos2, Shape, Stroke, pos2, vec2};
 
-use super::{ViewTransform, viridis};
+use super::{ViewTransform, family_color};
 use crate::app::App;
 use crate::lesson::Highlight;
 
@@ -21,14 +21,17 @@ pub fn sweep_family(painter: &Painter, app: &App, t: &ViewTransform) {
     };
     let current = job.base == app.state.scene;
     for member in &job.members {
-        let color = viridis(job.position_in_range(member.row.value));
-        let color = if current {
-            color
-        } else {
-            color.gamma_multiply(0.35)
-        };
+        let color = family_color(job.position_in_range(member.row.value));
+        let fade = if current { 1.0 } else { 0.35 };
         let points: Vec<Pos2> = member.path.iter().map(|&p| t.to_screen(p)).collect();
-        painter.add(Shape::line(points, Stroke::new(1.8, color)));
+        painter.add(Shape::line(
+            points.clone(),
+            Stroke::new(3.4, Color32::from_black_alpha(150).gamma_multiply(fade)),
+        ));
+        painter.add(Shape::line(
+            points,
+            Stroke::new(1.8, color.gamma_multiply(fade)),
+        ));
         if let Some(&end) = member.path.last() {
             painter.circle_filled(t.to_screen(end), 3.0, color);
         }
@@ -60,7 +63,7 @@ pub fn sweep_legend(painter: &Painter, app: &App, t: &ViewTransform) {
         painter.rect_filled(
             egui::Rect::from_min_max(pos2(x0, bar.top()), pos2(x1 + 0.5, bar.bottom())),
             0.0,
-            viridis(f64::from(f)),
+            family_color(f64::from(f)),
         );
     }
     let (first, last) = job.range();

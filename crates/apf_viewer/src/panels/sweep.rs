@@ -7,7 +7,7 @@ use apf_core::sim::{Outcome, Side};
 use egui_plot::{Plot, Points};
 
 use crate::app::{App, Command};
-use crate::canvas::viridis;
+use crate::canvas::family_color;
 use crate::sweep::{SweepSettings, parameter_choices};
 
 use super::notation;
@@ -194,7 +194,7 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
         }
         plot.show(ui, |plot| {
             for point in points {
-                let color = viridis(job.position_in_range(point[0]));
+                let color = family_color(job.position_in_range(point[0]));
                 plot.points(Points::new(name, vec![point]).radius(3.5).color(color));
             }
         });

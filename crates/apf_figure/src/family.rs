@@ -1,0 +1,67 @@
+//! A family of robot paths drawn over a figure: one run per value of a swept parameter, as in the
+//! paper's Figures 10a (start heights) and 12a (attractor intensities). Built here, from
+//! `apf_core::sweep`, so that `apf render --sweep-param` and the viewer's export with a sweep
+//! draw the very same family.
+
+use apf_core::sim::Model;
+use apf_core::sweep;
+use apf_core::{DVec2, Scene};
+
+use crate::FigureError;
+
+/// The most members a figure draws (each is a full-resolution path in the SVG).
+pub const MAX_MEMBERS: usize = 500;
+
+/// The swept parameter and each member's value and path.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PathFamily {
+    /// The parameter's field path, e.g. `attractors.0.alpha_ratio`, for the legend.
+    pub param: String,
+    /// (value, path) of each run, in the order of the values.
+    pub members: Vec<(f64, Vec<DVec2>)>,
+}
+
+impl PathFamily {
+    /// Simulates the family of `scene` over `count` values of `param` from `from` to `to`
+    /// (`apf_core::sweep`), one run after the other.
+    pub fn simulate(
+        scene: &Scene,
+        param: &str,
+        from: f64,
+        to: f64,
+        count: usize,
+        model: Model,
+    ) -> Result<Self, FigureError> {
+        let sweep_error = |e: sweep::SweepError| FigureError::Sweep(e.to_string());
+        if count > MAX_MEMBERS {
+            return Err(FigureError::Sweep(format!(
+                "--count: a figure draws at most {MAX_MEMBERS} paths, got {count}"
+            )));
+        }
+        let values = sweep::sweep_values(from, to, count).map_err(sweep_error)?;
+        let members = values
+            .into_iter()
+            .enumerate()
+            .map(|(index, value)| {
+                let member = sweep::apply_parameter(scene, param, value).map_err(sweep_error)?;
+                let (_, run) = sweep::run_member(&member, model, index, value)?;
+                Ok((value, run.ticks.iter().map(|t| t.position).collect()))
+            })
+            .collect::<Result<Vec<_>, FigureError>>()?;
+        Ok(Self {
+            param: param.to_owned(),
+            members,
+        })
+    }
+
+    /// Where `value` lies between the first and the last member's values, from 0 to 1.
+    pub fn position(&self, value: f64) -> f64 {
+        let first = self.members.first().map_or(0.0, |m| m.0);
+        let last = self.members.last().map_or(0.0, |m| m.0);
+        if (last - first).abs() > 0.0 {
+            ((value - first) / (last - first)).clamp(0.0, 1.0)
+        } else {
+            0.5
+        }
+    }
+}
