@@ -45,16 +45,19 @@ pub fn sweep_legend(painter: &Painter, app: &App, t: &ViewTransform) {
         return;
     };
     let origin = t.rect.left_top() + vec2(12.0, 12.0);
-    let bar = egui::Rect::from_min_size(origin + vec2(0.0, 22.0), vec2(180.0, 10.0));
-    let panel = egui::Rect::from_min_max(origin - vec2(6.0, 6.0), bar.max + vec2(6.0, 36.0));
-    painter.rect_filled(panel, 4.0, Color32::from_black_alpha(170));
-    painter.text(
-        origin,
-        Align2::LEFT_TOP,
+    let title = painter.layout_no_wrap(
         format!("sweep of {}", job.param),
         FontId::proportional(13.0),
         Color32::WHITE,
     );
+    let bar = egui::Rect::from_min_size(origin + vec2(0.0, 22.0), vec2(180.0, 10.0));
+    let width = title.size().x.max(bar.width());
+    let panel = egui::Rect::from_min_max(
+        origin - vec2(6.0, 6.0),
+        pos2(origin.x + width + 6.0, bar.bottom() + 36.0),
+    );
+    painter.rect_filled(panel, 4.0, Color32::from_black_alpha(170));
+    painter.galley(origin, title, Color32::WHITE);
     let steps = 48;
     for k in 0..steps {
         let f = k as f32 / steps as f32;
