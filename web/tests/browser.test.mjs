@@ -248,7 +248,11 @@ try {
     const cli = readFileSync(join(dir, "cli.svg"), "utf8");
     const tags = ["<path", "<text", "<circle", "<line", "<image", "<polygon"];
     const same = tags.every((t) => count(cli, t) === count(svg, t));
-    check(same, `the viewer's SVG has the elements of \`apf render\` of the same scene (${tags.map((t) => `${t.slice(1)} ${count(svg, t)}/${count(cli, t)}`).join(", ")})`);
+    // Every coordinate outside the heatmap raster, compared to 0.01 px.
+    const numbersOf = (text) => text.replace(/href="data:[^"]*"/g, "").match(/-?\d+(\.\d+)?/g) ?? [];
+    const [a, b] = [numbersOf(svg), numbersOf(cli)];
+    const largest = a.length === b.length ? Math.max(0, ...a.map((v, k) => Math.abs(v - b[k]))) : Infinity;
+    check(same && largest <= 0.01, `the viewer's SVG is \`apf render\` of the same scene (${tags.map((t) => `${t.slice(1)} ${count(svg, t)}/${count(cli, t)}`).join(", ")}; ${a.length} numbers, largest difference ${largest})`);
     console.log(`  info the two SVGs are ${cli === svg ? "byte-identical" : `not byte-identical (${svg.length} vs ${cli.length} bytes; wasm and native libm may differ in the last bit)`}`);
   } else {
     console.log("  info APF_BIN is not set: the comparison with `apf render` was not run");
@@ -275,7 +279,12 @@ try {
     writeFileSync(join(dir, "scene.json"), JSON.stringify((await state()).scene));
     execSync(`"${process.env.APF_BIN}" render scene.json --out cli.svg --sweep attractors.0.alpha_ratio --from 0.4 --to 0.9 --count 6`, { cwd: dir });
     const cli = readFileSync(join(dir, "cli.svg"), "utf8");
-    check(count(cli, "<path") === count(familySvg, "<path"), `the same family from \`apf render --sweep\` has as many paths (${count(familySvg, "<path")}/${count(cli, "<path")})`);
+    // The family group's coordinates, compared to 0.01 px (wasm and native maths may differ in
+    // the last bit, which the two-decimal SVG would almost never show).
+    const numbers = (text) => (text.split('<g id="family">')[1]?.split("</g>")[0] ?? "").match(/-?\d+(\.\d+)?/g) ?? [];
+    const [ours, theirs] = [numbers(familySvg), numbers(cli)];
+    const worst = ours.length === theirs.length ? Math.max(0, ...ours.map((v, k) => Math.abs(v - theirs[k]))) : Infinity;
+    check(ours.length > 1000 && worst <= 0.01 && cli.includes("attractors.0.alpha_ratio from 0.4000 to 0.9000 (6 runs)"), `the family matches \`apf render --sweep\` of the same settings (${ours.length} numbers, largest difference ${worst} px, same legend)`);
     console.log(`  info the two Figure 12a SVGs are ${cli === familySvg ? "byte-identical" : "not byte-identical"}`);
   }
   const started = await page.evaluate(() => window.apf.start_sweep("robot.start.1", -0.3, 0.3, 300));

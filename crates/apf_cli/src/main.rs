@@ -212,6 +212,10 @@ fn run(command: Command) -> Result<(), CliError> {
             model,
         } => {
             let scene = load_scene(&path)?;
+            let (width, height) =
+                apf_figure::parse_size(&size).map_err(|e| CliError::Usage(e.to_string()))?;
+            let layers =
+                apf_figure::Layers::parse(&layers).map_err(|e| CliError::Usage(e.to_string()))?;
             let family = match (sweep, from, to, count) {
                 (Some(param), Some(from), Some(to), Some(count)) => Some(
                     apf_figure::PathFamily::simulate(&scene, &param, from, to, count, model.into())
@@ -219,10 +223,6 @@ fn run(command: Command) -> Result<(), CliError> {
                 ),
                 _ => None,
             };
-            let (width, height) =
-                apf_figure::parse_size(&size).map_err(|e| CliError::Usage(e.to_string()))?;
-            let layers =
-                apf_figure::Layers::parse(&layers).map_err(|e| CliError::Usage(e.to_string()))?;
             let figure = apf_figure::Figure {
                 width,
                 height,

@@ -474,6 +474,6 @@ fn render_overlays_a_sweep_family_as_in_figure_12a() {
     let stderr = String::from_utf8_lossy(&bad.stderr);
     assert_eq!(
         stderr.trim_end(),
-        "apf: --param attractors.7.alpha_ratio: index 7 is out of range: `attractors` has 1 entries"
+        "apf: --sweep attractors.7.alpha_ratio: index 7 is out of range: `attractors` has 1 entries"
     );
 }

@@ -25,9 +25,12 @@ pub enum SweepError {
         /// What is wrong with it.
         problem: String,
     },
-    /// The range is empty or not finite.
+    /// The number of runs is out of range.
     #[error("--count: {0}")]
-    BadRange(String),
+    BadCount(String),
+    /// A bound of the range is not a finite number.
+    #[error("--from, --to: {0}")]
+    BadBounds(String),
     /// A swept value makes the scene invalid.
     #[error("{path} = {value}: {error}")]
     Scene {
@@ -43,14 +46,14 @@ pub enum SweepError {
 /// `count` evenly spaced values from `from` to `to`, both included (`from` alone when `count` is 1).
 pub fn sweep_values(from: f64, to: f64, count: usize) -> Result<Vec<f64>, SweepError> {
     if count == 0 || count > 100_000 {
-        return Err(SweepError::BadRange(format!(
+        return Err(SweepError::BadCount(format!(
             "must be between 1 and 100000, got {count}"
         )));
     }
     if !(from.is_finite() && to.is_finite()) {
-        return Err(SweepError::BadRange(
-            "--from and --to must be finite numbers".to_owned(),
-        ));
+        return Err(SweepError::BadBounds(format!(
+            "must be finite numbers, got {from} and {to}"
+        )));
     }
     Ok((0..count)
         .map(|k| {

@@ -1,7 +1,7 @@
 //! A family of robot paths drawn over a figure: one run per value of a swept parameter, as in the
 //! paper's Figures 10a (start heights) and 12a (attractor intensities). Built here, from
-//! `apf_core::sweep`, so that `apf render --sweep-param` and the viewer's export with a sweep
-//! draw the very same family.
+//! `apf_core::sweep`, so that `apf render --sweep` and the viewer's export of a sweep draw the
+//! very same family.
 
 use apf_core::sim::Model;
 use apf_core::sweep;
@@ -32,7 +32,13 @@ impl PathFamily {
         count: usize,
         model: Model,
     ) -> Result<Self, FigureError> {
-        let sweep_error = |e: sweep::SweepError| FigureError::Sweep(e.to_string());
+        // `apf render` names the parameter path `--sweep`.
+        let sweep_error = |e: sweep::SweepError| match e {
+            sweep::SweepError::BadPath { path, problem } => {
+                FigureError::Sweep(format!("--sweep {path}: {problem}"))
+            }
+            other => FigureError::Sweep(other.to_string()),
+        };
         if count > MAX_MEMBERS {
             return Err(FigureError::Sweep(format!(
                 "--count: a figure draws at most {MAX_MEMBERS} paths, got {count}"

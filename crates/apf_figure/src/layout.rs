@@ -171,7 +171,7 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
     };
     let mut legend: Vec<(String, String)> = Vec::new();
     // What the legend must not hide: the markers, then the paths.
-    let markers: Vec<DVec2> = [scene.goal.position, scene.robot.start]
+    let mut markers: Vec<DVec2> = [scene.goal.position, scene.robot.start]
         .into_iter()
         .chain(scene.obstacles.iter().map(|o| o.position))
         .chain(scene.attractors.iter().map(|a| a.position))
@@ -314,6 +314,7 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
     if figure.layers.path {
         let point = sim::simulate(&field, &scene.robot, Model::Point);
         let path: Vec<DVec2> = point.ticks.iter().map(|t| t.position).collect();
+        keep_clear.extend(&path);
         polyline(
             &mut svg,
             &frame,
@@ -367,6 +368,7 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
     if figure.layers.critical {
         let found =
             analysis::find_critical_points(&field, scene.default_region(), Default::default());
+        markers.extend(found.points.iter().map(|p| p.position));
         for p in &found.points {
             let (x, y) = frame.px(p.position);
             let _ = writeln!(svg, "{}", critical_marker(p.kind, x, y));
@@ -639,7 +641,7 @@ fn colorbar(out: &mut String, frame: &Frame, color: &ColorScale) {
 }
 
 /// The legend box, in the corner of the plot that hides the fewest `markers` (the goal, the
-/// start, obstacles, attractors), then the fewest of `keep_clear`'s path points (top-left,
+/// start, obstacles, attractors, critical points), then the fewest of `keep_clear`'s path points (top-left,
 /// top-right, bottom-left, bottom-right on a tie).
 fn draw_legend(
     out: &mut String,

@@ -121,13 +121,28 @@ pub struct State {
     /// The design rule's percentage p.
     pub design_percent: f64,
     /// The size of exported figures, in pixels.
+    #[serde(deserialize_with = "or_default")]
     pub export_size: [u32; 2],
     /// The sweep panel's settings.
+    #[serde(deserialize_with = "or_default")]
     pub sweep: SweepSettings,
     /// Where the guided lesson is.
+    #[serde(deserialize_with = "or_default")]
     pub lesson: LessonState,
     /// The free cross-section line drawn on the canvas, from and to, in metres.
+    #[serde(deserialize_with = "or_default")]
     pub section: Option<[DVec2; 2]>,
+}
+
+/// Reads a stored setting, or its default when the stored value does not fit: one bad setting
+/// must not cost the user the stored scene.
+fn or_default<'de, D, T>(deserializer: D) -> Result<T, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: Deserialize<'de> + Default,
+{
+    let value = serde_json::Value::deserialize(deserializer)?;
+    Ok(T::deserialize(value).unwrap_or_default())
 }
 
 impl Default for State {
@@ -424,7 +439,7 @@ impl App {
             pending: Vec::new(),
             ctx: None,
         };
-        app.cache.update_scene(&app.state.scene);
+        app.after_scene_change();
         app
     }
 
@@ -581,23 +596,30 @@ impl App {
             })),
             Command::ExportFigure(format) => {
                 // A finished sweep of the scene shown goes into the figure, as in `apf render
-                // --sweep`.
-                let family = self
-                    .sweep
-                    .as_ref()
-                    .filter(|job| job.base == self.state.scene)
-                    .and_then(SweepJob::figure_family)
-                    .transpose();
-                let file = family.and_then(|family| {
-                    export::figure(
-                        &self.state.scene,
-                        &self.state.layers,
-                        self.state.export_size,
-                        family,
-                        format,
-                    )
-                });
+                // --sweep`; one that cannot is left out, and the notice says why.
+                let (family, left_out) = match self.sweep.as_ref() {
+                    None => (None, None),
+                    Some(job) if job.base != self.state.scene => {
+                        (None, Some("the scene changed since the sweep".to_owned()))
+                    }
+                    Some(job) => match job.figure_family() {
+                        Ok(family) => (Some(family), None),
+                        Err(why) => (None, Some(why)),
+                    },
+                };
+                let file = export::figure(
+                    &self.state.scene,
+                    &self.state.layers,
+                    self.state.export_size,
+                    family,
+                    format,
+                );
                 self.deliver(file);
+                if let Some(why) = left_out
+                    && self.error.is_none()
+                {
+                    self.notice = Some(format!("The figure leaves the sweep out: {why}."));
+                }
             }
             Command::ExportPathCsv => {
                 let file = self
@@ -625,7 +647,10 @@ impl App {
                     }
                     Err(message) => self.error = Some(format!("sweep: {message}")),
                 }
-                self.state.sweep = settings;
+                // The panel keeps what was typed (finite: its fields have ranges).
+                if settings.from.is_finite() && settings.to.is_finite() {
+                    self.state.sweep = settings;
+                }
             }
             Command::ClearSweep => self.sweep = None,
             Command::Lesson(lesson) => self.state.lesson = lesson.clamped(),
@@ -751,7 +776,7 @@ impl App {
             },
             "lesson": {
                 "open": self.state.lesson.open,
-                "step": self.state.lesson.step,
+                "step": self.state.lesson.clamped().step,
                 "title": crate::lesson::LESSON[self.state.lesson.clamped().step].title,
                 "highlight": format!("{:?}", crate::lesson::LESSON[self.state.lesson.clamped().step].highlight),
             },
@@ -982,6 +1007,21 @@ mod tests {
         );
         let app = App::from_stored(None);
         assert!(app.notice.is_none());
+    }
+
+    #[test]
+    fn a_bad_stored_setting_keeps_the_stored_scene() {
+        let mut state = State::default();
+        state.scene.goal.sigma = 0.7;
+        let mut value = serde_json::to_value(&state).expect("json");
+        // What serde_json writes for an infinite bound: null.
+        value["sweep"]["from"] = serde_json::Value::Null;
+        value["slider_attractor"] = serde_json::json!(5);
+        let app = App::from_stored(Some(&value.to_string()));
+        assert!(app.notice.is_none(), "{:?}", app.notice);
+        assert_eq!(app.state.scene.goal.sigma, 0.7);
+        assert_eq!(app.state.sweep, SweepSettings::default());
+        assert_eq!(app.state.slider_attractor, 0);
     }
 
     #[test]

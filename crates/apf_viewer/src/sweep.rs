@@ -7,8 +7,11 @@ use apf_core::sweep::{self, SweepRow};
 use apf_core::{DVec2, Scene};
 use serde::{Deserialize, Serialize};
 
-/// The most points kept per path for the overlay (the run's ticks are decimated evenly).
+/// About the most points kept per path for the overlay: the run's ticks are decimated evenly and
+/// the last one is always kept, so a path has at most one more.
 const OVERLAY_POINTS: usize = 160;
+/// The most runs the viewer sweeps (`apf sweep` has no such limit).
+pub const MAX_RUNS: usize = 1000;
 
 /// What to sweep: the persisted settings of the sweep panel.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -91,8 +94,11 @@ pub fn parameter_choices(scene: &Scene) -> Vec<(String, String)> {
 pub struct SweepMember {
     /// Its measures.
     pub row: SweepRow,
-    /// Its path, decimated to at most [`OVERLAY_POINTS`] points (the last point is kept).
+    /// Its path for the overlay, decimated to about [`OVERLAY_POINTS`] points (the last point is
+    /// kept).
     pub path: Vec<DVec2>,
+    /// Its path at every control tick, for figures.
+    pub full_path: Vec<DVec2>,
 }
 
 /// A sweep under way or finished.
@@ -116,11 +122,20 @@ impl SweepJob {
     /// Prepares the family; a bad path, an empty range or a value that makes the scene invalid
     /// gives the one-line message of `apf sweep`.
     pub fn new(base: &Scene, settings: &SweepSettings, model: Model) -> Result<Self, String> {
+        if !(1..=MAX_RUNS).contains(&settings.count) {
+            return Err(format!(
+                "runs: must be between 1 and {MAX_RUNS}, got {} (`apf sweep` runs more)",
+                settings.count
+            ));
+        }
+        if !(settings.from.is_finite() && settings.to.is_finite()) {
+            return Err(format!(
+                "from, to: must be finite numbers, got {} and {}",
+                settings.from, settings.to
+            ));
+        }
         let values = sweep::sweep_values(settings.from, settings.to, settings.count)
             .map_err(|e| e.to_string())?;
-        if settings.count > 1000 {
-            return Err("--count: the viewer runs at most 1000; use `apf sweep` for more".into());
-        }
         let scenes = values
             .into_iter()
             .map(|value| {
@@ -166,27 +181,34 @@ impl SweepJob {
         }
     }
 
-    /// Runs members until `keep_going` says stop, at least one per call. Returns an error line
-    /// if a member cannot be simulated.
+    /// Runs members until `keep_going` says stop, at least one per call. If a member cannot be
+    /// simulated, the family stops there (the finished runs are kept) and the error line is
+    /// returned.
     pub fn step(&mut self, mut keep_going: impl FnMut() -> bool) -> Result<(), String> {
         while !self.is_done() {
             let index = self.members.len();
             let (value, scene) = &self.scenes[index];
-            let (row, run) = sweep::run_member(scene, self.model, index, *value)
-                .map_err(|e| format!("{} = {value}: {e}", self.param))?;
-            let stride = run.ticks.len().div_ceil(OVERLAY_POINTS).max(1);
-            let mut path: Vec<DVec2> = run
-                .ticks
-                .iter()
-                .step_by(stride)
-                .map(|t| t.position)
-                .collect();
-            if let Some(last) = run.ticks.last()
-                && path.last() != Some(&last.position)
+            let value = *value;
+            let (row, run) = match sweep::run_member(scene, self.model, index, value) {
+                Ok(done) => done,
+                Err(e) => {
+                    self.scenes.truncate(index);
+                    return Err(format!("{} = {value}: {e}", self.param));
+                }
+            };
+            let full_path: Vec<DVec2> = run.ticks.iter().map(|t| t.position).collect();
+            let stride = full_path.len().div_ceil(OVERLAY_POINTS).max(1);
+            let mut path: Vec<DVec2> = full_path.iter().step_by(stride).copied().collect();
+            if let Some(&last) = full_path.last()
+                && path.last() != Some(&last)
             {
-                path.push(last.position);
+                path.push(last);
             }
-            self.members.push(SweepMember { row, path });
+            self.members.push(SweepMember {
+                row,
+                path,
+                full_path,
+            });
             if !keep_going() {
                 break;
             }
@@ -194,19 +216,27 @@ impl SweepJob {
         Ok(())
     }
 
-    /// The family at full resolution for a figure (`apf render --sweep` with these settings
-    /// draws the same), when the sweep is finished.
-    pub fn figure_family(&self) -> Option<Result<apf_figure::PathFamily, String>> {
-        self.is_done().then(|| {
-            apf_figure::PathFamily::simulate(
-                &self.base,
-                &self.param,
-                self.settings.from,
-                self.settings.to,
-                self.settings.count,
-                self.model,
-            )
-            .map_err(|e| format!("export: {e}"))
+    /// The family at full resolution for a figure, when the sweep is finished: the runs are
+    /// deterministic, so `apf render --sweep` with these settings draws the same paths. A figure
+    /// takes at most [`apf_figure::MAX_MEMBERS`] of them.
+    pub fn figure_family(&self) -> Result<apf_figure::PathFamily, String> {
+        if !self.is_done() {
+            return Err("the sweep is still running".to_owned());
+        }
+        if self.members.len() > apf_figure::MAX_MEMBERS {
+            return Err(format!(
+                "a figure draws at most {} paths, the sweep has {}",
+                apf_figure::MAX_MEMBERS,
+                self.members.len()
+            ));
+        }
+        Ok(apf_figure::PathFamily {
+            param: self.param.clone(),
+            members: self
+                .members
+                .iter()
+                .map(|m| (m.row.value, m.full_path.clone()))
+                .collect(),
         })
     }
 

@@ -353,7 +353,7 @@ fn shift_drag_draws_a_cross_section_and_its_plot() {
 }
 
 #[test]
-fn the_figure_12a_sweep_runs_across_frames_and_plots_its_measures() {
+fn the_figure_12a_button_sweeps_test_3_and_plots_its_measures() {
     let mut harness = tall_harness(App::from_stored(None));
     harness.get_by_label("Sweep: a family of runs").click();
     harness.run_steps(2);

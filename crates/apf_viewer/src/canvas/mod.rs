@@ -251,9 +251,11 @@ pub fn ui(ui: &mut egui::Ui, app: &mut App) -> Vec<Command> {
             }
             Some(Drag::Section { from }) => {
                 if let Some(p) = response.interact_pointer_pos() {
+                    // The old section stays until the new one is long enough to see.
                     let to = t.to_world(p);
-                    let section = overlays::is_drawn_section(&t, from, to).then_some([from, to]);
-                    app.apply(Command::SetSection(section));
+                    if overlays::is_drawn_section(&t, from, to) {
+                        app.apply(Command::SetSection(Some([from, to])));
+                    }
                 }
             }
             None => {}

@@ -33,7 +33,7 @@ pub fn sweep_family(painter: &Painter, app: &App, t: &ViewTransform) {
             Stroke::new(1.8, color.gamma_multiply(fade)),
         ));
         if let Some(&end) = member.path.last() {
-            painter.circle_filled(t.to_screen(end), 3.0, color);
+            painter.circle_filled(t.to_screen(end), 3.0, color.gamma_multiply(fade));
         }
     }
 }
@@ -197,7 +197,7 @@ pub fn lesson_halo(painter: &Painter, app: &App, t: &ViewTransform) {
     );
 }
 
-/// Whether `p` is far enough from `q` on screen for a drawn section to count (3 points).
+/// Whether `from` and `to` are far enough apart on screen (3 points) for a drawn section to count.
 pub fn is_drawn_section(t: &ViewTransform, from: DVec2, to: DVec2) -> bool {
     t.to_screen(from).distance(t.to_screen(to)) > 3.0
 }

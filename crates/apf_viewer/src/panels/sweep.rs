@@ -104,13 +104,21 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
     });
     ui.horizontal(|ui| {
         let name = ui.label("from");
-        ui.add(egui::DragValue::new(&mut settings.from).speed(0.01))
-            .labelled_by(name.id);
+        ui.add(
+            egui::DragValue::new(&mut settings.from)
+                .speed(0.01)
+                .range(-1e6..=1e6),
+        )
+        .labelled_by(name.id);
         let name = ui.label("to");
-        ui.add(egui::DragValue::new(&mut settings.to).speed(0.01))
-            .labelled_by(name.id);
+        ui.add(
+            egui::DragValue::new(&mut settings.to)
+                .speed(0.01)
+                .range(-1e6..=1e6),
+        )
+        .labelled_by(name.id);
         let name = ui.label("runs");
-        ui.add(egui::DragValue::new(&mut settings.count).range(1..=1000))
+        ui.add(egui::DragValue::new(&mut settings.count).range(1..=crate::sweep::MAX_RUNS))
             .labelled_by(name.id);
     });
     let settings = settings.clone();
