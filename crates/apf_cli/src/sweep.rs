@@ -21,16 +21,10 @@ pub fn run(
     count: usize,
     model: Model,
 ) -> Result<Vec<SweepRow>, CliError> {
-    let values =
-        sweep::sweep_values(from, to, count).map_err(|e| CliError::Usage(e.to_string()))?;
-    // Build (and so validate) every member before running any.
-    let members: Vec<Scene> = values
-        .iter()
-        .map(|&v| sweep::apply_parameter(scene, param, v))
-        .collect::<Result<_, _>>()
+    let members = sweep::members(scene, param, from, to, count)
         .map_err(|e| CliError::Usage(e.to_string()))?;
     let progress = if std::io::stderr().is_terminal() {
-        let bar = ProgressBar::new(values.len() as u64);
+        let bar = ProgressBar::new(members.len() as u64);
         if let Ok(style) =
             ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, ETA {eta}")
         {
@@ -42,9 +36,9 @@ pub fn run(
     };
     let rows: Vec<SweepRow> = members
         .par_iter()
-        .zip(values.par_iter())
         .enumerate()
-        .map(|(index, (member, &value))| {
+        .map(|(index, (value, member))| {
+            let value = *value;
             let row = sweep::run_member(member, model, index, value).map(|(row, _)| row);
             progress.inc(1);
             row

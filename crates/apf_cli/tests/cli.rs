@@ -401,23 +401,27 @@ fn render_overlays_a_sweep_family_as_in_figure_12a() {
     let scene = preset_file("paper-test3");
     let dir = std::env::temp_dir().join(format!("apf-cli-family-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("dir");
+    // `apf render` of test 3 with the family of α/α̃ from 0.4 to 0.9 in 6 runs, over `param`.
+    let render = |out: &std::path::Path, param: &str| {
+        apf(&[
+            "render",
+            scene.to_str().expect("utf-8"),
+            "--out",
+            out.to_str().expect("utf-8"),
+            "--layers",
+            "isolines,path",
+            "--sweep",
+            param,
+            "--from",
+            "0.4",
+            "--to",
+            "0.9",
+            "--count",
+            "6",
+        ])
+    };
     let svg_path = dir.join("fig12a.svg");
-    let out = apf(&[
-        "render",
-        scene.to_str().expect("utf-8"),
-        "--out",
-        svg_path.to_str().expect("utf-8"),
-        "--layers",
-        "isolines,path",
-        "--sweep",
-        "attractors.0.alpha_ratio",
-        "--from",
-        "0.4",
-        "--to",
-        "0.9",
-        "--count",
-        "6",
-    ]);
+    let out = render(&svg_path, "attractors.0.alpha_ratio");
     assert!(
         out.status.success(),
         "{}",
@@ -437,43 +441,16 @@ fn render_overlays_a_sweep_family_as_in_figure_12a() {
     );
     // The same family, drawn twice, is the same figure.
     let again = dir.join("again.svg");
-    let out = apf(&[
-        "render",
-        scene.to_str().expect("utf-8"),
-        "--out",
-        again.to_str().expect("utf-8"),
-        "--layers",
-        "isolines,path",
-        "--sweep",
-        "attractors.0.alpha_ratio",
-        "--from",
-        "0.4",
-        "--to",
-        "0.9",
-        "--count",
-        "6",
-    ]);
-    assert!(out.status.success());
+    assert!(render(&again, "attractors.0.alpha_ratio").status.success());
     assert_eq!(std::fs::read_to_string(&again).expect("svg"), svg);
 
-    let bad = apf(&[
-        "render",
-        scene.to_str().expect("utf-8"),
-        "--out",
-        svg_path.to_str().expect("utf-8"),
-        "--sweep",
-        "attractors.7.alpha_ratio",
-        "--from",
-        "0.4",
-        "--to",
-        "0.9",
-        "--count",
-        "6",
-    ]);
+    let bad = render(&svg_path, "attractors.7.alpha_ratio");
     assert_eq!(bad.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&bad.stderr);
     assert_eq!(
         stderr.trim_end(),
         "apf: --sweep attractors.7.alpha_ratio: index 7 is out of range: `attractors` has 1 entries"
     );
+    // The failed render left the earlier figure as it was.
+    assert_eq!(std::fs::read_to_string(&svg_path).expect("svg"), svg);
 }

@@ -66,6 +66,21 @@ pub fn sweep_values(from: f64, to: f64, count: usize) -> Result<Vec<f64>, SweepE
         .collect())
 }
 
+/// The family of a sweep: `count` values of `path` from `from` to `to`, each with its validated
+/// scene, in order. Every member is built (and so checked) before any is run.
+pub fn members(
+    scene: &Scene,
+    path: &str,
+    from: f64,
+    to: f64,
+    count: usize,
+) -> Result<Vec<(f64, Scene)>, SweepError> {
+    sweep_values(from, to, count)?
+        .into_iter()
+        .map(|value| apply_parameter(scene, path, value).map(|member| (value, member)))
+        .collect()
+}
+
 /// A copy of `scene` with the number at `path` set to `value`, validated.
 ///
 /// `path` is a dotted field path in the scene schema, with list indices as numbers:

@@ -44,12 +44,11 @@ impl PathFamily {
                 "--count: a figure draws at most {MAX_MEMBERS} paths, got {count}"
             )));
         }
-        let values = sweep::sweep_values(from, to, count).map_err(sweep_error)?;
-        let members = values
+        let members = sweep::members(scene, param, from, to, count)
+            .map_err(sweep_error)?
             .into_iter()
             .enumerate()
-            .map(|(index, value)| {
-                let member = sweep::apply_parameter(scene, param, value).map_err(sweep_error)?;
+            .map(|(index, (value, member))| {
                 let (_, run) = sweep::run_member(&member, model, index, value)?;
                 Ok((value, run.ticks.iter().map(|t| t.position).collect()))
             })

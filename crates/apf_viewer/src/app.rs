@@ -742,6 +742,15 @@ impl App {
         !job.is_done()
     }
 
+    /// Each attractor's absolute α as last analysed (empty when the scene is invalid).
+    pub fn current_alphas(&self) -> Vec<f64> {
+        self.cache
+            .scene
+            .as_ref()
+            .map(|s| s.report.attractors.iter().map(|a| a.alpha).collect())
+            .unwrap_or_default()
+    }
+
     /// The end time of the shown simulation.
     pub fn simulation_end(&self) -> f64 {
         self.cache

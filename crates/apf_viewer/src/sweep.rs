@@ -94,11 +94,21 @@ pub fn parameter_choices(scene: &Scene) -> Vec<(String, String)> {
 pub struct SweepMember {
     /// Its measures.
     pub row: SweepRow,
-    /// Its path for the overlay, decimated to about [`OVERLAY_POINTS`] points (the last point is
-    /// kept).
+    /// Its path at every control tick.
     pub path: Vec<DVec2>,
-    /// Its path at every control tick, for figures.
-    pub full_path: Vec<DVec2>,
+}
+
+impl SweepMember {
+    /// The path for the overlay: about [`OVERLAY_POINTS`] evenly spaced ticks, and the last.
+    pub fn overlay_points(&self) -> impl Iterator<Item = DVec2> + '_ {
+        let stride = self.path.len().div_ceil(OVERLAY_POINTS).max(1);
+        let last = self.path.len().saturating_sub(1);
+        self.path
+            .iter()
+            .enumerate()
+            .filter(move |(k, _)| k % stride == 0 || *k == last)
+            .map(|(_, p)| *p)
+    }
 }
 
 /// A sweep under way or finished.
@@ -134,16 +144,14 @@ impl SweepJob {
                 settings.from, settings.to
             ));
         }
-        let values = sweep::sweep_values(settings.from, settings.to, settings.count)
-            .map_err(|e| e.to_string())?;
-        let scenes = values
-            .into_iter()
-            .map(|value| {
-                sweep::apply_parameter(base, settings.path.trim(), value)
-                    .map(|scene| (value, scene))
-                    .map_err(|e| e.to_string())
-            })
-            .collect::<Result<Vec<_>, _>>()?;
+        let scenes = sweep::members(
+            base,
+            settings.path.trim(),
+            settings.from,
+            settings.to,
+            settings.count,
+        )
+        .map_err(|e| e.to_string())?;
         Ok(Self {
             param: settings.path.trim().to_owned(),
             settings: settings.clone(),
@@ -196,19 +204,8 @@ impl SweepJob {
                     return Err(format!("{} = {value}: {e}", self.param));
                 }
             };
-            let full_path: Vec<DVec2> = run.ticks.iter().map(|t| t.position).collect();
-            let stride = full_path.len().div_ceil(OVERLAY_POINTS).max(1);
-            let mut path: Vec<DVec2> = full_path.iter().step_by(stride).copied().collect();
-            if let Some(&last) = full_path.last()
-                && path.last() != Some(&last)
-            {
-                path.push(last);
-            }
-            self.members.push(SweepMember {
-                row,
-                path,
-                full_path,
-            });
+            let path = run.ticks.iter().map(|t| t.position).collect();
+            self.members.push(SweepMember { row, path });
             if !keep_going() {
                 break;
             }
@@ -235,7 +232,7 @@ impl SweepJob {
             members: self
                 .members
                 .iter()
-                .map(|m| (m.row.value, m.full_path.clone()))
+                .map(|m| (m.row.value, m.path.clone()))
                 .collect(),
         })
     }
@@ -275,8 +272,10 @@ mod tests {
             assert_eq!(member.row.outcome, Outcome::Reached);
             // The attractor lies below the line start → goal: on its right.
             assert_eq!(member.row.side, Some(Side::Right), "{:?}", member.row);
-            assert!(member.path.len() <= OVERLAY_POINTS + 1);
-            assert_eq!(Some(member.row.final_position), member.path.last().copied());
+            let overlay: Vec<DVec2> = member.overlay_points().collect();
+            assert!(overlay.len() <= OVERLAY_POINTS + 1 && overlay.len() > 10);
+            assert_eq!(Some(member.row.final_position), overlay.last().copied());
+            assert_eq!(overlay.first(), member.path.first());
         }
         // The same member computed by the core directly.
         let alone = sweep::apply_parameter(&scene, "attractors.0.alpha_ratio", 0.6).expect("valid");

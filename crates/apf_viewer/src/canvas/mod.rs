@@ -176,12 +176,7 @@ pub fn moved(app: &App, handle: Handle, to: DVec2) -> Scene {
             }
         }
     }
-    let alphas: Vec<f64> = app
-        .cache
-        .scene
-        .as_ref()
-        .map(|s| s.report.attractors.iter().map(|a| a.alpha).collect())
-        .unwrap_or_default();
+    let alphas = app.current_alphas();
     keep_valid(scene, &alphas)
 }
 

@@ -23,7 +23,7 @@ pub fn sweep_family(painter: &Painter, app: &App, t: &ViewTransform) {
     for member in &job.members {
         let color = family_color(job.position_in_range(member.row.value));
         let fade = if current { 1.0 } else { 0.35 };
-        let points: Vec<Pos2> = member.path.iter().map(|&p| t.to_screen(p)).collect();
+        let points: Vec<Pos2> = member.overlay_points().map(|p| t.to_screen(p)).collect();
         painter.add(Shape::line(
             points.clone(),
             Stroke::new(3.4, Color32::from_black_alpha(150).gamma_multiply(fade)),

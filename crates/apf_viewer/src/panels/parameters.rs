@@ -178,12 +178,7 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
         }
     }
 
-    let alphas: Vec<f64> = app
-        .cache
-        .scene
-        .as_ref()
-        .map(|s| s.report.attractors.iter().map(|a| a.alpha).collect())
-        .unwrap_or_default();
+    let alphas = app.current_alphas();
     for (i, a) in scene.attractors.iter_mut().enumerate() {
         if element_header(ui, format!("Attractor a{i}")) {
             delete = Some(Selection::Attractor(i));
