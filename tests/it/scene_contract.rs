@@ -104,7 +104,7 @@ fn bad_input_names_the_field() {
         ),
         (
             r#"{"goal": {"position": [0, 0]}, "region": {"min": [1, 1], "max": [0, 2]}}"#,
-            "region: `min` must be below `max`",
+            "region: `max` must exceed `min` by at least 0.001 m",
         ),
         (
             r#"{"goal": {"position": [0, 0]}, "robot": {"max_time": 1e9}}"#,

@@ -28,6 +28,16 @@ pub enum CliError {
     Usage(String),
     /// A bug: serialisation failed.
     Internal(String),
+    /// Standard output was closed by its reader (`apf presets | head -1`); the process ends
+    /// quietly with status 0.
+    ClosedPipe,
+    /// Ctrl-C stopped a sweep; the finished rows were written.
+    Interrupted {
+        /// The runs finished and written.
+        finished: usize,
+        /// The runs asked for.
+        total: usize,
+    },
 }
 
 impl CliError {
@@ -55,15 +65,41 @@ impl CliError {
         }
     }
 
+    /// A figure that cannot be drawn for the scene in `path`.
+    pub fn figure(path: &Path, error: apf_figure::FigureError) -> Self {
+        use apf_figure::FigureError;
+        match error {
+            FigureError::Scene(error) => Self::scene(path, error),
+            FigureError::Sweep(error @ apf_core::sweep::SweepError::Scene { .. }) => {
+                Self::sweep(path, error)
+            }
+            FigureError::Render(message) => Self::Internal(message),
+            other => Self::Usage(other.to_string()),
+        }
+    }
+
+    /// A sweep that cannot run on the scene in `path`: a member's invalid scene names the file.
+    pub fn sweep(path: &Path, error: apf_core::sweep::SweepError) -> Self {
+        match error {
+            apf_core::sweep::SweepError::Scene { .. } => {
+                Self::Usage(format!("{}: {error}", path.display()))
+            }
+            other => Self::Usage(other.to_string()),
+        }
+    }
+
     /// A bug in serialisation.
     pub fn internal(error: impl fmt::Display) -> Self {
         Self::Internal(error.to_string())
     }
 
-    /// 2 for bad input, 1 for internal errors.
+    /// 2 for bad input, 1 for internal errors, 130 after Ctrl-C (as shells report SIGINT), 0 for
+    /// a closed pipe.
     pub fn exit_code(&self) -> u8 {
         match self {
             Self::Internal(_) => 1,
+            Self::Interrupted { .. } => 130,
+            Self::ClosedPipe => 0,
             _ => 2,
         }
     }
@@ -80,6 +116,11 @@ impl fmt::Display for CliError {
             }
             Self::Usage(message) => write!(f, "{message}"),
             Self::Internal(message) => write!(f, "internal error: {message}"),
+            Self::ClosedPipe => write!(f, "standard output was closed"),
+            Self::Interrupted { finished, total } => write!(
+                f,
+                "interrupted: {finished} of {total} runs finished and written"
+            ),
         }
     }
 }

@@ -4,16 +4,19 @@
 
 mod bench;
 mod cli_error;
+mod io;
 mod sweep;
 
-use std::path::{Path, PathBuf};
+use std::io::Write as _;
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use apf_core::analysis::{self, AnalysisOptions};
-use apf_core::{Field, Scene, presets, sim};
+use apf_core::{Field, presets, sim};
 use clap::{Parser, Subcommand, ValueEnum};
 
 use cli_error::CliError;
+use io::{check_not_input, load_scene, print, print_raw, write_file};
 
 /// APF Lab: the artificial potential field with local attractors, from the command line.
 #[derive(Parser)]
@@ -143,13 +146,16 @@ impl From<ModelArg> for sim::Model {
 fn main() -> ExitCode {
     // A bug must still end in one line, never a backtrace.
     std::panic::set_hook(Box::new(|info| {
-        eprintln!("apf: internal error: {info}");
+        let message = apf_core::text::sanitize(&info.to_string(), 400);
+        let _ = writeln!(std::io::stderr(), "apf: internal error: {message}");
     }));
     let cli = Cli::parse();
     match run(cli.command) {
         Ok(()) => ExitCode::SUCCESS,
+        // The reader went away (`apf presets | head -1`): end quietly, as `cat` does.
+        Err(CliError::ClosedPipe) => ExitCode::SUCCESS,
         Err(error) => {
-            eprintln!("apf: {error}");
+            let _ = writeln!(std::io::stderr(), "apf: {error}");
             ExitCode::from(error.exit_code())
         }
     }
@@ -168,23 +174,23 @@ fn run(command: Command) -> Result<(), CliError> {
             };
             let report =
                 analysis::analyze(&scene, options).map_err(|e| CliError::scene(&path, e))?;
-            println!("{}", report.to_json_pretty());
+            print(&report.to_json_pretty().map_err(CliError::internal)?)?;
         }
         Command::Simulate {
             scene: path,
             model,
             csv,
         } => {
+            if let Some(csv) = &csv {
+                check_not_input("--csv", csv, &[&path])?;
+            }
             let scene = load_scene(&path)?;
             let field = Field::new(&scene).map_err(|e| CliError::scene(&path, e))?;
             let run = sim::simulate(&field, &scene.robot, model.into());
             if let Some(csv) = csv {
-                std::fs::write(&csv, run.to_csv()).map_err(|e| CliError::write(&csv, &e))?;
+                write_file(&csv, run.to_csv().as_bytes())?;
             }
-            println!(
-                "{}",
-                serde_json::to_string_pretty(&run).map_err(CliError::internal)?
-            );
+            print(&serde_json::to_string_pretty(&run).map_err(CliError::internal)?)?;
         }
         Command::Sweep {
             scene: path,
@@ -195,9 +201,19 @@ fn run(command: Command) -> Result<(), CliError> {
             model,
             out,
         } => {
+            if let Some(out) = &out {
+                check_not_input("--out", out, &[&path])?;
+                sweep::check_extension(out)?;
+            }
             let scene = load_scene(&path)?;
-            let rows = sweep::run(&scene, &param, from, to, count, model.into())?;
-            sweep::write(&param, &rows, out.as_deref())?;
+            let outcome = sweep::run(&path, &scene, &param, from, to, count, model.into())?;
+            sweep::write(&param, &outcome.rows, out.as_deref())?;
+            if outcome.interrupted {
+                return Err(CliError::Interrupted {
+                    finished: outcome.rows.len(),
+                    total: count,
+                });
+            }
         }
         Command::Render {
             scene: path,
@@ -211,6 +227,7 @@ fn run(command: Command) -> Result<(), CliError> {
             count,
             model,
         } => {
+            check_not_input("--out", &out, &[&path])?;
             let scene = load_scene(&path)?;
             let (width, height) =
                 apf_figure::parse_size(&size).map_err(|e| CliError::Usage(e.to_string()))?;
@@ -219,7 +236,7 @@ fn run(command: Command) -> Result<(), CliError> {
             let family = match (sweep, from, to, count) {
                 (Some(param), Some(from), Some(to), Some(count)) => Some(
                     apf_figure::PathFamily::simulate(&scene, &param, from, to, count, model.into())
-                        .map_err(|e| CliError::Usage(e.to_string()))?,
+                        .map_err(|e| CliError::figure(&path, e))?,
                 ),
                 _ => None,
             };
@@ -231,13 +248,11 @@ fn run(command: Command) -> Result<(), CliError> {
                 family,
                 ..Default::default()
             };
-            let svg = apf_figure::figure_svg(&scene, &figure)
-                .map_err(|e| CliError::Usage(e.to_string()))?;
+            let svg =
+                apf_figure::figure_svg(&scene, &figure).map_err(|e| CliError::figure(&path, e))?;
             let bytes = match out.extension().and_then(|e| e.to_str()) {
                 Some("svg") => svg.into_bytes(),
-                Some("png") => {
-                    apf_figure::svg_to_png(&svg).map_err(|e| CliError::Usage(e.to_string()))?
-                }
+                Some("png") => apf_figure::svg_to_png(&svg).map_err(CliError::internal)?,
                 _ => {
                     return Err(CliError::Usage(format!(
                         "--out {}: the file must end in .svg or .png",
@@ -245,17 +260,19 @@ fn run(command: Command) -> Result<(), CliError> {
                     )));
                 }
             };
-            std::fs::write(&out, bytes).map_err(|e| CliError::write(&out, &e))?;
+            write_file(&out, &bytes)?;
         }
         Command::Presets => {
-            for preset in presets::PRESETS {
-                println!("{:<28} {}", preset.name, preset.description);
-            }
+            let list: Vec<String> = presets::PRESETS
+                .iter()
+                .map(|preset| format!("{:<28} {}", preset.name, preset.description))
+                .collect();
+            print(&list.join("\n"))?;
         }
         Command::Preset { name } => {
             let preset =
                 presets::preset(&name).ok_or_else(|| CliError::UnknownPreset(name.clone()))?;
-            print!("{}", preset.json);
+            print_raw(preset.json)?;
         }
         Command::Bench {
             grid,
@@ -264,21 +281,8 @@ fn run(command: Command) -> Result<(), CliError> {
             repeat,
         } => {
             let report = bench::run(grid, levels, streamlines, repeat)?;
-            println!(
-                "{}",
-                serde_json::to_string_pretty(&report).map_err(CliError::internal)?
-            );
+            print(&serde_json::to_string_pretty(&report).map_err(CliError::internal)?)?;
         }
     }
     Ok(())
-}
-
-/// Reads and validates a scene file (`-` reads standard input).
-fn load_scene(path: &Path) -> Result<Scene, CliError> {
-    let text = if path == Path::new("-") {
-        std::io::read_to_string(std::io::stdin()).map_err(|e| CliError::read(path, &e))?
-    } else {
-        std::fs::read_to_string(path).map_err(|e| CliError::read(path, &e))?
-    };
-    Scene::from_json(&text).map_err(|e| CliError::scene(path, e))
 }

@@ -20,6 +20,7 @@ pub mod presets;
 pub mod scene;
 pub mod sim;
 pub mod sweep;
+pub mod text;
 
 pub use field::{Field, FieldSample, Hessian};
 pub use glam::DVec2;

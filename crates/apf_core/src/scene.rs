@@ -5,6 +5,7 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 use crate::bounds;
+use crate::text::{Num, sanitize, sanitize_message};
 
 /// The most obstacles a scene may hold; larger scenes are rejected as too large.
 pub const MAX_OBSTACLES: usize = 64;
@@ -14,6 +15,28 @@ pub const MAX_ATTRACTORS: usize = 64;
 pub const MAX_CONTROL_TICKS: f64 = 2.0e6;
 /// The largest coordinate magnitude accepted, in metres.
 pub const MAX_COORDINATE: f64 = 1.0e4;
+/// The largest scene text accepted, in bytes, by every reader: the CLI, pasted JSON, uploads,
+/// share links and stored state. A full scene of 64 obstacles and 64 attractors, pretty-printed,
+/// is about 30 kB.
+pub const MAX_SCENE_BYTES: usize = 1 << 20;
+/// σ of the goal lies in this closed range, in 1/s²-like units of U per m².
+pub const SIGMA_RANGE: (f64, f64) = (1e-6, 1e6);
+/// γ of every Gaussian lies in this closed range, in 1/m².
+pub const GAMMA_RANGE: (f64, f64) = (1e-6, 1e8);
+/// The largest β_o or α_a accepted.
+pub const MAX_AMPLITUDE: f64 = 1e6;
+/// The largest `alpha_ratio` accepted.
+pub const MAX_ALPHA_RATIO: f64 = 1e3;
+/// The largest s_ε accepted.
+pub const MAX_ZERO_THRESHOLD: f64 = 1e6;
+/// The largest robot speed v₀ and acceleration a₀ accepted, in m/s and m/s².
+pub const MAX_ROBOT_RATE: f64 = 1e3;
+/// The largest heading gain K accepted, in 1/s.
+pub const MAX_HEADING_GAIN: f64 = 1e4;
+/// The control frequency lies in this closed range, in Hz.
+pub const CONTROL_RATE_RANGE: (f64, f64) = (0.1, 1e4);
+/// The smallest side of an explicit region, in metres.
+pub const MIN_REGION_SIDE: f64 = 1e-3;
 
 /// A complete scene: the goal, the obstacles, the local attractors and the robot.
 ///
@@ -196,7 +219,7 @@ pub enum SceneError {
         message: String,
     },
     /// A value that must be a finite number greater than zero is not.
-    #[error("{field}: must be a finite number greater than zero, got {value}")]
+    #[error("{field}: must be a finite number greater than zero, got {}", Num(*value))]
     NotPositive {
         /// The field's path.
         field: String,
@@ -204,7 +227,7 @@ pub enum SceneError {
         value: f64,
     },
     /// A value that must be a finite number of zero or more is not.
-    #[error("{field}: must be a finite number of zero or more, got {value}")]
+    #[error("{field}: must be a finite number of zero or more, got {}", Num(*value))]
     Negative {
         /// The field's path.
         field: String,
@@ -212,7 +235,7 @@ pub enum SceneError {
         value: f64,
     },
     /// A coordinate is not finite or is absurdly large.
-    #[error("{field}: must be a finite coordinate within ±{MAX_COORDINATE} m, got {value}")]
+    #[error("{field}: must be a finite coordinate within ±{} m, got {}", Num(MAX_COORDINATE), Num(*value))]
     BadCoordinate {
         /// The field's path.
         field: String,
@@ -234,7 +257,8 @@ pub enum SceneError {
     /// `alpha_ratio` is given but the bound α̃ does not exist, because condition (18) fails.
     #[error(
         "{field}: alpha_ratio needs the bound α̃, which does not exist here: condition (18) fails \
-         (x'_a = {x_prime:.4} m is not above √(27/(4γ_a)) = {limit:.4} m); give an absolute `alpha`"
+         (x'_a = {} m is not above √(27/(4γ_a)) = {} m); give an absolute `alpha`",
+        Num(*x_prime), Num(*limit)
     )]
     NoAlphaTilde {
         /// The field's path.
@@ -254,16 +278,42 @@ pub enum SceneError {
         /// The limit.
         max: usize,
     },
-    /// The region is empty or inverted.
-    #[error("region: `min` must be below `max` in both x and y")]
+    /// The region is empty, inverted or too small.
+    #[error(
+        "region: `max` must exceed `min` by at least {} m in both x and y",
+        Num(MIN_REGION_SIDE)
+    )]
     EmptyRegion,
     /// The simulation would take too many control ticks.
     #[error(
-        "robot.max_time: max_time × control_rate = {ticks} control ticks, more than the limit of {MAX_CONTROL_TICKS}"
+        "robot.max_time: max_time × control_rate = {} control ticks, more than the limit of {}",
+        Num(*ticks),
+        Num(MAX_CONTROL_TICKS)
     )]
     TooManyTicks {
         /// The number of control ticks asked for.
         ticks: f64,
+    },
+    /// A value is a finite number of the right sign but outside the range where the mathematics
+    /// holds in f64.
+    #[error("{field}: must be between {} and {}, got {}; {reason}", Num(*min), Num(*max), Num(*value))]
+    OutOfRange {
+        /// The field's path.
+        field: String,
+        /// The rejected value.
+        value: f64,
+        /// The smallest value accepted.
+        min: f64,
+        /// The largest value accepted.
+        max: f64,
+        /// Why the range stops there.
+        reason: &'static str,
+    },
+    /// The scene text is longer than [`MAX_SCENE_BYTES`].
+    #[error("scene: too large ({bytes} bytes or more; at most {MAX_SCENE_BYTES} bytes are accepted)")]
+    TooLarge {
+        /// The size seen (at least; a reader stops after the limit).
+        bytes: usize,
     },
 }
 
@@ -278,7 +328,9 @@ impl SceneError {
             | Self::BothIntensities { field }
             | Self::MissingIntensity { field }
             | Self::NoAlphaTilde { field, .. }
-            | Self::TooMany { field, .. } => field,
+            | Self::TooMany { field, .. }
+            | Self::OutOfRange { field, .. } => field,
+            Self::TooLarge { .. } => "scene",
             Self::EmptyRegion => "region",
             Self::TooManyTicks { .. } => "robot.max_time",
         }
@@ -307,6 +359,51 @@ fn non_negative(field: impl FnOnce() -> String, value: f64) -> Result<(), SceneE
     }
 }
 
+/// Why the amplitudes stop at [`MAX_AMPLITUDE`] and the decays in [`GAMMA_RANGE`].
+const OVERFLOW_REASON: &str =
+    "beyond it the products of the field's terms (β γ², α γ², σ x²) overflow f64 or its critical points cannot be resolved";
+
+fn in_range(
+    field: impl FnOnce() -> String,
+    value: f64,
+    (min, max): (f64, f64),
+    reason: &'static str,
+) -> Result<(), SceneError> {
+    if (min..=max).contains(&value) {
+        Ok(())
+    } else {
+        Err(SceneError::OutOfRange {
+            field: field(),
+            value,
+            min,
+            max,
+            reason,
+        })
+    }
+}
+
+/// Positive and finite (the sign message), then within `range` (the range message).
+fn positive_in(
+    field: impl Fn() -> String,
+    value: f64,
+    range: (f64, f64),
+    reason: &'static str,
+) -> Result<(), SceneError> {
+    positive(&field, value)?;
+    in_range(field, value, range, reason)
+}
+
+/// Zero or more and finite (the sign message), then at most `max` (the range message).
+fn non_negative_to(
+    field: impl Fn() -> String,
+    value: f64,
+    max: f64,
+    reason: &'static str,
+) -> Result<(), SceneError> {
+    non_negative(&field, value)?;
+    in_range(field, value, (0.0, max), reason)
+}
+
 fn coordinate(field: impl Fn() -> String, p: DVec2) -> Result<(), SceneError> {
     for (axis, value) in [(0, p.x), (1, p.y)] {
         if !(value.is_finite() && value.abs() <= MAX_COORDINATE) {
@@ -317,6 +414,47 @@ fn coordinate(field: impl Fn() -> String, p: DVec2) -> Result<(), SceneError> {
         }
     }
     Ok(())
+}
+
+/// Refuses a scene, or a part of one, written as a JSON array: serde would read a struct from
+/// one, so `[[[1, 2]]]` would otherwise be a scene.
+fn check_objects(value: &serde_json::Value) -> Result<(), SceneError> {
+    use serde_json::Value;
+    let must_be_object = |field: String, value: &Value| match value {
+        Value::Object(_) => Ok(()),
+        other => Err(SceneError::Syntax {
+            field,
+            message: format!("must be a JSON object, got {}", json_kind(other)),
+        }),
+    };
+    must_be_object("scene".to_owned(), value)?;
+    for key in ["goal", "robot", "region"] {
+        if let Some(part) = value.get(key)
+            && !part.is_null()
+        {
+            must_be_object(key.to_owned(), part)?;
+        }
+    }
+    for key in ["obstacles", "attractors"] {
+        if let Some(Value::Array(items)) = value.get(key) {
+            for (i, item) in items.iter().enumerate() {
+                must_be_object(format!("{key}[{i}]"), item)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+fn json_kind(value: &serde_json::Value) -> &'static str {
+    use serde_json::Value;
+    match value {
+        Value::Null => "null",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
+    }
 }
 
 impl Scene {
@@ -348,7 +486,14 @@ impl Scene {
     /// Parses and validates a scene file.
     ///
     /// Errors name the field, e.g. `obstacles[0].gamma: must be a finite number greater than zero, got -1`.
+    /// Text over [`MAX_SCENE_BYTES`] is refused unread; a UTF-8 byte-order mark is skipped; the
+    /// scene and each of its parts must be JSON objects. Echoed user text (an unknown key) has
+    /// its control characters escaped and is cut to a readable length.
     pub fn from_json(text: &str) -> Result<Self, SceneError> {
+        if text.len() > MAX_SCENE_BYTES {
+            return Err(SceneError::TooLarge { bytes: text.len() });
+        }
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let mut deserializer = serde_json::Deserializer::from_str(text);
         let scene: Self = serde_path_to_error::deserialize(&mut deserializer).map_err(|error| {
             // serde_path_to_error writes `?` for a segment it could not name (e.g. at EOF).
@@ -356,19 +501,39 @@ impl Scene {
             let field = if path == "." || path.is_empty() {
                 "scene".to_owned()
             } else {
-                path
+                sanitize(&path, crate::text::MAX_ECHOED_CHARS)
             };
             SceneError::Syntax {
                 field,
-                message: error.into_inner().to_string(),
+                message: sanitize_message(&error.into_inner().to_string()),
             }
         })?;
         deserializer.end().map_err(|error| SceneError::Syntax {
             field: "scene".to_owned(),
-            message: error.to_string(),
+            message: sanitize_message(&error.to_string()),
         })?;
+        // serde also reads a struct from a JSON array (`[[[1, 2]]]` would be a scene); refuse it.
+        let value: serde_json::Value =
+            serde_json::from_str(text).map_err(|error| SceneError::Syntax {
+                field: "scene".to_owned(),
+                message: sanitize_message(&error.to_string()),
+            })?;
+        check_objects(&value)?;
         scene.validate()?;
         Ok(scene)
+    }
+
+    /// [`Scene::from_json`] for raw bytes, as read from a file, standard input or an upload:
+    /// refuses more than [`MAX_SCENE_BYTES`] and text that is not UTF-8, with the byte offset.
+    pub fn from_json_bytes(bytes: &[u8]) -> Result<Self, SceneError> {
+        if bytes.len() > MAX_SCENE_BYTES {
+            return Err(SceneError::TooLarge { bytes: bytes.len() });
+        }
+        let text = std::str::from_utf8(bytes).map_err(|error| SceneError::Syntax {
+            field: "scene".to_owned(),
+            message: format!("not UTF-8 text (invalid byte at offset {})", error.valid_up_to()),
+        })?;
+        Self::from_json(text)
     }
 
     /// Serialises the scene as pretty JSON in the scene-file schema.
@@ -391,7 +556,12 @@ impl Scene {
     /// given that way). The result has one entry per attractor, in order.
     pub fn resolved_alphas(&self) -> Result<Vec<f64>, SceneError> {
         coordinate(|| "goal.position".to_owned(), self.goal.position)?;
-        positive(|| "goal.sigma".to_owned(), self.goal.sigma)?;
+        positive_in(
+            || "goal.sigma".to_owned(),
+            self.goal.sigma,
+            SIGMA_RANGE,
+            OVERFLOW_REASON,
+        )?;
         if self.obstacles.len() > MAX_OBSTACLES {
             return Err(SceneError::TooMany {
                 field: "obstacles".to_owned(),
@@ -408,46 +578,49 @@ impl Scene {
         }
         for (i, obstacle) in self.obstacles.iter().enumerate() {
             coordinate(|| format!("obstacles[{i}].position"), obstacle.position)?;
-            non_negative(|| format!("obstacles[{i}].radius"), obstacle.radius)?;
-            positive(|| format!("obstacles[{i}].beta"), obstacle.beta)?;
-            positive(|| format!("obstacles[{i}].gamma"), obstacle.gamma)?;
+            non_negative_to(
+                || format!("obstacles[{i}].radius"),
+                obstacle.radius,
+                MAX_COORDINATE,
+                "a larger disc does not fit in the world",
+            )?;
+            positive_in(
+                || format!("obstacles[{i}].beta"),
+                obstacle.beta,
+                (f64::MIN_POSITIVE, MAX_AMPLITUDE),
+                OVERFLOW_REASON,
+            )?;
+            positive_in(
+                || format!("obstacles[{i}].gamma"),
+                obstacle.gamma,
+                GAMMA_RANGE,
+                OVERFLOW_REASON,
+            )?;
         }
-        positive(|| "zero_threshold".to_owned(), self.zero_threshold)?;
-        let robot = &self.robot;
-        coordinate(|| "robot.start".to_owned(), robot.start)?;
-        if let Some(heading) = robot.heading
-            && !heading.is_finite()
-        {
-            return Err(SceneError::BadCoordinate {
-                field: "robot.heading".to_owned(),
-                value: heading,
-            });
-        }
-        non_negative(|| "robot.radius".to_owned(), robot.radius)?;
-        positive(
-            || "robot.max_acceleration".to_owned(),
-            robot.max_acceleration,
+        positive_in(
+            || "zero_threshold".to_owned(),
+            self.zero_threshold,
+            (f64::MIN_POSITIVE, MAX_ZERO_THRESHOLD),
+            "a larger s_ε leaves no active region to any term",
         )?;
-        positive(|| "robot.max_speed".to_owned(), robot.max_speed)?;
-        non_negative(|| "robot.heading_gain".to_owned(), robot.heading_gain)?;
-        positive(|| "robot.control_rate".to_owned(), robot.control_rate)?;
-        positive(|| "robot.goal_tolerance".to_owned(), robot.goal_tolerance)?;
-        positive(|| "robot.max_time".to_owned(), robot.max_time)?;
-        let ticks = robot.max_time * robot.control_rate;
-        if ticks > MAX_CONTROL_TICKS {
-            return Err(SceneError::TooManyTicks { ticks });
-        }
+        self.validate_robot()?;
         if let Some(region) = &self.region {
             coordinate(|| "region.min".to_owned(), region.min)?;
             coordinate(|| "region.max".to_owned(), region.max)?;
-            if !(region.min.x < region.max.x && region.min.y < region.max.y) {
+            let size = region.size();
+            if !(size.x >= MIN_REGION_SIDE && size.y >= MIN_REGION_SIDE) {
                 return Err(SceneError::EmptyRegion);
             }
         }
         let mut alphas = Vec::with_capacity(self.attractors.len());
         for (i, attractor) in self.attractors.iter().enumerate() {
             coordinate(|| format!("attractors[{i}].position"), attractor.position)?;
-            positive(|| format!("attractors[{i}].gamma"), attractor.gamma)?;
+            positive_in(
+                || format!("attractors[{i}].gamma"),
+                attractor.gamma,
+                GAMMA_RANGE,
+                OVERFLOW_REASON,
+            )?;
             let alpha = match (attractor.alpha, attractor.alpha_ratio) {
                 (Some(_), Some(_)) => {
                     return Err(SceneError::BothIntensities {
@@ -460,11 +633,21 @@ impl Scene {
                     });
                 }
                 (Some(alpha), None) => {
-                    non_negative(|| format!("attractors[{i}].alpha"), alpha)?;
+                    non_negative_to(
+                        || format!("attractors[{i}].alpha"),
+                        alpha,
+                        MAX_AMPLITUDE,
+                        OVERFLOW_REASON,
+                    )?;
                     alpha
                 }
                 (None, Some(ratio)) => {
-                    non_negative(|| format!("attractors[{i}].alpha_ratio"), ratio)?;
+                    non_negative_to(
+                        || format!("attractors[{i}].alpha_ratio"),
+                        ratio,
+                        MAX_ALPHA_RATIO,
+                        "a larger ratio makes α_a overflow the field's range",
+                    )?;
                     let x_prime = attractor.position.distance(self.goal.position);
                     let bound = bounds::SaddleBound::new(self.goal.sigma, x_prime, attractor.gamma)
                         .ok_or_else(|| SceneError::NoAlphaTilde {
@@ -472,12 +655,81 @@ impl Scene {
                             x_prime,
                             limit: bounds::condition_18_limit(attractor.gamma),
                         })?;
-                    ratio * bound.alpha_tilde
+                    let alpha = ratio * bound.alpha_tilde;
+                    if alpha > MAX_AMPLITUDE {
+                        return Err(SceneError::OutOfRange {
+                            field: format!("attractors[{i}].alpha_ratio"),
+                            value: ratio,
+                            min: 0.0,
+                            max: MAX_AMPLITUDE / bound.alpha_tilde,
+                            reason: "α_a = alpha_ratio × α̃ must stay within the amplitude limit",
+                        });
+                    }
+                    alpha
                 }
             };
             alphas.push(alpha);
         }
         Ok(alphas)
+    }
+
+    fn validate_robot(&self) -> Result<(), SceneError> {
+        let robot = &self.robot;
+        coordinate(|| "robot.start".to_owned(), robot.start)?;
+        if let Some(heading) = robot.heading
+            && !(heading.is_finite() && heading.abs() <= 1e6)
+        {
+            return Err(SceneError::OutOfRange {
+                field: "robot.heading".to_owned(),
+                value: heading,
+                min: -1e6,
+                max: 1e6,
+                reason: "an angle in radians",
+            });
+        }
+        non_negative_to(
+            || "robot.radius".to_owned(),
+            robot.radius,
+            MAX_COORDINATE,
+            "a larger robot does not fit in the world",
+        )?;
+        let rate_reason = "beyond it one control tick crosses the whole world";
+        positive_in(
+            || "robot.max_acceleration".to_owned(),
+            robot.max_acceleration,
+            (f64::MIN_POSITIVE, MAX_ROBOT_RATE),
+            rate_reason,
+        )?;
+        positive_in(
+            || "robot.max_speed".to_owned(),
+            robot.max_speed,
+            (f64::MIN_POSITIVE, MAX_ROBOT_RATE),
+            rate_reason,
+        )?;
+        non_negative_to(
+            || "robot.heading_gain".to_owned(),
+            robot.heading_gain,
+            MAX_HEADING_GAIN,
+            "a larger gain only turns the robot faster than one tick can show",
+        )?;
+        positive_in(
+            || "robot.control_rate".to_owned(),
+            robot.control_rate,
+            CONTROL_RATE_RANGE,
+            "slower control is no longer a controller, faster only costs ticks",
+        )?;
+        positive_in(
+            || "robot.goal_tolerance".to_owned(),
+            robot.goal_tolerance,
+            (f64::MIN_POSITIVE, MAX_COORDINATE),
+            "a larger tolerance does not fit in the world",
+        )?;
+        positive(|| "robot.max_time".to_owned(), robot.max_time)?;
+        let ticks = robot.max_time * robot.control_rate;
+        if ticks > MAX_CONTROL_TICKS {
+            return Err(SceneError::TooManyTicks { ticks });
+        }
+        Ok(())
     }
 
     /// The region for analysis and plots: `region` when given, otherwise the bounding box of the

@@ -9,6 +9,7 @@ use serde::Serialize;
 use crate::field::Field;
 use crate::scene::{Scene, SceneError};
 use crate::sim::{self, Model, Outcome, Side};
+use crate::text::Num;
 
 /// The virtual parameter that moves the start around the goal, keeping its distance: the angle
 /// of x_s − x_d, in degrees counter-clockwise from +x.
@@ -31,8 +32,19 @@ pub enum SweepError {
     /// A bound of the range is not a finite number.
     #[error("--from, --to: {0}")]
     BadBounds(String),
+    /// The family would simulate more control ticks than [`MAX_SWEEP_TICKS`].
+    #[error(
+        "--count: {count} runs of up to max_time × control_rate ticks each make {} control ticks in all, more than the limit of {}; lower --count or robot.max_time",
+        Num(*total), Num(MAX_SWEEP_TICKS)
+    )]
+    TooMuchWork {
+        /// The number of runs.
+        count: usize,
+        /// The ticks of all runs together, at most.
+        total: f64,
+    },
     /// A swept value makes the scene invalid.
-    #[error("{path} = {value}: {error}")]
+    #[error("{path} = {}: {error}", Num(*value))]
     Scene {
         /// The path swept.
         path: String,
@@ -43,6 +55,10 @@ pub enum SweepError {
     },
 }
 
+/// The most control ticks a whole family may simulate (the sum over its members of
+/// `robot.max_time × robot.control_rate`).
+pub const MAX_SWEEP_TICKS: f64 = 2.0e8;
+
 /// `count` evenly spaced values from `from` to `to`, both included (`from` alone when `count` is 1).
 pub fn sweep_values(from: f64, to: f64, count: usize) -> Result<Vec<f64>, SweepError> {
     if count == 0 || count > 100_000 {
@@ -52,7 +68,9 @@ pub fn sweep_values(from: f64, to: f64, count: usize) -> Result<Vec<f64>, SweepE
     }
     if !(from.is_finite() && to.is_finite()) {
         return Err(SweepError::BadBounds(format!(
-            "must be finite numbers, got {from} and {to}"
+            "must be finite numbers, got {} and {}",
+            Num(from),
+            Num(to)
         )));
     }
     Ok((0..count)
@@ -60,7 +78,13 @@ pub fn sweep_values(from: f64, to: f64, count: usize) -> Result<Vec<f64>, SweepE
             if count == 1 {
                 from
             } else {
-                from + (to - from) * k as f64 / (count - 1) as f64
+                // Interpolated so that no intermediate overflows (`to - from` can).
+                let t = k as f64 / (count - 1) as f64;
+                if k + 1 == count {
+                    to
+                } else {
+                    from * (1.0 - t) + to * t
+                }
             }
         })
         .collect())
@@ -75,10 +99,18 @@ pub fn members(
     to: f64,
     count: usize,
 ) -> Result<Vec<(f64, Scene)>, SweepError> {
-    sweep_values(from, to, count)?
+    let members: Vec<(f64, Scene)> = sweep_values(from, to, count)?
         .into_iter()
         .map(|value| apply_parameter(scene, path, value).map(|member| (value, member)))
-        .collect()
+        .collect::<Result<_, _>>()?;
+    let total: f64 = members
+        .iter()
+        .map(|(_, m)| m.robot.max_time * m.robot.control_rate)
+        .sum();
+    if total > MAX_SWEEP_TICKS {
+        return Err(SweepError::TooMuchWork { count, total });
+    }
+    Ok(members)
 }
 
 /// A copy of `scene` with the number at `path` set to `value`, validated.

@@ -8,6 +8,7 @@ use apf_core::sweep;
 use apf_core::{DVec2, Scene};
 
 use crate::FigureError;
+use crate::decimate::{MAX_FIGURE_PATH_POINTS, simplify_to};
 
 /// The most members a figure draws (each is a full-resolution path in the SVG).
 pub const MAX_MEMBERS: usize = 500;
@@ -32,25 +33,21 @@ impl PathFamily {
         count: usize,
         model: Model,
     ) -> Result<Self, FigureError> {
-        // `apf render` names the parameter path `--sweep`.
-        let sweep_error = |e: sweep::SweepError| match e {
-            sweep::SweepError::BadPath { path, problem } => {
-                FigureError::Sweep(format!("--sweep {path}: {problem}"))
-            }
-            other => FigureError::Sweep(other.to_string()),
-        };
         if count > MAX_MEMBERS {
-            return Err(FigureError::Sweep(format!(
-                "--count: a figure draws at most {MAX_MEMBERS} paths, got {count}"
-            )));
+            return Err(FigureError::TooManyPaths(count));
         }
-        let members = sweep::members(scene, param, from, to, count)
-            .map_err(sweep_error)?
+        let members = sweep::members(scene, param, from, to, count).map_err(FigureError::Sweep)?;
+        // Each path is decimated as soon as it is simulated, to a quarter pixel of the largest
+        // figure, so that the family holds a bounded number of points however long the runs.
+        let tolerance = scene.default_region().size().max_element() / (4.0 * 8000.0);
+        let cap = (MAX_FIGURE_PATH_POINTS / count.max(1)).max(16);
+        let members = members
             .into_iter()
             .enumerate()
             .map(|(index, (value, member))| {
                 let (_, run) = sweep::run_member(&member, model, index, value)?;
-                Ok((value, run.ticks.iter().map(|t| t.position).collect()))
+                let path: Vec<DVec2> = run.ticks.iter().map(|t| t.position).collect();
+                Ok((value, simplify_to(&path, tolerance, cap)))
             })
             .collect::<Result<Vec<_>, FigureError>>()?;
         Ok(Self {

@@ -10,6 +10,7 @@ use apf_core::{DVec2, Field, Region, Scene};
 use base64::Engine as _;
 
 use crate::colormap::{family, viridis};
+use crate::decimate::{MAX_FIGURE_PATH_POINTS, simplify_to};
 use crate::family::PathFamily;
 use crate::ticks::{nice_ticks, tick_label};
 use crate::{FigureError, Layers};
@@ -73,6 +74,10 @@ impl Frame {
     fn height(&self) -> f64 {
         self.world.size().y * self.scale
     }
+}
+
+fn positions(run: &sim::Simulation) -> Vec<DVec2> {
+    run.ticks.iter().map(|t| t.position).collect()
 }
 
 fn polyline(out: &mut String, frame: &Frame, points: &[DVec2], closed: bool, style: &str) {
@@ -312,8 +317,12 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
         ));
     }
     if figure.layers.path {
+        // A path never needs more points than the figure has pixels along it.
+        let tolerance = 0.25 / frame.scale;
+        let budget = MAX_FIGURE_PATH_POINTS / 4;
         let point = sim::simulate(&field, &scene.robot, Model::Point);
-        let path: Vec<DVec2> = point.ticks.iter().map(|t| t.position).collect();
+        let path = simplify_to(&positions(&point), tolerance, budget);
+        drop(point.ticks);
         keep_clear.extend(&path);
         polyline(
             &mut svg,
@@ -323,7 +332,7 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
             r##"fill="none" stroke="#fdb863" stroke-width="1.6" stroke-dasharray="6 3""##,
         );
         let unicycle = sim::simulate(&field, &scene.robot, Model::Unicycle);
-        let path: Vec<DVec2> = unicycle.ticks.iter().map(|t| t.position).collect();
+        let path = simplify_to(&positions(&unicycle), tolerance, budget);
         keep_clear.extend(&path);
         polyline(
             &mut svg,
@@ -403,8 +412,11 @@ fn family_paths(
     legend: &mut Vec<(String, String)>,
 ) {
     let _ = writeln!(out, r#"<g id="family">"#);
+    // Each member is drawn twice (outline and colour); together they stay within the budget.
+    let cap = (MAX_FIGURE_PATH_POINTS / 2 / paths.members.len().max(1)).max(16);
     for (value, path) in &paths.members {
         let [r, g, b] = family(paths.position(*value));
+        let path = &simplify_to(path, 0.25 / frame.scale, cap);
         polyline(
             out,
             frame,

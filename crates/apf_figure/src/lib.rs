@@ -6,6 +6,7 @@
 //! and no clock.
 
 pub mod colormap;
+pub mod decimate;
 mod family;
 mod layout;
 #[cfg(feature = "png")]
@@ -94,9 +95,22 @@ pub enum FigureError {
     /// Rasterisation failed.
     #[error("rendering the PNG failed: {0}")]
     Render(String),
-    /// The family of paths cannot be built (bad parameter path, range or count).
-    #[error("{0}")]
-    Sweep(String),
+    /// The family of paths cannot be built (bad parameter path, range, count or member).
+    #[error("{}", sweep_message(.0))]
+    Sweep(apf_core::sweep::SweepError),
+    /// The family asks for more paths than a figure draws.
+    #[error("--count: a figure draws at most {MAX_MEMBERS} paths, got {0}")]
+    TooManyPaths(usize),
+}
+
+/// `apf render` names the parameter path `--sweep`.
+fn sweep_message(error: &apf_core::sweep::SweepError) -> String {
+    match error {
+        apf_core::sweep::SweepError::BadPath { path, problem } => {
+            format!("--sweep {path}: {problem}")
+        }
+        other => other.to_string(),
+    }
 }
 
 /// Parses `WxH`, e.g. `1600x1200`; each side between 200 and 8000 pixels.

@@ -10,11 +10,17 @@
 //!    saddle-node bifurcation creates next to it, however close the pair is;
 //! 4. classifies by the Hessian's eigenvalues, deduplicates and sorts;
 //! 5. checks Poincaré–Hopf and, if it fails, searches again on a finer grid.
+//!
+//! The work is counted in term evaluations (one Gaussian or the goal at one point) against
+//! [`SearchOptions::max_work`], so that any scene finishes in bounded time; a search that runs out
+//! says so ([`CriticalPoints::complete`]). Counting, not timing, keeps the result deterministic.
+
+use std::cell::Cell;
 
 use glam::DVec2;
 use serde::Serialize;
 
-use crate::field::Field;
+use crate::field::{Field, FieldSample};
 use crate::scene::Region;
 
 /// The type of a critical point, from the signs of the Hessian's eigenvalues.
@@ -45,7 +51,7 @@ pub struct CriticalPoint {
 }
 
 /// The result of [`find_critical_points`].
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct CriticalPoints {
     /// Every critical point found, sorted by kind (minimum, saddle, maximum, degenerate), then x, then y.
     pub points: Vec<CriticalPoint>,
@@ -53,6 +59,29 @@ pub struct CriticalPoints {
     pub global_minimum: Option<DVec2>,
     /// The number of minima other than the global one.
     pub spurious_minima: usize,
+    /// The index ∇U_t has around the region's border: the winding number of ∇U_t along it, which
+    /// the critical points inside must add up to (Poincaré–Hopf). 1 when the quadratic goal
+    /// dominates on the border.
+    pub boundary_index: i64,
+    /// Whether the search ran to its end; `false` when it ran out of its work budget
+    /// ([`SearchOptions::max_work`]) and points may be missing.
+    pub complete: bool,
+    /// The term evaluations the search made.
+    #[serde(skip)]
+    pub work: u64,
+}
+
+impl Default for CriticalPoints {
+    fn default() -> Self {
+        Self {
+            points: Vec::new(),
+            global_minimum: None,
+            spurious_minima: 0,
+            boundary_index: 1,
+            complete: true,
+            work: 0,
+        }
+    }
 }
 
 impl CriticalPoints {
@@ -66,6 +95,17 @@ impl CriticalPoints {
     pub fn index_sum(&self) -> i64 {
         self.count(CriticalKind::Minimum) as i64 - self.count(CriticalKind::Saddle) as i64
             + self.count(CriticalKind::Maximum) as i64
+    }
+
+    /// Whether the points found are consistent: their index sum equals the border's index and
+    /// none is degenerate. When this fails, a point was missed or the field is too flat to resolve.
+    pub fn consistent(&self) -> bool {
+        self.index_sum() == self.boundary_index && self.count(CriticalKind::Degenerate) == 0
+    }
+
+    /// Whether the search is complete and consistent, so that its count of minima can be trusted.
+    pub fn trustworthy(&self) -> bool {
+        self.complete && self.consistent()
     }
 
     /// The spurious minima: every minimum but the global one.
@@ -86,7 +126,14 @@ pub struct SearchOptions {
     pub width_fraction: f64,
     /// The most grid nodes along either axis.
     pub max_nodes_per_axis: usize,
+    /// The most term evaluations (one Gaussian or the goal at one point; see
+    /// [`Field::value_counting`]) the search may make, refinements included. On one core of the
+    /// project's 2-core CI machine 50 M take about 0.4–0.8 s.
+    pub max_work: u64,
 }
+
+/// The default [`SearchOptions::max_work`]: 50 M term evaluations.
+pub const DEFAULT_SEARCH_WORK: u64 = 50_000_000;
 
 impl Default for SearchOptions {
     fn default() -> Self {
@@ -94,20 +141,114 @@ impl Default for SearchOptions {
             base_cells: 96,
             width_fraction: 0.3,
             max_nodes_per_axis: 400,
+            max_work: DEFAULT_SEARCH_WORK,
         }
+    }
+}
+
+/// Counts term evaluations against a budget. A `Cell`: the search is single-threaded.
+struct Work {
+    used: Cell<u64>,
+    limit: u64,
+}
+
+impl Work {
+    fn new(limit: u64) -> Self {
+        Self {
+            used: Cell::new(0),
+            limit,
+        }
+    }
+
+    /// Records `terms` term evaluations; `false` once the budget is spent.
+    fn spend(&self, terms: usize) -> bool {
+        let used = self.used.get().saturating_add(terms as u64);
+        self.used.set(used);
+        used <= self.limit
+    }
+
+    fn exhausted(&self) -> bool {
+        self.used.get() > self.limit
+    }
+
+    /// ∇U at `p`, counted.
+    fn gradient(&self, field: &Field, p: DVec2) -> DVec2 {
+        let mut terms = 0;
+        let gradient = field.gradient_counting(p, &mut terms);
+        self.spend(terms);
+        gradient
+    }
+
+    /// U, ∇U and the Hessian at `p`, counted.
+    fn sample(&self, field: &Field, p: DVec2) -> FieldSample {
+        let mut terms = 0;
+        let sample = field.sample_counting(p, &mut terms);
+        self.spend(terms);
+        sample
+    }
+
+    /// U at `p`, counted.
+    fn value(&self, field: &Field, p: DVec2) -> f64 {
+        let mut terms = 0;
+        let value = field.value_counting(p, &mut terms);
+        self.spend(terms);
+        value
     }
 }
 
 /// Finds, classifies, deduplicates and sorts every critical point of `field` in `region`.
 ///
-/// When the points found break Poincaré–Hopf (#min − #saddle + #max ≠ 1), a point was missed
-/// (two points of opposite index in one cell cancel in the winding count): the search is
-/// repeated on a grid twice as fine, at most twice, and the best result is kept.
+/// When the points found break Poincaré–Hopf (their index sum differs from the border's index),
+/// a point was missed (two points of opposite index in one cell cancel in the winding count): the
+/// search is repeated on a grid twice as fine, at most twice, and the best result is kept. The
+/// whole search stays within [`SearchOptions::max_work`]; see [`CriticalPoints::complete`].
 pub fn find_critical_points(
     field: &Field,
     region: Region,
     options: SearchOptions,
 ) -> CriticalPoints {
+    search(field, region, options, None)
+}
+
+/// The gradient grids of a field split as ∇U = ∇U_rest + A ∇g, where g is one attractor's
+/// Gaussian at unit amplitude and A its amplitude (−α): kept between the searches of one
+/// numeric onset, whose fields differ only in that A, so that each search samples the grid with
+/// one multiply-add per node instead of one evaluation of every term.
+#[derive(Clone, Debug, Default)]
+pub struct SplitGradients {
+    attractor: usize,
+    /// (nx, ny, ∇U_rest, ∇g) for each grid size sampled so far.
+    grids: Vec<(usize, usize, Vec<DVec2>, Vec<DVec2>)>,
+}
+
+impl SplitGradients {
+    /// An empty cache for attractor `attractor` of the fields to be searched.
+    pub fn new(attractor: usize) -> Self {
+        Self {
+            attractor,
+            grids: Vec::new(),
+        }
+    }
+}
+
+/// [`find_critical_points`] for a field that differs from the earlier ones given with `split`
+/// only in the amplitude of `split`'s attractor: the same result, with the grids reused.
+pub fn find_critical_points_split(
+    field: &Field,
+    region: Region,
+    options: SearchOptions,
+    split: &mut SplitGradients,
+) -> CriticalPoints {
+    search(field, region, options, Some(split))
+}
+
+fn search(
+    field: &Field,
+    region: Region,
+    options: SearchOptions,
+    mut split: Option<&mut SplitGradients>,
+) -> CriticalPoints {
+    let work = Work::new(options.max_work);
     let extent = region.size().max_element();
     let narrowest = field
         .gaussians()
@@ -115,21 +256,48 @@ pub fn find_critical_points(
         .fold(f64::INFINITY, f64::min);
     let mut spacing =
         (extent / options.base_cells.max(4) as f64).min(options.width_fraction * narrowest);
-    let mut found = search_on_grid(field, region, spacing, options.max_nodes_per_axis);
+    let mut found = search_on_grid(
+        field,
+        region,
+        spacing,
+        options.max_nodes_per_axis,
+        &work,
+        split.as_deref_mut(),
+    );
     for _ in 0..2 {
-        if found.index_sum() == 1 && found.count(CriticalKind::Degenerate) == 0 {
+        if found.consistent() || !found.complete {
             break;
         }
         spacing *= 0.5;
-        let finer = search_on_grid(field, region, spacing, options.max_nodes_per_axis * 2);
-        if finer.points.len() >= found.points.len() {
+        let finer = search_on_grid(
+            field,
+            region,
+            spacing,
+            options.max_nodes_per_axis * 2,
+            &work,
+            split.as_deref_mut(),
+        );
+        if !finer.complete {
+            // The finer grid did not finish: keep what the coarser one found, flagged.
+            found.complete = false;
+            break;
+        }
+        if finer.points.len() >= found.points.len() || finer.consistent() {
             found = finer;
         }
     }
+    found.work = work.used.get();
     found
 }
 
-fn search_on_grid(field: &Field, region: Region, spacing: f64, max_nodes: usize) -> CriticalPoints {
+fn search_on_grid(
+    field: &Field,
+    region: Region,
+    spacing: f64,
+    max_nodes: usize,
+    work: &Work,
+    split: Option<&mut SplitGradients>,
+) -> CriticalPoints {
     let size = region.size();
     let extent = size.max_element();
     let max_nodes = max_nodes.max(8);
@@ -138,12 +306,61 @@ fn search_on_grid(field: &Field, region: Region, spacing: f64, max_nodes: usize)
     let node = |i: usize, j: usize| {
         region.min + size * DVec2::new(i as f64 / (nx - 1) as f64, j as f64 / (ny - 1) as f64)
     };
-    let gradients: Vec<DVec2> = (0..ny)
-        .flat_map(|j| (0..nx).map(move |i| (i, j)))
-        .map(|(i, j)| field.gradient(node(i, j)))
-        .collect();
+    let nodes = || (0..ny).flat_map(|j| (0..nx).map(move |i| node(i, j)));
+    let split_attractor = split
+        .as_ref()
+        .and_then(|s| field.attractors().get(s.attractor).map(|g| (s.attractor, *g)));
+    let gradients: Vec<DVec2> = match (split, split_attractor) {
+        (Some(split), Some((index, gaussian))) => {
+            let cached = split
+                .grids
+                .iter()
+                .position(|(x, y, _, _)| (*x, *y) == (nx, ny));
+            let cached = match cached {
+                Some(k) => k,
+                None => {
+                    let rest = field.with_attractor_alpha(index, 0.0);
+                    let unit = crate::field::Gaussian {
+                        amplitude: 1.0,
+                        ..gaussian
+                    };
+                    let mut rest_grid = Vec::with_capacity(nx * ny);
+                    for p in nodes() {
+                        if work.exhausted() {
+                            return incomplete();
+                        }
+                        rest_grid.push(work.gradient(&rest, p));
+                    }
+                    work.spend(nx * ny);
+                    split.grids.push((
+                        nx,
+                        ny,
+                        rest_grid,
+                        nodes().map(|p| unit.gradient(p)).collect(),
+                    ));
+                    split.grids.len() - 1
+                }
+            };
+            let (_, _, rest, unit) = &split.grids[cached];
+            rest.iter()
+                .zip(unit)
+                .map(|(r, u)| *r + gaussian.amplitude * *u)
+                .collect()
+        }
+        _ => {
+            let mut grid = Vec::with_capacity(nx * ny);
+            for p in nodes() {
+                if work.exhausted() {
+                    return incomplete();
+                }
+                grid.push(work.gradient(field, p));
+            }
+            grid
+        }
+    };
     let g = |i: usize, j: usize| gradients[j * nx + i];
-    let solver = Solver::new(field, region);
+    let solver = Solver::new(field, region, work);
+    let boundary_index = boundary_winding(nx, ny, &g);
 
     let mut seeds = Vec::new();
     for j in 1..ny - 1 {
@@ -160,6 +377,15 @@ fn search_on_grid(field: &Field, region: Region, spacing: f64, max_nodes: usize)
     for j in 0..ny - 1 {
         for i in 0..nx - 1 {
             let corners = [g(i, j), g(i + 1, j), g(i + 1, j + 1), g(i, j + 1)];
+            // Most cells have every corner's ∇U strictly on one side of an axis: then ∇U cannot
+            // wind and a component keeps its sign, so the cell is skipped without trigonometry.
+            let one_sided = corners.iter().all(|v| v.x > 0.0)
+                || corners.iter().all(|v| v.x < 0.0)
+                || corners.iter().all(|v| v.y > 0.0)
+                || corners.iter().all(|v| v.y < 0.0);
+            if one_sided {
+                continue;
+            }
             // Seed where ∇U winds, or where both components change sign (their zero lines cross).
             let changes = |f: fn(DVec2) -> f64| {
                 let values = corners.map(f);
@@ -171,14 +397,20 @@ fn search_on_grid(field: &Field, region: Region, spacing: f64, max_nodes: usize)
         }
     }
 
-    let mut found: Vec<DVec2> = seeds
-        .iter()
-        .filter_map(|&s| solver.stationary_point(s))
-        .collect();
+    let mut found: Vec<DVec2> = Vec::with_capacity(seeds.len());
+    for &seed in &seeds {
+        if work.exhausted() {
+            break;
+        }
+        if let Some(p) = solver.stationary_point(seed) {
+            found.push(p);
+        }
+    }
     let kick = (0.25 * spacing).min(1e-3 * extent);
     let mut saddles_done = 0;
+    let mut capped = false;
     // Descend from each saddle along its unstable direction; new saddles found here are handled too.
-    loop {
+    while !work.exhausted() {
         let classified = classify_all(
             field,
             &dedupe(found.clone(), solver.merge_distance),
@@ -192,8 +424,12 @@ fn search_on_grid(field: &Field, region: Region, spacing: f64, max_nodes: usize)
         if saddles.len() <= saddles_done {
             break;
         }
+        if saddles_done > 256 {
+            capped = true;
+            break;
+        }
         for &saddle in &saddles[saddles_done..] {
-            let unstable = field.sample(saddle).hessian.min_eigenvector();
+            let unstable = work.sample(field, saddle).hessian.min_eigenvector();
             for sign in [1.0, -1.0] {
                 if let Some(minimum) = solver.descend(saddle + sign * kick * unstable) {
                     found.push(minimum);
@@ -201,10 +437,8 @@ fn search_on_grid(field: &Field, region: Region, spacing: f64, max_nodes: usize)
             }
         }
         saddles_done = saddles.len();
-        if saddles_done > 256 {
-            break;
-        }
     }
+    let complete = !work.exhausted() && !capped;
 
     let mut points = classify_all(field, &dedupe(found, solver.merge_distance), &solver);
     points.sort_by(|a, b| {
@@ -227,14 +461,40 @@ fn search_on_grid(field: &Field, region: Region, spacing: f64, max_nodes: usize)
         points,
         global_minimum,
         spurious_minima,
+        boundary_index,
+        complete,
+        work: 0,
     }
+}
+
+fn incomplete() -> CriticalPoints {
+    CriticalPoints {
+        complete: false,
+        ..CriticalPoints::default()
+    }
+}
+
+/// The winding number of ∇U along the border of the grid, counter-clockwise.
+fn boundary_winding(nx: usize, ny: usize, g: &impl Fn(usize, usize) -> DVec2) -> i64 {
+    let mut ring = Vec::with_capacity(2 * (nx + ny));
+    ring.extend((0..nx).map(|i| (i, 0)));
+    ring.extend((1..ny).map(|j| (nx - 1, j)));
+    ring.extend((0..nx - 1).rev().map(|i| (i, ny - 1)));
+    ring.extend((1..ny - 1).rev().map(|j| (0, j)));
+    let mut total = 0.0;
+    for k in 0..ring.len() {
+        let (a, b) = (ring[k], ring[(k + 1) % ring.len()]);
+        let (a, b) = (g(a.0, a.1), g(b.0, b.1));
+        total += a.perp_dot(b).atan2(a.dot(b));
+    }
+    (total / std::f64::consts::TAU).round() as i64
 }
 
 fn classify_all(field: &Field, positions: &[DVec2], solver: &Solver) -> Vec<CriticalPoint> {
     positions
         .iter()
         .map(|&position| {
-            let sample = field.sample(position);
+            let sample = solver.work.sample(field, position);
             let eigenvalues = sample.hessian.eigenvalues();
             let tolerance = solver.curvature_tolerance;
             let kind = if eigenvalues.iter().any(|l| l.abs() <= tolerance) {
@@ -257,11 +517,17 @@ fn classify_all(field: &Field, positions: &[DVec2], solver: &Solver) -> Vec<Crit
 }
 
 /// Merges points closer than `distance`, keeping the first in (x, y) order; the result is sorted.
+/// Only the kept points within `distance` in x are compared, so this is near-linear.
 fn dedupe(mut points: Vec<DVec2>, distance: f64) -> Vec<DVec2> {
     points.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
     let mut kept: Vec<DVec2> = Vec::with_capacity(points.len());
     for p in points {
-        if !kept.iter().any(|q| q.distance(p) < distance) {
+        let close = kept
+            .iter()
+            .rev()
+            .take_while(|q| p.x - q.x < distance)
+            .any(|q| q.distance(p) < distance);
+        if !close {
             kept.push(p);
         }
     }
@@ -285,6 +551,7 @@ fn winding_number(corners: [DVec2; 4]) -> i32 {
 struct Solver<'a> {
     field: &'a Field,
     region: Region,
+    work: &'a Work,
     gradient_tolerance: f64,
     curvature_tolerance: f64,
     merge_distance: f64,
@@ -292,12 +559,13 @@ struct Solver<'a> {
 }
 
 impl<'a> Solver<'a> {
-    fn new(field: &'a Field, region: Region) -> Self {
+    fn new(field: &'a Field, region: Region, work: &'a Work) -> Self {
         let extent = region.size().max_element();
         let curvature = field.curvature_scale();
         Self {
             field,
             region,
+            work,
             gradient_tolerance: 1e-11 * curvature * extent,
             curvature_tolerance: 1e-9 * curvature,
             merge_distance: 1e-6 * extent,
@@ -308,13 +576,16 @@ impl<'a> Solver<'a> {
     /// Levenberg–Marquardt on ∇U = 0 from `seed`. `None` if it does not converge inside the region.
     fn stationary_point(&self, seed: DVec2) -> Option<DVec2> {
         let mut p = seed;
-        let mut sample = self.field.sample(p);
+        let mut sample = self.work.sample(self.field, p);
         let mut merit = sample.gradient.length_squared();
         let h = sample.hessian;
         let mut mu = 1e-6 * (h.xx * h.xx + 2.0 * h.xy * h.xy + h.yy * h.yy) + f64::MIN_POSITIVE;
         for _ in 0..200 {
             if merit.sqrt() <= self.gradient_tolerance {
                 return self.region.contains(p).then_some(p);
+            }
+            if self.work.exhausted() {
+                return None;
             }
             let Some(mut step) = sample.hessian.levenberg_marquardt_step(sample.gradient, mu)
             else {
@@ -325,7 +596,7 @@ impl<'a> Solver<'a> {
                 step *= self.max_step / step.length();
             }
             let trial = p + step;
-            let trial_sample = self.field.sample(trial);
+            let trial_sample = self.work.sample(self.field, trial);
             let trial_merit = trial_sample.gradient.length_squared();
             if trial_merit < merit {
                 p = trial;
@@ -357,7 +628,10 @@ impl<'a> Solver<'a> {
         let limit = self.region.expanded(0.1 * self.region.size().max_element());
         let max_move = 0.01 * self.region.size().max_element();
         for _ in 0..4000 {
-            let s = self.field.sample(p);
+            if self.work.exhausted() {
+                return None;
+            }
+            let s = self.work.sample(self.field, p);
             let g = s.gradient;
             if g.length() <= self.gradient_tolerance {
                 break;
@@ -376,7 +650,7 @@ impl<'a> Solver<'a> {
             let mut moved = false;
             for _ in 0..60 {
                 let trial = p + t * direction;
-                if self.field.value(trial) <= s.value + 1e-4 * t * slope {
+                if self.work.value(self.field, trial) <= s.value + 1e-4 * t * slope {
                     p = trial;
                     moved = true;
                     break;
@@ -391,7 +665,7 @@ impl<'a> Solver<'a> {
             return None;
         }
         let polished = self.stationary_point(p)?;
-        let [low, _] = self.field.sample(polished).hessian.eigenvalues();
+        let [low, _] = self.work.sample(self.field, polished).hessian.eigenvalues();
         (low > self.curvature_tolerance).then_some(polished)
     }
 }

@@ -21,13 +21,23 @@ pub struct OnsetOptions {
     pub search: SearchOptions,
     /// Bisection stops when the bracket is narrower than this fraction of α.
     pub relative_tolerance: f64,
+    /// Search a window around the attractor over the terms that reach it (see
+    /// [`OnsetSearch`](super::onset_search::OnsetSearch)) rather than the whole region.
+    pub localize: bool,
+    /// The most term evaluations the whole onset search of one attractor may make.
+    pub max_work: u64,
 }
+
+/// The default [`OnsetOptions::max_work`] for one attractor: 100 M term evaluations.
+pub const DEFAULT_ONSET_WORK: u64 = 100_000_000;
 
 impl Default for OnsetOptions {
     fn default() -> Self {
         Self {
             search: SearchOptions::default(),
             relative_tolerance: 1e-5,
+            localize: true,
+            max_work: DEFAULT_ONSET_WORK,
         }
     }
 }
@@ -41,8 +51,8 @@ impl Default for OnsetOptions {
 /// [`OnsetSearch`](super::onset_search::OnsetSearch) to the end; interactive callers step one
 /// instead.
 ///
-/// Returns `None` for an out-of-range index or when no trial value up to 8× the reference makes a
-/// spurious minimum.
+/// Returns `None` for an out-of-range index, when no trial value up to 8× the reference makes a
+/// spurious minimum, or when the work budget runs out (use the `OnsetSearch` to tell which).
 pub fn numeric_onset(
     field: &Field,
     region: Region,

@@ -1,23 +1,36 @@
 //! The numeric onset of [`super::numeric_onset`], as a resumable search that does one
 //! critical-point search per [`OnsetSearch::step`], so that an interactive caller can spread it
 //! over many frames. Same ladder, same bisection, same result.
+//!
+//! The search is local: the minimum an attractor creates lies where the attractor acts, so each
+//! search runs in a window around the attractor (where its curvature exceeds 10⁻⁶ σ at the
+//! largest trial α) over the terms that reach that window. Its cost then depends on the terms
+//! near the attractor, not on the whole scene, and the onset of every attractor of a scene costs
+//! near-linear in the number of attractors. A work budget bounds each search
+//! ([`OnsetOptions::max_work`]); a search that runs out reports itself incomplete.
 
 use crate::field::Field;
 use crate::scene::Region;
 
-use super::critical_points::find_critical_points;
+use super::critical_points::{
+    CriticalKind, SearchOptions, SplitGradients, find_critical_points_split,
+};
 use super::onset::{LADDER, OnsetOptions};
+
+/// The relative floor below which a term's curvature is left out of the local search.
+const LOCAL_FLOOR: f64 = 1e-6;
 
 /// Where the search is.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Phase {
-    /// Counting the spurious minima with the attractor switched off.
+    /// Counting the minima with the attractor switched off.
     Baseline,
     /// Climbing the ladder; the next rung is this index.
     Ladder(usize),
     /// Bisecting `low`..`high`.
     Bisect { high: f64 },
-    /// Finished: the onset, or `None` when no rung made a spurious minimum.
+    /// Finished: the onset, or `None` when no rung made a spurious minimum (or the budget ran
+    /// out: see [`OnsetSearch::incomplete`]).
     Done(Option<f64>),
 }
 
@@ -25,11 +38,19 @@ enum Phase {
 /// critical-point search.
 #[derive(Clone, Debug)]
 pub struct OnsetSearch {
+    /// The field searched: the local field around the attractor, or the whole field.
     field: Field,
-    region: Region,
+    /// The attractor's index in `field`.
+    local_index: usize,
+    /// The region searched: the window around the attractor, or the whole region.
+    region: Option<Region>,
     index: usize,
     reference: f64,
     options: OnsetOptions,
+    work_left: u64,
+    incomplete: bool,
+    /// The grids of the field without the attractor, reused by every step.
+    split: SplitGradients,
     baseline: usize,
     low: f64,
     phase: Phase,
@@ -56,55 +77,110 @@ impl OnsetSearch {
         if !(reference.is_finite() && reference > 0.0) {
             return None;
         }
+        let (search_field, local_index, search_region) = if options.localize {
+            let strongest = LADDER[LADDER.len() - 1] * reference;
+            let floor = LOCAL_FLOOR * field.sigma();
+            let probe = crate::field::Gaussian {
+                amplitude: -strongest,
+                ..*attractor
+            };
+            let reach = Field::influence_radius(&probe, floor).max(3.0 / attractor.gamma.sqrt());
+            let window = intersect(
+                Region {
+                    min: attractor.center - glam::DVec2::splat(reach),
+                    max: attractor.center + glam::DVec2::splat(reach),
+                },
+                region,
+            );
+            match window {
+                Some(window) => {
+                    let (local, local_index) = field.local_field(window, floor, index)?;
+                    (local, local_index, Some(window))
+                }
+                // The attractor acts nowhere in the region: it cannot make a minimum there.
+                None => (field.clone(), index, None),
+            }
+        } else {
+            (field.clone(), index, Some(region))
+        };
         Some(Self {
-            field: field.clone(),
-            region,
+            field: search_field,
+            local_index,
+            region: search_region,
             index,
             reference,
             options,
+            work_left: options.max_work,
+            incomplete: false,
+            split: SplitGradients::new(local_index),
             baseline: 0,
             low: 0.0,
-            phase: Phase::Baseline,
+            phase: if search_region.is_some() {
+                Phase::Baseline
+            } else {
+                Phase::Done(None)
+            },
         })
     }
 
-    fn spurious(&self, alpha: f64) -> usize {
-        find_critical_points(
-            &self.field.with_attractor_alpha(self.index, alpha),
-            self.region,
-            self.options.search,
-        )
-        .spurious_minima
+    /// The number of minima in the searched region at intensity `alpha`, or `None` when the
+    /// budget ran out before the search finished.
+    fn minima(&mut self, alpha: f64) -> Option<usize> {
+        let region = self.region?;
+        let options = SearchOptions {
+            max_work: self.work_left,
+            ..self.options.search
+        };
+        let found = find_critical_points_split(
+            &self.field.with_attractor_alpha(self.local_index, alpha),
+            region,
+            options,
+            &mut self.split,
+        );
+        self.work_left = self.work_left.saturating_sub(found.work);
+        found
+            .complete
+            .then(|| found.count(CriticalKind::Minimum))
     }
 
     /// Runs one critical-point search. Returns the result once finished (and on every later
     /// call): `Some(Some(onset))`, or `Some(None)` when no trial value up to 8× the reference
-    /// makes a spurious minimum. Returns `None` while the search goes on.
+    /// makes a spurious minimum or the work budget ran out ([`OnsetSearch::incomplete`]).
+    /// Returns `None` while the search goes on.
     pub fn step(&mut self) -> Option<Option<f64>> {
         match self.phase {
-            Phase::Baseline => {
-                self.baseline = self.spurious(0.0);
-                self.phase = Phase::Ladder(0);
-            }
+            Phase::Baseline => match self.minima(0.0) {
+                Some(count) => {
+                    self.baseline = count;
+                    self.phase = Phase::Ladder(0);
+                }
+                None => self.give_up(),
+            },
             Phase::Ladder(rung) => match LADDER.get(rung) {
                 None => self.phase = Phase::Done(None),
                 Some(ratio) => {
                     let alpha = ratio * self.reference;
-                    if self.spurious(alpha) > self.baseline {
-                        self.phase = Phase::Bisect { high: alpha };
-                    } else {
-                        self.low = alpha;
-                        self.phase = Phase::Ladder(rung + 1);
+                    match self.minima(alpha) {
+                        Some(count) if count > self.baseline => {
+                            self.phase = Phase::Bisect { high: alpha };
+                        }
+                        Some(_) => {
+                            self.low = alpha;
+                            self.phase = Phase::Ladder(rung + 1);
+                        }
+                        None => self.give_up(),
                     }
                 }
             },
             Phase::Bisect { high } => {
                 if high - self.low > self.options.relative_tolerance * high {
                     let mid = 0.5 * (self.low + high);
-                    if self.spurious(mid) > self.baseline {
-                        self.phase = Phase::Bisect { high: mid };
-                    } else {
-                        self.low = mid;
+                    match self.minima(mid) {
+                        Some(count) if count > self.baseline => {
+                            self.phase = Phase::Bisect { high: mid };
+                        }
+                        Some(_) => self.low = mid,
+                        None => self.give_up(),
                     }
                 } else {
                     self.phase = Phase::Done(Some(high));
@@ -115,6 +191,11 @@ impl OnsetSearch {
         self.result()
     }
 
+    fn give_up(&mut self) {
+        self.incomplete = true;
+        self.phase = Phase::Done(None);
+    }
+
     /// The result when finished, else `None` (see [`OnsetSearch::step`]).
     pub fn result(&self) -> Option<Option<f64>> {
         match self.phase {
@@ -123,37 +204,98 @@ impl OnsetSearch {
         }
     }
 
+    /// Whether the search stopped because its work budget ran out: its `None` then means
+    /// "not known", not "no onset up to 8× the reference".
+    pub fn incomplete(&self) -> bool {
+        self.incomplete
+    }
+
+    /// The term evaluations made so far.
+    pub fn work_used(&self) -> u64 {
+        self.options.max_work - self.work_left
+    }
+
+    /// The number of Gaussian terms the search evaluates (the local field's, when localised).
+    pub fn terms(&self) -> usize {
+        self.field.gaussians().count()
+    }
+
     /// The attractor this search is for.
     pub fn index(&self) -> usize {
         self.index
     }
 }
 
+/// The overlap of two regions, `None` when it is thinner than a millionth of `b`.
+fn intersect(a: Region, b: Region) -> Option<Region> {
+    let overlap = Region {
+        min: a.min.max(b.min),
+        max: a.max.min(b.max),
+    };
+    let thinnest = 1e-6 * b.size().max_element();
+    (overlap.size().x > thinnest && overlap.size().y > thinnest).then_some(overlap)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::Scene;
-    use crate::analysis::{attractor_reports, numeric_onset};
+    use crate::analysis::attractor_reports;
+
+    fn run(search: &mut OnsetSearch) -> Option<f64> {
+        for _ in 0..200 {
+            if let Some(result) = search.step() {
+                return result;
+            }
+        }
+        panic!("the search does not finish in 200 steps");
+    }
 
     #[test]
-    fn stepped_search_equals_numeric_onset() {
+    fn the_local_search_finds_the_onset_of_the_whole_field() {
+        for name in ["paper-test1", "corridor-two-attractors"] {
+            let scene = crate::presets::preset(name)
+                .and_then(|p| Scene::from_json(p.json).ok())
+                .expect("a valid preset");
+            let field = Field::new(&scene).expect("valid");
+            let region = scene.default_region();
+            for (index, report) in attractor_reports(&field).iter().enumerate() {
+                let local = OnsetOptions::default();
+                let whole = OnsetOptions {
+                    localize: false,
+                    ..local
+                };
+                let mut local_search =
+                    OnsetSearch::new(&field, region, index, report.alpha_tilde, local)
+                        .expect("index in range");
+                let mut whole_search =
+                    OnsetSearch::new(&field, region, index, report.alpha_tilde, whole)
+                        .expect("index in range");
+                let (a, b) = (run(&mut local_search), run(&mut whole_search));
+                assert!(!local_search.incomplete() && !whole_search.incomplete());
+                let (a, b) = (a.expect("an onset"), b.expect("an onset"));
+                assert!(
+                    (a - b).abs() <= 3e-5 * b,
+                    "{name}[{index}]: local {a}, whole field {b}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_spent_budget_is_reported_incomplete_not_as_no_onset() {
         let scene = Scene::paper_default();
         let field = Field::new(&scene).expect("valid");
-        let region = scene.default_region();
-        let reference = attractor_reports(&field)[0].alpha_tilde;
-        let options = OnsetOptions::default();
-        let expected = numeric_onset(&field, region, 0, reference, options);
-        let mut search = OnsetSearch::new(&field, region, 0, reference, options).expect("index 0");
-        let mut steps = 0;
-        let result = loop {
-            steps += 1;
-            assert!(steps < 200, "the search does not finish");
-            if let Some(result) = search.step() {
-                break result;
-            }
+        let options = OnsetOptions {
+            max_work: 1000,
+            ..OnsetOptions::default()
         };
-        assert_eq!(result, expected);
-        assert!(result.is_some());
-        assert!(OnsetSearch::new(&field, region, 7, reference, options).is_none());
+        let mut search =
+            OnsetSearch::new(&field, scene.default_region(), 0, None, options).expect("index 0");
+        assert_eq!(run(&mut search), None);
+        assert!(search.incomplete());
+        assert!(
+            OnsetSearch::new(&field, scene.default_region(), 7, None, options).is_none()
+        );
     }
 }

@@ -9,7 +9,8 @@ use crate::field::Field;
 use crate::scene::{Region, Scene, SceneError};
 
 use super::critical_points::{CriticalPoint, CriticalPoints, SearchOptions, find_critical_points};
-use super::onset::{OnsetOptions, numeric_onset};
+use super::onset::OnsetOptions;
+use super::onset_search::OnsetSearch;
 use super::table1::{Table1Step, table1};
 
 /// What the analysis says about one obstacle.
@@ -56,6 +57,9 @@ pub struct AttractorReport {
     pub condition_9: bool,
     /// The numeric onset of a spurious minimum with obstacles included, when it was computed.
     pub numeric_alpha_onset: Option<f64>,
+    /// Whether the numeric onset search ran out of its work budget: `numeric_alpha_onset` is
+    /// then `null` because it is not known, not because there is none.
+    pub numeric_onset_incomplete: bool,
 }
 
 /// The obstacle reports, in scene order.
@@ -117,6 +121,7 @@ pub fn attractor_reports(field: &Field) -> Vec<AttractorReport> {
                 condition_8,
                 condition_9: active_radius.is_none_or(|r| x_prime >= r),
                 numeric_alpha_onset: None,
+                numeric_onset_incomplete: false,
             }
         })
         .collect()
@@ -140,13 +145,22 @@ pub struct AnalysisOptions {
     pub search: SearchOptions,
     /// The numeric onset per attractor; `None` skips it (it costs dozens of searches).
     pub onset: Option<OnsetOptions>,
+    /// The most term evaluations the onsets of all attractors together may make. Each attractor,
+    /// in order, gets an equal share of what is left (at most its own
+    /// [`OnsetOptions::max_work`]), so that what one leaves unused goes to the next.
+    pub onset_work: u64,
 }
+
+/// The default [`AnalysisOptions::onset_work`]: 300 M term evaluations (about 3 s on one core
+/// of the project's CI machine).
+pub const DEFAULT_ANALYSIS_ONSET_WORK: u64 = 300_000_000;
 
 impl Default for AnalysisOptions {
     fn default() -> Self {
         Self {
             search: SearchOptions::default(),
             onset: Some(OnsetOptions::default()),
+            onset_work: DEFAULT_ANALYSIS_ONSET_WORK,
         }
     }
 }
@@ -164,8 +178,13 @@ pub struct AnalysisReport {
     pub global_minimum: Option<DVec2>,
     /// Minima other than the global one.
     pub spurious_minima: usize,
-    /// #min − #saddle + #max; 1 by Poincaré–Hopf when the search found everything.
+    /// #min − #saddle + #max; equal to `boundary_index` by Poincaré–Hopf when the search found
+    /// everything.
     pub index_sum: i64,
+    /// The winding number of ∇U_t along the region's border (1 when the goal's bowl dominates).
+    pub boundary_index: i64,
+    /// Whether the critical-point search ran to its end within its work budget.
+    pub critical_points_complete: bool,
     /// The region searched.
     pub region: Region,
     /// The 11 steps of the paper's Table 1.
@@ -184,9 +203,26 @@ pub fn analyze_field(scene: &Scene, field: &Field, options: AnalysisOptions) -> 
     let obstacles = obstacle_reports(field);
     let mut attractors = attractor_reports(field);
     if let Some(onset) = options.onset {
+        let mut left = options.onset_work;
+        let count = attractors.len();
         for (index, report) in attractors.iter_mut().enumerate() {
-            report.numeric_alpha_onset =
-                numeric_onset(field, region, index, report.alpha_tilde, onset);
+            let share = left / (count - index) as u64;
+            let onset = OnsetOptions {
+                max_work: onset.max_work.min(share),
+                ..onset
+            };
+            if let Some(mut search) =
+                OnsetSearch::new(field, region, index, report.alpha_tilde, onset)
+            {
+                let result = loop {
+                    if let Some(result) = search.step() {
+                        break result;
+                    }
+                };
+                report.numeric_alpha_onset = result;
+                report.numeric_onset_incomplete = search.incomplete();
+                left = left.saturating_sub(search.work_used());
+            }
         }
     }
     let critical: CriticalPoints = find_critical_points(field, region, options.search);
@@ -195,6 +231,8 @@ pub fn analyze_field(scene: &Scene, field: &Field, options: AnalysisOptions) -> 
         attractors,
         obstacles,
         index_sum: critical.index_sum(),
+        boundary_index: critical.boundary_index,
+        critical_points_complete: critical.complete,
         global_minimum: critical.global_minimum,
         spurious_minima: critical.spurious_minima,
         critical_points: critical.points,
@@ -205,7 +243,7 @@ pub fn analyze_field(scene: &Scene, field: &Field, options: AnalysisOptions) -> 
 
 impl AnalysisReport {
     /// The report as pretty JSON.
-    pub fn to_json_pretty(&self) -> String {
-        serde_json::to_string_pretty(self).unwrap_or_default()
+    pub fn to_json_pretty(&self) -> Result<String, serde_json::Error> {
+        serde_json::to_string_pretty(self)
     }
 }

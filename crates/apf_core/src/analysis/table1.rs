@@ -20,6 +20,9 @@ pub enum StepStatus {
     Fail,
     /// Nothing to do (e.g. no obstacle, no attractor).
     NotApplicable,
+    /// The check could not decide: the numeric search ran out of its budget or its result is
+    /// inconsistent (Poincaré–Hopf fails, no global minimum). Never shown as a pass.
+    Unknown,
 }
 
 /// A named number shown with a step. `value` is `None` where it does not exist.
@@ -57,6 +60,28 @@ fn value(name: impl Into<String>, value: impl Into<Option<f64>>) -> StepValue {
 
 fn fmt(v: Option<f64>) -> String {
     v.map_or_else(|| "none".to_owned(), |v| format!("{v:.4}"))
+}
+
+/// Why the critical-point search cannot be trusted, if it cannot.
+fn untrustworthy(found: &CriticalPoints) -> Option<String> {
+    if !found.complete {
+        Some("the critical-point search ran out of its work budget, so points may be missing".to_owned())
+    } else if found.global_minimum.is_none() {
+        Some("the search found no minimum at all, although U_t has a global minimum".to_owned())
+    } else if found.index_sum() != found.boundary_index {
+        Some(format!(
+            "Poincaré–Hopf fails (#min − #saddle + #max = {}, but ∇U_t winds {} time(s) around the region), so a point was missed",
+            found.index_sum(),
+            found.boundary_index
+        ))
+    } else if found.count(super::CriticalKind::Degenerate) > 0 {
+        Some(format!(
+            "{} degenerate critical point(s) (a zero eigenvalue) cannot be classified",
+            found.count(super::CriticalKind::Degenerate)
+        ))
+    } else {
+        None
+    }
 }
 
 /// Builds the 11 steps. `critical` adds the numeric check of U_t to step 11.
@@ -389,8 +414,19 @@ pub fn table1(
             let values = vec![
                 value("spurious minima", found.spurious_minima as f64),
                 value("critical points", found.points.len() as f64),
+                value("index sum", found.index_sum() as f64),
+                value("border index", found.boundary_index as f64),
             ];
-            if found.spurious_minima == 0 {
+            if let Some(problem) = untrustworthy(found) {
+                (
+                    StepStatus::Unknown,
+                    values,
+                    format!(
+                        "The numeric check cannot decide: {problem}. {} spurious minimum(s) found so far.",
+                        found.spurious_minima
+                    ),
+                )
+            } else if found.spurious_minima == 0 {
                 (
                     StepStatus::Pass,
                     values,

@@ -11,7 +11,7 @@ pub use hessian::Hessian;
 
 use glam::DVec2;
 
-use crate::scene::{Scene, SceneError};
+use crate::scene::{Region, Scene, SceneError};
 
 /// U_t, ∇U_t and the Hessian of U_t at one point.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -35,7 +35,9 @@ pub struct ObstacleTerm {
 
 /// The total potential field U_t = U_d + ΣU_o + ΣU_a of a validated scene, eq. (7).
 ///
-/// Built with [`Field::new`], which validates the scene and resolves each attractor's α_a.
+/// Built with [`Field::new`], which validates the scene and resolves each attractor's α_a. Each
+/// Gaussian is evaluated only where it is above [`TRUNCATION`] σ (in value, gradient and
+/// curvature), so that a point costs only the terms near it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Field {
     goal: DVec2,
@@ -43,13 +45,21 @@ pub struct Field {
     obstacles: Vec<ObstacleTerm>,
     attractors: Vec<Gaussian>,
     zero_threshold: f64,
+    /// For each term of [`Field::gaussians`], the squared distance beyond which its value,
+    /// gradient and curvature are all below [`TRUNCATION`] σ and it is not evaluated.
+    cutoffs_sq: Vec<f64>,
 }
+
+/// The relative size (to σ) below which a Gaussian term's value, gradient and curvature are
+/// left out of an evaluation: 10⁻¹³ σ, far below the searches' tolerances, so that a point pays
+/// only for the terms near it.
+pub const TRUNCATION: f64 = 1e-13;
 
 impl Field {
     /// Validates `scene` and builds its field.
     pub fn new(scene: &Scene) -> Result<Self, SceneError> {
         let alphas = scene.resolved_alphas()?;
-        Ok(Self {
+        Ok(Self::with_cutoffs(Self {
             goal: scene.goal.position,
             sigma: scene.goal.sigma,
             obstacles: scene
@@ -67,7 +77,31 @@ impl Field {
                 .map(|(a, alpha)| Gaussian::new(a.position, -alpha, a.gamma))
                 .collect(),
             zero_threshold: scene.zero_threshold,
-        })
+            cutoffs_sq: Vec::new(),
+        }))
+    }
+
+    /// `field` with its truncation radii computed.
+    fn with_cutoffs(mut field: Self) -> Self {
+        let floor = TRUNCATION * field.sigma;
+        field.cutoffs_sq = field
+            .gaussians()
+            .map(|g| {
+                let curvature = Self::influence_radius(g, floor);
+                let value = if g.amplitude.abs() > floor {
+                    (2.0 * (g.amplitude.abs() / floor).ln() / g.gamma).sqrt()
+                } else {
+                    0.0
+                };
+                curvature.max(value).powi(2)
+            })
+            .collect();
+        field
+    }
+
+    /// Each term with its squared truncation radius.
+    fn terms(&self) -> impl Iterator<Item = (&Gaussian, f64)> {
+        self.gaussians().zip(self.cutoffs_sq.iter().copied())
     }
 
     /// x_d.
@@ -107,7 +141,7 @@ impl Field {
         if let Some(g) = field.attractors.get_mut(index) {
             g.amplitude = -alpha;
         }
-        field
+        Self::with_cutoffs(field)
     }
 
     /// A copy of this field without attractor `index`.
@@ -116,7 +150,7 @@ impl Field {
         if index < field.attractors.len() {
             field.attractors.remove(index);
         }
-        field
+        Self::with_cutoffs(field)
     }
 
     /// Every Gaussian term: the obstacles, then the attractors.
@@ -129,31 +163,131 @@ impl Field {
 
     /// U_t at `p`, eq. (7).
     pub fn value(&self, p: DVec2) -> f64 {
-        let goal = 0.5 * self.sigma * p.distance_squared(self.goal);
-        goal + self.gaussians().map(|g| g.value(p)).sum::<f64>()
+        self.value_counting(p, &mut 0)
+    }
+
+    /// [`Field::value`], adding to `terms` the cost of the evaluation in term evaluations: one for
+    /// the goal, one for each Gaussian near `p`, and one for every 8 Gaussians passed over (a
+    /// distance check costs about an eighth of an evaluation). The cost measure of the searches'
+    /// work budgets.
+    pub fn value_counting(&self, p: DVec2, terms: &mut usize) -> f64 {
+        let mut value = 0.5 * self.sigma * p.distance_squared(self.goal);
+        let mut evaluated = 0;
+        for (g, cutoff) in self.terms() {
+            if p.distance_squared(g.center) <= cutoff {
+                value += g.value(p);
+                evaluated += 1;
+            }
+        }
+        *terms += self.cost(evaluated);
+        value
     }
 
     /// ∇U_t at `p`.
     pub fn gradient(&self, p: DVec2) -> DVec2 {
-        let goal = self.sigma * (p - self.goal);
-        self.gaussians().fold(goal, |acc, g| acc + g.gradient(p))
+        self.gradient_counting(p, &mut 0)
+    }
+
+    /// [`Field::gradient`], counting its cost as [`Field::value_counting`] does.
+    pub fn gradient_counting(&self, p: DVec2, terms: &mut usize) -> DVec2 {
+        let mut gradient = self.sigma * (p - self.goal);
+        let mut evaluated = 0;
+        for (g, cutoff) in self.terms() {
+            if p.distance_squared(g.center) <= cutoff {
+                gradient += g.gradient(p);
+                evaluated += 1;
+            }
+        }
+        *terms += self.cost(evaluated);
+        gradient
     }
 
     /// U_t, ∇U_t and the Hessian at `p`, sharing the exponentials.
     pub fn sample(&self, p: DVec2) -> FieldSample {
+        self.sample_counting(p, &mut 0)
+    }
+
+    /// [`Field::sample`], counting its cost as [`Field::value_counting`] does.
+    pub fn sample_counting(&self, p: DVec2, terms: &mut usize) -> FieldSample {
         let d = p - self.goal;
         let mut sample = FieldSample {
             value: 0.5 * self.sigma * d.length_squared(),
             gradient: self.sigma * d,
             hessian: Hessian::scaled_identity(self.sigma),
         };
-        for g in self.gaussians() {
+        let mut evaluated = 0;
+        for (g, cutoff) in self.terms() {
+            if p.distance_squared(g.center) > cutoff {
+                continue;
+            }
+            evaluated += 1;
             let s = g.sample(p);
             sample.value += s.value;
             sample.gradient += s.gradient;
             sample.hessian = sample.hessian + s.hessian;
         }
+        *terms += self.cost(evaluated);
         sample
+    }
+
+    /// The cost of one evaluation that computed `evaluated` Gaussians (see
+    /// [`Field::value_counting`]).
+    fn cost(&self, evaluated: usize) -> usize {
+        1 + evaluated + (self.cutoffs_sq.len() - evaluated).div_ceil(8)
+    }
+
+    /// The distance from a Gaussian's centre beyond which its curvature and gradient stay below
+    /// `floor`: the r where |A| γ (1 + γ r²) e^{−γ r²/2} = `floor` (0 when the peak is below it).
+    pub fn influence_radius(gaussian: &Gaussian, floor: f64) -> f64 {
+        let peak = gaussian.amplitude.abs() * gaussian.gamma;
+        if !(peak > floor && floor > 0.0) {
+            return 0.0;
+        }
+        // u = γ r²/2 solves u = ln(peak (1 + 2u) / floor); the iteration contracts for u > 1/2.
+        let mut u = (peak / floor).ln().max(0.5);
+        for _ in 0..30 {
+            u = (peak * (1.0 + 2.0 * u) / floor).ln();
+        }
+        (2.0 * u / gaussian.gamma).sqrt()
+    }
+
+    /// The field seen inside `window`: the goal, attractor `attractor`, and every other term whose
+    /// [`Field::influence_radius`] at `floor` reaches the window. Returns the field and the
+    /// attractor's index in it; `None` for an out-of-range index. Terms left out change U_t, ∇U_t
+    /// and the Hessian in the window by less than `floor` each.
+    pub fn local_field(&self, window: Region, floor: f64, attractor: usize) -> Option<(Self, usize)> {
+        self.attractors.get(attractor)?;
+        let reaches = |g: &Gaussian| {
+            let nearest = g.center.clamp(window.min, window.max);
+            nearest.distance(g.center) <= Self::influence_radius(g, floor)
+        };
+        let obstacles = self
+            .obstacles
+            .iter()
+            .filter(|o| reaches(&o.gaussian))
+            .copied()
+            .collect();
+        let mut index = 0;
+        let mut attractors = Vec::new();
+        for (i, g) in self.attractors.iter().enumerate() {
+            if i == attractor {
+                index = attractors.len();
+                attractors.push(*g);
+            } else if reaches(g) {
+                attractors.push(*g);
+            }
+        }
+        Some((
+            Self::with_cutoffs(Self {
+                goal: self.goal,
+                sigma: self.sigma,
+                obstacles,
+                attractors,
+                zero_threshold: self.zero_threshold,
+                cutoffs_sq: Vec::new(),
+            }),
+            index,
+        ))
     }
 
     /// A scale for curvatures: σ plus Σ|amplitude|·γ over the Gaussians. Used for tolerances.

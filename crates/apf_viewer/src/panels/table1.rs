@@ -19,6 +19,7 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &App) {
             StepStatus::Done => ("✔", Color32::from_rgb(150, 170, 190)),
             StepStatus::Fail => ("✖", Color32::from_rgb(255, 100, 90)),
             StepStatus::NotApplicable => ("–", Color32::GRAY),
+            StepStatus::Unknown => ("?", Color32::from_rgb(240, 190, 80)),
         };
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new(mark).color(color).strong());
