@@ -1,6 +1,7 @@
 //! The one integration-test binary: the paper's claims and the core's contracts at its boundary.
 
 mod critical_points;
+mod hardening;
 mod onset;
 mod paper;
 mod scene_contract;

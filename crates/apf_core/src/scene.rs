@@ -309,8 +309,22 @@ pub enum SceneError {
         /// Why the range stops there.
         reason: &'static str,
     },
+    /// A value of the right sign is larger than the mathematics holds in f64.
+    #[error("{field}: must be at most {}, got {}; {reason}", Num(*max), Num(*value))]
+    AboveMaximum {
+        /// The field's path.
+        field: String,
+        /// The rejected value.
+        value: f64,
+        /// The largest value accepted.
+        max: f64,
+        /// Why the range stops there.
+        reason: &'static str,
+    },
     /// The scene text is longer than [`MAX_SCENE_BYTES`].
-    #[error("scene: too large ({bytes} bytes or more; at most {MAX_SCENE_BYTES} bytes are accepted)")]
+    #[error(
+        "scene: too large ({bytes} bytes or more; at most {MAX_SCENE_BYTES} bytes are accepted)"
+    )]
     TooLarge {
         /// The size seen (at least; a reader stops after the limit).
         bytes: usize,
@@ -329,7 +343,8 @@ impl SceneError {
             | Self::MissingIntensity { field }
             | Self::NoAlphaTilde { field, .. }
             | Self::TooMany { field, .. }
-            | Self::OutOfRange { field, .. } => field,
+            | Self::OutOfRange { field, .. }
+            | Self::AboveMaximum { field, .. } => field,
             Self::TooLarge { .. } => "scene",
             Self::EmptyRegion => "region",
             Self::TooManyTicks { .. } => "robot.max_time",
@@ -360,8 +375,7 @@ fn non_negative(field: impl FnOnce() -> String, value: f64) -> Result<(), SceneE
 }
 
 /// Why the amplitudes stop at [`MAX_AMPLITUDE`] and the decays in [`GAMMA_RANGE`].
-const OVERFLOW_REASON: &str =
-    "beyond it the products of the field's terms (β γ², α γ², σ x²) overflow f64 or its critical points cannot be resolved";
+const OVERFLOW_REASON: &str = "beyond it the products of the field's terms (β γ², α γ², σ x²) overflow f64 or its critical points cannot be resolved";
 
 fn in_range(
     field: impl FnOnce() -> String,
@@ -371,6 +385,14 @@ fn in_range(
 ) -> Result<(), SceneError> {
     if (min..=max).contains(&value) {
         Ok(())
+    } else if min <= f64::MIN_POSITIVE && value >= min {
+        // The sign was checked first: only the upper bound can fail, so say just that.
+        Err(SceneError::AboveMaximum {
+            field: field(),
+            value,
+            max,
+            reason,
+        })
     } else {
         Err(SceneError::OutOfRange {
             field: field(),
@@ -531,7 +553,10 @@ impl Scene {
         }
         let text = std::str::from_utf8(bytes).map_err(|error| SceneError::Syntax {
             field: "scene".to_owned(),
-            message: format!("not UTF-8 text (invalid byte at offset {})", error.valid_up_to()),
+            message: format!(
+                "not UTF-8 text (invalid byte at offset {})",
+                error.valid_up_to()
+            ),
         })?;
         Self::from_json(text)
     }
@@ -657,10 +682,9 @@ impl Scene {
                         })?;
                     let alpha = ratio * bound.alpha_tilde;
                     if alpha > MAX_AMPLITUDE {
-                        return Err(SceneError::OutOfRange {
+                        return Err(SceneError::AboveMaximum {
                             field: format!("attractors[{i}].alpha_ratio"),
                             value: ratio,
-                            min: 0.0,
                             max: MAX_AMPLITUDE / bound.alpha_tilde,
                             reason: "α_a = alpha_ratio × α̃ must stay within the amplitude limit",
                         });

@@ -86,7 +86,10 @@ mod tests {
     fn control_characters_are_escaped_and_long_names_cut() {
         let message = sanitize_message("unknown field `a\nb\u{1b}[31m\u{7}\t\0`, expected `goal`");
         assert!(!message.chars().any(char::is_control), "{message}");
-        assert!(message.contains("a\\nb\\u{1b}[31m\\u{7}\\t\\u{0}"), "{message}");
+        assert!(
+            message.contains("a\\nb\\u{1b}[31m\\u{7}\\t\\u{0}"),
+            "{message}"
+        );
         assert!(message.ends_with("expected `goal`"), "{message}");
         let long = format!("unknown field `{}`, expected `goal`", "k".repeat(1_000_000));
         let message = sanitize_message(&long);

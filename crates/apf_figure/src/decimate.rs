@@ -52,7 +52,11 @@ mod tests {
             .collect();
         let simplified = simplify(&points, 1e-2);
         // 100 m at one point per 1 cm (each kept point just over 1 cm from the last).
-        assert!((9_000..=10_002).contains(&simplified.len()), "{}", simplified.len());
+        assert!(
+            (9_000..=10_002).contains(&simplified.len()),
+            "{}",
+            simplified.len()
+        );
         assert_eq!(simplified.first(), points.first());
         assert_eq!(simplified.last(), points.last());
     }

@@ -142,6 +142,8 @@ pub struct OnsetJob {
     pub next: usize,
     /// The finished results, by attractor.
     pub results: Vec<Option<Option<f64>>>,
+    /// Whether each finished search ran out of its work budget.
+    pub incomplete: Vec<bool>,
 }
 
 /// All cached outputs.
@@ -238,6 +240,7 @@ impl Cache {
                 current: None,
                 next: 0,
                 results: vec![None; count],
+                incomplete: vec![false; count],
             });
         }
         let region = outputs.report.region;
@@ -267,6 +270,7 @@ impl Cache {
             && let Some(result) = search.step()
         {
             job.results[search.index()] = Some(result);
+            job.incomplete[search.index()] = search.incomplete();
             job.current = None;
             self.apply_onsets();
         }
@@ -287,9 +291,16 @@ impl Cache {
         if let (Some(outputs), Some(job)) = (self.scene.as_mut(), self.onset.as_ref())
             && job.scene == outputs.scene
         {
-            for (report, result) in outputs.report.attractors.iter_mut().zip(&job.results) {
+            for ((report, result), incomplete) in outputs
+                .report
+                .attractors
+                .iter_mut()
+                .zip(&job.results)
+                .zip(&job.incomplete)
+            {
                 if let Some(onset) = result {
                     report.numeric_alpha_onset = *onset;
+                    report.numeric_onset_incomplete = *incomplete;
                 }
             }
         }

@@ -4,20 +4,15 @@ use apf_core::Scene;
 use base64::Engine as _;
 use base64::engine::general_purpose::{URL_SAFE, URL_SAFE_NO_PAD};
 
-/// The largest scene text accepted, in bytes (a full 64-obstacle scene is about 20 kB).
-pub const MAX_SCENE_BYTES: usize = 256 * 1024;
+/// The largest scene text accepted, in bytes: the core's limit, the same for the CLI, pasted
+/// JSON, uploads, share links and stored state.
+pub use apf_core::scene::MAX_SCENE_BYTES;
 
 /// The fragment key of a share link: `#scene=…`.
 pub const FRAGMENT_KEY: &str = "scene=";
 
 /// Parses scene-file text, refusing text over [`MAX_SCENE_BYTES`]. The error is one line.
 pub fn scene_from_text(text: &str) -> Result<Scene, String> {
-    if text.len() > MAX_SCENE_BYTES {
-        return Err(format!(
-            "scene: too large ({} bytes; at most {MAX_SCENE_BYTES} are accepted)",
-            text.len()
-        ));
-    }
     Scene::from_json(text).map_err(|e| e.to_string())
 }
 
@@ -52,8 +47,7 @@ pub fn scene_from_fragment(fragment: &str) -> Result<Scene, String> {
         URL_SAFE_NO_PAD.decode(encoded)
     }
     .map_err(|e| format!("share link: not base64url ({e})"))?;
-    let text = String::from_utf8(bytes).map_err(|_| "share link: not UTF-8 text".to_owned())?;
-    scene_from_text(&text).map_err(|e| format!("share link: {e}"))
+    Scene::from_json_bytes(&bytes).map_err(|e| format!("share link: {e}"))
 }
 
 #[cfg(test)]

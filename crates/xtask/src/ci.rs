@@ -67,12 +67,7 @@ fn browser_test() -> Result<(), String> {
     println!("\n==> cargo xtask web");
     crate::web::build()?;
     let tests = crate::web::workspace_root().join("web").join("tests");
-    if !tests.join("node_modules").exists() {
-        return Err(format!(
-            "{}: node_modules is missing; run `npm ci` there first (.ci/run does)",
-            tests.display()
-        ));
-    }
+    crate::prerequisites::ensure_npm_packages(&tests)?;
     // The browser test compares the viewer's SVG export with `apf render` of the same scene.
     println!("\n==> cargo build -p apf_cli (for the figure comparison)");
     let built = Command::new(env!("CARGO"))
@@ -101,6 +96,12 @@ fn browser_test() -> Result<(), String> {
 /// Runs the gate, fast checks first. `--no-browser` skips the browser test.
 pub fn run(args: &[String]) -> Result<(), String> {
     let browser = !args.iter().any(|a| a == "--no-browser");
+    // Fail in the first second, in one line, rather than after the build.
+    crate::prerequisites::check_lavapipe()?;
+    if browser {
+        crate::prerequisites::check_chromium()?;
+    }
+    crate::prerequisites::ensure_wasm_target()?;
     cargo(&["fmt", "--all", "--", "--check"])?;
     cargo(&[
         "clippy",

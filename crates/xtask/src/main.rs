@@ -2,6 +2,7 @@
 #![allow(clippy::print_stdout)]
 
 mod ci;
+mod prerequisites;
 mod serve;
 mod web;
 

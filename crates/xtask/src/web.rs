@@ -30,6 +30,7 @@ pub fn target_dir(root: &Path) -> PathBuf {
 
 /// Builds the wasm, runs bindgen and writes `dist/`. Returns the `dist/` path.
 pub fn build() -> Result<PathBuf, String> {
+    crate::prerequisites::ensure_wasm_target()?;
     let root = workspace_root();
     let args = [
         "build",

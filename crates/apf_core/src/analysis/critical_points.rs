@@ -307,9 +307,12 @@ fn search_on_grid(
         region.min + size * DVec2::new(i as f64 / (nx - 1) as f64, j as f64 / (ny - 1) as f64)
     };
     let nodes = || (0..ny).flat_map(|j| (0..nx).map(move |i| node(i, j)));
-    let split_attractor = split
-        .as_ref()
-        .and_then(|s| field.attractors().get(s.attractor).map(|g| (s.attractor, *g)));
+    let split_attractor = split.as_ref().and_then(|s| {
+        field
+            .attractors()
+            .get(s.attractor)
+            .map(|g| (s.attractor, *g))
+    });
     let gradients: Vec<DVec2> = match (split, split_attractor) {
         (Some(split), Some((index, gaussian))) => {
             let cached = split

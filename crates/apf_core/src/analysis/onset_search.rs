@@ -138,9 +138,7 @@ impl OnsetSearch {
             &mut self.split,
         );
         self.work_left = self.work_left.saturating_sub(found.work);
-        found
-            .complete
-            .then(|| found.count(CriticalKind::Minimum))
+        found.complete.then(|| found.count(CriticalKind::Minimum))
     }
 
     /// Runs one critical-point search. Returns the result once finished (and on every later
@@ -294,8 +292,6 @@ mod tests {
             OnsetSearch::new(&field, scene.default_region(), 0, None, options).expect("index 0");
         assert_eq!(run(&mut search), None);
         assert!(search.incomplete());
-        assert!(
-            OnsetSearch::new(&field, scene.default_region(), 7, None, options).is_none()
-        );
+        assert!(OnsetSearch::new(&field, scene.default_region(), 7, None, options).is_none());
     }
 }

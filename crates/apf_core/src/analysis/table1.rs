@@ -65,7 +65,10 @@ fn fmt(v: Option<f64>) -> String {
 /// Why the critical-point search cannot be trusted, if it cannot.
 fn untrustworthy(found: &CriticalPoints) -> Option<String> {
     if !found.complete {
-        Some("the critical-point search ran out of its work budget, so points may be missing".to_owned())
+        Some(
+            "the critical-point search ran out of its work budget, so points may be missing"
+                .to_owned(),
+        )
     } else if found.global_minimum.is_none() {
         Some("the search found no minimum at all, although U_t has a global minimum".to_owned())
     } else if found.index_sum() != found.boundary_index {

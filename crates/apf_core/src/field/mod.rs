@@ -255,7 +255,12 @@ impl Field {
     /// [`Field::influence_radius`] at `floor` reaches the window. Returns the field and the
     /// attractor's index in it; `None` for an out-of-range index. Terms left out change U_t, ∇U_t
     /// and the Hessian in the window by less than `floor` each.
-    pub fn local_field(&self, window: Region, floor: f64, attractor: usize) -> Option<(Self, usize)> {
+    pub fn local_field(
+        &self,
+        window: Region,
+        floor: f64,
+        attractor: usize,
+    ) -> Option<(Self, usize)> {
         self.attractors.get(attractor)?;
         let reaches = |g: &Gaussian| {
             let nearest = g.center.clamp(window.min, window.max);

@@ -210,6 +210,31 @@ pub fn status_bar(ui: &mut egui::Ui, app: &mut App) -> Vec<Command> {
                 ui.weak("numeric onset…");
             }
         });
+        if let Some(outputs) = &app.cache.scene {
+            let incomplete: Vec<String> = outputs
+                .report
+                .attractors
+                .iter()
+                .enumerate()
+                .filter(|(_, a)| a.numeric_onset_incomplete)
+                .map(|(i, _)| format!("x_a[{i}]"))
+                .collect();
+            if !outputs.report.critical_points_complete {
+                ui.colored_label(
+                    Color32::from_rgb(240, 190, 80),
+                    "⚠ the critical-point search ran out of its work budget: points may be missing",
+                );
+            }
+            if !incomplete.is_empty() {
+                ui.colored_label(
+                    Color32::from_rgb(240, 190, 80),
+                    format!(
+                        "⚠ numeric onset not known (work budget spent) for {}",
+                        incomplete.join(", ")
+                    ),
+                );
+            }
+        }
         if let Some(error) = app.error.clone() {
             ui.horizontal(|ui| {
                 ui.colored_label(Color32::from_rgb(255, 110, 100), format!("⚠ {error}"));

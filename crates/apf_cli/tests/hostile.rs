@@ -1,0 +1,446 @@
+//! The `apf` command line against a careless or hostile user: closed pipes, endless or huge
+//! input, broken error lines, outputs aimed at the input, values where f64 breaks down, runaway
+//! work. Each test failed before the fix it guards.
+
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+fn apf() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_apf"))
+}
+
+fn run(args: &[&str]) -> Output {
+    apf().args(args).output().expect("apf runs")
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+/// A fresh folder for one test.
+fn folder(test: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("apf-hostile-{}-{test}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+fn write(dir: &Path, name: &str, contents: impl AsRef<[u8]>) -> PathBuf {
+    let path = dir.join(name);
+    std::fs::write(&path, contents).expect("write");
+    path
+}
+
+fn paper_scene() -> String {
+    let path =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../assets/scenes/paper-test1.json");
+    std::fs::read_to_string(path).expect("preset file")
+}
+
+/// One line on stderr, starting `apf: `, and exit status 2.
+fn assert_refused(output: &Output, expected: &str) {
+    let message = stderr(output);
+    assert_eq!(output.status.code(), Some(2), "stderr: {message}");
+    assert!(message.starts_with("apf: "), "{message}");
+    assert_eq!(
+        message.trim_end().lines().count(),
+        1,
+        "one line: {message:?}"
+    );
+    assert!(
+        message.contains(expected),
+        "want `{expected}` in: {message}"
+    );
+    assert!(!message.contains("panicked"), "{message}");
+}
+
+#[test]
+fn a_closed_stdout_ends_every_printing_command_quietly() {
+    let dir = folder("pipe");
+    let scene = write(&dir, "scene.json", paper_scene());
+    let scene = scene.to_str().expect("utf-8");
+    let commands: [&[&str]; 6] = [
+        &["presets"],
+        &["preset", "paper-test1"],
+        &["analyze", "--no-onset", scene],
+        &["simulate", scene],
+        &[
+            "bench",
+            "--grid",
+            "16",
+            "--levels",
+            "2",
+            "--streamlines",
+            "2",
+            "--repeat",
+            "1",
+        ],
+        &[
+            "sweep",
+            scene,
+            "--param",
+            "robot.start.1",
+            "--from",
+            "0.05",
+            "--to",
+            "0.1",
+            "--count",
+            "2",
+        ],
+    ];
+    for args in commands {
+        // A pipe whose reader is gone: every write fails with EPIPE.
+        let (reader, writer) = std::io::pipe().expect("pipe");
+        drop(reader);
+        let output = apf()
+            .args(args)
+            .stdout(writer)
+            .stderr(Stdio::piped())
+            .output()
+            .expect("apf runs");
+        let message = stderr(&output);
+        assert!(
+            output.status.success(),
+            "{args:?}: {:?} {message}",
+            output.status
+        );
+        assert!(message.is_empty(), "{args:?}: {message}");
+    }
+}
+
+#[test]
+fn endless_and_huge_input_is_refused_in_bounded_time() {
+    let started = Instant::now();
+    let output = run(&["analyze", "/dev/zero"]);
+    assert_refused(
+        &output,
+        "scene: too large (1048577 bytes or more; at most 1048576",
+    );
+    let output = apf()
+        .args(["analyze", "-"])
+        .stdin(std::fs::File::open("/dev/urandom").expect("urandom"))
+        .output()
+        .expect("apf runs");
+    assert_refused(&output, "too large");
+    let dir = folder("huge");
+    let obstacles = vec![r#"{"position": [1, 0]}"#; 100_000].join(",");
+    let huge = write(
+        &dir,
+        "huge.json",
+        format!(r#"{{"goal": {{"position": [0, 0]}}, "obstacles": [{obstacles}]}}"#),
+    );
+    assert_refused(
+        &run(&["analyze", huge.to_str().expect("utf-8")]),
+        "too large",
+    );
+    // Generous: the point is that nothing reads without bound (it took 20 s and 6.7 GB before).
+    assert!(started.elapsed() < Duration::from_secs(30));
+}
+
+#[test]
+fn the_error_line_cannot_be_broken() {
+    let dir = folder("line");
+    let nasty = write(
+        &dir,
+        "nasty.json",
+        "{\"goal\": {\"position\": [0, 0]}, \"a\\nb\\u0007\\u001b[31m\\t\\u0000\": 1}",
+    );
+    let output = run(&["analyze", nasty.to_str().expect("utf-8")]);
+    assert_refused(&output, r"unknown field `a\nb\u{7}\u{1b}[31m\t\u{0}`");
+    assert!(!stderr(&output).trim_end().chars().any(char::is_control));
+
+    let long_key = "k".repeat(1_000_000);
+    let long = write(
+        &dir,
+        "long.json",
+        format!(r#"{{"goal": {{"position": [0, 0]}}, "{long_key}": 1}}"#),
+    );
+    let output = run(&["analyze", long.to_str().expect("utf-8")]);
+    assert_refused(&output, "kkk…");
+    assert!(
+        stderr(&output).len() < 1000,
+        "{} bytes",
+        stderr(&output).len()
+    );
+
+    let array = write(&dir, "array.json", "[[[1, 2]]]");
+    assert_refused(
+        &run(&["analyze", array.to_str().expect("utf-8")]),
+        "scene: must be a JSON object, got an array",
+    );
+    let part = write(&dir, "part.json", r#"{"goal": [[1, 2], 0.5]}"#);
+    assert_refused(
+        &run(&["analyze", part.to_str().expect("utf-8")]),
+        "goal: must be a JSON object, got an array",
+    );
+
+    let mut bom = vec![0xef, 0xbb, 0xbf];
+    bom.extend_from_slice(br#"{"goal": {"position": [1, 2]}}"#);
+    let bom = write(&dir, "bom.json", bom);
+    let output = run(&["analyze", "--no-onset", bom.to_str().expect("utf-8")]);
+    assert!(output.status.success(), "{}", stderr(&output));
+
+    let latin1 = write(
+        &dir,
+        "latin1.json",
+        b"{\"goal\": {\"position\": [0, 0]}, \"\xe9\": 1}",
+    );
+    assert_refused(
+        &run(&["analyze", latin1.to_str().expect("utf-8")]),
+        "scene: not UTF-8 text (invalid byte at offset 32)",
+    );
+}
+
+#[test]
+fn values_where_the_mathematics_breaks_down_are_refused_with_their_range() {
+    let dir = folder("ranges");
+    let cases = [
+        (
+            r#"{"goal": {"position": [2.5, 0]}, "obstacles": [{"position": [1, 0], "beta": 1e308}]}"#,
+            "obstacles[0].beta: must be at most 1e6, got 1e308; beyond it the products",
+        ),
+        (
+            r#"{"goal": {"position": [2.5, 0], "sigma": 1e308}}"#,
+            "goal.sigma: must be between 1e-6 and 1e6, got 1e308",
+        ),
+        (
+            r#"{"goal": {"position": [2.5, 0], "sigma": 1.5e308}, "attractors": [{"position": [0.6, -0.4], "alpha_ratio": 0.5}]}"#,
+            "goal.sigma: must be between 1e-6 and 1e6, got 1.5e308",
+        ),
+        (
+            r#"{"goal": {"position": [2.5, 0]}, "attractors": [{"position": [1, 0], "gamma": 1e300, "alpha": 1}]}"#,
+            "attractors[0].gamma: must be between 1e-6 and 1e8, got 1e300",
+        ),
+        (
+            r#"{"goal": {"position": [2.5, 0]}, "robot": {"control_rate": 5e-324}}"#,
+            "robot.control_rate: must be between 0.1 and 10000, got 5e-324",
+        ),
+        (
+            r#"{"goal": {"position": [2.5, 0]}, "robot": {"max_speed": 1e300}}"#,
+            "robot.max_speed: must be at most 1000, got 1e300",
+        ),
+        (
+            r#"{"goal": {"position": [2.5, 0]}, "region": {"min": [0, 0], "max": [1e-300, 1e-300]}}"#,
+            "region: `max` must exceed `min` by at least 0.001 m",
+        ),
+        (
+            r#"{"goal": {"position": [2.5, 0]}, "robot": {"max_time": 1e9}}"#,
+            "robot.max_time: max_time × control_rate = 3e10 control ticks, more than the limit of 2e6",
+        ),
+    ];
+    for (index, (text, expected)) in cases.iter().enumerate() {
+        let path = write(&dir, &format!("case{index}.json"), text);
+        assert_refused(&run(&["analyze", path.to_str().expect("utf-8")]), expected);
+    }
+}
+
+#[test]
+fn an_output_file_is_never_the_input() {
+    let dir = folder("overwrite");
+    let original = paper_scene();
+    let scene = write(&dir, "scene.json", &original);
+    let link = dir.join("link.json");
+    std::os::unix::fs::symlink(&scene, &link).expect("symlink");
+    let scene_arg = scene.to_str().expect("utf-8");
+    for target in [
+        scene.to_str().expect("utf-8"),
+        link.to_str().expect("utf-8"),
+    ] {
+        let attempts: [Vec<&str>; 3] = [
+            vec![
+                "sweep",
+                scene_arg,
+                "--param",
+                "robot.start.1",
+                "--from",
+                "0",
+                "--to",
+                "0.1",
+                "--count",
+                "2",
+                "--out",
+                target,
+            ],
+            vec!["simulate", scene_arg, "--csv", target],
+            vec!["render", scene_arg, "--out", target],
+        ];
+        for args in attempts {
+            assert_refused(&run(&args), "this is the input file");
+            assert_eq!(
+                std::fs::read_to_string(&scene).expect("scene"),
+                original,
+                "{args:?}"
+            );
+        }
+    }
+    // A failed write leaves neither half a file nor a temporary one.
+    let missing = dir.join("no-such-folder").join("out.csv");
+    let output = run(&[
+        "simulate",
+        scene_arg,
+        "--csv",
+        missing.to_str().expect("utf-8"),
+    ]);
+    assert_refused(&output, "cannot write the file");
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .expect("dir")
+        .filter_map(Result::ok)
+        .filter(|e| e.file_name().to_string_lossy().contains(".tmp"))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+    // A good output replaces an existing file whole.
+    let csv = write(
+        &dir,
+        "path.csv",
+        "old contents that are longer than nothing",
+    );
+    let output = run(&["simulate", scene_arg, "--csv", csv.to_str().expect("utf-8")]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(
+        std::fs::read_to_string(&csv)
+            .expect("csv")
+            .starts_with("t,x,y,theta,v,omega\n")
+    );
+}
+
+#[test]
+fn sweep_messages_name_the_file_and_never_blame_the_parameter_with_nan() {
+    let dir = folder("messages");
+    let scene = write(&dir, "scene.json", paper_scene());
+    let scene = scene.to_str().expect("utf-8");
+    let output = run(&[
+        "sweep",
+        scene,
+        "--param",
+        "goal.sigma",
+        "--from",
+        "-1",
+        "--to",
+        "1",
+        "--count",
+        "3",
+    ]);
+    assert_refused(
+        &output,
+        &format!(
+            "{scene}: goal.sigma = -1: goal.sigma: must be a finite number greater than zero, got -1"
+        ),
+    );
+    let output = run(&[
+        "sweep",
+        scene,
+        "--param",
+        "robot.start.1",
+        "--from",
+        "1e308",
+        "--to",
+        "-1e308",
+        "--count",
+        "3",
+    ]);
+    let message = stderr(&output);
+    assert!(!message.contains("NaN"), "{message}");
+    assert_refused(
+        &output,
+        "robot.start[1]: must be a finite coordinate within ±10000 m, got 1e308",
+    );
+    // The family's total work is capped before any run.
+    let output = run(&[
+        "sweep",
+        scene,
+        "--param",
+        "robot.start.1",
+        "--from",
+        "0",
+        "--to",
+        "0.1",
+        "--count",
+        "30000",
+    ]);
+    assert_refused(&output, "more than the limit of 2e8");
+}
+
+#[test]
+fn a_long_run_renders_a_figure_of_bounded_size() {
+    let dir = folder("render");
+    // 2·10⁵ ticks along a straight 100 m line.
+    let scene = write(
+        &dir,
+        "long.json",
+        r#"{"goal": {"position": [50, 0]}, "robot": {"start": [-50, 0], "max_speed": 1, "max_acceleration": 1, "control_rate": 20, "max_time": 10000}}"#,
+    );
+    let out = dir.join("long.svg");
+    let output = run(&[
+        "render",
+        scene.to_str().expect("utf-8"),
+        "--layers",
+        "path",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let svg = std::fs::read_to_string(&out).expect("svg");
+    assert!(svg.len() < 400_000, "{} bytes", svg.len());
+    // The longest path has no more points than a quarter-pixel spacing along the plot allows.
+    let longest = svg
+        .lines()
+        .filter(|l| l.starts_with("<path d=\"M"))
+        .map(|l| l.matches(" L").count())
+        .max()
+        .expect("a path");
+    assert!((100..=4 * 1600).contains(&longest), "{longest} points");
+}
+
+#[test]
+fn ctrl_c_stops_a_sweep_and_writes_the_finished_rows() {
+    let dir = folder("interrupt");
+    let scene = write(&dir, "scene.json", paper_scene());
+    let out = dir.join("rows.csv");
+    let mut child = apf()
+        .args([
+            "sweep",
+            scene.to_str().expect("utf-8"),
+            "--param",
+            "robot.start.1",
+            "--from",
+            "0.05",
+            "--to",
+            "0.15",
+            "--count",
+            "20000",
+            "--out",
+            out.to_str().expect("utf-8"),
+        ])
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("apf runs");
+    std::thread::sleep(Duration::from_millis(1500));
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill runs");
+    assert!(killed.success());
+    let status = child.wait().expect("apf ends");
+    let mut message = String::new();
+    child
+        .stderr
+        .take()
+        .expect("stderr")
+        .read_to_string(&mut message)
+        .expect("stderr text");
+    assert_eq!(status.code(), Some(130), "{message}");
+    assert!(message.contains("interrupted: "), "{message}");
+    assert!(
+        message.contains(" of 20000 runs finished and written"),
+        "{message}"
+    );
+    let csv = std::fs::read_to_string(&out).expect("the finished rows were written");
+    let rows = csv.lines().count() - 1;
+    assert!(rows < 20000, "{rows} rows");
+    assert!(
+        message.contains(&format!("interrupted: {rows} of 20000")),
+        "{rows}: {message}"
+    );
+}
