@@ -73,5 +73,52 @@ mod tests {
             assert!(!error.contains('\n'), "{error}");
         }
         assert!(scene_from_text(&" ".repeat(MAX_SCENE_BYTES + 1)).is_err());
+        let huge = format!(
+            "#scene={}",
+            URL_SAFE_NO_PAD.encode(" ".repeat(MAX_SCENE_BYTES + 1))
+        );
+        let error = scene_from_fragment(&huge).expect_err("too large");
+        assert!(error.starts_with("share link: "), "{error}");
+        // A share link of a JSON array is refused like the file would be.
+        let array = format!("#scene={}", URL_SAFE_NO_PAD.encode("[[[1,2]]]"));
+        assert_eq!(
+            scene_from_fragment(&array),
+            Err("share link: scene: must be a JSON object, got an array".to_owned())
+        );
+    }
+
+    fn check_one_line(result: Result<Scene, String>) {
+        if let Err(error) = result {
+            assert!(!error.chars().any(char::is_control), "{error:?}");
+            assert!(error.chars().count() <= 700, "{} chars", error.len());
+        }
+    }
+
+    /// 512 cases in CI; `PROPTEST_CASES=100000` for a long run.
+    fn fuzz_cases() -> u32 {
+        std::env::var("PROPTEST_CASES")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(512)
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(fuzz_cases()))]
+
+        /// Any fragment, however broken, gives a scene or one clean line, never a panic.
+        #[test]
+        fn any_fragment_decodes_or_fails_in_one_line(fragment in "\\PC{0,200}") {
+            check_one_line(scene_from_fragment(&fragment));
+            check_one_line(scene_from_fragment(&format!("#scene={fragment}")));
+        }
+
+        /// Any bytes behind a well-formed link: the decoder and the parser never panic.
+        #[test]
+        fn any_bytes_in_a_link_decode_or_fail_in_one_line(
+            bytes in proptest::collection::vec(proptest::prelude::any::<u8>(), 0..300)
+        ) {
+            check_one_line(scene_from_fragment(&format!("#scene={}", URL_SAFE_NO_PAD.encode(&bytes))));
+            check_one_line(scene_from_fragment(&format!("#scene={}", URL_SAFE.encode(&bytes))));
+        }
     }
 }
