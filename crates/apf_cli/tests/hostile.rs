@@ -444,3 +444,61 @@ fn ctrl_c_stops_a_sweep_and_writes_the_finished_rows() {
         "{rows}: {message}"
     );
 }
+
+#[test]
+fn figures_stay_small_whatever_the_scene_and_size() {
+    let dir = folder("figure-size");
+    let scene = write(&dir, "scene.json", paper_scene());
+    let out = dir.join("big.png");
+    assert_refused(
+        &run(&[
+            "render",
+            scene.to_str().expect("utf-8"),
+            "--size",
+            "8000x8000",
+            "--out",
+            out.to_str().expect("utf-8"),
+        ]),
+        "--size: at most 16000000 pixels (e.g. 4000x4000) are drawn, got 8000x8000",
+    );
+    // Active regions of millions of pixels (wide, strong Gaussians) are drawn as the arc over
+    // the plot, not as dashed circles millions of pixels round (48 s and 14 GB before).
+    let wide = write(
+        &dir,
+        "wide.json",
+        r#"{"goal": {"position": [2.5, 0], "sigma": 1e-6},
+            "obstacles": [{"position": [1.25, 0], "beta": 1e6, "gamma": 1e-6}],
+            "attractors": [{"position": [0.64, -0.46], "alpha": 1e6, "gamma": 1e-6}]}"#,
+    );
+    let out = dir.join("wide.png");
+    let started = Instant::now();
+    let output = run(&[
+        "render",
+        wide.to_str().expect("utf-8"),
+        "--layers",
+        "isolines",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(started.elapsed() < Duration::from_secs(60));
+    let svg_out = dir.join("wide.svg");
+    let output = run(&[
+        "render",
+        wide.to_str().expect("utf-8"),
+        "--layers",
+        "isolines",
+        "--out",
+        svg_out.to_str().expect("utf-8"),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let svg = std::fs::read_to_string(&svg_out).expect("svg");
+    for radius in svg.split(" r=\"").skip(1) {
+        let r: f64 = radius
+            .split('"')
+            .next()
+            .and_then(|r| r.parse().ok())
+            .expect("a radius");
+        assert!(r < 4.0 * 2000.0, "a circle of radius {r} px");
+    }
+}

@@ -113,7 +113,8 @@ fn sweep_message(error: &apf_core::sweep::SweepError) -> String {
     }
 }
 
-/// Parses `WxH`, e.g. `1600x1200`; each side between 200 and 8000 pixels.
+/// Parses `WxH`, e.g. `1600x1200`; each side between 200 and 8000 pixels, at most
+/// [`MAX_FIGURE_PIXELS`] in all.
 pub fn parse_size(text: &str) -> Result<(u32, u32), FigureError> {
     let bad = || FigureError::BadSize(format!("`{text}` is not WIDTHxHEIGHT, e.g. 1600x1200"));
     let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
@@ -126,5 +127,14 @@ pub fn parse_size(text: &str) -> Result<(u32, u32), FigureError> {
             "each side must be between 200 and 8000 pixels, got {w}x{h}"
         )));
     }
+    if u64::from(w) * u64::from(h) > MAX_FIGURE_PIXELS {
+        return Err(FigureError::BadSize(format!(
+            "at most {MAX_FIGURE_PIXELS} pixels (e.g. 4000x4000) are drawn, got {w}x{h} = {}",
+            u64::from(w) * u64::from(h)
+        )));
+    }
     Ok((w, h))
 }
+
+/// The most pixels a figure may have: a 4000 × 4000 PNG takes about 1.3 s and 200 MB.
+pub const MAX_FIGURE_PIXELS: u64 = 16_000_000;

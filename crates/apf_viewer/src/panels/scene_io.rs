@@ -65,10 +65,10 @@ pub(super) fn io(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
     ui.horizontal(|ui| {
         let name = ui.label("figure size");
         let [width, height] = &mut app.state.export_size;
-        ui.add(egui::DragValue::new(width).range(200..=8000).suffix(" px"))
+        ui.add(egui::DragValue::new(width).range(200..=4000).suffix(" px"))
             .labelled_by(name.id);
         ui.label("×");
-        ui.add(egui::DragValue::new(height).range(200..=8000).suffix(" px"));
+        ui.add(egui::DragValue::new(height).range(200..=4000).suffix(" px"));
     });
     if let Some(link) = &app.share_link {
         let mut shown = link.clone();
