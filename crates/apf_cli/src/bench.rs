@@ -48,6 +48,21 @@ pub fn run(
             "--grid: must be between 2 and 4096".to_owned(),
         ));
     }
+    if !(1..=1000).contains(&level_count) {
+        return Err(CliError::Usage(format!(
+            "--levels: must be between 1 and 1000, got {level_count}"
+        )));
+    }
+    if streamline_count > 10_000 {
+        return Err(CliError::Usage(format!(
+            "--streamlines: must be at most 10000, got {streamline_count}"
+        )));
+    }
+    if !(1..=1000).contains(&repeat) {
+        return Err(CliError::Usage(format!(
+            "--repeat: must be between 1 and 1000, got {repeat}"
+        )));
+    }
     let repeat = repeat.max(1);
     let scene = Scene::paper_default();
     let field = Field::new(&scene).map_err(CliError::internal)?;

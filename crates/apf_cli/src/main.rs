@@ -155,7 +155,9 @@ fn main() -> ExitCode {
         // The reader went away (`apf presets | head -1`): end quietly, as `cat` does.
         Err(CliError::ClosedPipe) => ExitCode::SUCCESS,
         Err(error) => {
-            let _ = writeln!(std::io::stderr(), "apf: {error}");
+            // Whatever the user typed (a preset name, a path) cannot break the one line.
+            let message = apf_core::text::sanitize_message(&error.to_string());
+            let _ = writeln!(std::io::stderr(), "apf: {message}");
             ExitCode::from(error.exit_code())
         }
     }
@@ -228,6 +230,15 @@ fn run(command: Command) -> Result<(), CliError> {
             model,
         } => {
             check_not_input("--out", &out, &[&path])?;
+            if !matches!(
+                out.extension().and_then(|e| e.to_str()),
+                Some("svg" | "png")
+            ) {
+                return Err(CliError::Usage(format!(
+                    "--out {}: the file must end in .svg or .png",
+                    out.display()
+                )));
+            }
             let scene = load_scene(&path)?;
             let (width, height) =
                 apf_figure::parse_size(&size).map_err(|e| CliError::Usage(e.to_string()))?;

@@ -502,3 +502,48 @@ fn figures_stay_small_whatever_the_scene_and_size() {
         assert!(r < 4.0 * 2000.0, "a circle of radius {r} px");
     }
 }
+
+#[test]
+fn bench_arguments_are_ranged() {
+    for (flag, value, expected) in [
+        (
+            "--repeat",
+            "0",
+            "--repeat: must be between 1 and 1000, got 0",
+        ),
+        (
+            "--levels",
+            "100000000",
+            "--levels: must be between 1 and 1000",
+        ),
+        (
+            "--streamlines",
+            "100000000",
+            "--streamlines: must be at most 10000",
+        ),
+        ("--grid", "100000", "--grid: must be between 2 and 4096"),
+    ] {
+        assert_refused(&run(&["bench", flag, value]), expected);
+    }
+}
+
+#[test]
+fn names_typed_on_the_command_line_cannot_break_the_line() {
+    let output = run(&["preset", "x\ny\u{1b}[2J"]);
+    assert_refused(&output, r"unknown preset `x\ny\u{1b}[2J`");
+    let scene =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../assets/scenes/paper-test1.json");
+    let output = run(&[
+        "sweep",
+        scene.to_str().expect("utf-8"),
+        "--param",
+        "robot.\nstart",
+        "--from",
+        "0",
+        "--to",
+        "1",
+        "--count",
+        "2",
+    ]);
+    assert_refused(&output, "--param robot.\\n");
+}
