@@ -132,7 +132,7 @@ fn circle(out: &mut String, frame: &Frame, center: DVec2, radius_m: f64, style: 
     let toward = (0.5 * (top + bottom) - y).atan2(0.5 * (left + right) - x);
     let (mut low, mut high) = (f64::INFINITY, f64::NEG_INFINITY);
     for (cx, cy) in [(left, top), (right, top), (right, bottom), (left, bottom)] {
-        let angle = apf_core::sim::wrap_angle((cy - y).atan2(cx - x) - toward);
+        let angle = sim::wrap_angle((cy - y).atan2(cx - x) - toward);
         low = low.min(angle);
         high = high.max(angle);
     }
