@@ -19,6 +19,9 @@ const TYPES = { ".html": "text/html", ".js": "text/javascript", ".wasm": "applic
 
 let failures = 0;
 let passes = 0;
+function info(message) {
+  console.log(`  info ${message}`);
+}
 function check(condition, message) {
   if (condition) {
     passes += 1;
@@ -310,6 +313,45 @@ try {
   const sides = new Set(s.sweep.rows.map((r) => r.side));
   check(sides.has("left") && sides.has("right"), `across start heights the family passes o0 on both sides (${[...sides].join(", ")})`);
   check(typeof (await state()).frame.error !== "string", "no error after the exports and sweeps");
+
+  // The heaviest scenes validation accepts (issue 8): 64 obstacles and 64 attractors heaped on one
+  // spot with extreme γ, and a 2·10⁶-tick run. The app must take them without a panic and say
+  // when a search ran out of its budget; the per-frame compute is reported, not asserted.
+  {
+    const heap = {
+      goal: { position: [2.5, 0], sigma: 1e-6 },
+      obstacles: Array.from({ length: 64 }, (_, k) => ({ position: [1.25 + 0.01 * k, 0.01 * (k % 5)], beta: 1e6, gamma: k % 2 ? 1e8 : 1e-6 })),
+      attractors: Array.from({ length: 64 }, (_, k) => ({ position: [0.64 + 0.01 * k, -0.46], alpha: 1e6, gamma: k % 2 ? 1e-6 : 1e8 })),
+    };
+    const long = { goal: { position: [10000, 0] }, obstacles: [{ position: [0, 0.3] }], robot: { start: [-9999, 0], control_rate: 20, max_time: 99999 } };
+    for (const [name, scene] of [["64+64 heaped, extreme γ", heap], ["a 2·10⁶-tick run", long]]) {
+      const [result, loadMs] = await page.evaluate((t) => {
+        const t0 = performance.now();
+        const r = window.apf.load_scene_json(t);
+        return [r, performance.now() - t0];
+      }, JSON.stringify(scene));
+      check(result === null, `${name}: accepted (${result})`);
+      info(`${name}: loading and analysing it blocked the page for ${loadMs.toFixed(0)} ms`);
+      const computes = [];
+      for (let k = 0; k < 40; k++) {
+        await frames(1);
+        if (await page.evaluate(() => window.apf.has_panicked())) {
+          check(false, `${name}: panicked: ${await page.evaluate(() => window.apf.panic_message())}`);
+          break;
+        }
+        computes.push((await state()).frame.compute_ms);
+      }
+      const s = await state();
+      check(!(await page.evaluate(() => window.apf.has_panicked())), `${name}: no panic`);
+      info(`${name}: per-frame compute max ${Math.max(...computes).toFixed(1)} ms, median ${median(computes).toFixed(1)} ms over 40 frames; critical points complete: ${s.analysis.critical_points_complete}; outcome ${s.simulation.outcome}`);
+      if (name.startsWith("64+64")) {
+        check(s.analysis.critical_points_complete === false && s.analysis.table1[10].status === "unknown",
+          `${name}: the search says it ran out of budget and Table 1 step 11 is unknown, not pass (${s.analysis.table1[10].status})`);
+      }
+    }
+    await page.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test1"));
+    await frames(3);
+  }
 
   check(!(await page.evaluate(() => window.apf.has_panicked())), "no panic at the end");
   check(consoleErrors.length === 0, `no console error${consoleErrors.length ? `: ${consoleErrors.join(" | ")}` : ""}`);

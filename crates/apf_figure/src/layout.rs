@@ -9,6 +9,7 @@ use apf_core::sim::{self, Model};
 use apf_core::{DVec2, Field, Region, Scene};
 use base64::Engine as _;
 
+use crate::clip::{CircleOutline, circle_outline};
 use crate::colormap::{family, viridis};
 use crate::decimate::{MAX_FIGURE_PATH_POINTS, simplify_to};
 use crate::family::PathFamily;
@@ -101,49 +102,31 @@ fn polyline(out: &mut String, frame: &Frame, points: &[DVec2], closed: bool, sty
 fn circle(out: &mut String, frame: &Frame, center: DVec2, radius_m: f64, style: &str) {
     let (x, y) = frame.px(center);
     let r = radius_m * frame.scale;
-    let (left, top, right, bottom) = (
+    let plot = (
         frame.left,
         frame.top,
         frame.left + frame.width(),
         frame.top + frame.height(),
     );
-    let nearest = DVec2::new(
-        (left - x).max(x - right).max(0.0),
-        (top - y).max(y - bottom).max(0.0),
-    )
-    .length();
-    let farthest = DVec2::new(
-        (x - left).abs().max((x - right).abs()),
-        (y - top).abs().max((y - bottom).abs()),
-    )
-    .length();
-    if !(nearest..=farthest).contains(&r) {
-        return;
+    match circle_outline((x, y), r, plot) {
+        CircleOutline::Hidden => {}
+        CircleOutline::Whole => {
+            let _ = writeln!(
+                out,
+                r#"<circle cx="{x:.2}" cy="{y:.2}" r="{r:.2}" {style}/>"#
+            );
+        }
+        CircleOutline::Arc { start, end } => {
+            let samples = 512;
+            let mut d = String::with_capacity(samples * 20);
+            for k in 0..=samples {
+                let angle = start + (end - start) * k as f64 / samples as f64;
+                let (px, py) = (x + r * angle.cos(), y + r * angle.sin());
+                let _ = write!(d, "{}{px:.2},{py:.2}", if k == 0 { "M" } else { " L" });
+            }
+            let _ = writeln!(out, r#"<path d="{d}" {style}/>"#);
+        }
     }
-    let diagonal = frame.width().hypot(frame.height());
-    if r <= 4.0 * diagonal {
-        let _ = writeln!(
-            out,
-            r#"<circle cx="{x:.2}" cy="{y:.2}" r="{r:.2}" {style}/>"#
-        );
-        return;
-    }
-    // The centre is outside the plot here: the plot spans less than a half-turn as seen from it.
-    let toward = (0.5 * (top + bottom) - y).atan2(0.5 * (left + right) - x);
-    let (mut low, mut high) = (f64::INFINITY, f64::NEG_INFINITY);
-    for (cx, cy) in [(left, top), (right, top), (right, bottom), (left, bottom)] {
-        let angle = sim::wrap_angle((cy - y).atan2(cx - x) - toward);
-        low = low.min(angle);
-        high = high.max(angle);
-    }
-    let samples = 512;
-    let mut d = String::with_capacity(samples * 20);
-    for k in 0..=samples {
-        let angle = toward + low + (high - low) * k as f64 / samples as f64;
-        let (px, py) = (x + r * angle.cos(), y + r * angle.sin());
-        let _ = write!(d, "{}{px:.2},{py:.2}", if k == 0 { "M" } else { " L" });
-    }
-    let _ = writeln!(out, r#"<path d="{d}" {style}/>"#);
 }
 
 /// The heatmap's value scaling: log of the height above the minimum, so that the quadratic bowl

@@ -5,6 +5,7 @@
 //! Every number drawn comes from `apf_core`; this crate only lays it out. It has no GUI, no I/O
 //! and no clock.
 
+pub mod clip;
 pub mod colormap;
 pub mod decimate;
 mod family;

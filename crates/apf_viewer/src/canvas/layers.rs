@@ -52,14 +52,35 @@ fn heat_image(grid: &apf_core::analysis::Grid, scale: HeatScale) -> egui::ColorI
     egui::ColorImage::new([grid.nx, grid.ny], pixels)
 }
 
+/// The visible outline of a circle as screen points: empty when it misses the canvas, the arc
+/// over the canvas when it is far larger than it (see `apf_figure::clip`).
 fn circle_points(t: &ViewTransform, center: DVec2, radius: f64) -> Vec<Pos2> {
+    use apf_figure::clip::{CircleOutline, circle_outline};
     let c = t.to_screen(center);
-    let r = t.length(radius);
-    let n = ((r * 0.5) as usize).clamp(24, 256);
+    let r = f64::from(t.length(radius));
+    let rect = t.rect;
+    let bounds = (
+        f64::from(rect.left()),
+        f64::from(rect.top()),
+        f64::from(rect.right()),
+        f64::from(rect.bottom()),
+    );
+    let (start, end, n) = match circle_outline((f64::from(c.x), f64::from(c.y)), r, bounds) {
+        CircleOutline::Hidden => return Vec::new(),
+        CircleOutline::Whole => (
+            0.0,
+            std::f64::consts::TAU,
+            ((r * 0.5) as usize).clamp(24, 256),
+        ),
+        CircleOutline::Arc { start, end } => (start, end, 256),
+    };
     (0..=n)
         .map(|k| {
-            let a = k as f32 / n as f32 * std::f32::consts::TAU;
-            c + r * vec2(a.cos(), a.sin())
+            let a = start + (end - start) * k as f64 / n as f64;
+            pos2(
+                (f64::from(c.x) + r * a.cos()) as f32,
+                (f64::from(c.y) + r * a.sin()) as f32,
+            )
         })
         .collect()
 }
