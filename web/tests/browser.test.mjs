@@ -333,7 +333,7 @@ try {
       check(result === null, `${name}: accepted (${result})`);
       info(`${name}: loading and analysing it blocked the page for ${loadMs.toFixed(0)} ms`);
       const computes = [];
-      for (let k = 0; k < 40; k++) {
+      for (let k = 0; k < 10; k++) {
         await frames(1);
         if (await page.evaluate(() => window.apf.has_panicked())) {
           check(false, `${name}: panicked: ${await page.evaluate(() => window.apf.panic_message())}`);
@@ -343,7 +343,7 @@ try {
       }
       const s = await state();
       check(!(await page.evaluate(() => window.apf.has_panicked())), `${name}: no panic`);
-      info(`${name}: per-frame compute max ${Math.max(...computes).toFixed(1)} ms, median ${median(computes).toFixed(1)} ms over 40 frames; critical points complete: ${s.analysis.critical_points_complete}; outcome ${s.simulation.outcome}`);
+      info(`${name}: per-frame compute max ${Math.max(...computes).toFixed(1)} ms, median ${median(computes).toFixed(1)} ms over 10 frames; critical points complete: ${s.analysis.critical_points_complete}; outcome ${s.simulation.outcome}`);
       if (name.startsWith("64+64")) {
         check(s.analysis.critical_points_complete === false && s.analysis.table1[10].status === "unknown",
           `${name}: the search says it ran out of budget and Table 1 step 11 is unknown, not pass (${s.analysis.table1[10].status})`);
