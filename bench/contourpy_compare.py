@@ -3,7 +3,9 @@
 
 Both sides sample U_t of the paper-test1 scene on the same 1024×1024 grid over the same region
 and trace the same 24 isoline levels (the levels `apf bench` chose, passed to contourpy).
-Each side reports the median of its repetitions; the ratio is printed last.
+Each side reports the median of its repetitions; the ratio is printed last. The Rust side's
+grid and isolines medians are printed too, with their ratio (its isolines include the level
+choice). The binary is `$APF_BIN`, else target/release/apf.
 
     pip install numpy contourpy
     cargo build --release -p apf_cli
@@ -71,6 +73,9 @@ def main() -> int:
         "grid": n,
         "levels": len(levels),
         "repeat": args.repeat,
+        "rust_grid_ms": round(bench["grid_ms"], 3),
+        "rust_isolines_ms": round(bench["isolines_ms"], 3),
+        "rust_isolines_over_grid": round(bench["isolines_ms"] / bench["grid_ms"], 2),
         "rust_grid_plus_isolines_ms": round(rust_ms, 3),
         "rust_isoline_vertices": bench["isoline_vertices"],
         "numpy_contourpy_ms": round(python_ms, 3),

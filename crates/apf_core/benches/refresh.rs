@@ -1,5 +1,6 @@
 //! The full refresh of the paper-test1 scene (grid, isolines, streamlines, critical points,
-//! simulation) and its parts.
+//! simulation) and its parts, plus the grid and the 24 isolines at 1024² on their own and together
+//! (the work `bench/contourpy_compare.py` compares with numpy + contourpy).
 #![allow(missing_docs)]
 
 use apf_core::analysis::{self, LevelSpacing};
@@ -40,6 +41,17 @@ fn full_refresh(c: &mut Criterion) {
     });
     c.bench_function("simulate_unicycle", |b| {
         b.iter(|| sim::simulate(&field, &scene.robot, sim::Model::Unicycle))
+    });
+    c.bench_function("grid_1024", |b| {
+        b.iter(|| analysis::Grid::sample(&field, region, 1024, 1024))
+    });
+    let grid = analysis::Grid::sample(&field, region, 1024, 1024);
+    let levels = analysis::isoline_levels(&grid, 24, LevelSpacing::Quantile);
+    c.bench_function("isoline_levels_1024_x24", |b| {
+        b.iter(|| analysis::isoline_levels(&grid, 24, LevelSpacing::Quantile))
+    });
+    c.bench_function("isolines_1024_x24", |b| {
+        b.iter(|| analysis::isolines(&grid, &levels))
     });
     c.bench_function("grid_plus_isolines_1024_x24", |b| {
         b.iter(|| {

@@ -4,9 +4,11 @@
 //! - Segments are joined into polylines through the cell edges they share.
 //! - A line cut by the domain edge stays open there; no segment is ever drawn along the border.
 //!
-//! Every level is handled in one pass over the cells: each node's band (how many levels lie below
-//! it) is found once, and a cell visits only the levels between its corners' bands, so the cost
-//! grows with the number of crossings rather than with cells × levels.
+//! Every level is handled in one pass over the grid, block by block ([`Grid::BLOCK`] cells a
+//! side): a block whose recorded value range ([`Grid::block_range`]) holds no level is skipped
+//! whole, and in the others each level inside the block's range finds its crossed cells a row of
+//! the block at a time with bit masks, so the cost follows the crossed blocks and the crossings
+//! rather than cells × levels. The output is exactly that of marching squares over every cell.
 
 use glam::DVec2;
 use serde::Serialize;
@@ -68,7 +70,7 @@ pub fn isoline_levels(grid: &Grid, count: usize, spacing: LevelSpacing) -> Vec<f
                 .copied()
                 .filter(|v| v.is_finite())
                 .collect();
-            sorted.sort_by(f64::total_cmp);
+            sorted.sort_unstable_by(f64::total_cmp);
             (0..count)
                 .map(|k| {
                     let index = (fraction(k) * (sorted.len() - 1) as f64).round() as usize;
@@ -91,106 +93,355 @@ pub fn isoline_levels(grid: &Grid, count: usize, spacing: LevelSpacing) -> Vec<f
 }
 
 /// The isolines of `grid` at `levels` (sorted and deduplicated first; non-finite levels dropped).
+///
+/// A cell with a NaN corner has no segments, so a line that meets one ends open there.
 pub fn isolines(grid: &Grid, levels: &[f64]) -> Vec<Isoline> {
+    let levels = clean_levels(levels);
+    let nodes = Nodes::new(grid);
+    let segments = block_segments(grid, &nodes, &levels);
+    // Segments come in row-major cell order, so an edge's two segment ends are at most a row of
+    // cells apart and three rows of slots (two for horizontal edges, one for vertical) suffice.
+    let mut slots = vec![u32::MAX; 3 * grid.nx];
+    let point = |edge, level| crossing(grid, &nodes, edge, level);
+    assemble(&levels, segments, point, EdgeIds::slot, &mut slots)
+}
+
+/// The finite levels, sorted and deduplicated, at most `u16::MAX` of them.
+fn clean_levels(levels: &[f64]) -> Vec<f64> {
     let mut levels: Vec<f64> = levels.iter().copied().filter(|l| l.is_finite()).collect();
     levels.sort_by(f64::total_cmp);
     levels.dedup();
     levels.truncate(usize::from(u16::MAX));
+    levels
+}
+
+/// Edge ids: `(j << 32) | slot`, where the horizontal edge `(i, j)` joins nodes `(i, j)` and
+/// `(i + 1, j)` and has the slot `(j mod 2) · nx + i`, and the vertical edge `(i, j)` joins nodes
+/// `(i, j)` and `(i, j + 1)` and has the slot `2 · nx + i`. The slot (the low 32 bits) picks one
+/// of three rows of `nx` entries, enough to pair segment ends that come in row-major cell order
+/// (see [`join_segments`]); with the row it makes the id unique (for fewer than 2³² rows and 2³⁰
+/// columns, far beyond any grid that fits in memory).
+#[derive(Clone, Copy)]
+struct EdgeIds {
+    nx: usize,
+}
+
+impl EdgeIds {
+    #[inline]
+    fn horizontal(self, i: usize, j: usize) -> u64 {
+        ((j as u64) << 32) | ((j & 1) * self.nx + i) as u64
+    }
+
+    #[inline]
+    fn vertical(self, i: usize, j: usize) -> u64 {
+        ((j as u64) << 32) | (2 * self.nx + i) as u64
+    }
+
+    /// The nodes `(i, j)` that `edge` joins, lower index first.
+    #[inline]
+    fn ends(self, edge: u64) -> ((usize, usize), (usize, usize)) {
+        let j = (edge >> 32) as usize;
+        let slot = Self::slot(edge);
+        // Branch-free: horizontal and vertical edges alternate unpredictably along a line.
+        let vertical = slot >= 2 * self.nx;
+        let i = slot
+            - if vertical {
+                2 * self.nx
+            } else {
+                (j & 1) * self.nx
+            };
+        let (di, dj) = if vertical { (0, 1) } else { (1, 0) };
+        ((i, j), (i + di, j + dj))
+    }
+
+    /// The slot of `edge`, in `0..3 · nx`.
+    #[inline]
+    fn slot(edge: u64) -> usize {
+        (edge & u64::from(u32::MAX)) as usize
+    }
+}
+
+/// The segments of one level, in row-major cell order: the edges each joins.
+type Segments = Vec<[u64; 2]>;
+
+/// Edges of a cell: bottom, right, top, left.
+const BOTTOM: usize = 0;
+const RIGHT: usize = 1;
+const TOP: usize = 2;
+const LEFT: usize = 3;
+
+/// Where the nodes of a grid lie and how its edges are numbered.
+struct Nodes {
+    /// The node coordinates along x and y, exactly as [`Grid::node`] computes them.
+    xs: Vec<f64>,
+    ys: Vec<f64>,
+    ids: EdgeIds,
+}
+
+impl Nodes {
+    fn new(grid: &Grid) -> Self {
+        Self {
+            xs: (0..grid.nx).map(|i| grid.node(i, 0).x).collect(),
+            ys: (0..grid.ny).map(|j| grid.node(0, j).y).collect(),
+            ids: EdgeIds { nx: grid.nx },
+        }
+    }
+}
+
+/// Cell `(i, j)` and its corner values (bottom-left, bottom-right, top-right, top-left).
+struct Cell {
+    i: usize,
+    j: usize,
+    values: [f64; 4],
+}
+
+impl Cell {
+    #[inline]
+    fn new(grid: &Grid, i: usize, j: usize) -> Self {
+        let (row, above) = (j * grid.nx, (j + 1) * grid.nx);
+        let v = &grid.values;
+        Self {
+            i,
+            j,
+            values: [v[row + i], v[row + i + 1], v[above + i + 1], v[above + i]],
+        }
+    }
+
+    /// The ids of the cell's edges: bottom, right, top, left.
+    #[inline]
+    fn edges(&self, nodes: &Nodes) -> [u64; 4] {
+        let (i, j, ids) = (self.i, self.j, nodes.ids);
+        [
+            ids.horizontal(i, j),
+            ids.vertical(i + 1, j),
+            ids.horizontal(i, j + 1),
+            ids.vertical(i, j),
+        ]
+    }
+
+    /// Pushes onto `out` the segments of the cell at `level`, whose corners at or above it are
+    /// `case` (corner k at bit k, neither 0 nor 15). Saddles (5: corners 0 and 2 high, 10:
+    /// corners 1 and 3 high) are resolved by the centre value, the mean of the corners; the
+    /// other cases come from a table, without branches.
+    #[inline]
+    fn segments(&self, nodes: &Nodes, case: u8, level: f64, out: &mut Segments) {
+        /// The edges joined by the one segment of each case that is not a saddle.
+        const PAIRS: [[usize; 2]; 16] = [
+            [0, 0],
+            [LEFT, BOTTOM],
+            [BOTTOM, RIGHT],
+            [LEFT, RIGHT],
+            [RIGHT, TOP],
+            [0, 0],
+            [BOTTOM, TOP],
+            [LEFT, TOP],
+            [LEFT, TOP],
+            [BOTTOM, TOP],
+            [0, 0],
+            [RIGHT, TOP],
+            [LEFT, RIGHT],
+            [BOTTOM, RIGHT],
+            [LEFT, BOTTOM],
+            [0, 0],
+        ];
+        let e = self.edges(nodes);
+        if case == 5 || case == 10 {
+            let c = self.values;
+            let centre_high = 0.25 * (c[0] + c[1] + c[2] + c[3]) >= level;
+            if (case == 5) == centre_high {
+                out.push([e[BOTTOM], e[RIGHT]]);
+                out.push([e[LEFT], e[TOP]]);
+            } else {
+                out.push([e[LEFT], e[BOTTOM]]);
+                out.push([e[RIGHT], e[TOP]]);
+            }
+        } else {
+            let [k, l] = PAIRS[usize::from(case & 15)];
+            out.push([e[k], e[l]]);
+        }
+    }
+}
+
+/// A block of cells that some level crosses.
+struct CrossedBlock {
+    /// The node columns `i0..=i1` of the block.
+    i0: usize,
+    i1: usize,
+    /// The levels `first..last` lie inside the block's range.
+    first: usize,
+    last: usize,
+    /// Where the block's node-row masks start in the block row's mask buffer: `BLOCK + 1` masks
+    /// per level, level by level.
+    masks: usize,
+}
+
+// A node-row mask holds the BLOCK + 1 nodes of a block row.
+const _: () = assert!(Grid::BLOCK < u32::BITS as usize);
+
+/// Bit n set where `nodes[n]` lies at or above `level` (a NaN lies at or above no level).
+#[inline]
+fn row_mask(nodes: &[f64], level: f64) -> u32 {
+    nodes
+        .iter()
+        .enumerate()
+        .fold(0, |mask, (n, &v)| mask | (u32::from(v >= level) << n))
+}
+
+/// The segments of every level, in row-major cell order, visiting only the blocks of cells whose
+/// recorded value range some level crosses.
+///
+/// The band of a value is how many levels lie at or below it; a cell has a segment at a level
+/// only if its corners' bands differ there. A block whose range `[lo, hi]` has both ends in one
+/// band (no level in `(lo, hi]`) holds no such cell and is skipped whole. In a crossed block, each
+/// level inside its range gets one bit mask per node row (bit k: node k of the row lies at or
+/// above the level); a cell is crossed where the bits of its corners differ, which a few shifts
+/// and xors find for a whole row of the block at once, and the bits are also the cell's case.
+/// Cells are visited row by row across the block row, so each level's segments come in the order
+/// a plain scan of all cells gives them.
+fn block_segments(grid: &Grid, nodes: &Nodes, levels: &[f64]) -> Vec<Segments> {
+    const B: usize = Grid::BLOCK;
+    let mut segments = vec![Segments::default(); levels.len()];
+    if levels.is_empty() {
+        return segments;
+    }
     let (nx, ny) = (grid.nx, grid.ny);
-    let horizontal_edges = (nx - 1) * ny;
-    let h_edge = |i: usize, j: usize| (j * (nx - 1) + i) as u32;
-    let v_edge = |i: usize, j: usize| (horizontal_edges + j * nx + i) as u32;
-    let mut segments: Vec<Vec<[u32; 2]>> = vec![Vec::new(); levels.len()];
-    let v = &grid.values;
-    // The band of each node: how many levels lie at or below its value. Neighbouring nodes mostly
-    // share a band, so walking from the previous node's band costs O(1) with predictable branches.
-    let mut bands: Vec<u16> = Vec::with_capacity(v.len());
-    let mut band = 0usize;
-    for &value in v {
-        while band < levels.len() && levels[band] <= value {
+    let (blocks_x, blocks_y) = grid.blocks();
+    // The band of a value is how many levels lie at or below it. Neighbouring blocks mostly
+    // share bands, so walking from the last block's band is O(1).
+    let walk = |mut band: usize, x: f64| {
+        while band < levels.len() && levels[band] <= x {
             band += 1;
         }
-        while band > 0 && levels[band - 1] > value {
+        while band > 0 && levels[band - 1] > x {
             band -= 1;
         }
-        bands.push(band as u16);
-    }
-    for j in 0..ny - 1 {
-        let row = j * nx;
-        let above = row + nx;
-        let (lower, upper) = (&bands[row..row + nx], &bands[above..above + nx]);
-        for i in 0..nx - 1 {
-            let b = [lower[i], lower[i + 1], upper[i + 1], upper[i]];
-            // Most cells lie inside one band: a branch-free test skips them.
-            if (b[0] ^ b[1]) | (b[0] ^ b[2]) | (b[0] ^ b[3]) == 0 {
-                continue;
-            }
-            let first = b[0].min(b[1]).min(b[2].min(b[3])) as usize;
-            let last = b[0].max(b[1]).max(b[2].max(b[3])) as usize;
-            let c = [v[row + i], v[row + i + 1], v[above + i + 1], v[above + i]];
-            // Edges: bottom, right, top, left.
-            let edges = [
-                h_edge(i, j),
-                v_edge(i + 1, j),
-                h_edge(i, j + 1),
-                v_edge(i, j),
-            ];
-            for (k, &level) in levels.iter().enumerate().take(last).skip(first) {
-                let case = (c[0] >= level) as u8
-                    | ((c[1] >= level) as u8) << 1
-                    | ((c[2] >= level) as u8) << 2
-                    | ((c[3] >= level) as u8) << 3;
-                let out = &mut segments[k];
-                let [b, r, t, l] = edges;
-                match case {
-                    1 | 14 => out.push([l, b]),
-                    2 | 13 => out.push([b, r]),
-                    3 | 12 => out.push([l, r]),
-                    4 | 11 => out.push([r, t]),
-                    6 | 9 => out.push([b, t]),
-                    7 | 8 => out.push([l, t]),
-                    5 | 10 => {
-                        let centre_high = 0.25 * (c[0] + c[1] + c[2] + c[3]) >= level;
-                        // Case 5: corners 0 and 2 high. Case 10: corners 1 and 3 high.
-                        if (case == 5) == centre_high {
-                            out.push([b, r]);
-                            out.push([l, t]);
-                        } else {
-                            out.push([l, b]);
-                            out.push([r, t]);
-                        }
-                    }
-                    _ => {}
+        band
+    };
+    // First the crossed blocks of every block row, and how many each level crosses, so that the
+    // segment lists can be sized once.
+    let mut crossed: Vec<CrossedBlock> = Vec::new();
+    let mut row_starts = Vec::with_capacity(blocks_y + 1);
+    let mut per_level = vec![0usize; levels.len()];
+    let (mut low_band, mut high_band) = (0, 0);
+    for bj in 0..blocks_y {
+        row_starts.push(crossed.len());
+        let mut masks = 0;
+        for bi in 0..blocks_x {
+            let (lo, hi) = grid.block_range(bi, bj);
+            low_band = walk(low_band, lo);
+            high_band = walk(high_band, hi);
+            if low_band < high_band {
+                let i0 = bi * B;
+                crossed.push(CrossedBlock {
+                    i0,
+                    i1: (i0 + B).min(nx - 1),
+                    first: low_band,
+                    last: high_band,
+                    masks,
+                });
+                masks += (B + 1) * (high_band - low_band);
+                for count in &mut per_level[low_band..high_band] {
+                    *count += 1;
                 }
             }
         }
     }
-    let crossing = |edge: u32, level: f64| -> DVec2 {
-        let edge = edge as usize;
-        let (a, b) = if edge < horizontal_edges {
-            let (i, j) = (edge % (nx - 1), edge / (nx - 1));
-            ((i, j), (i + 1, j))
-        } else {
-            let e = edge - horizontal_edges;
-            let (i, j) = (e % nx, e / nx);
-            ((i, j), (i, j + 1))
-        };
-        let (va, vb) = (grid.value(a.0, a.1), grid.value(b.0, b.1));
-        let t = ((level - va) / (vb - va)).clamp(0.0, 1.0);
-        grid.node(a.0, a.1).lerp(grid.node(b.0, b.1), t)
-    };
-    let mut slots = vec![u32::MAX; horizontal_edges + nx * (ny - 1)];
+    row_starts.push(crossed.len());
+    for (out, &count) in segments.iter_mut().zip(&per_level) {
+        // A line crosses about B cells of a block; the lists grow if a block holds more.
+        out.reserve(2 * B * count);
+    }
+    let mut masks: Vec<u32> = Vec::new();
+    for (bj, blocks) in row_starts
+        .windows(2)
+        .map(|w| &crossed[w[0]..w[1]])
+        .enumerate()
+    {
+        let j0 = bj * B;
+        let j1 = (j0 + B).min(ny - 1);
+        // The node-row masks of every crossed block and level.
+        masks.clear();
+        for block in blocks {
+            for &level in &levels[block.first..block.last] {
+                let start = masks.len();
+                for j in j0..=j1 {
+                    let nodes = &grid.values[j * nx + block.i0..=j * nx + block.i1];
+                    // Fixed length for a full block, so the loop unrolls.
+                    masks.push(match <&[f64; B + 1]>::try_from(nodes) {
+                        Ok(nodes) => row_mask(nodes, level),
+                        Err(_) => row_mask(nodes, level),
+                    });
+                }
+                masks.resize(start + B + 1, 0);
+            }
+        }
+        for j in j0..j1 {
+            let r = j - j0;
+            for block in blocks {
+                let cells = block.i1 - block.i0;
+                for (k, (&level, out)) in levels[block.first..block.last]
+                    .iter()
+                    .zip(&mut segments[block.first..block.last])
+                    .enumerate()
+                {
+                    let at = block.masks + (B + 1) * k + r;
+                    let (lower, upper) = (masks[at], masks[at + 1]);
+                    // Cell n is crossed unless its corners' bits agree: bottom n with bottom n + 1,
+                    // bottom n with top n, top n with top n + 1.
+                    let mut crossings =
+                        ((lower ^ (lower >> 1)) | (lower ^ upper) | (upper ^ (upper >> 1)))
+                            & ((1 << cells) - 1);
+                    while crossings != 0 {
+                        let n = crossings.trailing_zeros();
+                        crossings &= crossings - 1;
+                        let cell = Cell::new(grid, block.i0 + n as usize, j);
+                        // A cell with a NaN corner has no segments.
+                        if cell.values.iter().any(|x| x.is_nan()) {
+                            continue;
+                        }
+                        let bit = |mask: u32, at: u32| ((mask >> at) & 1) as u8;
+                        let case = bit(lower, n)
+                            | bit(lower, n + 1) << 1
+                            | bit(upper, n + 1) << 2
+                            | bit(upper, n) << 3;
+                        cell.segments(nodes, case, level, out);
+                    }
+                }
+            }
+        }
+    }
+    segments
+}
+
+/// Where `level` crosses `edge` (linear interpolation from its lower node), exactly as
+/// [`Grid::node`] and [`Grid::value`] give the nodes.
+#[inline]
+fn crossing(grid: &Grid, nodes: &Nodes, edge: u64, level: f64) -> DVec2 {
+    let ((i, j), (k, l)) = nodes.ids.ends(edge);
+    let (va, vb) = (grid.value(i, j), grid.value(k, l));
+    let t = ((level - va) / (vb - va)).clamp(0.0, 1.0);
+    let (a, b) = (
+        DVec2::new(nodes.xs[i], nodes.ys[j]),
+        DVec2::new(nodes.xs[k], nodes.ys[l]),
+    );
+    a.lerp(b, t)
+}
+
+/// Joins each level's segments into polylines, sorted by their first vertex. `point(edge,
+/// level)` is the vertex on an edge; `slot_of` maps an edge to its entry in `slots` (see
+/// [`join_segments`]).
+fn assemble(
+    levels: &[f64],
+    segments: Vec<Segments>,
+    point: impl Fn(u64, f64) -> DVec2,
+    slot_of: impl Fn(u64) -> usize + Copy,
+    slots: &mut [u32],
+) -> Vec<Isoline> {
     levels
         .iter()
         .zip(segments)
         .map(|(&level, segs)| {
-            let mut polylines: Vec<Polyline> = join_segments(&segs, &mut slots)
-                .into_iter()
-                .map(|(edges, closed)| Polyline {
-                    points: edges.into_iter().map(|e| crossing(e, level)).collect(),
-                    closed,
-                })
-                .collect();
+            let mut polylines = join_segments(&segs, slot_of, slots, |edge| point(edge, level));
             polylines.sort_by(|a, b| {
                 let (pa, pb) = (a.points[0], b.points[0]);
                 pa.x.total_cmp(&pb.x).then(pa.y.total_cmp(&pb.y))
@@ -200,64 +451,81 @@ pub fn isolines(grid: &Grid, levels: &[f64]) -> Vec<Isoline> {
         .collect()
 }
 
-/// Joins segments (pairs of edge ids) into chains of edge ids. Each edge is shared by at most two
-/// segments. `slots` maps an edge id to the first segment end seen on it; it must hold `u32::MAX`
-/// everywhere on entry and is restored so on return. Returns each chain with whether it closes.
-fn join_segments(segments: &[[u32; 2]], slots: &mut [u32]) -> Vec<(Vec<u32>, bool)> {
+/// Joins segments (pairs of edge ids, in row-major cell order) into polylines; `point(edge)` is
+/// the vertex on an edge. Each edge is shared by at most two segments. `slots[slot_of(edge)]`
+/// holds the first segment end seen on an edge until its partner arrives; it must hold
+/// `u32::MAX` everywhere on entry and is restored so on return. Edges may share a slot if, in
+/// that order, no other edge's end comes between the two ends of one edge (a slot is only
+/// trusted when its end lies on the same edge).
+fn join_segments(
+    segments: &[[u64; 2]],
+    slot_of: impl Fn(u64) -> usize,
+    slots: &mut [u32],
+    point: impl Fn(u64) -> DVec2,
+) -> Vec<Polyline> {
+    // End `2s + k` is end `k` of segment `s`.
+    let edge_of = |end: u32| segments[(end / 2) as usize][(end % 2) as usize];
     // partner[end] = the end of another segment on the same edge.
     let mut partner = vec![u32::MAX; 2 * segments.len()];
+    // Whether an end finds its partner waiting is close to a coin toss, so this is branch-free:
+    // a miss writes only what a later hit overwrites.
     for (s, edges) in segments.iter().enumerate() {
         for (k, &edge) in edges.iter().enumerate() {
             let end = (2 * s + k) as u32;
-            let slot = &mut slots[edge as usize];
-            if *slot == u32::MAX {
-                *slot = end;
+            let slot = &mut slots[slot_of(edge)];
+            let waiting = *slot;
+            // With no end waiting, probe this segment's other end, which lies on another edge.
+            let probe = if waiting == u32::MAX {
+                end ^ 1
             } else {
-                partner[end as usize] = *slot;
-                partner[*slot as usize] = end;
-            }
-        }
-    }
-    for edges in segments {
-        for &edge in edges {
-            slots[edge as usize] = u32::MAX;
+                waiting
+            };
+            let hit = edge_of(probe) == edge;
+            partner[end as usize] = if hit { waiting } else { u32::MAX };
+            partner[if hit { waiting } else { end } as usize] = if hit { end } else { u32::MAX };
+            *slot = if hit { u32::MAX } else { end };
         }
     }
     let mut used = vec![false; segments.len()];
-    let mut chains = Vec::new();
-    let edge_of = |end: u32| segments[(end / 2) as usize][(end % 2) as usize];
-    let walk = |start_end: u32, used: &mut Vec<bool>| -> (Vec<u32>, bool) {
-        let mut chain = vec![edge_of(start_end)];
+    let mut polylines = Vec::new();
+    let mut walk = |start_end: u32, used: &mut Vec<bool>| {
+        let mut points = vec![point(edge_of(start_end))];
         let mut end = start_end;
-        loop {
+        let closed = loop {
             let segment = (end / 2) as usize;
             used[segment] = true;
             let other = end ^ 1;
-            chain.push(edge_of(other));
             let next = partner[other as usize];
             if next == u32::MAX {
-                return (chain, false);
+                points.push(point(edge_of(other)));
+                break false;
             }
             if used[(next / 2) as usize] {
-                // Back at the start: a closed loop; drop the repeated first vertex.
-                chain.pop();
-                return (chain, true);
+                // Back at the start: a closed loop, whose first vertex is not repeated.
+                break true;
             }
+            points.push(point(edge_of(other)));
             end = next;
-        }
+        };
+        polylines.push(Polyline { points, closed });
     };
-    // Open chains first, from an end on the domain edge (no partner).
+    // Open chains first, from an end on the domain edge (no partner). The ends without partner
+    // are the ones still in a slot (or overwritten there), so clearing their slots restores the
+    // table.
     for end in 0..2 * segments.len() as u32 {
-        if !used[(end / 2) as usize] && partner[end as usize] == u32::MAX {
-            chains.push(walk(end, &mut used));
+        if partner[end as usize] == u32::MAX {
+            slots[slot_of(edge_of(end))] = u32::MAX;
+            if !used[(end / 2) as usize] {
+                walk(end, &mut used);
+            }
         }
     }
     for s in 0..segments.len() {
         if !used[s] {
-            chains.push(walk(2 * s as u32, &mut used));
+            walk(2 * s as u32, &mut used);
         }
     }
-    chains
+    polylines
 }
 
 #[cfg(test)]
@@ -315,15 +583,16 @@ mod tests {
     #[test]
     fn saddle_cells_follow_the_centre_value() {
         // A single cell with corners 1, 0, 1, 0 (case 5) and centre 0.5.
-        let grid = Grid {
-            region: Region {
+        let grid = Grid::from_values(
+            Region {
                 min: DVec2::ZERO,
                 max: DVec2::ONE,
             },
-            nx: 2,
-            ny: 2,
-            values: vec![1.0, 0.0, 0.0, 1.0],
-        };
+            2,
+            2,
+            vec![1.0, 0.0, 0.0, 1.0],
+        )
+        .expect("2 × 2 values");
         // values: (0,0)=1, (1,0)=0, (0,1)=0, (1,1)=1.
         let below = isolines(&grid, &[0.4]); // centre 0.5 is high: high corners joined.
         let above = isolines(&grid, &[0.6]); // centre low: high corners isolated.
@@ -368,5 +637,159 @@ mod tests {
             let (lo, hi) = grid.range();
             assert!(levels.iter().all(|l| *l > lo && *l < hi));
         }
+    }
+
+    /// Plain marching squares over every cell and every level, joined with one slot per edge and
+    /// with vertices from [`Grid::node`] and [`Grid::value`]: what the block pass must reproduce.
+    fn reference(grid: &Grid, levels: &[f64]) -> Vec<Isoline> {
+        let levels = clean_levels(levels);
+        let (nx, ny) = (grid.nx, grid.ny);
+        let ids = EdgeIds { nx };
+        let mut segments: Vec<Segments> = vec![Vec::new(); levels.len()];
+        for j in 0..ny - 1 {
+            for i in 0..nx - 1 {
+                let c = [
+                    grid.value(i, j),
+                    grid.value(i + 1, j),
+                    grid.value(i + 1, j + 1),
+                    grid.value(i, j + 1),
+                ];
+                if c.iter().any(|v| v.is_nan()) {
+                    continue;
+                }
+                let [b, r, t, l] = [
+                    ids.horizontal(i, j),
+                    ids.vertical(i + 1, j),
+                    ids.horizontal(i, j + 1),
+                    ids.vertical(i, j),
+                ];
+                for (&level, out) in levels.iter().zip(&mut segments) {
+                    let case = (0..4).fold(0, |case, k| case | (u8::from(c[k] >= level) << k));
+                    match case {
+                        1 | 14 => out.push([l, b]),
+                        2 | 13 => out.push([b, r]),
+                        3 | 12 => out.push([l, r]),
+                        4 | 11 => out.push([r, t]),
+                        6 | 9 => out.push([b, t]),
+                        7 | 8 => out.push([l, t]),
+                        5 | 10 => {
+                            let centre_high = 0.25 * (c[0] + c[1] + c[2] + c[3]) >= level;
+                            if (case == 5) == centre_high {
+                                out.push([b, r]);
+                                out.push([l, t]);
+                            } else {
+                                out.push([l, b]);
+                                out.push([r, t]);
+                            }
+                        }
+                        _ => {}
+                    }
+                }
+            }
+        }
+        let unique = |edge: u64| (edge >> 32) as usize * 3 * nx + EdgeIds::slot(edge);
+        let mut slots = vec![u32::MAX; 3 * nx * ny];
+        let point = |edge: u64, level: f64| {
+            let ((i, j), (k, l)) = ids.ends(edge);
+            let (va, vb) = (grid.value(i, j), grid.value(k, l));
+            let t = ((level - va) / (vb - va)).clamp(0.0, 1.0);
+            grid.node(i, j).lerp(grid.node(k, l), t)
+        };
+        assemble(&levels, segments, point, unique, &mut slots)
+    }
+
+    /// Levels for `grid`: each spacing, some node values exactly, and some values that are no
+    /// level at all (outside the range, repeated, not finite).
+    fn test_levels(grid: &Grid) -> Vec<Vec<f64>> {
+        let mut sets: Vec<Vec<f64>> = [
+            LevelSpacing::Linear,
+            LevelSpacing::Quantile,
+            LevelSpacing::Log,
+        ]
+        .into_iter()
+        .map(|spacing| isoline_levels(grid, 24, spacing))
+        .collect();
+        let step = (grid.values.len() / 7).max(1);
+        let exact: Vec<f64> = grid.values.iter().step_by(step).copied().collect();
+        let (lo, hi) = grid.range();
+        let mut mixed = exact.clone();
+        mixed.extend([lo, hi, lo - 1.0, hi + 1.0, f64::NAN, f64::INFINITY]);
+        mixed.extend(exact.iter().take(2));
+        sets.push(exact);
+        sets.push(mixed);
+        sets
+    }
+
+    fn assert_matches_reference(grid: &Grid, what: &str) {
+        for levels in test_levels(grid) {
+            let fast = isolines(grid, &levels);
+            assert_eq!(fast, reference(grid, &levels), "{what}, levels {levels:?}");
+        }
+    }
+
+    #[test]
+    fn block_pass_equals_every_cell_marching_squares_on_the_presets() {
+        // One node short of, exactly at and one past a multiple of the block, blocks that are
+        // whole and cut, and grids smaller than one block.
+        let sizes = [
+            (2, 2),
+            (3, 2),
+            (5, 4),
+            (Grid::BLOCK, Grid::BLOCK + 1),
+            (Grid::BLOCK + 1, Grid::BLOCK + 2),
+            (2 * Grid::BLOCK + 1, 3 * Grid::BLOCK),
+            (100, 37),
+            (129, 65),
+        ];
+        for preset in crate::presets::PRESETS {
+            let scene = preset.scene().expect("valid preset");
+            let field = Field::new(&scene).expect("valid field");
+            for &(nx, ny) in &sizes {
+                let grid = Grid::sample(&field, scene.default_region(), nx, ny);
+                assert_matches_reference(&grid, &format!("{} at {nx} × {ny}", preset.name));
+            }
+        }
+    }
+
+    #[test]
+    fn block_pass_equals_every_cell_marching_squares_on_plateaus_and_saddles() {
+        // Small integers: many nodes exactly on the levels, flat runs and saddle cells.
+        let region = Region {
+            min: DVec2::ZERO,
+            max: DVec2::new(3.0, 2.0),
+        };
+        for (nx, ny) in [(2, 2), (7, 5), (Grid::BLOCK + 1, Grid::BLOCK + 1), (41, 23)] {
+            let values = (0..nx * ny)
+                .map(|k| ((k % nx) * 7 + (k / nx) * 3 + (k % nx) * (k / nx)) as f64 % 5.0)
+                .collect();
+            let grid = Grid::from_values(region, nx, ny, values).expect("dimensions");
+            assert_matches_reference(&grid, &format!("plateaus at {nx} × {ny}"));
+            let half = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0];
+            assert_eq!(isolines(&grid, &half), reference(&grid, &half));
+        }
+    }
+
+    #[test]
+    fn cells_with_a_nan_corner_have_no_segments() {
+        let scene = Scene::paper_default();
+        let field = Field::new(&scene).expect("valid");
+        let sampled = Grid::sample(&field, scene.default_region(), 70, 50);
+        let mut values = sampled.values.clone();
+        for k in (0..values.len()).step_by(37) {
+            values[k] = f64::NAN;
+        }
+        // A whole block of NaN too.
+        for j in 20..40 {
+            values[j * 70..j * 70 + 20].fill(f64::NAN);
+        }
+        let grid = Grid::from_values(sampled.region, 70, 50, values).expect("dimensions");
+        assert_matches_reference(&grid, "with NaN");
+        let lines = isolines(&grid, &isoline_levels(&grid, 12, LevelSpacing::Linear));
+        let points = lines
+            .iter()
+            .flat_map(|l| &l.polylines)
+            .flat_map(|p| &p.points);
+        assert!(points.clone().count() > 0);
+        assert!(points.clone().all(|p| p.is_finite()));
     }
 }
