@@ -261,15 +261,11 @@ fn run(command: Command) -> Result<(), CliError> {
             };
             let svg =
                 apf_figure::figure_svg(&scene, &figure).map_err(|e| CliError::figure(&path, e))?;
-            let bytes = match out.extension().and_then(|e| e.to_str()) {
-                Some("svg") => svg.into_bytes(),
-                Some("png") => apf_figure::svg_to_png(&svg).map_err(CliError::internal)?,
-                _ => {
-                    return Err(CliError::Usage(format!(
-                        "--out {}: the file must end in .svg or .png",
-                        out.display()
-                    )));
-                }
+            // The extension was checked before the work.
+            let bytes = if out.extension().is_some_and(|e| e == "png") {
+                apf_figure::svg_to_png(&svg).map_err(CliError::internal)?
+            } else {
+                svg.into_bytes()
             };
             write_file(&out, &bytes)?;
         }

@@ -60,10 +60,5 @@ pub fn numeric_onset(
     reference_alpha: Option<f64>,
     options: OnsetOptions,
 ) -> Option<f64> {
-    let mut search = OnsetSearch::new(field, region, index, reference_alpha, options)?;
-    loop {
-        if let Some(result) = search.step() {
-            return result;
-        }
-    }
+    OnsetSearch::new(field, region, index, reference_alpha, options)?.run_to_end()
 }

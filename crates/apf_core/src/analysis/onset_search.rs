@@ -189,6 +189,16 @@ impl OnsetSearch {
         self.result()
     }
 
+    /// Steps the search to its end and returns its result (see [`OnsetSearch::step`]). Every
+    /// step spends work, so this ends within [`OnsetOptions::max_work`].
+    pub fn run_to_end(&mut self) -> Option<f64> {
+        loop {
+            if let Some(result) = self.step() {
+                return result;
+            }
+        }
+    }
+
     fn give_up(&mut self) {
         self.incomplete = true;
         self.phase = Phase::Done(None);
@@ -247,6 +257,25 @@ mod tests {
             }
         }
         panic!("the search does not finish in 200 steps");
+    }
+
+    #[test]
+    fn run_to_end_equals_stepping() {
+        let scene = Scene::paper_default();
+        let field = Field::new(&scene).expect("valid");
+        let new = || {
+            OnsetSearch::new(
+                &field,
+                scene.default_region(),
+                0,
+                None,
+                OnsetOptions::default(),
+            )
+            .expect("index 0")
+        };
+        let stepped = run(&mut new());
+        assert!(stepped.is_some());
+        assert_eq!(new().run_to_end(), stepped);
     }
 
     #[test]

@@ -214,12 +214,7 @@ pub fn analyze_field(scene: &Scene, field: &Field, options: AnalysisOptions) -> 
             if let Some(mut search) =
                 OnsetSearch::new(field, region, index, report.alpha_tilde, onset)
             {
-                let result = loop {
-                    if let Some(result) = search.step() {
-                        break result;
-                    }
-                };
-                report.numeric_alpha_onset = result;
+                report.numeric_alpha_onset = search.run_to_end();
                 report.numeric_onset_incomplete = search.incomplete();
                 left = left.saturating_sub(search.work_used());
             }
