@@ -1,6 +1,6 @@
 //! The scene-file contract: defaults, unknown fields and errors that name the field.
 
-use apf_core::{DVec2, Scene, SceneError};
+use apf_core::{DVec2, Scene, SceneError, paper};
 
 fn error(text: &str) -> String {
     Scene::from_json(text)
@@ -47,17 +47,63 @@ fn the_issue_example_round_trips() {
     let scene = Scene::from_json(text).expect("valid");
     let again = Scene::from_json(&scene.to_json_pretty()).expect("valid");
     assert_eq!(scene, again);
-    assert_eq!(scene, Scene::paper_default_with_heading());
+    assert_eq!(Scene::from_json(&scene.to_json()).expect("valid"), scene);
 }
 
-trait PaperDefault {
-    fn paper_default_with_heading() -> Scene;
+/// The paper's defaults have one home (`apf_core::paper`): the scene file's defaults, the
+/// preset file and `Scene::paper_default` must agree, but for the heading the paper does not
+/// give (see `Scene::paper_default`).
+#[test]
+fn the_paper_test1_preset_is_paper_default_but_for_the_heading() {
+    let preset = Scene::from_json(
+        apf_core::presets::preset("paper-test1")
+            .expect("preset")
+            .json,
+    )
+    .expect("valid");
+    assert_eq!(
+        preset.robot.heading,
+        Some(0.0),
+        "the preset pins the heading"
+    );
+    let default = Scene::paper_default();
+    assert_eq!(default.robot.heading, None, "the paper gives no heading");
+    let mut headed = default.clone();
+    headed.robot.heading = preset.robot.heading;
+    assert_eq!(preset, headed, "every other field");
+    // A file that gives only what the defaults cannot know reads as paper_default().
+    let minimal = Scene::from_json(
+        r#"{"goal": {"position": [2.5, 0.0]},
+            "obstacles": [{"position": [1.25, 0.0]}],
+            "attractors": [{"position": [0.64, -0.46], "alpha_ratio": 0.8}]}"#,
+    )
+    .expect("valid");
+    assert_eq!(minimal, default);
+    assert_eq!(
+        (default.goal.position, default.obstacles[0].position),
+        (paper::GOAL, paper::OBSTACLE_POSITION)
+    );
+    assert_eq!(
+        (default.attractors[0].position, default.robot.start),
+        (paper::ATTRACTOR_POSITION, paper::START)
+    );
 }
-impl PaperDefault for Scene {
-    fn paper_default_with_heading() -> Scene {
-        let mut scene = Scene::paper_default();
-        scene.robot.heading = Some(0.0);
-        scene
+
+#[test]
+fn serialising_a_scene_never_yields_empty_text() {
+    // Not a valid scene, but one that code can build: serde_json writes NaN and ∞ as null.
+    let mut scene = Scene::paper_default();
+    scene.goal.sigma = f64::NAN;
+    scene.robot.start = DVec2::new(f64::INFINITY, 0.0);
+    for text in [scene.to_json(), scene.to_json_pretty()] {
+        let value: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+        assert_eq!(value["goal"]["sigma"], serde_json::Value::Null, "{text}");
+        assert_eq!(
+            value["robot"]["start"][0],
+            serde_json::Value::Null,
+            "{text}"
+        );
+        assert_eq!(value["obstacles"][0]["gamma"], 80.35, "{text}");
     }
 }
 

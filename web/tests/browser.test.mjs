@@ -1,7 +1,9 @@
 // The browser test of APF Lab, in real Chromium (Debian's) through playwright-core.
 //
 // Run after `cargo xtask web` from web/tests: `npm ci && node browser.test.mjs`.
-// Env: CHROMIUM (default: `command -v chromium`), APF_SCREENSHOT (default: ../../docs/screenshot.png).
+// Env: CHROMIUM (default: `command -v chromium`), APF_SCREENSHOT (where to write the README
+// screenshot, e.g. ../../docs/screenshot.png; by default a temporary file, so that a run never
+// changes a tracked file).
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
 import { execSync } from "node:child_process";
@@ -14,7 +16,9 @@ import { fileURLToPath } from "node:url";
 const here = dirname(fileURLToPath(import.meta.url));
 const root = resolve(here, "../..");
 const dist = join(root, "dist");
-const screenshotPath = process.env.APF_SCREENSHOT ?? join(root, "docs/screenshot.png");
+const screenshotPath = process.env.APF_SCREENSHOT
+  ? resolve(process.env.APF_SCREENSHOT)
+  : join(mkdtempSync(join(tmpdir(), "apf-screenshot-")), "screenshot.png");
 const TYPES = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".json": "application/json", ".svg": "image/svg+xml" };
 
 let failures = 0;
@@ -140,8 +144,10 @@ try {
   const moved = s.scene.attractors[0].position;
   check(Math.hypot(moved[0] - target[0], moved[1] - target[1]) < 0.02, `the attractor followed the mouse to (${moved.map((v) => v.toFixed(3))})`);
   check(s.analysis.attractors[0].x_prime !== before.x_prime && s.analysis.attractors[0].alpha_tilde !== before.alpha_tilde, "the analysis changed with the drag");
+  // Measured and reported, not asserted: a timing depends on the machine, not only on the code.
+  check(computeMs.length > 0 && computeMs.every((ms) => Number.isFinite(ms) && ms >= 0), `every frame of the drag reports its compute time (${computeMs.length} frames)`);
   const dragMedian = median(computeMs);
-  check(dragMedian < 16, `median per-frame compute while dragging is ${dragMedian.toFixed(2)} ms (< 16 ms; max ${Math.max(...computeMs).toFixed(2)} ms, grid ${s.frame.grid_nodes})`);
+  info(`median per-frame compute while dragging is ${dragMedian.toFixed(2)} ms (target < 16 ms; max ${Math.max(...computeMs).toFixed(2)} ms, grid ${s.frame.grid_nodes})`);
   console.log(`  info fps ${s.frame.fps.toFixed(1)}, compute_ms samples: ${computeMs.map((v) => v.toFixed(1)).join(" ")}`);
 
   // Presets through load_scene_json.
@@ -181,7 +187,8 @@ try {
   check(JSON.stringify(s.scene) === beforeBad, "a bad link leaves the scene unchanged");
   check(typeof s.frame.error === "string" && s.frame.error.startsWith("share link:"), `a bad link shows a message: ${s.frame.error}`);
 
-  // The README screenshot: the default scene with the onset computed.
+  // The README screenshot: the default scene with the onset computed, written to $APF_SCREENSHOT
+  // (APF_SCREENSHOT=../../docs/screenshot.png refreshes the README's) or to a temporary file.
   await page.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test1"));
   await page.mouse.move(5, 5);
   await waitOnset();

@@ -4,6 +4,8 @@ use std::fmt;
 use std::path::Path;
 
 use apf_core::SceneError;
+use apf_core::sweep::SweepError;
+use apf_figure::FigureError;
 
 /// An error that ends the command.
 #[derive(Debug)]
@@ -26,7 +28,7 @@ pub enum CliError {
     UnknownPreset(String),
     /// A bad option value.
     Usage(String),
-    /// A bug: serialisation failed.
+    /// A bug: serialisation failed, or a figure that was drawn failed to rasterise or encode.
     Internal(String),
     /// Standard output was closed by its reader (`apf presets | head -1`); the process ends
     /// quietly with status 0.
@@ -65,27 +67,36 @@ impl CliError {
         }
     }
 
-    /// A figure that cannot be drawn for the scene in `path`.
-    pub fn figure(path: &Path, error: apf_figure::FigureError) -> Self {
-        use apf_figure::FigureError;
-        match error {
-            FigureError::Scene(error) => Self::scene(path, error),
-            FigureError::Sweep(error @ apf_core::sweep::SweepError::Scene { .. }) => {
-                Self::sweep(path, error)
-            }
-            FigureError::Render(message) => Self::Internal(message),
-            other => Self::Usage(other.to_string()),
+    /// A figure that cannot be drawn for the scene in `path`, in the words of `apf render`'s
+    /// flags. Errors about the input ([`FigureError::is_input_error`]) exit with 2; a failure to
+    /// draw the asked figure (rasterising or encoding the PNG) exits with 1.
+    pub fn figure(path: &Path, error: FigureError) -> Self {
+        if !error.is_input_error() {
+            return Self::Internal(error.to_string());
         }
+        let flag = match &error {
+            FigureError::Scene(scene) => return Self::scene(path, scene.clone()),
+            FigureError::Sweep(sweep) => return Self::sweep(path, "--sweep", sweep.clone()),
+            FigureError::UnknownLayer(_) => "--layers",
+            FigureError::BadSize(_) => "--size",
+            FigureError::TooManyPaths(_) => "--count",
+            FigureError::Render(_) => return Self::Internal(error.to_string()),
+        };
+        Self::Usage(format!("{flag}: {}", error.problem()))
     }
 
-    /// A sweep that cannot run on the scene in `path`: a member's invalid scene names the file.
-    pub fn sweep(path: &Path, error: apf_core::sweep::SweepError) -> Self {
-        match error {
-            apf_core::sweep::SweepError::Scene { .. } => {
-                Self::Usage(format!("{}: {error}", path.display()))
+    /// A sweep that cannot run on the scene in `path`, in the words of the command's flags:
+    /// `param_flag` is the option that gave the parameter path (`--param` for `apf sweep`,
+    /// `--sweep` for `apf render`). A member's invalid scene names the file.
+    pub fn sweep(path: &Path, param_flag: &str, error: SweepError) -> Self {
+        Self::Usage(match &error {
+            SweepError::BadPath { path, problem } => format!("{param_flag} {path}: {problem}"),
+            SweepError::BadCount(_) | SweepError::TooMuchWork { .. } => {
+                format!("--count: {}", error.problem())
             }
-            other => Self::Usage(other.to_string()),
-        }
+            SweepError::BadBounds(_) => format!("--from, --to: {}", error.problem()),
+            SweepError::Scene { .. } => format!("{}: {error}", path.display()),
+        })
     }
 
     /// A bug in serialisation.
@@ -122,5 +133,91 @@ impl fmt::Display for CliError {
                 "interrupted: {finished} of {total} runs finished and written"
             ),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use apf_core::Scene;
+
+    fn figure(error: FigureError) -> (u8, String) {
+        let error = CliError::figure(Path::new("scene.json"), error);
+        (error.exit_code(), error.to_string())
+    }
+
+    #[test]
+    fn figure_errors_about_the_input_exit_2_and_failed_renderings_1() {
+        let scene = Scene::from_json(r#"{"goal": {"position": [0, 0], "sigma": -1}}"#)
+            .expect_err("invalid");
+        assert_eq!(
+            figure(FigureError::Scene(scene)),
+            (
+                2,
+                "scene.json: goal.sigma: must be a finite number greater than zero, got -1"
+                    .to_owned()
+            )
+        );
+        let layers = apf_figure::Layers::parse("colour").expect_err("unknown");
+        assert_eq!(figure(layers).0, 2);
+        let size = apf_figure::parse_size("8000x8000").expect_err("too large");
+        assert_eq!(
+            figure(size),
+            (
+                2,
+                "--size: at most 16000000 pixels (e.g. 4000x4000) are drawn, got 8000x8000 = 64000000"
+                    .to_owned()
+            )
+        );
+        assert_eq!(
+            figure(FigureError::TooManyPaths(501)),
+            (
+                2,
+                "--count: a figure draws at most 500 paths, got 501".to_owned()
+            )
+        );
+        assert_eq!(
+            figure(FigureError::Render("empty image".to_owned())),
+            (
+                1,
+                "internal error: rendering the PNG failed: empty image".to_owned()
+            )
+        );
+    }
+
+    #[test]
+    fn sweep_errors_name_the_flag_that_gave_the_value() {
+        let scene = Scene::paper_default();
+        let file = Path::new("scene.json");
+        let bad_path = apf_core::sweep::apply_parameter(&scene, "robot.strat.1", 1.0)
+            .expect_err("no such field");
+        assert_eq!(
+            CliError::sweep(file, "--param", bad_path.clone()).to_string(),
+            "--param robot.strat.1: `robot` has no field `strat`"
+        );
+        assert_eq!(
+            CliError::figure(file, FigureError::Sweep(bad_path)).to_string(),
+            "--sweep robot.strat.1: `robot` has no field `strat`"
+        );
+        let count = apf_core::sweep::sweep_values(0.0, 1.0, 0).expect_err("no runs");
+        assert_eq!(
+            CliError::sweep(file, "--param", count).to_string(),
+            "--count: must be between 1 and 100000, got 0"
+        );
+        let bounds = apf_core::sweep::sweep_values(f64::INFINITY, 1.0, 2).expect_err("infinite");
+        assert_eq!(
+            CliError::sweep(file, "--param", bounds).to_string(),
+            "--from, --to: must be finite numbers, got inf and 1"
+        );
+        let member = apf_core::sweep::apply_parameter(&scene, "goal.sigma", -1.0)
+            .expect_err("invalid member");
+        let member = CliError::sweep(file, "--param", member);
+        assert_eq!(member.exit_code(), 2);
+        assert!(
+            member
+                .to_string()
+                .starts_with("scene.json: goal.sigma = -1: goal.sigma: must be"),
+            "{member}"
+        );
     }
 }

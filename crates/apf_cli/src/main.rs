@@ -241,9 +241,9 @@ fn run(command: Command) -> Result<(), CliError> {
             }
             let scene = load_scene(&path)?;
             let (width, height) =
-                apf_figure::parse_size(&size).map_err(|e| CliError::Usage(e.to_string()))?;
+                apf_figure::parse_size(&size).map_err(|e| CliError::figure(&path, e))?;
             let layers =
-                apf_figure::Layers::parse(&layers).map_err(|e| CliError::Usage(e.to_string()))?;
+                apf_figure::Layers::parse(&layers).map_err(|e| CliError::figure(&path, e))?;
             let family = match (sweep, from, to, count) {
                 (Some(param), Some(from), Some(to), Some(count)) => Some(
                     apf_figure::PathFamily::simulate(&scene, &param, from, to, count, model.into())
@@ -263,7 +263,7 @@ fn run(command: Command) -> Result<(), CliError> {
                 apf_figure::figure_svg(&scene, &figure).map_err(|e| CliError::figure(&path, e))?;
             // The extension was checked before the work.
             let bytes = if out.extension().is_some_and(|e| e == "png") {
-                apf_figure::svg_to_png(&svg).map_err(CliError::internal)?
+                apf_figure::svg_to_png(&svg).map_err(|e| CliError::figure(&path, e))?
             } else {
                 svg.into_bytes()
             };

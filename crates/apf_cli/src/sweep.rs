@@ -37,8 +37,8 @@ pub fn run(
     count: usize,
     model: Model,
 ) -> Result<SweepOutcome, CliError> {
-    let members =
-        sweep::members(scene, param, from, to, count).map_err(|e| CliError::sweep(path, e))?;
+    let members = sweep::members(scene, param, from, to, count)
+        .map_err(|e| CliError::sweep(path, "--param", e))?;
     // Without a handler (another one is installed), Ctrl-C still ends the process at once.
     let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::SeqCst));
     let progress = if std::io::stderr().is_terminal() {

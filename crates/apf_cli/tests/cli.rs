@@ -171,18 +171,48 @@ fn presets_list_and_print() {
 }
 
 #[test]
-fn bench_prints_timings() {
-    let report = stdout_json(&apf(&["bench", "--grid", "64", "--repeat", "1"]));
-    for key in [
+fn bench_prints_timings_of_the_work_it_was_asked_for() {
+    let report = stdout_json(&apf(&[
+        "bench", "--grid", "64", "--levels", "6", "--repeat", "3",
+    ]));
+    assert_eq!(
+        (report["grid"].as_u64(), report["repeat"].as_u64()),
+        (Some(64), Some(3))
+    );
+    assert_eq!(
+        report["levels"].as_array().map(Vec::len),
+        Some(6),
+        "the isoline levels asked for"
+    );
+    assert!(
+        report["isoline_vertices"].as_u64().expect("a count") > 0,
+        "the isolines drawn"
+    );
+    let ms = |key: &str| {
+        report[key]
+            .as_f64()
+            .unwrap_or_else(|| panic!("{key}: not a number"))
+    };
+    let steps = [
         "grid_ms",
         "isolines_ms",
         "streamlines_ms",
         "critical_points_ms",
         "simulation_ms",
-        "total_ms",
-    ] {
-        assert!(report[key].as_f64().expect("number") >= 0.0, "{key}");
+    ];
+    for key in steps
+        .into_iter()
+        .chain(["grid_plus_isolines_ms", "total_ms"])
+    {
+        assert!(ms(key).is_finite() && ms(key) > 0.0, "{key} = {}", ms(key));
     }
+    // Every step does real work, so the total is the longest step at least.
+    let longest = steps.map(ms).into_iter().fold(0.0, f64::max);
+    assert!(
+        ms("total_ms") >= longest,
+        "total {} < {longest}",
+        ms("total_ms")
+    );
 }
 
 /// Each bad input exits with 2 and one stderr line naming the file, the field and the problem.
@@ -322,6 +352,83 @@ fn render_writes_an_svg_with_the_expected_elements_and_a_png_of_the_asked_size()
     );
 }
 
+/// A figure error about the input exits with 2 and names `apf render`'s flag; no title, however
+/// strange, makes the PNG fail to render.
+#[test]
+fn render_refuses_bad_input_with_2_and_draws_any_title() {
+    let scene = preset_file("paper-test1");
+    let scene = scene.to_str().expect("utf-8");
+    let dir = std::env::temp_dir().join(format!("apf-cli-render-input-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let png = dir.join("title.png");
+    let png = png.to_str().expect("utf-8");
+    let refused = |args: &[&str], expected: &str| {
+        let out = apf(args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert_eq!(stderr.trim_end(), expected, "{args:?}");
+    };
+    refused(
+        &["render", scene, "--out", png, "--size", "100x100"],
+        "apf: --size: each side must be between 200 and 8000 pixels, got 100x100",
+    );
+    refused(
+        &[
+            "render",
+            scene,
+            "--out",
+            png,
+            "--sweep",
+            "robot.start.1",
+            "--from",
+            "0",
+            "--to",
+            "0.1",
+            "--count",
+            "501",
+        ],
+        "apf: --count: a figure draws at most 500 paths, got 501",
+    );
+    refused(
+        &[
+            "render",
+            scene,
+            "--out",
+            png,
+            "--sweep",
+            "robot.start.1",
+            "--from",
+            "0",
+            "--to",
+            "inf",
+            "--count",
+            "2",
+        ],
+        "apf: --from, --to: must be finite numbers, got 0 and inf",
+    );
+    // A control character cannot be written in XML; it used to make the PNG fail with status 1.
+    let out = apf(&[
+        "render",
+        scene,
+        "--out",
+        png,
+        "--size",
+        "400x300",
+        "--layers",
+        "path",
+        "--title",
+        "test\u{1} 1\u{1b}[2J",
+    ]);
+    assert!(
+        out.status.success(),
+        "{:?}: {}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let bytes = std::fs::read(png).expect("png written");
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+}
+
 #[test]
 fn sweep_gives_one_row_per_run_deterministically() {
     let scene = preset_file("paper-test1");
@@ -393,6 +500,23 @@ fn sweep_gives_one_row_per_run_deterministically() {
     assert_eq!(
         stderr.trim_end(),
         "apf: --param robot.strat.1: `robot` has no field `strat`"
+    );
+    let none = apf(&[
+        "sweep",
+        path,
+        "--param",
+        "robot.start.1",
+        "--from",
+        "0",
+        "--to",
+        "1",
+        "--count",
+        "0",
+    ]);
+    assert_eq!(none.status.code(), Some(2));
+    assert_eq!(
+        String::from_utf8_lossy(&none.stderr).trim_end(),
+        "apf: --count: must be between 1 and 100000, got 0"
     );
 }
 

@@ -359,7 +359,11 @@ fn sweep_messages_name_the_file_and_never_blame_the_parameter_with_nan() {
         "--count",
         "30000",
     ]);
-    assert_refused(&output, "more than the limit of 2e8");
+    assert_refused(&output, "apf: --count: 30000 runs of up to");
+    assert_refused(
+        &output,
+        "more than the limit of 2e8; lower the count or robot.max_time",
+    );
 }
 
 #[test]

@@ -44,6 +44,26 @@ pub fn condition_18_limit(gamma_a: f64) -> f64 {
     (27.0 / (4.0 * gamma_a)).sqrt()
 }
 
+/// The reference intensity of an attractor x'_a metres from the goal: α̃ when it exists,
+/// otherwise σ x'_a² / 2, the goal's potential at the attractor (the depth at which the
+/// attractor's well is as deep as the bowl there). It scales the α_a slider, the numeric onset
+/// search and the bifurcation diagram.
+pub fn reference_alpha(sigma: f64, x_prime: f64, alpha_tilde: Option<f64>) -> f64 {
+    alpha_tilde
+        .filter(|a| a.is_finite() && *a > 0.0)
+        .unwrap_or(0.5 * sigma * x_prime * x_prime)
+}
+
+/// Why α̃ does not exist for an attractor x'_a metres from the goal when condition (18) fails,
+/// in one sentence with the numbers and what to do.
+pub fn condition_18_failure(x_prime: f64, gamma_a: f64) -> String {
+    format!(
+        "condition (18) fails: x'_a = {:.4} m is not above √(27/(4γ_a)) = {:.4} m, so the cubic (17) has one real root and α̃ does not exist; move the attractor away from the goal or raise γ_a.",
+        x_prime,
+        condition_18_limit(gamma_a)
+    )
+}
+
 /// Condition (18): x'_a > √(27/(4γ_a)), so that the cubic (17) has three real roots.
 pub fn condition_18(x_prime: f64, gamma_a: f64) -> bool {
     x_prime.is_finite() && gamma_a > 0.0 && x_prime > condition_18_limit(gamma_a)

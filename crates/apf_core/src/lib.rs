@@ -15,7 +15,9 @@
 
 pub mod analysis;
 pub mod bounds;
+pub mod edit;
 pub mod field;
+pub mod paper;
 pub mod presets;
 pub mod scene;
 pub mod sim;

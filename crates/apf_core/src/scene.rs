@@ -5,6 +5,7 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 use crate::bounds;
+use crate::paper;
 use crate::text::{Num, sanitize, sanitize_message};
 
 /// The most obstacles a scene may hold; larger scenes are rejected as too large.
@@ -172,40 +173,45 @@ impl Region {
     }
 }
 
+/// The paper's robot ([`crate::paper`]), with no start heading (see [`Scene::paper_default`]).
 impl Default for Robot {
     fn default() -> Self {
         Self {
-            start: DVec2::new(0.0, 0.05),
+            start: paper::START,
             heading: None,
-            radius: 0.105,
-            max_acceleration: 0.15,
-            max_speed: 0.1,
-            heading_gain: 5.0,
-            control_rate: 30.0,
-            goal_tolerance: 0.01,
-            max_time: 300.0,
+            radius: paper::ROBOT_RADIUS,
+            max_acceleration: paper::MAX_ACCELERATION,
+            max_speed: paper::MAX_SPEED,
+            heading_gain: paper::HEADING_GAIN,
+            control_rate: paper::CONTROL_RATE,
+            goal_tolerance: paper::GOAL_TOLERANCE,
+            max_time: paper::MAX_TIME,
         }
     }
 }
 
+// The serde defaults of the scene file: the paper's values, from `crate::paper`.
 fn default_zero_threshold() -> f64 {
-    0.01
+    paper::ZERO_THRESHOLD
 }
 fn default_sigma() -> f64 {
-    0.5
+    paper::SIGMA
 }
 fn default_obstacle_radius() -> f64 {
-    0.135
+    paper::OBSTACLE_RADIUS
 }
 fn default_beta() -> f64 {
-    1.0
+    paper::OBSTACLE_BETA
 }
 fn default_obstacle_gamma() -> f64 {
-    80.35
+    paper::OBSTACLE_GAMMA
 }
 fn default_attractor_gamma() -> f64 {
-    17.02
+    paper::ATTRACTOR_GAMMA
 }
+
+/// Why serialising a [`Scene`] cannot fail (see [`Scene::to_json`]).
+const SCENE_SERIALISES: &str = "a Scene is plain structs of f64 with derived Serialize and no maps, which serde_json always writes";
 
 /// Why a scene was rejected. Every variant names the field, as a path such as `obstacles[0].gamma`.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -480,26 +486,35 @@ fn json_kind(value: &serde_json::Value) -> &'static str {
 }
 
 impl Scene {
-    /// The paper's test-1 scene (y_s = 0.05 m, α_a = 0.8 α̃).
+    /// The paper's test-1 scene (Section 3: y_s = 0.05 m, α_a = 0.8 α̃), from [`crate::paper`]:
+    /// what a scene file that gives only the goal's, the obstacle's and the attractor's
+    /// positions and `alpha_ratio` reads as.
+    ///
+    /// It equals the preset `paper-test1` (`assets/scenes/paper-test1.json`) in every field but
+    /// `robot.heading`. The paper gives no start heading (eq. (24) only starts the robot at
+    /// rest), so this scene leaves it out as the scene file's default does (`None`: the robot
+    /// starts facing −∇U_t), while the preset files spell every field out and pin it to 0 (+x,
+    /// towards the goal), so that a file's path does not depend on that default. Tests in
+    /// `tests/it/scene_contract.rs` hold the three together.
     pub fn paper_default() -> Self {
         Self {
             goal: Goal {
-                position: DVec2::new(2.5, 0.0),
-                sigma: 0.5,
+                position: paper::GOAL,
+                sigma: paper::SIGMA,
             },
             obstacles: vec![Obstacle {
-                position: DVec2::new(1.25, 0.0),
-                radius: 0.135,
-                beta: 1.0,
-                gamma: 80.35,
+                position: paper::OBSTACLE_POSITION,
+                radius: paper::OBSTACLE_RADIUS,
+                beta: paper::OBSTACLE_BETA,
+                gamma: paper::OBSTACLE_GAMMA,
             }],
             attractors: vec![Attractor {
-                position: DVec2::new(0.64, -0.46),
-                gamma: 17.02,
+                position: paper::ATTRACTOR_POSITION,
+                gamma: paper::ATTRACTOR_GAMMA,
                 alpha: None,
-                alpha_ratio: Some(0.8),
+                alpha_ratio: Some(paper::ALPHA_RATIO),
             }],
-            zero_threshold: 0.01,
+            zero_threshold: paper::ZERO_THRESHOLD,
             robot: Robot::default(),
             region: None,
         }
@@ -561,15 +576,20 @@ impl Scene {
         Self::from_json(text)
     }
 
-    /// Serialises the scene as pretty JSON in the scene-file schema.
+    /// Serialises the scene as pretty JSON in the scene-file schema. This cannot fail (see
+    /// [`Scene::to_json`]).
     pub fn to_json_pretty(&self) -> String {
-        // Serialising plain data with finite floats cannot fail.
-        serde_json::to_string_pretty(self).unwrap_or_default()
+        serde_json::to_string_pretty(self).expect(SCENE_SERIALISES)
     }
 
     /// Serialises the scene as compact JSON in the scene-file schema.
+    ///
+    /// This cannot fail: a scene is structs, vectors and options of `f64` (points as
+    /// two-element arrays), with derived `Serialize`, no maps and no custom serialiser; serde_json
+    /// writes a non-finite float (possible only in a scene built in code, never in a valid one)
+    /// as `null` rather than failing.
     pub fn to_json(&self) -> String {
-        serde_json::to_string(self).unwrap_or_default()
+        serde_json::to_string(self).expect(SCENE_SERIALISES)
     }
 
     /// Checks every value; the first problem found is returned, naming its field.

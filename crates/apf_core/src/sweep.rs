@@ -16,10 +16,14 @@ use crate::text::Num;
 pub const START_ANGLE: &str = "robot.start_angle";
 
 /// Why a sweep cannot run.
+///
+/// The messages name the sweep's own fields (`parameter PATH`, `count`, `from, to`), never a
+/// caller's option: the CLI and the viewer put their own names in front of
+/// [`SweepError::problem`].
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum SweepError {
     /// The parameter path does not name a number in the scene.
-    #[error("--param {path}: {problem}")]
+    #[error("parameter {path}: {problem}")]
     BadPath {
         /// The path given.
         path: String,
@@ -27,16 +31,13 @@ pub enum SweepError {
         problem: String,
     },
     /// The number of runs is out of range.
-    #[error("--count: {0}")]
+    #[error("count: {0}")]
     BadCount(String),
     /// A bound of the range is not a finite number.
-    #[error("--from, --to: {0}")]
+    #[error("from, to: {0}")]
     BadBounds(String),
     /// The family would simulate more control ticks than [`MAX_SWEEP_TICKS`].
-    #[error(
-        "--count: {count} runs of up to max_time × control_rate ticks each make {} control ticks in all, more than the limit of {}; lower --count or robot.max_time",
-        Num(*total), Num(MAX_SWEEP_TICKS)
-    )]
+    #[error("count: {}", too_much_work(*count, *total))]
     TooMuchWork {
         /// The number of runs.
         count: usize,
@@ -53,6 +54,28 @@ pub enum SweepError {
         /// Why.
         error: SceneError,
     },
+}
+
+impl SweepError {
+    /// What is wrong, without the name of the field it is about: the message after
+    /// `parameter PATH: `, `count: ` or `from, to: `. For [`SweepError::Scene`], the scene's
+    /// own error, which names the scene field.
+    pub fn problem(&self) -> String {
+        match self {
+            Self::BadPath { problem, .. } => problem.clone(),
+            Self::BadCount(problem) | Self::BadBounds(problem) => problem.clone(),
+            Self::TooMuchWork { count, total } => too_much_work(*count, *total),
+            Self::Scene { error, .. } => error.to_string(),
+        }
+    }
+}
+
+fn too_much_work(count: usize, total: f64) -> String {
+    format!(
+        "{count} runs of up to max_time × control_rate ticks each make {} control ticks in all, more than the limit of {}; lower the count or robot.max_time",
+        Num(total),
+        Num(MAX_SWEEP_TICKS)
+    )
 }
 
 /// The most control ticks a whole family may simulate (the sum over its members of
@@ -354,11 +377,11 @@ mod tests {
         };
         assert_eq!(
             message("robot.strat.1"),
-            "--param robot.strat.1: `robot` has no field `strat`"
+            "parameter robot.strat.1: `robot` has no field `strat`"
         );
         assert_eq!(
             message("obstacles.3.gamma"),
-            "--param obstacles.3.gamma: index 3 is out of range: `obstacles` has 1 entries"
+            "parameter obstacles.3.gamma: index 3 is out of range: `obstacles` has 1 entries"
         );
         assert!(
             message("goal").contains("has no fields") || message("goal").contains("not a number"),
@@ -367,7 +390,7 @@ mod tests {
         );
         assert!(
             message("goal.colour")
-                .starts_with("--param goal.colour: goal.colour: unknown field `colour`"),
+                .starts_with("parameter goal.colour: goal.colour: unknown field `colour`"),
             "{}",
             message("goal.colour")
         );
@@ -377,6 +400,40 @@ mod tests {
                 .to_string()
                 .starts_with("goal.sigma = -1: goal.sigma: must be")
         );
+    }
+
+    #[test]
+    fn messages_name_the_fields_not_a_callers_flags() {
+        let scene = Scene::paper_default();
+        let count = sweep_values(0.0, 1.0, 0).expect_err("no runs");
+        assert_eq!(
+            count.to_string(),
+            "count: must be between 1 and 100000, got 0"
+        );
+        assert_eq!(count.problem(), "must be between 1 and 100000, got 0");
+        let bounds = sweep_values(0.0, f64::NAN, 3).expect_err("not finite");
+        assert_eq!(
+            bounds.to_string(),
+            "from, to: must be finite numbers, got 0 and NaN"
+        );
+        let mut slow = scene.clone();
+        slow.robot.max_time = 6e4;
+        let work = members(&slow, "robot.start.1", 0.0, 0.1, 1000).expect_err("too much");
+        assert_eq!(
+            work.to_string(),
+            format!("count: {}", work.problem()),
+            "one wording, the field in front"
+        );
+        assert!(
+            work.problem().starts_with("1000 runs of up to")
+                && work
+                    .problem()
+                    .ends_with("; lower the count or robot.max_time"),
+            "{work}"
+        );
+        for error in [count, bounds, work] {
+            assert!(!error.to_string().contains("--"), "{error}");
+        }
     }
 
     #[test]

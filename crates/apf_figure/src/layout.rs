@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use apf_core::analysis::{self, CriticalKind, LevelSpacing};
+use apf_core::analysis::{self, CriticalKind, HeatScale, HeatScaling, LevelSpacing};
 use apf_core::bounds::{self, SaddleBound};
 use apf_core::sim::{self, Model};
 use apf_core::{DVec2, Field, Region, Scene};
@@ -129,20 +129,6 @@ fn circle(out: &mut String, frame: &Frame, center: DVec2, radius_m: f64, style: 
     }
 }
 
-/// The heatmap's value scaling: log of the height above the minimum, so that the quadratic bowl
-/// does not wash out the detail near obstacles and attractors.
-struct ColorScale {
-    lo: f64,
-    hi: f64,
-    knee: f64,
-}
-
-impl ColorScale {
-    fn t(&self, value: f64) -> f64 {
-        ((value - self.lo).max(0.0) / self.knee).ln_1p() / ((self.hi - self.lo) / self.knee).ln_1p()
-    }
-}
-
 /// The figure of `scene` as a self-contained SVG document.
 pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError> {
     // The size limits of `parse_size` hold for every caller (the viewer's export too).
@@ -195,12 +181,8 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
     let nx = ((resolution as f64) * plot_w / plot_w.max(plot_h)).max(16.0) as usize;
     let ny = ((resolution as f64) * plot_h / plot_w.max(plot_h)).max(16.0) as usize;
     let grid = analysis::Grid::sample(&field, world, nx, ny);
-    let (lo, hi) = grid.range();
-    let color = ColorScale {
-        lo,
-        hi: hi.max(lo + 1e-12),
-        knee: ((hi - lo) / 40.0).max(1e-12),
-    };
+    // The log scale of `apf_core`, shared with the viewer's canvas.
+    let color = HeatScale::for_grid(&grid, HeatScaling::Log);
     let mut legend: Vec<(String, String)> = Vec::new();
     // What the legend must not hide: the markers, then the paths.
     let mut markers: Vec<DVec2> = [scene.goal.position, scene.robot.start]
@@ -214,7 +196,7 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
         let mut rgb = Vec::with_capacity(nx * ny * 3);
         for j in (0..ny).rev() {
             for i in 0..nx {
-                rgb.extend(viridis(color.t(grid.value(i, j))));
+                rgb.extend(viridis(color.position(grid.value(i, j))));
             }
         }
         let png = encode_png(&rgb, nx as u32, ny as u32)?;
@@ -491,10 +473,22 @@ fn family_paths(
     }
 }
 
+/// `text` as XML character data: `&`, `<` and `>` escaped, and each character that XML 1.0
+/// cannot hold at all (the controls below U+0020 other than tab, newline and carriage return,
+/// U+FFFE and U+FFFF) replaced by U+FFFD, so that no title makes the SVG unreadable.
 fn escape(text: &str) -> String {
-    text.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '\t' | '\n' | '\r' => out.push(c),
+            '\u{0}'..='\u{1f}' | '\u{fffe}' | '\u{ffff}' => out.push('\u{fffd}'),
+            c => out.push(c),
+        }
+    }
+    out
 }
 
 fn encode_png(rgb: &[u8], width: u32, height: u32) -> Result<Vec<u8>, FigureError> {
@@ -633,7 +627,7 @@ fn axes(out: &mut String, frame: &Frame) {
     );
 }
 
-fn colorbar(out: &mut String, frame: &Frame, color: &ColorScale) {
+fn colorbar(out: &mut String, frame: &Frame, color: &HeatScale) {
     let x = frame.left + frame.width() + 24.0;
     let (top, height, width) = (frame.top, frame.height(), 22.0);
     let steps = 64;
@@ -652,11 +646,11 @@ fn colorbar(out: &mut String, frame: &Frame, color: &ColorScale) {
         r#"<rect x="{x:.2}" y="{top:.2}" width="{width}" height="{height:.2}" fill="none" stroke="black"/>"#
     );
     // Ticks at nice values of U, placed through the same log scaling.
-    let ticks = nice_ticks(color.lo, color.hi, 6);
+    let ticks = nice_ticks(color.low, color.high, 6);
     let step = ticks.get(1).zip(ticks.first()).map_or(1.0, |(b, a)| b - a);
     let mut last_y = f64::INFINITY;
-    for value in ticks.iter().chain(std::iter::once(&color.lo)) {
-        let y = top + (1.0 - color.t(*value)) * height;
+    for value in ticks.iter().chain(std::iter::once(&color.low)) {
+        let y = top + (1.0 - color.position(*value)) * height;
         if (last_y - y).abs() < 16.0 {
             continue;
         }

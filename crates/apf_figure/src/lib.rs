@@ -80,38 +80,72 @@ impl Layers {
 }
 
 /// Why a figure cannot be made.
+///
+/// The messages name the figure's own fields (`layers`, `size`, `count`), never a caller's
+/// option: `apf render` puts its flags in front of [`FigureError::problem`].
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum FigureError {
     /// The scene is invalid.
     #[error(transparent)]
     Scene(#[from] SceneError),
-    /// `--layers` names an unknown layer.
-    #[error(
-        "--layers: unknown layer `{0}`; the layers are heatmap, isolines, streamlines, path, critical"
-    )]
+    /// The list of layers names an unknown layer.
+    #[error("layers: {}", unknown_layer(.0))]
     UnknownLayer(String),
     /// The size is out of range.
-    #[error("--size: {0}")]
+    #[error("size: {0}")]
     BadSize(String),
-    /// Rasterisation failed.
+    /// Rasterisation or PNG encoding failed.
     #[error("rendering the PNG failed: {0}")]
     Render(String),
     /// The family of paths cannot be built (bad parameter path, range, count or member).
-    #[error("{}", sweep_message(.0))]
+    #[error(transparent)]
     Sweep(apf_core::sweep::SweepError),
     /// The family asks for more paths than a figure draws.
-    #[error("--count: a figure draws at most {MAX_MEMBERS} paths, got {0}")]
+    #[error("count: {}", too_many_paths(*.0))]
     TooManyPaths(usize),
 }
 
-/// `apf render` names the parameter path `--sweep`.
-fn sweep_message(error: &apf_core::sweep::SweepError) -> String {
-    match error {
-        apf_core::sweep::SweepError::BadPath { path, problem } => {
-            format!("--sweep {path}: {problem}")
+impl FigureError {
+    /// Whether the error is about what was asked for (the scene, the layers, the size, the
+    /// family of paths), so that the caller should change its input; `false` when drawing the
+    /// asked figure failed ([`FigureError::Render`]: rasterising or encoding the PNG), which no
+    /// input is meant to cause. `apf render` exits with 2 for the first kind and 1 for the second.
+    pub fn is_input_error(&self) -> bool {
+        match self {
+            Self::Scene(_)
+            | Self::UnknownLayer(_)
+            | Self::BadSize(_)
+            | Self::Sweep(_)
+            | Self::TooManyPaths(_) => true,
+            Self::Render(_) => false,
         }
-        other => other.to_string(),
     }
+
+    /// What is wrong, without the name of the field it is about: the message after `layers: `,
+    /// `size: ` or `count: `; for [`FigureError::Sweep`], [`SweepError::problem`]; otherwise
+    /// the whole message.
+    ///
+    /// [`SweepError::problem`]: apf_core::sweep::SweepError::problem
+    pub fn problem(&self) -> String {
+        match self {
+            Self::UnknownLayer(name) => unknown_layer(name),
+            Self::BadSize(problem) => problem.clone(),
+            Self::TooManyPaths(count) => too_many_paths(*count),
+            Self::Sweep(error) => error.problem(),
+            Self::Scene(_) | Self::Render(_) => self.to_string(),
+        }
+    }
+}
+
+fn unknown_layer(name: &str) -> String {
+    format!(
+        "unknown layer `{name}`; the layers are {}",
+        LAYER_NAMES.join(", ")
+    )
+}
+
+fn too_many_paths(count: usize) -> String {
+    format!("a figure draws at most {MAX_MEMBERS} paths, got {count}")
 }
 
 /// Parses `WxH`, e.g. `1600x1200`; each side between 200 and 8000 pixels, at most
@@ -139,3 +173,63 @@ pub fn parse_size(text: &str) -> Result<(u32, u32), FigureError> {
 
 /// The most pixels a figure may have: a 4000 × 4000 PNG takes about 1.3 s and 200 MB.
 pub const MAX_FIGURE_PIXELS: u64 = 16_000_000;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_a_failed_rendering_is_not_about_the_input() {
+        let sweep = apf_core::sweep::sweep_values(0.0, 1.0, 0).expect_err("no runs");
+        let scene = apf_core::Scene::from_json("{}").expect_err("no goal");
+        let input = [
+            FigureError::Scene(scene),
+            FigureError::UnknownLayer("colour".to_owned()),
+            FigureError::BadSize("`x` is not WIDTHxHEIGHT".to_owned()),
+            FigureError::Sweep(sweep),
+            FigureError::TooManyPaths(500),
+        ];
+        for error in &input {
+            assert!(error.is_input_error(), "{error}");
+        }
+        assert!(!FigureError::Render("empty image".to_owned()).is_input_error());
+    }
+
+    #[test]
+    fn messages_name_the_fields_not_a_callers_flags() {
+        let layer = Layers::parse("heatmap,colour").expect_err("unknown");
+        assert_eq!(
+            layer.to_string(),
+            "layers: unknown layer `colour`; the layers are heatmap, isolines, streamlines, path, critical"
+        );
+        assert_eq!(layer.to_string(), format!("layers: {}", layer.problem()));
+        let size = parse_size("8000x8000").expect_err("too many pixels");
+        assert_eq!(
+            size.to_string(),
+            "size: at most 16000000 pixels (e.g. 4000x4000) are drawn, got 8000x8000 = 64000000"
+        );
+        let paths = FigureError::TooManyPaths(500);
+        assert_eq!(
+            paths.to_string(),
+            format!("count: a figure draws at most {MAX_MEMBERS} paths, got 500")
+        );
+        let scene = apf_core::Scene::paper_default();
+        let path = PathFamily::simulate(
+            &scene,
+            "robot.strat.1",
+            0.0,
+            1.0,
+            2,
+            apf_core::sim::Model::Point,
+        )
+        .expect_err("bad path");
+        assert_eq!(
+            path.to_string(),
+            "parameter robot.strat.1: `robot` has no field `strat`"
+        );
+        assert_eq!(path.problem(), "`robot` has no field `strat`");
+        for error in [layer, size, paths, path] {
+            assert!(!error.to_string().contains("--"), "{error}");
+        }
+    }
+}

@@ -3,7 +3,8 @@
 //! costs a map insert per named widget per frame; nothing else reads them.
 
 /// The names in use, so the test hook can list them.
-pub const NAMES: [&str; 6] = [
+pub const NAMES: [&str; 7] = [
+    "bifurcation_plot",
     "lesson_header",
     "lesson_next",
     "export_svg",

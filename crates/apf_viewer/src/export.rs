@@ -5,7 +5,7 @@
 
 use apf_core::Scene;
 
-use crate::app::Layers;
+use crate::error::ViewerError;
 
 /// The file format of a figure.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -18,11 +18,14 @@ pub enum FigureFormat {
 
 impl FigureFormat {
     /// Parses `svg` or `png` (the test hook's argument).
-    pub fn parse(name: &str) -> Result<Self, String> {
+    pub fn parse(name: &str) -> Result<Self, ViewerError> {
         match name {
             "svg" => Ok(Self::Svg),
             "png" => Ok(Self::Png),
-            other => Err(format!("export: format `{other}` is not svg or png")),
+            other => Err(ViewerError::Export(format!(
+                "format `{}` is not svg or png",
+                apf_core::text::sanitize(other, 40)
+            ))),
         }
     }
 }
@@ -38,30 +41,19 @@ pub struct ExportFile {
     pub bytes: Vec<u8>,
 }
 
-/// The figure layers matching the canvas's visible layers. Obstacles, attractors, the goal and the
-/// start are always in a figure.
-pub fn figure_layers(layers: &Layers) -> apf_figure::Layers {
-    apf_figure::Layers {
-        heatmap: layers.heatmap,
-        isolines: layers.isolines,
-        streamlines: layers.streamlines,
-        path: layers.robot || layers.holonomic,
-        critical: layers.critical_points,
-    }
-}
-
-/// The figure options for a scene shown with `layers`, at `size` pixels, with a sweep's family:
-/// `apf render` with `--layers` set to the same layers, `--size WxH` and the same `--sweep`
-/// makes the same figure, byte for byte.
+/// The figure options for a scene with these figure `layers` (see
+/// [`crate::canvas::layers::Layers::figure_layers`]), at `size` pixels, with a sweep's family:
+/// `apf render` with the same `--layers`, `--size WxH` and `--sweep` makes the same figure,
+/// byte for byte.
 pub fn figure_options(
-    layers: &Layers,
+    layers: apf_figure::Layers,
     size: [u32; 2],
     family: Option<apf_figure::PathFamily>,
 ) -> apf_figure::Figure {
     apf_figure::Figure {
         width: size[0],
         height: size[1],
-        layers: figure_layers(layers),
+        layers,
         family,
         ..apf_figure::Figure::default()
     }
@@ -70,13 +62,12 @@ pub fn figure_options(
 /// The figure of `scene` as a file, with a sweep's family if given.
 pub fn figure(
     scene: &Scene,
-    layers: &Layers,
+    layers: apf_figure::Layers,
     size: [u32; 2],
     family: Option<apf_figure::PathFamily>,
     format: FigureFormat,
-) -> Result<ExportFile, String> {
-    let svg = apf_figure::figure_svg(scene, &figure_options(layers, size, family))
-        .map_err(|e| format!("export: {e}"))?;
+) -> Result<ExportFile, ViewerError> {
+    let svg = apf_figure::figure_svg(scene, &figure_options(layers, size, family))?;
     Ok(match format {
         FigureFormat::Svg => ExportFile {
             name: "apf-figure.svg",
@@ -86,7 +77,7 @@ pub fn figure(
         FigureFormat::Png => ExportFile {
             name: "apf-figure.png",
             mime: "image/png",
-            bytes: apf_figure::svg_to_png(&svg).map_err(|e| format!("export: {e}"))?,
+            bytes: apf_figure::svg_to_png(&svg)?,
         },
     })
 }
@@ -116,11 +107,11 @@ mod tests {
     #[test]
     fn the_figure_is_the_cli_figure() {
         let scene = Scene::paper_default();
-        let layers = Layers {
-            streamlines: false,
-            ..Layers::default()
-        };
-        let file = figure(&scene, &layers, [800, 600], None, FigureFormat::Svg).expect("svg");
+        // The canvas without streamlines maps to `apf render --layers heatmap,isolines,path,critical`.
+        let layers = crate::canvas::layers::Layers::default()
+            .with("streamlines", false)
+            .figure_layers();
+        let file = figure(&scene, layers, [800, 600], None, FigureFormat::Svg).expect("svg");
         let cli = apf_figure::figure_svg(
             &scene,
             &apf_figure::Figure {
@@ -132,10 +123,13 @@ mod tests {
         )
         .expect("svg");
         assert_eq!(String::from_utf8(file.bytes).expect("utf-8"), cli);
-        let png = figure(&scene, &layers, [400, 300], None, FigureFormat::Png).expect("png");
+        let png = figure(&scene, layers, [400, 300], None, FigureFormat::Png).expect("png");
         assert_eq!(&png.bytes[..8], b"\x89PNG\r\n\x1a\n");
         // The IHDR chunk holds the width and height, big-endian, at bytes 16..24.
         assert_eq!(&png.bytes[16..24], &[0, 0, 1, 144, 0, 0, 1, 44]);
         assert!(FigureFormat::parse("gif").is_err());
+        // Too small a figure: the figure's own error, one line.
+        let error = figure(&scene, layers, [10, 10], None, FigureFormat::Svg).expect_err("small");
+        assert!(error.to_string().starts_with("export: "), "{error}");
     }
 }

@@ -47,10 +47,15 @@ mod imp {
 
     /// Offers `bytes` as a file download called `name`, of MIME type `mime`. The object URL is
     /// revoked a minute later, once the browser has surely read it.
-    pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
-        let fail = |_| format!("export: the browser refused the download of {name}");
-        let window = web_sys::window().ok_or("export: no window")?;
-        let document = window.document().ok_or("export: no document")?;
+    pub fn download(
+        _dir: Option<&std::path::Path>,
+        name: &str,
+        mime: &str,
+        bytes: &[u8],
+    ) -> Result<(), String> {
+        let fail = |_| format!("the browser refused the download of {name}");
+        let window = web_sys::window().ok_or("no window")?;
+        let document = window.document().ok_or("no document")?;
         let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
         let options = web_sys::BlobPropertyBag::new();
         options.set_type(mime);
@@ -61,7 +66,7 @@ mod imp {
             .create_element("a")
             .map_err(fail)?
             .dyn_into()
-            .map_err(|_| "export: no anchor".to_owned())?;
+            .map_err(|_| "no anchor element".to_owned())?;
         anchor.set_href(&url);
         anchor.set_download(name);
         anchor.click();
@@ -75,15 +80,15 @@ mod imp {
 
     /// Opens the browser's file picker; the chosen file's text lands in `inbox`.
     pub fn upload(inbox: &Inbox, ctx: &egui::Context) -> Result<(), String> {
-        let fail = |_| "import: the browser refused the file picker".to_owned();
+        let fail = |_| "the browser refused the file picker".to_owned();
         let document = web_sys::window()
             .and_then(|w| w.document())
-            .ok_or("import: no document")?;
+            .ok_or("no document")?;
         let input: web_sys::HtmlInputElement = document
             .create_element("input")
             .map_err(fail)?
             .dyn_into()
-            .map_err(|_| "import: no input element".to_owned())?;
+            .map_err(|_| "no input element".to_owned())?;
         input.set_type("file");
         input.set_accept(".json,application/json");
         let inbox = inbox.clone();
@@ -142,14 +147,21 @@ mod imp {
     /// No address bar natively.
     pub fn set_hash(_fragment: &str) {}
 
-    /// Natively the export is written to a file called `name` in the working directory.
-    pub fn download(name: &str, _mime: &str, bytes: &[u8]) -> Result<(), String> {
-        std::fs::write(name, bytes).map_err(|e| format!("export: cannot write {name}: {e}"))
+    /// Natively the export is written to a file called `name` in `dir` (the working directory
+    /// when `None`).
+    pub fn download(
+        dir: Option<&std::path::Path>,
+        name: &str,
+        _mime: &str,
+        bytes: &[u8],
+    ) -> Result<(), String> {
+        let path = dir.map_or_else(|| std::path::PathBuf::from(name), |d| d.join(name));
+        std::fs::write(&path, bytes).map_err(|e| format!("cannot write {}: {e}", path.display()))
     }
 
     /// Natively there is no picker: the app opens its paste window instead.
     pub fn upload(_inbox: &Inbox, _ctx: &egui::Context) -> Result<(), String> {
-        Err("import: paste the scene JSON into the paste window".to_owned())
+        Err("paste the scene JSON into the paste window".to_owned())
     }
 
     /// No URL natively.

@@ -1,6 +1,8 @@
 //! Scene text in and out: `#scene=` share links (base64url JSON) and size-limited loading.
 
 use apf_core::Scene;
+
+use crate::error::ViewerError;
 use base64::Engine as _;
 use base64::engine::general_purpose::{URL_SAFE, URL_SAFE_NO_PAD};
 
@@ -12,8 +14,8 @@ pub use apf_core::scene::MAX_SCENE_BYTES;
 pub const FRAGMENT_KEY: &str = "scene=";
 
 /// Parses scene-file text, refusing text over [`MAX_SCENE_BYTES`]. The error is one line.
-pub fn scene_from_text(text: &str) -> Result<Scene, String> {
-    Scene::from_json(text).map_err(|e| e.to_string())
+pub fn scene_from_text(text: &str) -> Result<Scene, ViewerError> {
+    Ok(Scene::from_json(text)?)
 }
 
 /// The fragment of a share link for `scene`: `#scene=` followed by its compact JSON in base64url
@@ -32,22 +34,23 @@ pub fn has_scene(fragment: &str) -> bool {
 
 /// Decodes the scene of a share-link fragment (with or without the leading `#`). Padded base64url
 /// is accepted as well as unpadded. The error is one line, prefixed with `share link:`.
-pub fn scene_from_fragment(fragment: &str) -> Result<Scene, String> {
+pub fn scene_from_fragment(fragment: &str) -> Result<Scene, ViewerError> {
+    let link = ViewerError::ShareLink;
     let encoded = fragment
         .trim_start_matches('#')
         .split('&')
         .find_map(|part| part.strip_prefix(FRAGMENT_KEY))
-        .ok_or_else(|| "share link: no `scene=` in the URL fragment".to_owned())?;
+        .ok_or_else(|| link("no `scene=` in the URL fragment".to_owned()))?;
     if encoded.len() > MAX_SCENE_BYTES * 4 / 3 + 4 {
-        return Err("share link: the scene is too large".to_owned());
+        return Err(link("the scene is too large".to_owned()));
     }
     let bytes = if encoded.ends_with('=') {
         URL_SAFE.decode(encoded)
     } else {
         URL_SAFE_NO_PAD.decode(encoded)
     }
-    .map_err(|e| format!("share link: not base64url ({e})"))?;
-    Scene::from_json_bytes(&bytes).map_err(|e| format!("share link: {e}"))
+    .map_err(|e| link(format!("not base64url ({e})")))?;
+    Scene::from_json_bytes(&bytes).map_err(|e| link(e.to_string()))
 }
 
 #[cfg(test)]
@@ -68,7 +71,7 @@ mod tests {
     #[test]
     fn bad_links_give_one_line() {
         for bad in ["#scene=!!!", "#nothing", "#scene=e30"] {
-            let error = scene_from_fragment(bad).expect_err(bad);
+            let error = scene_from_fragment(bad).expect_err(bad).to_string();
             assert!(error.starts_with("share link:"), "{error}");
             assert!(!error.contains('\n'), "{error}");
         }
@@ -77,18 +80,21 @@ mod tests {
             "#scene={}",
             URL_SAFE_NO_PAD.encode(" ".repeat(MAX_SCENE_BYTES + 1))
         );
-        let error = scene_from_fragment(&huge).expect_err("too large");
+        let error = scene_from_fragment(&huge)
+            .expect_err("too large")
+            .to_string();
         assert!(error.starts_with("share link: "), "{error}");
         // A share link of a JSON array is refused like the file would be.
         let array = format!("#scene={}", URL_SAFE_NO_PAD.encode("[[[1,2]]]"));
         assert_eq!(
-            scene_from_fragment(&array),
+            scene_from_fragment(&array).map_err(|e| e.to_string()),
             Err("share link: scene: must be a JSON object, got an array".to_owned())
         );
     }
 
-    fn check_one_line(result: Result<Scene, String>) {
+    fn check_one_line(result: Result<Scene, ViewerError>) {
         if let Err(error) = result {
+            let error = error.to_string();
             assert!(!error.chars().any(char::is_control), "{error:?}");
             assert!(error.chars().count() <= 700, "{} chars", error.len());
         }

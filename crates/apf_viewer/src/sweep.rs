@@ -126,22 +126,35 @@ pub struct SweepJob {
     scenes: Vec<(f64, Scene)>,
     /// The runs finished so far, in order.
     pub members: Vec<SweepMember>,
+    failure: Option<String>,
+}
+
+impl crate::derived::Job for SweepJob {
+    fn name(&self) -> &'static str {
+        "sweep"
+    }
+
+    fn has_work(&self) -> bool {
+        !self.is_done()
+    }
+
+    fn runs_while_interacting(&self) -> bool {
+        true
+    }
+
+    fn step(&mut self) {
+        self.run_next();
+    }
 }
 
 impl SweepJob {
-    /// Prepares the family; a bad path, an empty range or a value that makes the scene invalid
-    /// gives the one-line message of `apf sweep`.
+    /// Prepares the family; a bad path, a bad range or count, or a value that makes the scene
+    /// invalid gives the core's one-line message.
     pub fn new(base: &Scene, settings: &SweepSettings, model: Model) -> Result<Self, String> {
         if !(1..=MAX_RUNS).contains(&settings.count) {
             return Err(format!(
                 "runs: must be between 1 and {MAX_RUNS}, got {} (`apf sweep` runs more)",
                 settings.count
-            ));
-        }
-        if !(settings.from.is_finite() && settings.to.is_finite()) {
-            return Err(format!(
-                "from, to: must be finite numbers, got {} and {}",
-                settings.from, settings.to
             ));
         }
         let scenes = sweep::members(
@@ -159,6 +172,7 @@ impl SweepJob {
             model,
             scenes,
             members: Vec::new(),
+            failure: None,
         })
     }
 
@@ -189,28 +203,30 @@ impl SweepJob {
         }
     }
 
-    /// Runs members until `keep_going` says stop, at least one per call. If a member cannot be
-    /// simulated, the family stops there (the finished runs are kept) and the error line is
-    /// returned.
-    pub fn step(&mut self, mut keep_going: impl FnMut() -> bool) -> Result<(), String> {
-        while !self.is_done() {
-            let index = self.members.len();
-            let (value, scene) = &self.scenes[index];
-            let value = *value;
-            let (row, run) = match sweep::run_member(scene, self.model, index, value) {
-                Ok(done) => done,
-                Err(e) => {
-                    self.scenes.truncate(index);
-                    return Err(format!("{} = {value}: {e}", self.param));
-                }
-            };
-            let path = run.ticks.iter().map(|t| t.position).collect();
-            self.members.push(SweepMember { row, path });
-            if !keep_going() {
-                break;
+    /// Runs the next member. If it cannot be simulated, the family stops there (the finished
+    /// runs are kept) and [`SweepJob::failure`] says why.
+    pub fn run_next(&mut self) {
+        if self.is_done() {
+            return;
+        }
+        let index = self.members.len();
+        let (value, scene) = &self.scenes[index];
+        let value = *value;
+        match sweep::run_member(scene, self.model, index, value) {
+            Ok((row, run)) => {
+                let path = run.ticks.iter().map(|t| t.position).collect();
+                self.members.push(SweepMember { row, path });
+            }
+            Err(e) => {
+                self.scenes.truncate(index);
+                self.failure = Some(format!("{} = {value}: {e}", self.param));
             }
         }
-        Ok(())
+    }
+
+    /// Why the family stopped early, once (the app shows it as an error).
+    pub fn take_failure(&mut self) -> Option<String> {
+        self.failure.take()
     }
 
     /// The family at full resolution for a figure, when the sweep is finished: the runs are
@@ -256,18 +272,12 @@ mod tests {
         let mut job =
             SweepJob::new(&scene, &SweepSettings::figure_12a(), Model::Unicycle).expect("job");
         assert_eq!(job.total(), 6);
-        // Two runs per slice: three slices.
-        let mut slices = 0;
-        while !job.is_done() {
-            let mut left = 2;
-            job.step(|| {
-                left -= 1;
-                left > 0
-            })
-            .expect("runs");
-            slices += 1;
+        // One run per step.
+        for done in 1..=6 {
+            job.run_next();
+            assert_eq!(job.members.len(), done);
         }
-        assert_eq!(slices, 3);
+        assert!(job.is_done() && job.take_failure().is_none());
         for member in &job.members {
             assert_eq!(member.row.outcome, Outcome::Reached);
             // The attractor lies below the line start → goal: on its right.
@@ -294,7 +304,7 @@ mod tests {
         let message = SweepJob::new(&scene, &bad_path, Model::Unicycle).expect_err("bad path");
         assert_eq!(
             message,
-            "--param robot.strat.1: `robot` has no field `strat`"
+            "parameter robot.strat.1: `robot` has no field `strat`"
         );
         let empty = SweepSettings {
             count: 0,

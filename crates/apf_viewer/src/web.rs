@@ -53,7 +53,9 @@ impl WebHandle {
 
     /// `{"scene", "analysis", "simulation", "frame": {"compute_ms", "fps", …}}` as a JSON string.
     pub fn state_json(&self) -> Option<String> {
-        self.runner.app_mut::<App>().map(|mut app| app.state_json())
+        self.runner
+            .app_mut::<App>()
+            .map(|app| crate::test_hook::state_json(&app))
     }
 
     /// Loads scene-file text. Returns `null` on success or the error message; on error the
@@ -67,7 +69,7 @@ impl WebHandle {
         self.request_repaint();
         match result {
             Ok(()) => JsValue::NULL,
-            Err(message) => JsValue::from_str(&message),
+            Err(error) => JsValue::from_str(&error.to_string()),
         }
     }
 
@@ -77,7 +79,7 @@ impl WebHandle {
         let Some(mut app) = self.runner.app_mut::<App>() else {
             return JsValue::from_str("the app is not running");
         };
-        app.apply(crate::app::Command::StartSweep(
+        let result = app.submit(crate::command::JobCommand::StartSweep(
             crate::sweep::SweepSettings {
                 path: path.to_owned(),
                 from,
@@ -85,10 +87,12 @@ impl WebHandle {
                 count,
             },
         ));
-        let error = app.error.clone();
         drop(app);
         self.request_repaint();
-        error.map_or(JsValue::NULL, |e| JsValue::from_str(&e))
+        match result {
+            Ok(()) => JsValue::NULL,
+            Err(error) => JsValue::from_str(&error.to_string()),
+        }
     }
 
     /// Where world point `(x, y)` (metres) was last drawn, as `[px, py]` in CSS pixels relative
@@ -97,7 +101,7 @@ impl WebHandle {
         let point = self
             .runner
             .app_mut::<App>()
-            .and_then(|app| app.world_to_screen(x, y));
+            .and_then(|app| crate::test_hook::world_to_screen(&app, x, y));
         let Some(point) = point else {
             return JsValue::NULL;
         };
@@ -112,7 +116,7 @@ impl WebHandle {
     /// to the page viewport, and whether it is in view: `{"x", "y", "visible"}` as JSON, `null` if
     /// it was never drawn. The browser test clicks real widgets there.
     pub fn widget(&self, name: &str) -> Option<String> {
-        let ctx = self.runner.app_mut::<App>()?.egui_ctx()?;
+        let ctx = self.runner.app_mut::<App>()?.egui_ctx()?.clone();
         let (rect, visible) = crate::anchors::get(&ctx, name)?;
         let center = rect.center();
         let [x, y] = self.to_page([f64::from(center.x), f64::from(center.y)]);
@@ -132,7 +136,7 @@ impl WebHandle {
         let zoom = self
             .runner
             .app_mut::<App>()
-            .map_or(1.0, |app| app.zoom_factor());
+            .map_or(1.0, |app| crate::test_hook::zoom_factor(&app));
         [left + px * zoom, top + py * zoom]
     }
 

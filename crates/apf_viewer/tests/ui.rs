@@ -1,16 +1,30 @@
 //! Feature tests of the viewer through egui_kittest: widgets are found by role and label, and the
-//! assertions are on the app's state. Everything but the snapshot runs without a GPU.
+//! assertions are on the app's public state. Everything but the snapshot runs without a GPU;
+//! the snapshot needs a wgpu adapter (lavapipe in CI) and fails without one.
 
 use apf_core::presets::PRESETS;
 use apf_core::sim::Outcome;
 use apf_viewer::App;
-use apf_viewer::app::Command;
+use apf_viewer::command::{DocumentCommand, JobCommand};
 use apf_viewer::panels::alpha_slider;
+use apf_viewer::persistence::Stored;
+use apf_viewer::test_hook;
 use egui::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
 const SIZE: egui::Vec2 = egui::vec2(1280.0, 800.0);
+
+fn default_app() -> App {
+    App::from_stored(&Stored::default())
+}
+
+/// A fresh directory for the files a test exports.
+fn export_dir(test: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("apf-viewer-{test}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temporary directory");
+    dir
+}
 
 fn harness(app: App) -> Harness<'static, App> {
     let mut harness = Harness::builder()
@@ -23,12 +37,20 @@ fn harness(app: App) -> Harness<'static, App> {
 fn report(harness: &Harness<'_, App>) -> apf_core::analysis::AnalysisReport {
     harness
         .state()
-        .cache
-        .scene
-        .as_ref()
+        .derived()
+        .outputs()
         .expect("computed")
         .report
         .clone()
+}
+
+fn scene(harness: &Harness<'_, App>) -> apf_core::Scene {
+    harness.state().document().scene().clone()
+}
+
+fn screen(harness: &Harness<'_, App>, p: apf_core::DVec2) -> egui::Pos2 {
+    let [x, y] = test_hook::world_to_screen(harness.state(), p.x, p.y).expect("drawn");
+    egui::pos2(x as f32, y as f32)
 }
 
 fn load_preset(harness: &mut Harness<'_, App>, name: &str) {
@@ -36,7 +58,7 @@ fn load_preset(harness: &mut Harness<'_, App>, name: &str) {
     harness.get_by_role_and_label(Role::Button, label).click();
     harness.run_steps(3);
     assert_eq!(
-        harness.state().state.scene,
+        scene(harness),
         apf_core::presets::preset(name)
             .expect("preset")
             .scene()
@@ -47,12 +69,12 @@ fn load_preset(harness: &mut Harness<'_, App>, name: &str) {
 
 #[test]
 fn smoke_the_app_starts_and_draws_without_a_gpu() {
-    let harness = harness(App::from_stored(None));
+    let harness = harness(default_app());
     let app = harness.state();
-    assert!(app.cache.grid.is_some() && app.cache.streams.is_some());
-    assert!(app.transform.is_some());
+    assert!(app.derived().grid.is_some() && app.derived().streams.is_some());
+    assert!(app.canvas_transform().is_some());
     let json: serde_json::Value =
-        serde_json::from_str(&harness.state().clone_state_json()).expect("json");
+        serde_json::from_str(&test_hook::state_json(harness.state())).expect("json");
     for key in ["scene", "analysis", "simulation", "frame"] {
         assert!(json.get(key).is_some(), "{key}");
     }
@@ -61,7 +83,7 @@ fn smoke_the_app_starts_and_draws_without_a_gpu() {
 
 #[test]
 fn the_alpha_slider_makes_and_removes_the_spurious_minimum() {
-    let mut harness = harness(App::from_stored(None));
+    let mut harness = harness(default_app());
     let alpha_tilde = report(&harness).attractors[0]
         .alpha_tilde
         .expect("α̃ exists in test 1");
@@ -92,28 +114,22 @@ fn the_alpha_slider_makes_and_removes_the_spurious_minimum() {
     assert_eq!(report(&harness).spurious_minima, 0, "below α̃ it disappears");
 
     // Every slider move is one undo step.
-    harness.state_mut().apply(Command::Undo);
-    assert_eq!(
-        harness
-            .state()
-            .cache
-            .scene
-            .as_ref()
-            .map(|s| s.report.spurious_minima),
-        Some(1)
-    );
+    harness
+        .state_mut()
+        .submit(DocumentCommand::Undo)
+        .expect("undo");
+    assert_eq!(report(&harness).spurious_minima, 1);
 }
 
 #[test]
 fn every_preset_loads_with_one_click_and_has_its_outcome() {
-    let mut harness = harness(App::from_stored(None));
+    let mut harness = harness(default_app());
     for preset in PRESETS {
         load_preset(&mut harness, preset.name);
         let outcome = harness
             .state()
-            .cache
-            .scene
-            .as_ref()
+            .derived()
+            .outputs()
             .expect("computed")
             .unicycle
             .outcome;
@@ -128,14 +144,10 @@ fn every_preset_loads_with_one_click_and_has_its_outcome() {
 
 #[test]
 fn dragging_the_attractor_changes_the_analysis() {
-    let mut harness = harness(App::from_stored(None));
+    let mut harness = harness(default_app());
     let before = report(&harness);
     let from = before.attractors[0].position;
     let to = from + apf_core::DVec2::new(0.0, -0.35);
-    let screen = |h: &Harness<'_, App>, p: apf_core::DVec2| {
-        let [x, y] = h.state().world_to_screen(p.x, p.y).expect("drawn");
-        egui::pos2(x as f32, y as f32)
-    };
     let start = screen(&harness, from);
     let end = screen(&harness, to);
     harness.hover_at(start);
@@ -160,18 +172,27 @@ fn dragging_the_attractor_changes_the_analysis() {
         before.attractors[0].alpha_tilde
     );
     // The whole drag is one undo step.
-    harness.state_mut().apply(Command::Undo);
-    assert_eq!(harness.state().state.scene.attractors[0].position, from);
+    harness
+        .state_mut()
+        .submit(DocumentCommand::Undo)
+        .expect("undo");
+    assert_eq!(scene(&harness).attractors[0].position, from);
 }
 
 #[test]
 fn corrupt_stored_state_gives_the_default_scene_and_a_notice() {
-    let harness = harness(App::from_stored(Some("{\"scene\": {\"goal\": 42")));
+    let stored = Stored {
+        scene: Some("{\"goal\": 42".to_owned()),
+        settings: Some(r#"{"isoline_count": 9}"#.to_owned()),
+    };
+    let harness = harness(App::from_stored(&stored));
+    assert_eq!(scene(&harness), apf_core::Scene::paper_default());
     assert_eq!(
-        harness.state().state.scene,
-        apf_core::Scene::paper_default()
+        harness.state().settings().isoline_count,
+        9,
+        "the settings survive"
     );
-    let notice = harness.state().notice.clone().expect("a notice");
+    let notice = harness.state().session().notice.clone().expect("a notice");
     assert!(notice.contains("default scene"), "{notice}");
     // The notice is on screen.
     let _ = harness.get_by_label_contains("could not be read");
@@ -179,48 +200,50 @@ fn corrupt_stored_state_gives_the_default_scene_and_a_notice() {
 
 #[test]
 fn bad_json_keeps_the_scene_and_says_why() {
-    let mut harness = harness(App::from_stored(None));
-    let before = harness.state().state.scene.clone();
+    let mut harness = harness(default_app());
+    let before = scene(&harness);
     let error = harness
         .state_mut()
         .load_text("{\"goal\": {\"position\": [1, 2], \"sigma\": -1}}")
         .expect_err("invalid");
     assert_eq!(
-        error,
+        error.to_string(),
         "goal.sigma: must be a finite number greater than zero, got -1"
     );
     harness.run_steps(2);
-    assert_eq!(harness.state().state.scene, before);
+    assert_eq!(scene(&harness), before);
     let _ = harness.get_by_label_contains("goal.sigma");
 }
 
-/// One small image of the default scene, rendered with wgpu (lavapipe in CI). Skipped with a
-/// message when no wgpu adapter exists, unless `APF_REQUIRE_GPU` is set.
+/// One small image of the default scene, rendered with wgpu (lavapipe in CI). Without a wgpu
+/// adapter it fails, so a green CI always compared an image; a developer without Vulkan can set
+/// `APF_ALLOW_NO_GPU=1` to skip it, with a message.
 #[test]
 fn snapshot_of_the_default_scene() {
     let built = std::panic::catch_unwind(|| {
         let mut harness = Harness::builder()
             .with_size(egui::vec2(1100.0, 700.0))
             .wgpu()
-            .build_ui_state(|ui, app: &mut App| app.ui_root(ui), App::from_stored(None));
+            .build_ui_state(|ui, app: &mut App| app.ui_root(ui), default_app());
         harness.run_steps(4);
         harness.render().map(|_| harness)
     });
     let mut harness = match built {
         Ok(Ok(harness)) => harness,
-        Ok(Err(e)) if std::env::var_os("APF_REQUIRE_GPU").is_none() => {
-            eprintln!("skipping the snapshot: no wgpu renderer ({e})");
+        failed if std::env::var_os("APF_ALLOW_NO_GPU").is_some() => {
+            let why = match failed {
+                Ok(Err(e)) => e.to_string(),
+                _ => "no wgpu adapter".to_owned(),
+            };
+            eprintln!("skipping the snapshot (APF_ALLOW_NO_GPU is set): {why}");
             return;
         }
-        Err(_) if std::env::var_os("APF_REQUIRE_GPU").is_none() => {
-            eprintln!("skipping the snapshot: no wgpu adapter");
-            return;
-        }
-        _ => panic!("APF_REQUIRE_GPU is set but wgpu rendering failed"),
+        Ok(Err(e)) => panic!("no wgpu renderer ({e}); install mesa-vulkan-drivers (lavapipe)"),
+        Err(_) => panic!("no wgpu adapter; install mesa-vulkan-drivers (lavapipe)"),
     };
     // Finish the numeric onset so the α slider shows its second mark.
     for _ in 0..120 {
-        if harness.state().cache.onset_done() {
+        if harness.state().derived().onset_done() {
             break;
         }
         harness.step();
@@ -236,7 +259,7 @@ fn snapshot_of_the_default_scene() {
 
 #[test]
 fn the_lesson_steps_through_and_ticks_its_tasks() {
-    let mut harness = harness(App::from_stored(None));
+    let mut harness = harness(default_app());
     harness.get_by_label("Lesson: Table 1 step by step").click();
     harness.run_steps(3);
     // Step 1 asks to load paper-test1; the default scene is that scene but for the heading.
@@ -285,43 +308,73 @@ fn click_at(harness: &mut Harness<'_, App>, pos: egui::Pos2) {
 
 #[test]
 fn the_plots_open_and_clicking_the_bifurcation_diagram_sets_alpha() {
-    let mut harness = tall_harness(App::from_stored(None));
+    let mut harness = tall_harness(default_app());
     assert!(harness.query_by_label_contains("click to set α").is_none());
     harness
         .get_by_label("Plots: cross-section, bifurcation, time")
         .click();
-    harness.run_steps(4);
+    harness.run_steps(2);
+    // The diagram is a background job: it fills in over frames.
+    let mut frames = 0;
+    while !harness
+        .state()
+        .derived()
+        .bifurcation_for(0)
+        .is_some_and(|job| job.is_done())
+    {
+        harness.step();
+        frames += 1;
+        assert!(frames < 400, "the diagram finishes");
+    }
+    harness.run_steps(2);
     harness.get_by_label_contains("Attractor 0: along x' (goal at 0, attractor at x'_a = 1.916 m)");
     harness.get_by_label_contains("The unicycle run against time");
-    let title = harness.get_by_label_contains("click to set α").rect();
-    // The plot is the 170-point-high widget right below its title; click at its left and its
-    // right third: α/α̃ must follow, low then high.
-    let y = title.bottom() + 90.0;
+    harness.get_by_label_contains("click to set α");
+    // Click at a fifth and at 85 % of the plot's width, low in the plot (the legend is in its
+    // top-right corner): α/α̃ follows, low then high.
+    let at = |harness: &Harness<'_, App>, fraction: f32| {
+        let (plot, visible) =
+            apf_viewer::anchors::get(&harness.ctx, "bifurcation_plot").expect("the plot was drawn");
+        assert!(visible);
+        egui::pos2(
+            plot.left() + fraction * plot.width(),
+            plot.top() + 0.85 * plot.height(),
+        )
+    };
     let before = report(&harness).attractors[0].alpha_ratio.expect("ratio");
-    click_at(&mut harness, egui::pos2(title.left() + 0.2 * 340.0, y));
+    let low_at = at(&harness, 0.2);
+    click_at(&mut harness, low_at);
     let low = report(&harness).attractors[0].alpha_ratio.expect("ratio");
-    click_at(&mut harness, egui::pos2(title.left() + 0.85 * 340.0, y));
+    let high_at = at(&harness, 0.85);
+    click_at(&mut harness, high_at);
     let high = report(&harness).attractors[0].alpha_ratio.expect("ratio");
     assert!(
         low < before && high > 1.0 && high <= 1.5,
         "clicks set α/α̃: {before} -> {low} -> {high}"
     );
+    // Setting α keeps the diagram: it does not depend on the attractor's own α.
+    assert!(
+        harness
+            .state()
+            .derived()
+            .bifurcation_for(0)
+            .is_some_and(|j| j.is_done())
+    );
 }
 
 #[test]
 fn shift_drag_draws_a_cross_section_and_its_plot() {
-    let mut harness = tall_harness(App::from_stored(None));
+    let mut harness = tall_harness(default_app());
     harness
         .get_by_label("Plots: cross-section, bifurcation, time")
         .click();
     harness.run_steps(3);
     harness.get_by_label_contains("Draw a cross-section on the canvas");
-    let screen = |h: &Harness<'_, App>, x: f64, y: f64| {
-        let [px, py] = h.state().world_to_screen(x, y).expect("drawn");
-        egui::pos2(px as f32, py as f32)
-    };
-    let (a, b) = (screen(&harness, 0.3, 0.6), screen(&harness, 2.2, -0.6));
-    let view = harness.state().state.view;
+    let (a, b) = (
+        screen(&harness, apf_core::DVec2::new(0.3, 0.6)),
+        screen(&harness, apf_core::DVec2::new(2.2, -0.6)),
+    );
+    let view = harness.state().settings().view;
     harness.event(egui::Event::ModifiersChanged(egui::Modifiers::SHIFT));
     harness.hover_at(a);
     harness.step();
@@ -339,7 +392,11 @@ fn shift_drag_draws_a_cross_section_and_its_plot() {
     harness.drop_at(b);
     harness.event(egui::Event::ModifiersChanged(egui::Modifiers::NONE));
     harness.run_steps(3);
-    let [from, to] = harness.state().state.section.expect("a section was drawn");
+    let [from, to] = harness
+        .state()
+        .settings()
+        .section
+        .expect("a section was drawn");
     assert!(
         from.distance(apf_core::DVec2::new(0.3, 0.6)) < 0.02,
         "{from:?}"
@@ -348,13 +405,17 @@ fn shift_drag_draws_a_cross_section_and_its_plot() {
         to.distance(apf_core::DVec2::new(2.2, -0.6)) < 0.02,
         "{to:?}"
     );
-    assert_eq!(harness.state().state.view, view, "Shift+drag does not pan");
+    assert_eq!(
+        harness.state().settings().view,
+        view,
+        "Shift+drag does not pan"
+    );
     harness.get_by_label_contains("U_t along the section A (0.30, 0.60)");
 }
 
 #[test]
 fn the_figure_12a_button_sweeps_test_3_and_plots_its_measures() {
-    let mut harness = tall_harness(App::from_stored(None));
+    let mut harness = tall_harness(default_app());
     harness.get_by_label("Sweep: a family of runs").click();
     harness.run_steps(2);
     harness
@@ -362,13 +423,19 @@ fn the_figure_12a_button_sweeps_test_3_and_plots_its_measures() {
         .click();
     harness.step();
     let mut frames = 0;
-    while harness.state().sweep.as_ref().is_some_and(|j| !j.is_done()) {
+    while harness
+        .state()
+        .derived()
+        .sweep
+        .as_ref()
+        .is_some_and(|j| !j.is_done())
+    {
         harness.step();
         frames += 1;
         assert!(frames < 200, "the sweep finishes");
     }
     harness.run_steps(2);
-    let job = harness.state().sweep.as_ref().expect("a sweep");
+    let job = harness.state().derived().sweep.as_ref().expect("a sweep");
     assert_eq!(job.param, "attractors.0.alpha_ratio");
     let values: Vec<f64> = job.members.iter().map(|m| m.row.value).collect();
     assert_eq!(values.len(), 6);
@@ -388,30 +455,44 @@ fn the_figure_12a_button_sweeps_test_3_and_plots_its_measures() {
         harness.get_by_label(&format!("{name} against attractors.0.alpha_ratio"));
     }
     // A bad path: one line, and the finished family is kept.
-    harness.state_mut().state.sweep.path = "robot.strat.1".to_owned();
+    let mut settings = harness.state().settings().clone();
+    settings.sweep.path = "robot.strat.1".to_owned();
+    harness.state_mut().submit(settings).expect("settings");
+    harness.run_steps(1);
     harness
         .get_by_role_and_label(Role::Button, "▶ Run sweep")
         .click();
     harness.run_steps(2);
     assert_eq!(
-        harness.state().error.as_deref(),
-        Some("sweep: --param robot.strat.1: `robot` has no field `strat`")
+        harness
+            .state()
+            .session()
+            .error
+            .as_ref()
+            .map(ToString::to_string),
+        Some("sweep: parameter robot.strat.1: `robot` has no field `strat`".to_owned())
     );
+    harness.get_by_label_contains("sweep: parameter robot.strat.1");
     assert_eq!(
-        harness.state().sweep.as_ref().map(|j| j.members.len()),
+        harness
+            .state()
+            .derived()
+            .sweep
+            .as_ref()
+            .map(|j| j.members.len()),
         Some(6)
     );
 }
 
 #[test]
 fn the_lesson_step_drives_the_canvas_highlight() {
-    let mut harness = harness(App::from_stored(None));
-    assert_eq!(harness.state().state.lesson.highlight(), None);
+    let mut harness = harness(default_app());
+    assert_eq!(harness.state().settings().lesson.highlight(), None);
     harness.get_by_label("Lesson: Table 1 step by step").click();
     harness.run_steps(3);
     use apf_viewer::lesson::Highlight;
     assert_eq!(
-        harness.state().state.lesson.highlight(),
+        harness.state().settings().lesson.highlight(),
         Some(Highlight::Goal)
     );
     for _ in 0..2 {
@@ -421,14 +502,14 @@ fn the_lesson_step_drives_the_canvas_highlight() {
         harness.run_steps(2);
     }
     assert_eq!(
-        harness.state().state.lesson.highlight(),
+        harness.state().settings().lesson.highlight(),
         Some(Highlight::ObstacleActiveRegion)
     );
     // Closing the lesson removes the highlight but keeps the step.
     harness.get_by_label("Lesson: Table 1 step by step").click();
     harness.run_steps(3);
-    assert_eq!(harness.state().state.lesson.highlight(), None);
-    assert_eq!(harness.state().state.lesson.step, 2);
+    assert_eq!(harness.state().settings().lesson.highlight(), None);
+    assert_eq!(harness.state().settings().lesson.step, 2);
 }
 
 #[test]
@@ -439,8 +520,11 @@ fn two_attractors_below_their_bounds_are_flagged_when_they_make_a_minimum() {
     let mut second = scene.attractors[0].clone();
     second.position.y -= 0.1;
     scene.attractors.push(second);
-    let mut harness = tall_harness(App::from_stored(None));
-    harness.state_mut().apply(Command::Load(Box::new(scene)));
+    let mut harness = tall_harness(default_app());
+    harness
+        .state_mut()
+        .submit(DocumentCommand::Load(Box::new(scene)))
+        .expect("valid");
     harness.run_steps(3);
     let report = report(&harness);
     assert!(
@@ -466,10 +550,14 @@ fn two_attractors_below_their_bounds_are_flagged_when_they_make_a_minimum() {
 
 #[test]
 fn the_figure_and_path_exports_write_the_cli_figure() {
+    let dir = export_dir("exports");
     // Tall enough for the side panel's last section, "Scene file and sharing", to be in view.
     let mut harness = Harness::builder()
         .with_size(egui::vec2(1280.0, 2600.0))
-        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), App::from_stored(None));
+        .build_ui_state(
+            |ui, app: &mut App| app.ui_root(ui),
+            default_app().with_export_dir(dir.clone()),
+        );
     harness.run_steps(3);
     harness
         .get_by_role_and_label(Role::Button, "⬇ Figure SVG")
@@ -477,35 +565,35 @@ fn the_figure_and_path_exports_write_the_cli_figure() {
     harness.run_steps(2);
     let (name, bytes) = harness
         .state()
+        .session()
         .last_export
         .clone()
-        .unwrap_or_else(|| panic!("exported: {:?}", harness.state().error));
+        .unwrap_or_else(|| panic!("exported: {:?}", harness.state().session().error));
     assert_eq!(name, "apf-figure.svg");
-    let written = std::fs::read_to_string(&name).expect("written natively");
-    std::fs::remove_file(&name).expect("removed");
+    let written = std::fs::read_to_string(dir.join(&name)).expect("written natively");
     assert_eq!(written.len(), bytes);
-    let expected = apf_viewer::export::figure(
+    // `apf render` of the default scene with its default layers and size draws the same bytes.
+    let expected = apf_figure::figure_svg(
         &apf_core::Scene::paper_default(),
-        &apf_viewer::app::Layers::default(),
-        [1600, 1200],
-        None,
-        apf_viewer::export::FigureFormat::Svg,
+        &apf_figure::Figure {
+            width: 1600,
+            height: 1200,
+            ..apf_figure::Figure::default()
+        },
     )
     .expect("figure");
-    assert_eq!(written.as_bytes(), expected.bytes.as_slice());
+    assert_eq!(written, expected);
     assert!(written.contains("<svg") && written.contains("U_t"));
     harness
         .get_by_role_and_label(Role::Button, "⬇ Path CSV")
         .click();
     harness.run_steps(2);
-    let csv = std::fs::read_to_string("apf-path.csv").expect("written natively");
-    std::fs::remove_file("apf-path.csv").expect("removed");
+    let csv = std::fs::read_to_string(dir.join("apf-path.csv")).expect("written natively");
     assert!(csv.starts_with("t,x,y,theta,v,omega\n"));
     let rows = harness
         .state()
-        .cache
-        .scene
-        .as_ref()
+        .derived()
+        .outputs()
         .map(|s| s.unicycle.ticks.len())
         .expect("run");
     assert_eq!(csv.lines().count(), rows + 1);
@@ -516,23 +604,30 @@ fn the_figure_and_path_exports_write_the_cli_figure() {
         .and_then(|p| p.scene().ok())
         .expect("preset");
     let settings = apf_viewer::sweep::SweepSettings::figure_12a();
-    harness
-        .state_mut()
-        .apply(Command::Load(Box::new(test3.clone())));
-    harness
-        .state_mut()
-        .apply(Command::StartSweep(settings.clone()));
+    let app = harness.state_mut();
+    app.submit(DocumentCommand::Load(Box::new(test3.clone())))
+        .expect("valid");
+    app.submit(JobCommand::StartSweep(settings.clone()))
+        .expect("valid");
     for _ in 0..200 {
-        if harness.state().sweep.as_ref().is_some_and(|j| j.is_done()) {
+        if harness
+            .state()
+            .derived()
+            .sweep
+            .as_ref()
+            .is_some_and(|j| j.is_done())
+        {
             break;
         }
         harness.step();
     }
     harness
         .state_mut()
-        .apply(Command::ExportFigure(apf_viewer::export::FigureFormat::Svg));
-    let written = std::fs::read_to_string("apf-figure.svg").expect("written natively");
-    std::fs::remove_file("apf-figure.svg").expect("removed");
+        .submit(apf_viewer::command::IoCommand::ExportFigure(
+            apf_viewer::export::FigureFormat::Svg,
+        ))
+        .expect("exported");
+    let written = std::fs::read_to_string(dir.join("apf-figure.svg")).expect("written natively");
     let family = apf_figure::PathFamily::simulate(
         &test3,
         &settings.path,
@@ -553,4 +648,5 @@ fn the_figure_and_path_exports_write_the_cli_figure() {
     .expect("figure");
     assert!(written.contains(r#"<g id="family">"#));
     assert_eq!(written, cli);
+    std::fs::remove_dir_all(&dir).expect("removed");
 }

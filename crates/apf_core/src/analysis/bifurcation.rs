@@ -2,6 +2,7 @@
 //! sweeps from 0 to 1.5 α̃. The saddle-node at the onset shows where a minimum and a saddle
 //! branch are born.
 
+use glam::DVec2;
 use serde::Serialize;
 
 use crate::field::Field;
@@ -35,25 +36,87 @@ pub fn bifurcation(
     samples: usize,
     band: f64,
 ) -> Vec<BranchPoint> {
-    let Some(attractor) = field.attractors().get(index) else {
+    let Some(mut scan) = BifurcationScan::new(
+        field,
+        region,
+        index,
+        reference_alpha,
+        max_ratio,
+        samples,
+        band,
+    ) else {
         return Vec::new();
     };
-    let goal = field.goal();
-    let x_prime_a = attractor.center.distance(goal);
-    let Some(direction) = (attractor.center - goal).try_normalize() else {
-        return Vec::new();
-    };
-    let samples = samples.max(2);
-    let mut points = Vec::new();
-    for k in 0..samples {
-        let ratio = max_ratio * k as f64 / (samples - 1) as f64;
-        let trial = field.with_attractor_alpha(index, ratio * reference_alpha);
-        for p in find_critical_points(&trial, region, SearchOptions::default()).points {
-            let offset = p.position - goal;
-            let along = offset.dot(direction);
-            let off_axis = offset.perp_dot(direction).abs();
-            if off_axis <= band && along >= -0.5 * x_prime_a && along <= 1.5 * x_prime_a {
-                points.push(BranchPoint {
+    while scan.step() {}
+    scan.into_points()
+}
+
+/// [`bifurcation`] one sample at a time, so that a single-threaded caller (the browser) can
+/// spread its searches over frames. Each [`BifurcationScan::step`] runs one critical-point search.
+#[derive(Clone, Debug)]
+pub struct BifurcationScan {
+    field: Field,
+    region: Region,
+    index: usize,
+    reference_alpha: f64,
+    max_ratio: f64,
+    samples: usize,
+    band: f64,
+    goal: DVec2,
+    direction: DVec2,
+    x_prime: f64,
+    next: usize,
+    points: Vec<BranchPoint>,
+}
+
+impl BifurcationScan {
+    /// Prepares the scan of [`bifurcation`] with the same arguments; `None` for an out-of-range
+    /// index or an attractor on the goal.
+    pub fn new(
+        field: &Field,
+        region: Region,
+        index: usize,
+        reference_alpha: f64,
+        max_ratio: f64,
+        samples: usize,
+        band: f64,
+    ) -> Option<Self> {
+        let attractor = field.attractors().get(index)?;
+        let goal = field.goal();
+        let direction = (attractor.center - goal).try_normalize()?;
+        Some(Self {
+            field: field.clone(),
+            region,
+            index,
+            reference_alpha,
+            max_ratio,
+            samples: samples.max(2),
+            band,
+            goal,
+            direction,
+            x_prime: attractor.center.distance(goal),
+            next: 0,
+            points: Vec::new(),
+        })
+    }
+
+    /// Runs the search of the next sample. Returns whether samples remain.
+    pub fn step(&mut self) -> bool {
+        if self.next >= self.samples {
+            return false;
+        }
+        let ratio = self.max_ratio * self.next as f64 / (self.samples - 1) as f64;
+        self.next += 1;
+        let trial = self
+            .field
+            .with_attractor_alpha(self.index, ratio * self.reference_alpha);
+        for p in find_critical_points(&trial, self.region, SearchOptions::default()).points {
+            let offset = p.position - self.goal;
+            let along = offset.dot(self.direction);
+            let off_axis = offset.perp_dot(self.direction).abs();
+            if off_axis <= self.band && along >= -0.5 * self.x_prime && along <= 1.5 * self.x_prime
+            {
+                self.points.push(BranchPoint {
                     ratio,
                     x_prime: along,
                     off_axis,
@@ -61,13 +124,37 @@ pub fn bifurcation(
                 });
             }
         }
+        sort(&mut self.points);
+        self.next < self.samples
     }
+
+    /// The fraction of samples searched, from 0 to 1.
+    pub fn progress(&self) -> f64 {
+        self.next as f64 / self.samples as f64
+    }
+
+    /// Whether every sample is searched.
+    pub fn is_done(&self) -> bool {
+        self.next >= self.samples
+    }
+
+    /// The points found so far, sorted by ratio, then x'.
+    pub fn points(&self) -> &[BranchPoint] {
+        &self.points
+    }
+
+    /// The points, sorted by ratio, then x'.
+    pub fn into_points(self) -> Vec<BranchPoint> {
+        self.points
+    }
+}
+
+fn sort(points: &mut [BranchPoint]) {
     points.sort_by(|a, b| {
         a.ratio
             .total_cmp(&b.ratio)
             .then(a.x_prime.total_cmp(&b.x_prime))
     });
-    points
 }
 
 /// The smallest sampled ratio at which a minimum other than the one nearest the goal lies on the
@@ -146,5 +233,32 @@ mod tests {
             saddle < new_min && saddle > 0.0,
             "saddle at {saddle}, new minimum at {new_min}"
         );
+    }
+
+    #[test]
+    fn the_scan_runs_one_sample_per_step_in_order() {
+        let field = Field::new(&Scene::paper_default()).expect("valid");
+        let region = Scene::paper_default().default_region();
+        let mut scan = BifurcationScan::new(&field, region, 0, 0.1, 1.5, 11, 0.3).expect("scan");
+        assert!(BifurcationScan::new(&field, region, 3, 0.1, 1.5, 11, 0.3).is_none());
+        for k in 1..=3 {
+            assert!(scan.step());
+            assert!((scan.progress() - k as f64 / 11.0).abs() < 1e-12);
+            // Only the ratios of the samples searched so far, in order.
+            let highest = 0.15 * (k - 1) as f64 + 1e-9;
+            assert!(scan.points().iter().all(|p| p.ratio <= highest));
+            assert!(
+                scan.points()
+                    .iter()
+                    .any(|p| (p.ratio - (highest - 1e-9)).abs() < 1e-9)
+            );
+            assert!(
+                scan.points()
+                    .is_sorted_by(|a, b| (a.ratio, a.x_prime) <= (b.ratio, b.x_prime))
+            );
+        }
+        while scan.step() {}
+        assert!(scan.is_done() && !scan.step());
+        assert_eq!(scan.points().last().map(|p| p.ratio), Some(1.5));
     }
 }

@@ -6,6 +6,7 @@ pub mod bifurcation;
 pub mod critical_points;
 pub mod cross_section;
 pub mod grid;
+pub mod heat_scale;
 pub mod isolines;
 pub mod onset;
 pub mod onset_search;
@@ -17,6 +18,7 @@ pub use critical_points::{
     CriticalKind, CriticalPoint, CriticalPoints, SearchOptions, find_critical_points,
 };
 pub use grid::Grid;
+pub use heat_scale::{HeatScale, HeatScaling};
 pub use isolines::{Isoline, LevelSpacing, Polyline, isoline_levels, isolines};
 pub use onset::{OnsetOptions, numeric_onset};
 pub use report::{

@@ -69,11 +69,11 @@ impl OnsetSearch {
         options: OnsetOptions,
     ) -> Option<Self> {
         let attractor = field.attractors().get(index)?;
-        let reference = reference_alpha
-            .filter(|a| a.is_finite() && *a > 0.0)
-            .unwrap_or_else(|| {
-                0.5 * field.sigma() * attractor.center.distance_squared(field.goal())
-            });
+        let reference = crate::bounds::reference_alpha(
+            field.sigma(),
+            attractor.center.distance(field.goal()),
+            reference_alpha,
+        );
         if !(reference.is_finite() && reference > 0.0) {
             return None;
         }
@@ -248,34 +248,72 @@ fn intersect(a: Region, b: Region) -> Option<Region> {
 mod tests {
     use super::*;
     use crate::Scene;
-    use crate::analysis::attractor_reports;
+    use crate::analysis::{attractor_reports, find_critical_points};
 
-    fn run(search: &mut OnsetSearch) -> Option<f64> {
-        for _ in 0..200 {
-            if let Some(result) = search.step() {
-                return result;
+    /// The onset found independently of [`OnsetSearch`]: full critical-point searches of the
+    /// whole field over the whole region (no window, no reused grids, no ladder), scanning α in
+    /// steps of `step` from 0 until a trial has more minima than α = 0, then bisecting that
+    /// step down to `tolerance` relative. Returns the upper end of the final bracket.
+    fn reference_onset(field: &Field, region: Region, step: f64, tolerance: f64) -> f64 {
+        let minima = |alpha: f64| {
+            let found = find_critical_points(
+                &field.with_attractor_alpha(0, alpha),
+                region,
+                SearchOptions::default(),
+            );
+            assert!(
+                found.complete,
+                "the reference search at α = {alpha} is incomplete"
+            );
+            found.count(CriticalKind::Minimum)
+        };
+        let baseline = minima(0.0);
+        let mut high = (1..=200)
+            .map(|k| f64::from(k) * step)
+            .find(|&alpha| minima(alpha) > baseline)
+            .expect("a spurious minimum below 200 steps");
+        let mut low = high - step;
+        while high - low > tolerance * high {
+            let mid = 0.5 * (low + high);
+            if minima(mid) > baseline {
+                high = mid;
+            } else {
+                low = mid;
             }
         }
-        panic!("the search does not finish in 200 steps");
+        high
     }
 
     #[test]
-    fn run_to_end_equals_stepping() {
-        let scene = Scene::paper_default();
-        let field = Field::new(&scene).expect("valid");
-        let new = || {
-            OnsetSearch::new(
+    fn the_onset_agrees_with_a_plain_scan_and_bisection() {
+        let paper = Scene::paper_default();
+        // The obstacle next to the saddle x̃: the onset moves away from α̃ (tests/it/onset.rs),
+        // so agreeing there is not agreeing with the closed form.
+        let mut near = paper.clone();
+        near.obstacles[0].position = glam::DVec2::new(1.05, -0.25);
+        for (name, scene) in [("paper", paper), ("obstacle near x̃", near)] {
+            let field = Field::new(&scene).expect("valid");
+            let region = scene.default_region();
+            let alpha_tilde = attractor_reports(&field)[0].alpha_tilde.expect("α̃ exists");
+            let mut search = OnsetSearch::new(
                 &field,
-                scene.default_region(),
+                region,
                 0,
-                None,
+                Some(alpha_tilde),
                 OnsetOptions::default(),
             )
-            .expect("index 0")
-        };
-        let stepped = run(&mut new());
-        assert!(stepped.is_some());
-        assert_eq!(new().run_to_end(), stepped);
+            .expect("index 0");
+            let onset = search.run_to_end().expect("an onset");
+            assert!(!search.incomplete(), "{name}");
+            assert_eq!(search.result(), Some(Some(onset)), "{name}: finished");
+            let reference = reference_onset(&field, region, 0.05 * alpha_tilde, 1e-7);
+            // OnsetSearch returns the top of a bracket of 1e-5 α
+            // (OnsetOptions::relative_tolerance), found on its window's own grid; allow 2e-5 α.
+            assert!(
+                (onset - reference).abs() <= 2e-5 * reference,
+                "{name}: OnsetSearch {onset}, scan and bisection {reference} (α̃ = {alpha_tilde})"
+            );
+        }
     }
 
     #[test]
@@ -298,7 +336,7 @@ mod tests {
                 let mut whole_search =
                     OnsetSearch::new(&field, region, index, report.alpha_tilde, whole)
                         .expect("index in range");
-                let (a, b) = (run(&mut local_search), run(&mut whole_search));
+                let (a, b) = (local_search.run_to_end(), whole_search.run_to_end());
                 assert!(!local_search.incomplete() && !whole_search.incomplete());
                 let (a, b) = (a.expect("an onset"), b.expect("an onset"));
                 assert!(
@@ -319,7 +357,7 @@ mod tests {
         };
         let mut search =
             OnsetSearch::new(&field, scene.default_region(), 0, None, options).expect("index 0");
-        assert_eq!(run(&mut search), None);
+        assert_eq!(search.run_to_end(), None);
         assert!(search.incomplete());
         assert!(OnsetSearch::new(&field, scene.default_region(), 7, None, options).is_none());
     }

@@ -31,6 +31,8 @@ pub struct AttractorReport {
     pub position: DVec2,
     /// x'_a = ‖x_a − x_d‖.
     pub x_prime: f64,
+    /// γ_a, eq. (5).
+    pub gamma: f64,
     /// √(27/(4γ_a)), the bound of condition (18).
     pub condition_18_limit: f64,
     /// Condition (18): x'_a > √(27/(4γ_a)).
@@ -45,6 +47,9 @@ pub struct AttractorReport {
     pub alpha: f64,
     /// α_a / α̃.
     pub alpha_ratio: Option<f64>,
+    /// The scale of this attractor's intensity: α̃, or σ x'_a² / 2 when α̃ does not exist
+    /// ([`bounds::reference_alpha`]).
+    pub reference_alpha: f64,
     /// R_a*, eq. (6); `None` when |∇U_a| never reaches s_ε.
     pub active_radius: Option<f64>,
     /// ε̃, eq. (21): ε if the segment x_a–x_d crosses some U_o*, else 0.
@@ -108,6 +113,7 @@ pub fn attractor_reports(field: &Field) -> Vec<AttractorReport> {
             AttractorReport {
                 position: a.center,
                 x_prime,
+                gamma: a.gamma,
                 condition_18_limit: bounds::condition_18_limit(a.gamma),
                 condition_18: bounds::condition_18(x_prime, a.gamma),
                 x_tilde_prime: bound.map(|b| b.x_tilde_prime),
@@ -115,6 +121,11 @@ pub fn attractor_reports(field: &Field) -> Vec<AttractorReport> {
                 epsilon: bound.map(|b| b.epsilon),
                 alpha,
                 alpha_ratio: bound.map(|b| alpha / b.alpha_tilde),
+                reference_alpha: bounds::reference_alpha(
+                    field.sigma(),
+                    x_prime,
+                    bound.map(|b| b.alpha_tilde),
+                ),
                 active_radius,
                 epsilon_tilde,
                 segment_crosses_obstacle: crosses,
@@ -178,6 +189,10 @@ pub struct AnalysisReport {
     pub global_minimum: Option<DVec2>,
     /// Minima other than the global one.
     pub spurious_minima: usize,
+    /// A spurious minimum that the single-attractor bound does not explain: several attractors,
+    /// each below its own α̃, and still a spurious minimum found numerically. It comes from the
+    /// attractors' interaction.
+    pub attractor_interaction: bool,
     /// #min − #saddle + #max; equal to `boundary_index` by Poincaré–Hopf when the search found
     /// everything.
     pub index_sum: i64,
@@ -222,7 +237,13 @@ pub fn analyze_field(scene: &Scene, field: &Field, options: AnalysisOptions) -> 
     }
     let critical: CriticalPoints = find_critical_points(field, region, options.search);
     let table1 = table1(scene, &obstacles, &attractors, Some(&critical));
+    let attractor_interaction = attractors.len() > 1
+        && attractors
+            .iter()
+            .all(|a| a.alpha_ratio.is_some_and(|r| r < 1.0))
+        && critical.spurious_minima > 0;
     AnalysisReport {
+        attractor_interaction,
         attractors,
         obstacles,
         index_sum: critical.index_sum(),

@@ -273,12 +273,7 @@ pub fn table1(
     });
 
     let (status, failures) = per_attractor(&|_, a| {
-        (!a.condition_18).then(|| {
-            format!(
-                "condition (18) fails: x'_a = {:.4} m is not above √(27/(4γ_a)) = {:.4} m, so the cubic (17) has one real root and α̃ does not exist; move the attractor away from the goal or raise γ_a.",
-                a.x_prime, a.condition_18_limit
-            )
-        })
+        (!a.condition_18).then(|| crate::bounds::condition_18_failure(a.x_prime, a.gamma))
     });
     steps.push(Table1Step {
         step: 7,

@@ -1,47 +1,22 @@
-//! Overlays on top of the field layers: the family of paths of a sweep with its colour legend,
-//! the free cross-section line, and the halo on what the current lesson step points at. Like the
-//! layers, they only draw what is already computed.
+//! Overlays on top of the layers: the sweep's colour legend, the free cross-section line, and
+//! the halo on what the current lesson step points at. Like the layers, they only draw what is
+//! already computed.
 
 use apf_core::DVec2;
 use egui::{Align2, Color32, FontId, Painter, Pos2, Shape, Stroke, pos2, vec2};
 
 use super::{ViewTransform, family_color};
-use crate::app::App;
+use crate::context::ViewerContext;
 use crate::lesson::Highlight;
 
 /// The colour of the lesson's halo.
 pub const HALO: Color32 = Color32::from_rgba_premultiplied(200, 40, 170, 170);
 const SECTION: Color32 = Color32::from_rgb(120, 255, 230);
 
-/// The sweep's paths, each coloured by where its value lies in the swept range. A family made
-/// from another scene than the one shown is drawn faded.
-pub fn sweep_family(painter: &Painter, app: &App, t: &ViewTransform) {
-    let Some(job) = &app.sweep else {
-        return;
-    };
-    let current = job.base == app.state.scene;
-    for member in &job.members {
-        let color = family_color(job.position_in_range(member.row.value));
-        let fade = if current { 1.0 } else { 0.35 };
-        let points: Vec<Pos2> = member.overlay_points().map(|p| t.to_screen(p)).collect();
-        painter.add(Shape::line(
-            points.clone(),
-            Stroke::new(3.4, Color32::from_black_alpha(150).gamma_multiply(fade)),
-        ));
-        painter.add(Shape::line(
-            points,
-            Stroke::new(1.8, color.gamma_multiply(fade)),
-        ));
-        if let Some(&end) = member.path.last() {
-            painter.circle_filled(t.to_screen(end), 3.0, color.gamma_multiply(fade));
-        }
-    }
-}
-
 /// The legend of the sweep, in the canvas's top-left corner: the parameter, a colour bar from
 /// the first to the last value, and the progress.
-pub fn sweep_legend(painter: &Painter, app: &App, t: &ViewTransform) {
-    let Some(job) = &app.sweep else {
+pub fn sweep_legend(painter: &Painter, ctx: &ViewerContext<'_>, t: &ViewTransform) {
+    let Some(job) = &ctx.derived.sweep else {
         return;
     };
     let origin = t.rect.left_top() + vec2(12.0, 12.0);
@@ -88,7 +63,7 @@ pub fn sweep_legend(painter: &Painter, app: &App, t: &ViewTransform) {
         .iter()
         .filter(|m| m.row.outcome == apf_core::sim::Outcome::Reached)
         .count();
-    let stale = if job.base == app.state.scene {
+    let stale = if job.base == *ctx.scene() {
         ""
     } else {
         "  (scene changed)"
@@ -105,8 +80,8 @@ pub fn sweep_legend(painter: &Painter, app: &App, t: &ViewTransform) {
 }
 
 /// The free cross-section line, with its ends marked A and B.
-pub fn section_line(painter: &Painter, app: &App, t: &ViewTransform) {
-    let Some([from, to]) = app.state.section else {
+pub fn section_line(painter: &Painter, ctx: &ViewerContext<'_>, t: &ViewTransform) {
+    let Some([from, to]) = ctx.settings.section else {
         return;
     };
     let (a, b) = (t.to_screen(from), t.to_screen(to));
@@ -128,14 +103,14 @@ fn ring(painter: &Painter, center: Pos2, radius: f32) {
 }
 
 /// The halo on what the lesson's current step points at (nothing when the lesson is closed).
-pub fn lesson_halo(painter: &Painter, app: &App, t: &ViewTransform) {
-    let Some(highlight) = app.state.lesson.highlight() else {
+pub fn lesson_halo(painter: &Painter, ctx: &ViewerContext<'_>, t: &ViewTransform) {
+    let Some(highlight) = ctx.settings.lesson.highlight() else {
         return;
     };
-    let Some(outputs) = app.cache.scene.as_ref() else {
+    let Some(outputs) = ctx.outputs() else {
         return;
     };
-    let scene = &app.state.scene;
+    let scene = ctx.scene();
     let report = &outputs.report;
     let goal = scene.goal.position;
     match highlight {
@@ -183,7 +158,7 @@ pub fn lesson_halo(painter: &Painter, app: &App, t: &ViewTransform) {
             }
         }
         Highlight::Path => {
-            let run = outputs.simulation(app.state.model);
+            let run = outputs.simulation(ctx.settings.model);
             let points: Vec<Pos2> = run.ticks.iter().map(|k| t.to_screen(k.position)).collect();
             painter.add(Shape::line(points, Stroke::new(7.0, HALO)));
         }

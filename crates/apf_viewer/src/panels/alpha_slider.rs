@@ -8,12 +8,10 @@ use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, pos2, vec2};
 /// The accessible label of the slider; tests find it by this label and the slider role.
 pub const LABEL: &str = "α_a";
 
-/// The slider's upper end for this attractor: room above α̃ and above the onset.
-pub fn range_max(report: &AttractorReport, sigma: f64) -> f64 {
-    let reference = report
-        .alpha_tilde
-        .unwrap_or(0.5 * sigma * report.x_prime * report.x_prime);
-    let mut top = 2.0 * reference;
+/// The slider's upper end for this attractor: room above α̃ (or the reference α) and above
+/// the onset.
+pub fn range_max(report: &AttractorReport) -> f64 {
+    let mut top = 2.0 * report.reference_alpha;
     if let Some(onset) = report.numeric_alpha_onset {
         top = top.max(1.25 * onset);
     }
@@ -29,9 +27,10 @@ pub fn label(index: usize) -> String {
     }
 }
 
-/// Shows the slider for attractor `index`. Returns the new α when the user changed it.
-pub fn ui(ui: &mut egui::Ui, report: &AttractorReport, index: usize, sigma: f64) -> Option<f64> {
-    let max = range_max(report, sigma);
+/// Shows the slider for attractor `index`. Returns the new α and the slider's id when the user
+/// changed it.
+pub fn ui(ui: &mut egui::Ui, report: &AttractorReport, index: usize) -> Option<(f64, egui::Id)> {
+    let max = range_max(report);
     let width = ui.available_width().clamp(180.0, 420.0);
     let (rect, response) = ui.allocate_exact_size(vec2(width, 52.0), Sense::click_and_drag());
     let id = response.id;
@@ -173,5 +172,5 @@ pub fn ui(ui: &mut egui::Ui, report: &AttractorReport, index: usize, sigma: f64)
              numeric search with obstacles finds the onset.",
         );
     }
-    changed
+    changed.map(|alpha| (alpha, id))
 }

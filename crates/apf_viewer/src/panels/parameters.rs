@@ -6,8 +6,13 @@ use apf_core::field::gamma_for_gradient_fraction;
 
 use std::ops::RangeInclusive;
 
-use super::number;
-use crate::app::{App, Command, Selection};
+use super::Panel;
+use super::widgets::{group as undo_group, number};
+use crate::command::{CommandQueue, DocumentCommand};
+use crate::context::ViewerContext;
+use crate::document::DocumentEdit;
+use crate::history::EditGroup;
+use crate::session::Selection;
 
 /// One numeric control: its label, its tooltip, the value, the drag step and the range.
 type Row<'a> = (
@@ -22,11 +27,11 @@ type Row<'a> = (
 const COORDINATE: RangeInclusive<f64> = -1e4..=1e4;
 
 /// Shows the rows; the last one changed names the undo group (one group per widget).
-fn rows(ui: &mut egui::Ui, group: &mut Option<egui::Id>, rows: Vec<Row<'_>>) {
+fn rows(ui: &mut egui::Ui, group: &mut Option<EditGroup>, rows: Vec<Row<'_>>) {
     for (label, tooltip, value, speed, range) in rows {
-        let response = number(ui, label, tooltip, value, speed, range);
-        if response.changed() {
-            *group = Some(response.id);
+        if let Some((edited, response)) = number(ui, label, tooltip, *value, speed, range) {
+            *value = edited;
+            *group = undo_group(&response);
         }
     }
 }
@@ -41,9 +46,26 @@ fn element_header(ui: &mut egui::Ui, title: String) -> bool {
     .inner
 }
 
-/// Shows the section; edits become [`Command::Edit`]s grouped by widget.
-pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) {
-    let mut scene = app.state.scene.clone();
+/// The parameters section.
+pub struct ParametersPanel;
+
+impl Panel for ParametersPanel {
+    fn title(&self) -> &'static str {
+        "Parameters"
+    }
+
+    fn default_open(&self) -> bool {
+        false
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+        parameters(ui, ctx, commands);
+    }
+}
+
+/// Shows the section; edits become document edits grouped by widget.
+fn parameters(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+    let mut scene = ctx.scene().clone();
     let mut group = None;
     ui.label(egui::RichText::new("Goal").strong());
     rows(
@@ -128,57 +150,12 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
             ],
         );
     }
-    ui.separator();
-    ui.label(egui::RichText::new("Design rule for γ_o (A2)").strong())
-        .on_hover_text("Choose γ_o so that |∇U_o| at distance R from the centre is p % of its peak; the paper gets 80.35 from 30 % at 0.25 m");
-    number(
-        ui,
-        "R",
-        "The distance from the obstacle centre, in metres",
-        &mut app.state.design_distance,
-        0.005,
-        1e-4..=100.0,
-    );
-    number(
-        ui,
-        "p [%]",
-        "|∇U_o|(R) as a percentage of max |∇U_o|",
-        &mut app.state.design_percent,
-        0.5,
-        0.01..=100.0,
-    );
-    match gamma_for_gradient_fraction(app.state.design_distance, app.state.design_percent / 100.0) {
-        Some(gamma) => {
-            let target = match app.selection {
-                Some(Selection::Obstacle(i)) => Some(i),
-                _ if scene.obstacles.len() == 1 => Some(0),
-                _ => None,
-            };
-            ui.horizontal(|ui| {
-                ui.monospace(format!("γ_o = {gamma:.4}"));
-                let label = target.map_or("select an obstacle".to_owned(), |i| {
-                    format!("apply to o{i}")
-                });
-                if ui
-                    .add_enabled(target.is_some(), egui::Button::new(label))
-                    .clicked()
-                    && let Some(o) = target.and_then(|i| scene.obstacles.get_mut(i))
-                {
-                    o.gamma = gamma;
-                    group = None;
-                    commands.push(Command::Edit {
-                        scene: Box::new(scene.clone()),
-                        group: None,
-                    });
-                }
-            });
-        }
-        None => {
-            ui.weak("No γ_o: R must be > 0 and 0 < p ≤ 100.");
-        }
-    }
+    design_rule(ui, ctx, &scene, commands);
 
-    let alphas = app.current_alphas();
+    let alphas: Vec<f64> = ctx
+        .outputs()
+        .map(|s| s.report.attractors.iter().map(|a| a.alpha).collect())
+        .unwrap_or_default();
     for (i, a) in scene.attractors.iter_mut().enumerate() {
         if element_header(ui, format!("Attractor a{i}")) {
             delete = Some(Selection::Attractor(i));
@@ -226,6 +203,7 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
             let mut alpha = a
                 .alpha
                 .unwrap_or_else(|| alphas.get(i).copied().unwrap_or(0.0));
+            let typed = alpha;
             rows(
                 ui,
                 &mut group,
@@ -237,15 +215,87 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
                     0.0..=1e3,
                 )],
             );
-            a.alpha = Some(alpha);
+            if alpha != typed {
+                a.alpha = Some(alpha);
+            }
         }
     }
     if let Some(selection) = delete {
-        commands.push(Command::Delete(selection));
+        commands.push(DocumentCommand::edit(DocumentEdit::Remove(
+            selection.element(),
+        )));
     } else if group.is_some() {
-        commands.push(Command::Edit {
-            scene: Box::new(scene),
+        commands.push(DocumentCommand::Edit {
+            edit: DocumentEdit::Replace(Box::new(scene)),
             group,
         });
+    }
+}
+
+/// The paper's design rule for γ_o (appendix A2): R and p are settings; the result applies to
+/// the selected obstacle.
+fn design_rule(
+    ui: &mut egui::Ui,
+    ctx: &ViewerContext<'_>,
+    scene: &apf_core::Scene,
+    commands: &mut CommandQueue,
+) {
+    ui.separator();
+    ui.label(egui::RichText::new("Design rule for γ_o (A2)").strong())
+        .on_hover_text("Choose γ_o so that |∇U_o| at distance R from the centre is p % of its peak; the paper gets 80.35 from 30 % at 0.25 m");
+    let mut settings = ctx.settings.clone();
+    if let Some((r, _)) = number(
+        ui,
+        "R",
+        "The distance from the obstacle centre, in metres",
+        settings.design_distance,
+        0.005,
+        1e-4..=100.0,
+    ) {
+        settings.design_distance = r;
+    }
+    if let Some((p, _)) = number(
+        ui,
+        "p [%]",
+        "|∇U_o|(R) as a percentage of max |∇U_o|",
+        settings.design_percent,
+        0.5,
+        0.01..=100.0,
+    ) {
+        settings.design_percent = p;
+    }
+    match gamma_for_gradient_fraction(settings.design_distance, settings.design_percent / 100.0) {
+        Some(gamma) => {
+            let target = match ctx.session.selection {
+                Some(Selection::Obstacle(i)) => Some(i),
+                _ if scene.obstacles.len() == 1 => Some(0),
+                _ => None,
+            };
+            ui.horizontal(|ui| {
+                ui.monospace(format!("γ_o = {gamma:.4}"));
+                let label = target.map_or("select an obstacle".to_owned(), |i| {
+                    format!("apply to o{i}")
+                });
+                if ui
+                    .add_enabled(target.is_some(), egui::Button::new(label))
+                    .clicked()
+                    && let Some(i) = target
+                {
+                    let mut applied = ctx.scene().clone();
+                    if let Some(o) = applied.obstacles.get_mut(i) {
+                        o.gamma = gamma;
+                    }
+                    commands.push(DocumentCommand::edit(DocumentEdit::Replace(Box::new(
+                        applied,
+                    ))));
+                }
+            });
+        }
+        None => {
+            ui.weak("No γ_o: R must be > 0 and 0 < p ≤ 100.");
+        }
+    }
+    if settings != *ctx.settings {
+        commands.push(settings);
     }
 }

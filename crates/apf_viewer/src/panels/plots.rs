@@ -1,128 +1,106 @@
 //! The analysis plots (egui_plot): the Figure 5 cross-section on the selected attractor's x'
-//! axis, the bifurcation diagram (click to set α), and the time plots of the current run with
-//! the shared timeline cursor. Every curve comes from `apf_core`.
-
-use std::sync::Arc;
+//! axis, the bifurcation diagram (click to set α), U_t along the free cross-section, and the
+//! time plots of the current run with the shared timeline cursor. Every curve comes from the
+//! derived data; this panel only asks for it and draws it.
 
 use apf_core::analysis::CriticalKind;
-use apf_core::analysis::bifurcation::{self, BranchPoint};
-use apf_core::analysis::cross_section;
+use apf_core::analysis::cross_section::AxisProfile;
 use egui::Color32;
 use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, Points, VLine};
 
-use crate::app::{App, Command};
-
-use super::scene_with_alpha;
+use super::Panel;
+use crate::command::{CommandQueue, DocumentCommand, JobCommand, ViewCommand};
+use crate::context::ViewerContext;
+use crate::derived::{PlotData, SceneOutputs, bifurcation};
+use crate::document::DocumentEdit;
 
 const HEIGHT: f32 = 170.0;
 /// A curve's legend name and its values, one per tick.
 type NamedSeries = (&'static str, Vec<f64>);
-/// Samples of α/α̃ in [0, 1.5] for the bifurcation diagram (step 1.5/40, never exactly 1).
-const BIFURCATION_SAMPLES: usize = 41;
+
+/// The anchor name of the bifurcation plot (see [`crate::anchors`]).
+pub const BIFURCATION_ANCHOR: &str = "bifurcation_plot";
 
 fn line(name: &str, xs: &[f64], ys: &[f64]) -> Line<'static> {
     let points: Vec<[f64; 2]> = xs.iter().zip(ys).map(|(x, y)| [*x, *y]).collect();
     Line::new(name.to_owned(), PlotPoints::from(points))
 }
 
-/// The plots' section of the side panel.
-pub(super) fn ui(ui: &mut egui::Ui, app: &App, commands: &mut Vec<Command>) {
-    let Some(outputs) = app.cache.scene.as_ref() else {
-        ui.weak("The scene is invalid; nothing to plot.");
-        return;
-    };
-    let index = app.state.slider_attractor;
-    if let Some(profile) = cross_section::axis_profile(&outputs.field, index, 400) {
-        ui.label(format!(
-            "Attractor {index}: along x' (goal at 0, attractor at x'_a = {:.3} m)",
-            profile.x_prime
-        ));
-        Plot::new("cross_section_u")
-            .height(HEIGHT)
-            .legend(Legend::default())
-            .x_axis_label("x' [m]")
-            .show(ui, |plot| {
-                plot.line(line("U_da (10)", &profile.x, &profile.u_da));
-                plot.line(line("U_t", &profile.x, &profile.u_t).style(LineStyle::dashed_dense()));
-                if let Some([x_tilde, _]) = profile.tangency {
-                    plot.vline(VLine::new("x˜'", x_tilde).color(Color32::from_rgb(90, 200, 120)));
-                }
-            });
-        Plot::new("cross_section_ab")
-            .height(HEIGHT)
-            .legend(Legend::default())
-            .x_axis_label("x' [m]")
-            .show(ui, |plot| {
-                plot.line(line("−A = −σx' (15)", &profile.x, &profile.minus_a));
-                plot.line(line("B at α_a (15)", &profile.x, &profile.b));
-                if let Some(b) = &profile.b_at_alpha_tilde {
-                    plot.line(line("B at α˜", &profile.x, b).style(LineStyle::dashed_loose()));
-                }
-                if let Some(tangency) = profile.tangency {
-                    plot.points(Points::new("tangency at x˜'", vec![tangency]).radius(5.0));
-                }
-            });
-    } else {
-        ui.weak("Add an attractor (away from the goal) to see its cross-section.");
+/// The plots section.
+pub struct PlotsPanel;
+
+impl Panel for PlotsPanel {
+    fn title(&self) -> &'static str {
+        "Plots: cross-section, bifurcation, time"
     }
 
-    bifurcation_plot(ui, app, outputs, index, commands);
-    section_plot(ui, app, outputs, commands);
+    fn default_open(&self) -> bool {
+        false
+    }
 
-    let run = &outputs.unicycle;
-    if run.ticks.len() > 1 {
-        ui.label("The unicycle run against time (the cursor is the timeline's time)");
-        let t: Vec<f64> = run.ticks.iter().map(|k| k.t).collect();
-        let series = |f: &dyn Fn(&apf_core::sim::Tick) -> f64| -> Vec<f64> {
-            run.ticks.iter().map(f).collect()
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+        let Some(outputs) = ctx.outputs() else {
+            ui.weak("The scene is invalid; nothing to plot.");
+            return;
         };
-        let goal = outputs.scene.goal.position;
-        let plots: [(&str, Vec<NamedSeries>); 3] = [
-            (
-                "time_speeds",
-                vec![
-                    ("v [m/s] (24)", series(&|k| k.v)),
-                    ("ω [rad/s] (22)", series(&|k| k.omega)),
-                ],
-            ),
-            (
-                "time_heading",
-                vec![("φ [rad]", series(&|k| k.heading_error))],
-            ),
-            (
-                "time_distance",
-                vec![
-                    ("‖x − x_d‖ [m]", series(&|k| k.position.distance(goal))),
-                    (
-                        "U_t along the path",
-                        series(&|k| outputs.field.value(k.position)),
-                    ),
-                ],
-            ),
-        ];
-        for (id, curves) in plots {
-            Plot::new(id)
-                .height(HEIGHT * 0.8)
-                .legend(Legend::default())
-                .x_axis_label("t [s]")
-                .show(ui, |plot| {
-                    for (name, values) in &curves {
-                        plot.line(line(name, &t, values));
-                    }
-                    plot.vline(VLine::new("t", app.time).color(Color32::from_gray(200)));
-                });
+        let index = ctx.settings.slider_attractor;
+        commands.push(JobCommand::RequestPlots(index));
+        let Some(plots) = ctx
+            .derived
+            .plots
+            .as_ref()
+            .filter(|p| p.is_for(outputs, index, ctx.settings.section))
+        else {
+            ui.weak("Computing the plots…");
+            return;
+        };
+        match &plots.axis {
+            Some(profile) => axis_plots(ui, index, profile),
+            None => {
+                ui.weak("Add an attractor (away from the goal) to see its cross-section.");
+            }
         }
+        bifurcation_plot(ui, ctx, outputs, index, commands);
+        section_plot(ui, plots, commands);
+        time_plots(ui, ctx, outputs, plots);
     }
 }
 
+fn axis_plots(ui: &mut egui::Ui, index: usize, profile: &AxisProfile) {
+    ui.label(format!(
+        "Attractor {index}: along x' (goal at 0, attractor at x'_a = {:.3} m)",
+        profile.x_prime
+    ));
+    Plot::new("cross_section_u")
+        .height(HEIGHT)
+        .legend(Legend::default())
+        .x_axis_label("x' [m]")
+        .show(ui, |plot| {
+            plot.line(line("U_da (10)", &profile.x, &profile.u_da));
+            plot.line(line("U_t", &profile.x, &profile.u_t).style(LineStyle::dashed_dense()));
+            if let Some([x_tilde, _]) = profile.tangency {
+                plot.vline(VLine::new("x˜'", x_tilde).color(Color32::from_rgb(90, 200, 120)));
+            }
+        });
+    Plot::new("cross_section_ab")
+        .height(HEIGHT)
+        .legend(Legend::default())
+        .x_axis_label("x' [m]")
+        .show(ui, |plot| {
+            plot.line(line("−A = −σx' (15)", &profile.x, &profile.minus_a));
+            plot.line(line("B at α_a (15)", &profile.x, &profile.b));
+            if let Some(b) = &profile.b_at_alpha_tilde {
+                plot.line(line("B at α˜", &profile.x, b).style(LineStyle::dashed_loose()));
+            }
+            if let Some(tangency) = profile.tangency {
+                plot.points(Points::new("tangency at x˜'", vec![tangency]).radius(5.0));
+            }
+        });
+}
+
 /// U_t along the free cross-section line drawn on the canvas.
-fn section_plot(
-    ui: &mut egui::Ui,
-    app: &App,
-    outputs: &crate::compute::SceneOutputs,
-    commands: &mut Vec<Command>,
-) {
-    let Some([from, to]) = app.state.section else {
+fn section_plot(ui: &mut egui::Ui, plots: &PlotData, commands: &mut CommandQueue) {
+    let Some(([from, to], profile)) = &plots.section else {
         ui.weak("Draw a cross-section on the canvas (📏 Section in the toolbar, or Shift+drag) to plot U_t along it.");
         return;
     };
@@ -132,72 +110,105 @@ fn section_plot(
         from.y,
         to.x,
         to.y,
-        from.distance(to)
+        from.distance(*to)
     ));
     if ui.small_button("✖ Clear the section").clicked() {
-        commands.push(Command::SetSection(None));
+        commands.push(ViewCommand::SetSection(None));
     }
-    let profile = cross_section::line_profile(&outputs.field, from, to, 400);
     Plot::new("free_section")
         .height(HEIGHT)
         .x_axis_label("distance from A [m]")
         .show(ui, |plot| {
-            plot.line(Line::new("U_t", PlotPoints::from(profile)));
+            plot.line(Line::new("U_t", PlotPoints::from(profile.clone())));
         });
+}
+
+fn time_plots(
+    ui: &mut egui::Ui,
+    ctx: &ViewerContext<'_>,
+    outputs: &SceneOutputs,
+    plots: &PlotData,
+) {
+    let run = &outputs.unicycle;
+    if run.ticks.len() < 2 {
+        return;
+    }
+    ui.label("The unicycle run against time (the cursor is the timeline's time)");
+    let t: Vec<f64> = run.ticks.iter().map(|k| k.t).collect();
+    let series =
+        |f: &dyn Fn(&apf_core::sim::Tick) -> f64| -> Vec<f64> { run.ticks.iter().map(f).collect() };
+    let goal = outputs.scene.goal.position;
+    let curves: [(&str, Vec<NamedSeries>); 3] = [
+        (
+            "time_speeds",
+            vec![
+                ("v [m/s] (24)", series(&|k| k.v)),
+                ("ω [rad/s] (22)", series(&|k| k.omega)),
+            ],
+        ),
+        (
+            "time_heading",
+            vec![("φ [rad]", series(&|k| k.heading_error))],
+        ),
+        (
+            "time_distance",
+            vec![
+                ("‖x − x_d‖ [m]", series(&|k| k.position.distance(goal))),
+                ("U_t along the path", plots.path_potential.clone()),
+            ],
+        ),
+    ];
+    let now = ctx.session.playback.time;
+    for (id, curves) in curves {
+        Plot::new(id)
+            .height(HEIGHT * 0.8)
+            .legend(Legend::default())
+            .x_axis_label("t [s]")
+            .show(ui, |plot| {
+                for (name, values) in &curves {
+                    plot.line(line(name, &t, values));
+                }
+                plot.vline(VLine::new("t", now).color(Color32::from_gray(200)));
+            });
+    }
 }
 
 fn bifurcation_plot(
     ui: &mut egui::Ui,
-    app: &App,
-    outputs: &crate::compute::SceneOutputs,
+    ctx: &ViewerContext<'_>,
+    outputs: &SceneOutputs,
     index: usize,
-    commands: &mut Vec<Command>,
+    commands: &mut CommandQueue,
 ) {
     let Some(report) = outputs.report.attractors.get(index) else {
         return;
     };
-    let Some(alpha_tilde) = report.alpha_tilde else {
+    if report.alpha_tilde.is_none() {
         ui.weak("No bifurcation diagram: α˜ does not exist (condition (18) fails).");
         return;
-    };
-    // The diagram does not depend on this attractor's own α: key the cached data on the scene
-    // with that α left out, so that moving the slider does not recompute it.
-    let mut key_scene = outputs.scene.clone();
-    if let Some(a) = key_scene.attractors.get_mut(index) {
-        a.alpha = None;
-        a.alpha_ratio = None;
     }
-    let id = egui::Id::NULL.with(("bifurcation", index, key_scene.to_json()));
-    let cached: Option<Arc<Vec<BranchPoint>>> = ui.data(|d| d.get_temp(id));
-    let points = match cached {
-        Some(points) => points,
-        None if app.interacting => {
-            ui.weak("Bifurcation diagram: computed when the pointer rests.");
-            return;
-        }
-        None => {
-            let region = outputs.scene.default_region();
-            let computed = Arc::new(bifurcation::bifurcation(
-                &outputs.field,
-                region,
-                index,
-                alpha_tilde,
-                1.5,
-                BIFURCATION_SAMPLES,
-                0.3,
-            ));
-            ui.data_mut(|d| d.insert_temp(id, Arc::clone(&computed)));
-            computed
-        }
+    let Some(job) = ctx.derived.bifurcation_for(index) else {
+        ui.weak("Bifurcation diagram: computed when the pointer rests.");
+        return;
     };
-    ui.label("Critical points on the x' axis against α/α˜ (click to set α)");
+    let alpha_tilde = job.alpha_tilde;
+    if job.is_done() {
+        ui.label("Critical points on the x' axis against α/α˜ (click to set α)");
+    } else {
+        ui.label(format!(
+            "Critical points on the x' axis against α/α˜: {:.0} % searched",
+            100.0 * job.progress()
+        ));
+    }
     let onset = report.numeric_alpha_onset.map(|onset| onset / alpha_tilde);
     let current = report.alpha_ratio.unwrap_or(report.alpha / alpha_tilde);
-    let response = Plot::new("bifurcation")
+    let shown = Plot::new("bifurcation")
         .height(HEIGHT)
         .legend(Legend::default())
         .x_axis_label("α/α˜")
         .y_axis_label("x' [m]")
+        .include_x(0.0)
+        .include_x(bifurcation::MAX_RATIO)
         .allow_drag(false)
         .show(ui, |plot| {
             for (kind, name, color) in [
@@ -217,7 +228,8 @@ fn bifurcation_plot(
                     Color32::from_rgb(230, 90, 220),
                 ),
             ] {
-                let series: Vec<[f64; 2]> = points
+                let series: Vec<[f64; 2]> = job
+                    .points()
                     .iter()
                     .filter(|p| p.kind == kind)
                     .map(|p| [p.ratio, p.x_prime])
@@ -230,22 +242,21 @@ fn bifurcation_plot(
             }
             plot.vline(VLine::new("current α", current).color(Color32::from_gray(220)));
         });
-    let clicked = response.response.clicked();
-    let pointer = response
+    crate::anchors::record(ui, BIFURCATION_ANCHOR, &shown.response);
+    let clicked = shown.response.clicked();
+    let pointer = shown
         .response
         .interact_pointer_pos()
-        .or(response.response.hover_pos());
+        .or(shown.response.hover_pos());
     if let Some(pos) = pointer.filter(|_| clicked) {
-        let point = response.transform.value_from_position(pos);
-        let ratio = point.x.clamp(0.0, 1.5);
-        commands.push(Command::Edit {
-            scene: Box::new(scene_with_alpha(
-                &app.state.scene,
-                index,
-                ratio * alpha_tilde,
-                Some(alpha_tilde),
-            )),
-            group: None,
-        });
+        let ratio = shown
+            .transform
+            .value_from_position(pos)
+            .x
+            .clamp(0.0, bifurcation::MAX_RATIO);
+        commands.push(DocumentCommand::edit(DocumentEdit::SetAlpha(
+            index,
+            ratio * alpha_tilde,
+        )));
     }
 }

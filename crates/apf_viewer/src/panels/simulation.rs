@@ -4,22 +4,49 @@
 use apf_core::sim::{Model, Outcome};
 use egui::{Color32, RichText};
 
-use super::number;
-use crate::app::{App, Command};
+use super::Panel;
+use super::widgets::{group as undo_group, number};
+use crate::command::{CommandQueue, DocumentCommand, PlaybackCommand};
+use crate::context::ViewerContext;
+use crate::document::DocumentEdit;
+use crate::settings::SPEEDS;
 
-/// Shows the section.
-pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) {
-    ui.horizontal(|ui| {
-        ui.label("Model");
-        ui.radio_value(&mut app.state.model, Model::Unicycle, "unicycle (22)–(24)")
-            .on_hover_text("A differential-drive robot tracking −∇U_t, eqs. (22)–(24)");
-        ui.radio_value(&mut app.state.model, Model::Point, "point")
-            .on_hover_text("A holonomic point moving along −∇U_t/|∇U_t| with the same speed law");
-    });
-    let Some(outputs) = app.cache.scene.as_ref() else {
+/// The simulation section.
+pub struct SimulationPanel;
+
+impl Panel for SimulationPanel {
+    fn title(&self) -> &'static str {
+        "Simulation"
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+        let mut settings = ctx.settings.clone();
+        ui.horizontal(|ui| {
+            ui.label("Model");
+            ui.radio_value(&mut settings.model, Model::Unicycle, "unicycle (22)–(24)")
+                .on_hover_text("A differential-drive robot tracking −∇U_t, eqs. (22)–(24)");
+            ui.radio_value(&mut settings.model, Model::Point, "point")
+                .on_hover_text(
+                    "A holonomic point moving along −∇U_t/|∇U_t| with the same speed law",
+                );
+        });
+        if ctx.outputs().is_some() {
+            outcome(ui, ctx);
+            playback(ui, ctx, &mut settings, commands);
+            robot(ui, ctx, commands);
+        }
+        if settings != *ctx.settings {
+            commands.push(settings);
+        }
+    }
+}
+
+/// The outcome of the run shown, with its path length and minimum clearance.
+fn outcome(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
+    let Some(outputs) = ctx.outputs() else {
         return;
     };
-    let run = outputs.simulation(app.state.model);
+    let run = outputs.simulation(ctx.settings.model);
     let (word, color) = match run.outcome {
         Outcome::Reached => ("REACHED", Color32::from_rgb(60, 170, 80)),
         Outcome::Stuck => ("STUCK", Color32::from_rgb(210, 140, 30)),
@@ -44,38 +71,57 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
             None => ui.label("no obstacle"),
         };
     });
-    let end = run.time;
+}
+
+/// Play, pause, reset, the speed and the timeline.
+fn playback(
+    ui: &mut egui::Ui,
+    ctx: &ViewerContext<'_>,
+    settings: &mut crate::settings::Settings,
+    commands: &mut CommandQueue,
+) {
+    let end = ctx.simulation_end();
+    let playback = ctx.session.playback;
     ui.horizontal(|ui| {
-        let play = if app.playing { "⏸ Pause" } else { "▶ Play" };
+        let play = if playback.playing {
+            "⏸ Pause"
+        } else {
+            "▶ Play"
+        };
         if ui.button(play).clicked() {
-            commands.push(Command::TogglePlay);
+            commands.push(PlaybackCommand::TogglePlay);
         }
         if ui.button("⏮ Reset").clicked() {
-            commands.push(Command::ResetPlayback);
+            commands.push(PlaybackCommand::Reset);
         }
         egui::ComboBox::from_label("speed")
-            .selected_text(format!("{}×", app.state.speed))
+            .selected_text(format!("{}×", settings.speed))
             .show_ui(ui, |ui| {
-                for speed in [0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0] {
-                    ui.selectable_value(&mut app.state.speed, speed, format!("{speed}×"));
+                for speed in SPEEDS {
+                    ui.selectable_value(&mut settings.speed, speed, format!("{speed}×"));
                 }
             })
             .response
             .on_hover_text("Playback speed: simulated seconds per real second");
     });
-    let mut t = app.time.min(end);
+    let mut t = playback.time.min(end);
     let r = ui.add(
         egui::Slider::new(&mut t, 0.0..=end.max(1e-6))
             .text("t [s]")
             .max_decimals(2),
     );
     if r.changed() {
-        commands.push(Command::Seek(t));
+        commands.push(PlaybackCommand::Seek(t));
     }
+}
+
+/// The robot's parameters, eqs. (22)–(24), and its start heading.
+fn robot(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
     ui.label(RichText::new("Robot").strong());
-    let mut scene = app.state.scene.clone();
+    let mut scene = ctx.scene().clone();
     let robot = &mut scene.robot;
     let mut group = None;
+    let mut changed = false;
     for (label, tip, value, speed, range) in [
         (
             "a₀  (24)",
@@ -120,9 +166,9 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
             0.1..=10000.0,
         ),
     ] {
-        let response = number(ui, label, tip, value, speed, range);
-        if response.changed() {
-            group = Some(response.id);
+        if let Some((edited, response)) = number(ui, label, tip, *value, speed, range) {
+            *value = edited;
+            group = undo_group(&response);
         }
     }
     ui.horizontal(|ui| {
@@ -133,7 +179,7 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
                 let r = ui.add(egui::DragValue::new(&mut degrees).speed(1.0).suffix("°"));
                 if r.changed() {
                     robot.heading = Some(degrees.to_radians());
-                    group = Some(r.id);
+                    group = undo_group(&r);
                 }
                 if ui
                     .small_button("along −∇U")
@@ -141,7 +187,8 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
                     .clicked()
                 {
                     robot.heading = None;
-                    group = Some(r.id.with("auto"));
+                    group = None;
+                    changed = true;
                 }
             }
             None => {
@@ -149,9 +196,9 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
             }
         }
     });
-    if group.is_some() {
-        commands.push(Command::Edit {
-            scene: Box::new(scene),
+    if group.is_some() || changed {
+        commands.push(DocumentCommand::Edit {
+            edit: DocumentEdit::Replace(Box::new(scene)),
             group,
         });
     }

@@ -6,11 +6,12 @@
 use apf_core::sim::{Outcome, Side};
 use egui_plot::{Plot, Points};
 
-use crate::app::{App, Command};
+use super::Panel;
+use super::widgets::notation;
 use crate::canvas::family_color;
-use crate::sweep::{SweepSettings, parameter_choices};
-
-use super::notation;
+use crate::command::{CommandQueue, DocumentCommand, IoCommand, JobCommand};
+use crate::context::ViewerContext;
+use crate::sweep::{SweepJob, SweepSettings, parameter_choices};
 
 const PLOT_HEIGHT: f32 = 110.0;
 
@@ -50,8 +51,59 @@ fn side_label(code: f64) -> &'static str {
     }
 }
 
-/// Shows the section.
-pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) {
+/// The sweep section.
+pub struct SweepPanel;
+
+impl Panel for SweepPanel {
+    fn title(&self) -> &'static str {
+        "Sweep: a family of runs"
+    }
+
+    fn default_open(&self) -> bool {
+        false
+    }
+
+    fn header_anchor(&self) -> Option<&'static str> {
+        Some("sweep_header")
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+        figure_buttons(ui, commands);
+        let settings = settings_form(ui, ctx, commands);
+        let job = ctx.derived.sweep.as_ref();
+        ui.horizontal(|ui| {
+            if ui.button("▶ Run sweep").clicked() {
+                commands.push(JobCommand::StartSweep(settings));
+            }
+            if ui
+                .add_enabled(job.is_some(), egui::Button::new("✖ Clear"))
+                .clicked()
+            {
+                commands.push(JobCommand::ClearSweep);
+            }
+            if ui
+                .add_enabled(
+                    job.is_some_and(SweepJob::is_done),
+                    egui::Button::new("⬇ Sweep CSV"),
+                )
+                .clicked()
+            {
+                commands.push(IoCommand::ExportSweepCsv);
+            }
+        });
+        match job {
+            Some(job) => results(ui, ctx, job),
+            None => {
+                ui.weak(
+                    "No sweep yet. The family of paths is drawn on the canvas, coloured by value.",
+                );
+            }
+        }
+    }
+}
+
+/// The paper's Figures 10a and 12a, one click each.
+fn figure_buttons(ui: &mut egui::Ui, commands: &mut CommandQueue) {
     ui.horizontal_wrapped(|ui| {
         for (label, preset, settings) in [
             (
@@ -72,13 +124,22 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
             if button.clicked()
                 && let Some(scene) = apf_core::presets::preset(preset).and_then(|p| p.scene().ok())
             {
-                commands.push(Command::Load(Box::new(scene)));
-                commands.push(Command::StartSweep(settings));
+                commands.push(DocumentCommand::Load(Box::new(scene)));
+                commands.push(JobCommand::StartSweep(settings));
             }
         }
     });
-    let settings = &mut app.state.sweep;
-    let choices = parameter_choices(&app.state.scene);
+}
+
+/// The parameter, the range and the count; returns the settings as edited this frame.
+fn settings_form(
+    ui: &mut egui::Ui,
+    ctx: &ViewerContext<'_>,
+    commands: &mut CommandQueue,
+) -> SweepSettings {
+    let mut edited = ctx.settings.sweep.clone();
+    let settings = &mut edited;
+    let choices = parameter_choices(ctx.scene());
     let selected = choices
         .iter()
         .find(|(path, _)| *path == settings.path)
@@ -121,31 +182,16 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
         ui.add(egui::DragValue::new(&mut settings.count).range(1..=crate::sweep::MAX_RUNS))
             .labelled_by(name.id);
     });
-    let settings = settings.clone();
-    ui.horizontal(|ui| {
-        if ui.button("▶ Run sweep").clicked() {
-            commands.push(Command::StartSweep(settings));
-        }
-        if ui
-            .add_enabled(app.sweep.is_some(), egui::Button::new("✖ Clear"))
-            .clicked()
-        {
-            commands.push(Command::ClearSweep);
-        }
-        if ui
-            .add_enabled(
-                app.sweep.as_ref().is_some_and(|j| j.is_done()),
-                egui::Button::new("⬇ Sweep CSV"),
-            )
-            .clicked()
-        {
-            commands.push(Command::ExportSweepCsv);
-        }
-    });
-    let Some(job) = &app.sweep else {
-        ui.weak("No sweep yet. The family of paths is drawn on the canvas, coloured by value.");
-        return;
-    };
+    if edited != ctx.settings.sweep {
+        let mut settings = ctx.settings.clone();
+        settings.sweep = edited.clone();
+        commands.push(settings);
+    }
+    edited
+}
+
+/// The progress and the measures of the runs against the swept value.
+fn results(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, job: &SweepJob) {
     if !job.is_done() {
         let done = job.members.len() as f32 / job.total().max(1) as f32;
         ui.add(egui::ProgressBar::new(done).text(format!(
@@ -154,7 +200,7 @@ pub(super) fn ui(ui: &mut egui::Ui, app: &mut App, commands: &mut Vec<Command>) 
             job.total()
         )));
     }
-    if job.base != app.state.scene {
+    if job.base != *ctx.scene() {
         ui.colored_label(
             ui.visuals().warn_fg_color,
             "The scene changed since this sweep: its paths are faded. Run it again.",

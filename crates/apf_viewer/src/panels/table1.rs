@@ -5,15 +5,33 @@
 use apf_core::analysis::{AttractorReport, StepStatus};
 use egui::{Color32, RichText};
 
-use super::notation;
-use crate::app::App;
+use super::Panel;
+use super::widgets::notation;
+use crate::command::CommandQueue;
+use crate::context::ViewerContext;
 
-/// Shows the checklist.
-pub(super) fn ui(ui: &mut egui::Ui, app: &App) {
-    let Some(outputs) = app.cache.scene.as_ref() else {
-        return;
-    };
-    for step in &outputs.report.table1 {
+/// The Table 1 checklist section.
+pub struct Table1Panel;
+
+impl Panel for Table1Panel {
+    fn title(&self) -> &'static str {
+        "Table 1 checklist"
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewerContext<'_>, _commands: &mut CommandQueue) {
+        let Some(outputs) = ctx.outputs() else {
+            return;
+        };
+        steps(ui, &outputs.report);
+        ui.separator();
+        ui.strong("Per attractor");
+        per_attractor(ui, &outputs.report);
+    }
+}
+
+/// The 11 steps.
+fn steps(ui: &mut egui::Ui, report: &apf_core::analysis::AnalysisReport) {
+    for step in &report.table1 {
         let (mark, color) = match step.status {
             StepStatus::Pass => ("✔", Color32::from_rgb(110, 220, 110)),
             StepStatus::Done => ("✔", Color32::from_rgb(150, 170, 190)),
@@ -110,11 +128,8 @@ const ROWS: [(&str, fn(&AttractorReport) -> Cell); 8] = [
 ];
 
 /// The attractor checks in a grid, one column per attractor.
-pub(super) fn per_attractor(ui: &mut egui::Ui, app: &App) {
-    let Some(outputs) = app.cache.scene.as_ref() else {
-        return;
-    };
-    let attractors = &outputs.report.attractors;
+fn per_attractor(ui: &mut egui::Ui, report: &apf_core::analysis::AnalysisReport) {
+    let attractors = &report.attractors;
     if attractors.is_empty() {
         ui.weak("No attractor: nothing to check per attractor.");
         return;
@@ -145,7 +160,7 @@ pub(super) fn per_attractor(ui: &mut egui::Ui, app: &App) {
                 ui.end_row();
             }
         });
-    if let Some(message) = super::interaction_flag(&outputs.report) {
+    if let Some(message) = super::alpha::interaction_message(report) {
         ui.colored_label(Color32::from_rgb(255, 100, 90), message);
     }
 }

@@ -1,0 +1,242 @@
+//! Edits of a scene, as an interactive editor makes them: move an element, set an attractor's
+//! intensity, add and remove elements. Each returns the edited scene, checked; the scene given is
+//! never changed.
+//!
+//! One rule lives here and nowhere else: an attractor given as `alpha_ratio` needs α̃, which
+//! stops existing when condition (18) fails (the attractor too near the goal). An edit that
+//! takes α̃ away switches such an attractor to an absolute `alpha` equal to the intensity it had
+//! before the edit, so that dragging, typing and the slider never make the scene invalid and
+//! never change α_a behind the user's back. A new attractor has no intensity before; it gets
+//! its ratio times the reference α ([`crate::bounds::reference_alpha`]).
+
+use glam::DVec2;
+
+use crate::bounds::{self, SaddleBound};
+use crate::scene::{Attractor, Obstacle, Scene, SceneError};
+
+/// A movable element of a scene.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Element {
+    /// The robot's start x_s.
+    Start,
+    /// The goal x_d.
+    Goal,
+    /// `obstacles[i]`.
+    Obstacle(usize),
+    /// `attractors[i]`.
+    Attractor(usize),
+}
+
+/// Why an edit was refused; the scene is unchanged.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum EditError {
+    /// The element does not exist.
+    #[error("{0}: no such element in the scene")]
+    NoSuchElement(String),
+    /// The edited scene is invalid.
+    #[error(transparent)]
+    Scene(#[from] SceneError),
+}
+
+impl Element {
+    /// The element's name in the scene schema, e.g. `obstacles[1]`.
+    pub fn field_name(self) -> String {
+        match self {
+            Self::Start => "robot.start".to_owned(),
+            Self::Goal => "goal.position".to_owned(),
+            Self::Obstacle(i) => format!("obstacles[{i}]"),
+            Self::Attractor(i) => format!("attractors[{i}]"),
+        }
+    }
+
+    /// Where the element is in `scene`; `None` if it does not exist.
+    pub fn position(self, scene: &Scene) -> Option<DVec2> {
+        match self {
+            Self::Start => Some(scene.robot.start),
+            Self::Goal => Some(scene.goal.position),
+            Self::Obstacle(i) => scene.obstacles.get(i).map(|o| o.position),
+            Self::Attractor(i) => scene.attractors.get(i).map(|a| a.position),
+        }
+    }
+}
+
+/// `edited` made from `before` by an edit, with the `alpha_ratio` rule of this module applied
+/// and checked. Attractors are matched by index, so an edit must not reorder them (removing the
+/// last ones is fine).
+pub fn settle(before: &Scene, mut edited: Scene) -> Result<Scene, SceneError> {
+    let previous = before.resolved_alphas().unwrap_or_default();
+    let goal = edited.goal.position;
+    let sigma = edited.goal.sigma;
+    for (i, attractor) in edited.attractors.iter_mut().enumerate() {
+        let Some(ratio) = attractor.alpha_ratio else {
+            continue;
+        };
+        let x_prime = attractor.position.distance(goal);
+        if SaddleBound::new(sigma, x_prime, attractor.gamma).is_some() {
+            continue;
+        }
+        let alpha = previous
+            .get(i)
+            .copied()
+            .unwrap_or_else(|| ratio * bounds::reference_alpha(sigma, x_prime, None));
+        attractor.alpha_ratio = None;
+        attractor.alpha = Some(alpha);
+    }
+    edited.validate()?;
+    Ok(edited)
+}
+
+/// The scene with `element` moved to `to`.
+pub fn moved(scene: &Scene, element: Element, to: DVec2) -> Result<Scene, EditError> {
+    let mut edited = scene.clone();
+    let slot = match element {
+        Element::Start => Some(&mut edited.robot.start),
+        Element::Goal => Some(&mut edited.goal.position),
+        Element::Obstacle(i) => edited.obstacles.get_mut(i).map(|o| &mut o.position),
+        Element::Attractor(i) => edited.attractors.get_mut(i).map(|a| &mut a.position),
+    };
+    *slot.ok_or_else(|| EditError::NoSuchElement(element.field_name()))? = to;
+    Ok(settle(scene, edited)?)
+}
+
+/// The scene with the start heading pointing from the start towards `towards` (unchanged when
+/// the two coincide).
+pub fn heading_towards(scene: &Scene, towards: DVec2) -> Result<Scene, EditError> {
+    let mut edited = scene.clone();
+    let d = towards - scene.robot.start;
+    if d.length_squared() > 0.0 {
+        edited.robot.heading = Some(d.y.atan2(d.x));
+    }
+    Ok(settle(scene, edited)?)
+}
+
+/// The scene with attractor `index` at intensity `alpha`, kept in the form the scene gives it:
+/// `alpha_ratio` when α̃ exists and the attractor is given that way, else an absolute `alpha`.
+pub fn with_alpha(scene: &Scene, index: usize, alpha: f64) -> Result<Scene, EditError> {
+    let mut edited = scene.clone();
+    let goal = scene.goal.position;
+    let sigma = scene.goal.sigma;
+    let attractor = edited
+        .attractors
+        .get_mut(index)
+        .ok_or_else(|| EditError::NoSuchElement(Element::Attractor(index).field_name()))?;
+    let x_prime = attractor.position.distance(goal);
+    let bound = SaddleBound::new(sigma, x_prime, attractor.gamma);
+    match (attractor.alpha_ratio, bound) {
+        (Some(_), Some(bound)) => attractor.alpha_ratio = Some(alpha / bound.alpha_tilde),
+        _ => {
+            attractor.alpha = Some(alpha);
+            attractor.alpha_ratio = None;
+        }
+    }
+    Ok(settle(scene, edited)?)
+}
+
+/// The scene with an obstacle added at `at`: a copy of the last obstacle, or the paper's.
+pub fn add_obstacle(scene: &Scene, at: DVec2) -> Result<Scene, EditError> {
+    let mut edited = scene.clone();
+    let mut obstacle: Obstacle = scene
+        .obstacles
+        .last()
+        .cloned()
+        .unwrap_or_else(|| Scene::paper_default().obstacles[0].clone());
+    obstacle.position = at;
+    edited.obstacles.push(obstacle);
+    Ok(settle(scene, edited)?)
+}
+
+/// The scene with the paper's attractor added at `at` (its `alpha_ratio`, or an absolute α by
+/// the rule of this module where α̃ does not exist).
+pub fn add_attractor(scene: &Scene, at: DVec2) -> Result<Scene, EditError> {
+    let mut edited = scene.clone();
+    let mut attractor: Attractor = Scene::paper_default().attractors[0].clone();
+    attractor.position = at;
+    edited.attractors.push(attractor);
+    Ok(settle(scene, edited)?)
+}
+
+/// The scene without `element` (an obstacle or an attractor; the start and the goal cannot be
+/// removed).
+pub fn removed(scene: &Scene, element: Element) -> Result<Scene, EditError> {
+    let mut edited = scene.clone();
+    let missing = || EditError::NoSuchElement(element.field_name());
+    match element {
+        Element::Obstacle(i) if i < edited.obstacles.len() => {
+            edited.obstacles.remove(i);
+        }
+        Element::Attractor(i) if i < edited.attractors.len() => {
+            edited.attractors.remove(i);
+        }
+        _ => return Err(missing()),
+    }
+    // Removing attractor i shifts the later ones: settle them against the same shift.
+    let mut before = scene.clone();
+    if let Element::Attractor(i) = element {
+        before.attractors.remove(i);
+    }
+    Ok(settle(&before, edited)?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn alphas(scene: &Scene) -> Vec<f64> {
+        scene.resolved_alphas().expect("valid")
+    }
+
+    #[test]
+    fn moving_a_ratio_attractor_onto_the_goal_keeps_its_alpha() {
+        let scene = Scene::paper_default();
+        let before = alphas(&scene)[0];
+        let near = scene.goal.position + DVec2::new(0.1, 0.0);
+        let edited = moved(&scene, Element::Attractor(0), near).expect("valid");
+        assert_eq!(edited.attractors[0].alpha_ratio, None);
+        assert_eq!(edited.attractors[0].alpha, Some(before));
+        // Away again it stays absolute: the user's α_a, not a ratio of a new α̃.
+        let back =
+            moved(&edited, Element::Attractor(0), scene.attractors[0].position).expect("valid");
+        assert_eq!(alphas(&back)[0], before);
+        // A move that keeps α̃ keeps the ratio.
+        let nudged = moved(&scene, Element::Attractor(0), DVec2::new(0.6, -0.5)).expect("valid");
+        assert_eq!(nudged.attractors[0].alpha_ratio, Some(0.8));
+    }
+
+    #[test]
+    fn the_slider_keeps_the_form_and_new_attractors_use_the_reference() {
+        let scene = Scene::paper_default();
+        let alpha_tilde = alphas(&scene)[0] / 0.8;
+        let edited = with_alpha(&scene, 0, 0.5 * alpha_tilde).expect("valid");
+        assert!((edited.attractors[0].alpha_ratio.expect("ratio") - 0.5).abs() < 1e-12);
+        assert!(with_alpha(&scene, 3, 0.1).is_err());
+        // Near the goal there is no α̃: the new attractor gets 0.8 σ x'² / 2.
+        let at = scene.goal.position + DVec2::new(0.0, 0.2);
+        let added = add_attractor(&scene, at).expect("valid");
+        let new = &added.attractors[1];
+        assert_eq!(new.alpha_ratio, None);
+        let expected = 0.8 * 0.5 * scene.goal.sigma * 0.2 * 0.2;
+        assert!((new.alpha.expect("alpha") - expected).abs() < 1e-12);
+        // Far from it the paper's ratio stays.
+        let far = add_attractor(&scene, DVec2::new(0.5, 1.0)).expect("valid");
+        assert_eq!(far.attractors[1].alpha_ratio, Some(0.8));
+    }
+
+    #[test]
+    fn bad_edits_name_the_element_and_change_nothing() {
+        let scene = Scene::paper_default();
+        let error = moved(&scene, Element::Obstacle(4), DVec2::ZERO).expect_err("missing");
+        assert_eq!(
+            error.to_string(),
+            "obstacles[4]: no such element in the scene"
+        );
+        assert!(removed(&scene, Element::Start).is_err());
+        let far = DVec2::new(1e9, 0.0);
+        let error = moved(&scene, Element::Goal, far).expect_err("out of the world");
+        assert!(error.to_string().starts_with("goal.position"), "{error}");
+        assert_eq!(scene, Scene::paper_default());
+        let fewer = removed(&scene, Element::Obstacle(0)).expect("valid");
+        assert!(fewer.obstacles.is_empty());
+        let added = add_obstacle(&fewer, DVec2::new(1.0, 1.0)).expect("valid");
+        assert_eq!(added.obstacles[0].gamma, scene.obstacles[0].gamma);
+    }
+}

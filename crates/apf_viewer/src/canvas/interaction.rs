@@ -1,0 +1,228 @@
+//! The canvas's mouse interaction, apart from painting: hit tests, and drags, clicks, the wheel
+//! and pinches turned into commands. Marker drags move elements; a drag on empty canvas pans
+//! (or draws the cross-section with the Section tool or Shift); the wheel zooms about the cursor.
+
+use apf_core::DVec2;
+use apf_core::edit::Element;
+use egui::{Pos2, Response};
+
+use super::{CanvasMemory, HEADING_ARROW, Tool, ViewTransform, overlays};
+use crate::command::{CommandQueue, DocumentCommand, ViewCommand};
+use crate::context::ViewerContext;
+use crate::document::DocumentEdit;
+use crate::history::EditGroup;
+use crate::session::Selection;
+use crate::settings::View;
+
+/// How close the pointer must be to a marker to grab it, in screen points.
+const GRAB: f32 = 11.0;
+
+/// A draggable marker.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Handle {
+    /// A scene element (the start, the goal, an obstacle, an attractor).
+    Element(Element),
+    /// The tip of the start-heading arrow.
+    Heading,
+}
+
+/// What a drag on the canvas is doing.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Drag {
+    /// Moving a marker; `offset` is marker minus pointer, in metres, so it does not jump.
+    Handle {
+        /// The marker.
+        handle: Handle,
+        /// Marker position minus pointer position at the press.
+        offset: DVec2,
+    },
+    /// Panning the view.
+    Pan,
+    /// Drawing the free cross-section line from this world point.
+    Section {
+        /// Where the drag started, in metres.
+        from: DVec2,
+    },
+}
+
+/// The tip of the start-heading arrow on screen.
+fn heading_tip(ctx: &ViewerContext<'_>, t: &ViewTransform) -> Pos2 {
+    let heading = ctx.start_heading();
+    t.to_screen(ctx.scene().robot.start)
+        + HEADING_ARROW * egui::vec2(heading.cos() as f32, -(heading.sin() as f32))
+}
+
+/// The marker under screen point `p`, if any: the heading tip, the start, the goal, an
+/// attractor, then an obstacle (whose disc counts when it is larger than the grab radius).
+pub fn hit(ctx: &ViewerContext<'_>, t: &ViewTransform, p: Pos2) -> Option<Handle> {
+    let scene = ctx.scene();
+    let near = |w: DVec2, r: f32| t.to_screen(w).distance(p) <= r;
+    if heading_tip(ctx, t).distance(p) <= GRAB {
+        return Some(Handle::Heading);
+    }
+    if near(scene.robot.start, GRAB) {
+        return Some(Handle::Element(Element::Start));
+    }
+    if near(scene.goal.position, GRAB) {
+        return Some(Handle::Element(Element::Goal));
+    }
+    if let Some(i) = scene.attractors.iter().position(|a| near(a.position, GRAB)) {
+        return Some(Handle::Element(Element::Attractor(i)));
+    }
+    scene
+        .obstacles
+        .iter()
+        .position(|o| near(o.position, t.length(o.radius).max(GRAB)))
+        .map(|i| Handle::Element(Element::Obstacle(i)))
+}
+
+fn handle_position(ctx: &ViewerContext<'_>, handle: Handle, t: &ViewTransform) -> DVec2 {
+    match handle {
+        Handle::Heading => t.to_world(heading_tip(ctx, t)),
+        Handle::Element(element) => element.position(ctx.scene()).unwrap_or(DVec2::ZERO),
+    }
+}
+
+fn selection_of(handle: Option<Handle>) -> Option<Selection> {
+    match handle {
+        Some(Handle::Element(element)) => Selection::of(element),
+        _ => None,
+    }
+}
+
+/// Handles this frame's input on the canvas. Returns the transform to paint with (panned and
+/// zoomed by this frame's input; the view command that persists it is queued).
+pub fn handle(
+    ui: &egui::Ui,
+    response: &Response,
+    ctx: &ViewerContext<'_>,
+    memory: &mut CanvasMemory,
+    mut t: ViewTransform,
+    commands: &mut CommandQueue,
+) -> ViewTransform {
+    let before = t;
+    if response.drag_started() {
+        let origin = ui
+            .input(|i| i.pointer.press_origin())
+            .unwrap_or(t.rect.center());
+        let drawing = ctx.session.tool == Tool::Section || ui.input(|i| i.modifiers.shift);
+        let under = hit(ctx, &t, origin).filter(|_| !drawing);
+        memory.drag = Some(match under {
+            Some(handle) => {
+                if let Some(selection) = selection_of(Some(handle)) {
+                    commands.push(ViewCommand::Select(Some(selection)));
+                }
+                let offset = handle_position(ctx, handle, &t) - t.to_world(origin);
+                Drag::Handle { handle, offset }
+            }
+            None if drawing => Drag::Section {
+                from: t.to_world(origin),
+            },
+            None => Drag::Pan,
+        });
+    }
+    if response.dragged() {
+        match memory.drag {
+            Some(Drag::Handle { handle, offset }) => {
+                if let Some(p) = response.interact_pointer_pos() {
+                    let to = t.to_world(p) + offset;
+                    let edit = match handle {
+                        Handle::Element(element) => DocumentEdit::Move(element, to),
+                        Handle::Heading => DocumentEdit::HeadingTowards(to),
+                    };
+                    commands.push(DocumentCommand::Edit {
+                        edit,
+                        group: Some(EditGroup(response.id.with("drag").value())),
+                    });
+                }
+            }
+            Some(Drag::Pan) => {
+                let d = response.drag_delta();
+                t.center -= DVec2::new(f64::from(d.x), -f64::from(d.y)) / t.scale;
+            }
+            Some(Drag::Section { from }) => {
+                if let Some(p) = response.interact_pointer_pos() {
+                    // The old section stays until the new one is long enough to see.
+                    let to = t.to_world(p);
+                    if overlays::is_drawn_section(&t, from, to) {
+                        commands.push(ViewCommand::SetSection(Some([from, to])));
+                    }
+                }
+            }
+            None => {}
+        }
+    }
+    if response.drag_stopped() {
+        memory.drag = None;
+    }
+    if response.clicked()
+        && let Some(p) = response.interact_pointer_pos()
+    {
+        commands.push(ViewCommand::Select(selection_of(hit(ctx, &t, p))));
+    }
+    if response.secondary_clicked()
+        && let Some(p) = response.interact_pointer_pos()
+    {
+        memory.menu_at = Some(t.to_world(p));
+        if let Some(selection) = selection_of(hit(ctx, &t, p)) {
+            commands.push(ViewCommand::Select(Some(selection)));
+        }
+    }
+    // Zoom with the wheel or a pinch, about the cursor.
+    if let Some(hover) = response.hover_pos() {
+        let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta().y, i.zoom_delta()));
+        let factor = f64::from(zoom) * (f64::from(scroll) * 0.002).exp();
+        if (factor - 1.0).abs() > 1e-6 {
+            t = t.zoomed(factor, hover);
+        }
+    }
+    if t != before {
+        commands.push(ViewCommand::SetView(View {
+            center: t.center,
+            scale: t.scale,
+        }));
+    }
+    t
+}
+
+/// The canvas's context menu: add an obstacle or an attractor where it was opened, delete the
+/// selection, fit the view.
+pub fn context_menu(
+    response: &Response,
+    ctx: &ViewerContext<'_>,
+    memory: &CanvasMemory,
+    t: &ViewTransform,
+    commands: &mut CommandQueue,
+) {
+    let at = memory
+        .menu_at
+        .unwrap_or_else(|| t.to_world(t.rect.center()));
+    let selection = ctx.session.selection;
+    response.context_menu(|ui| {
+        if ui.button("Add obstacle here").clicked() {
+            commands.push(DocumentCommand::edit(DocumentEdit::AddObstacle(at)));
+            ui.close();
+        }
+        if ui.button("Add attractor here").clicked() {
+            commands.push(DocumentCommand::edit(DocumentEdit::AddAttractor(at)));
+            ui.close();
+        }
+        if let Some(selection) = selection {
+            let label = match selection {
+                Selection::Obstacle(i) => format!("Delete obstacle {i}"),
+                Selection::Attractor(i) => format!("Delete attractor {i}"),
+            };
+            if ui.button(label).clicked() {
+                commands.push(DocumentCommand::edit(DocumentEdit::Remove(
+                    selection.element(),
+                )));
+                ui.close();
+            }
+        }
+        ui.separator();
+        if ui.button("Fit view").clicked() {
+            commands.push(ViewCommand::Fit);
+            ui.close();
+        }
+    });
+}

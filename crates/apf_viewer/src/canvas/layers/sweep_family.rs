@@ -1,0 +1,32 @@
+//! The paths of a sweep, each coloured by where its value lies in the swept range. A family made
+//! from another scene than the one shown is drawn faded.
+
+use egui::{Color32, Shape, Stroke};
+
+use super::Painting;
+use super::shapes::polyline;
+use crate::canvas::family_color;
+
+/// Paints the layer.
+pub fn paint(p: &mut Painting<'_>) {
+    let Some(job) = &p.ctx.derived.sweep else {
+        return;
+    };
+    let fade = if job.base == *p.ctx.scene() {
+        1.0
+    } else {
+        0.35
+    };
+    for member in &job.members {
+        let color = family_color(job.position_in_range(member.row.value)).gamma_multiply(fade);
+        let points = polyline(p.t, member.overlay_points());
+        p.painter.add(Shape::line(
+            points.clone(),
+            Stroke::new(3.4, Color32::from_black_alpha(150).gamma_multiply(fade)),
+        ));
+        p.painter.add(Shape::line(points, Stroke::new(1.8, color)));
+        if let Some(&end) = member.path.last() {
+            p.painter.circle_filled(p.t.to_screen(end), 3.0, color);
+        }
+    }
+}

@@ -1,0 +1,60 @@
+//! The read-only view of one frame that the toolbar, the side panel and the canvas all draw
+//! from. It is built once the derived data is up to date, so every part of a frame shows the
+//! same scene and the same numbers; changes go back as commands.
+
+use apf_core::{DVec2, Scene};
+
+use crate::canvas::ViewTransform;
+use crate::derived::{Derived, SceneOutputs};
+use crate::document::Document;
+use crate::frame_stats::FrameStats;
+use crate::session::Session;
+use crate::settings::Settings;
+
+/// Everything a part of the UI may read in a frame.
+#[derive(Clone, Copy)]
+pub struct ViewerContext<'a> {
+    /// The document: the scene, its revision and its history.
+    pub document: &'a Document,
+    /// The persisted settings.
+    pub settings: &'a Settings,
+    /// The derived data, up to date with the document.
+    pub derived: &'a Derived,
+    /// The session: selection, tool, playback, messages.
+    pub session: &'a Session,
+    /// The frame timings.
+    pub frame: &'a FrameStats,
+    /// The canvas's transform as last drawn (`None` before the first canvas frame).
+    pub transform: Option<ViewTransform>,
+    /// The cursor's world position over the canvas, in metres.
+    pub hover_world: Option<DVec2>,
+}
+
+impl<'a> ViewerContext<'a> {
+    /// The scene being edited.
+    pub fn scene(&self) -> &'a Scene {
+        self.document.scene()
+    }
+
+    /// The scene-level outputs of this frame (`None` only if the scene could not be analysed).
+    pub fn outputs(&self) -> Option<&'a SceneOutputs> {
+        self.derived.outputs()
+    }
+
+    /// The start heading actually used: the scene's, or −∇U_t at the start.
+    pub fn start_heading(&self) -> f64 {
+        self.outputs().map_or(0.0, SceneOutputs::start_heading)
+    }
+
+    /// The world point at the centre of the canvas (the goal before the first canvas frame).
+    pub fn view_center(&self) -> DVec2 {
+        self.transform
+            .map_or(self.scene().goal.position, |t| t.to_world(t.rect.center()))
+    }
+
+    /// The end time of the run shown.
+    pub fn simulation_end(&self) -> f64 {
+        self.outputs()
+            .map_or(0.0, |s| s.simulation(self.settings.model).time)
+    }
+}

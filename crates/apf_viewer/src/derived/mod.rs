@@ -1,0 +1,263 @@
+//! The derived data: everything the viewer shows that `apf_core` computes from the document and
+//! the settings. It is brought up to date once per frame, before anything is drawn, from the
+//! document's revision (never by comparing copies of the scene), at draft detail while the user
+//! drags. The slow parts are incremental [`scheduler::Job`]s that share one frame budget.
+//! Nothing here uses egui, and nothing is persisted.
+
+pub mod bifurcation;
+pub mod drawing;
+pub mod onset;
+pub mod plots;
+pub mod scene_outputs;
+pub mod scheduler;
+
+pub use bifurcation::BifurcationJob;
+pub use drawing::{Detail, GridKey, GridOutputs, StreamOutputs};
+pub use onset::OnsetJob;
+pub use plots::PlotData;
+pub use scene_outputs::SceneOutputs;
+pub use scheduler::{Job, Scheduler, Turn};
+
+use apf_core::DVec2;
+use apf_core::analysis::LevelSpacing;
+use apf_core::scene::Region;
+
+use crate::document::Document;
+use crate::sweep::SweepJob;
+
+/// Every derived output and job.
+#[derive(Default)]
+pub struct Derived {
+    /// The scene-level outputs of the document's revision.
+    pub scene: Option<SceneOutputs>,
+    /// The grid and isolines of the visible region.
+    pub grid: Option<GridOutputs>,
+    /// The streamlines.
+    pub streams: Option<StreamOutputs>,
+    /// The numeric onsets of the revision shown.
+    pub onset: Option<OnsetJob>,
+    /// The bifurcation diagram a panel asked for.
+    pub bifurcation: Option<BifurcationJob>,
+    /// The curves of the plots panel, when it is shown.
+    pub plots: Option<PlotData>,
+    /// The sweep under way or finished (started by the user, not by the revision).
+    pub sweep: Option<SweepJob>,
+    scheduler: Scheduler,
+    generation: u64,
+}
+
+/// What the canvas needs drawn this frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DrawingRequest {
+    /// The visible part of the world; `None` before the canvas has a size.
+    pub region: Option<Region>,
+    /// The detail.
+    pub detail: Detail,
+    /// The number of isolines.
+    pub isoline_count: usize,
+    /// Their spacing.
+    pub spacing: LevelSpacing,
+}
+
+impl Derived {
+    /// The scene-level outputs.
+    pub fn outputs(&self) -> Option<&SceneOutputs> {
+        self.scene.as_ref()
+    }
+
+    /// Brings the scene-level outputs up to the document's revision. Returns whether anything
+    /// was recomputed.
+    pub fn update_scene(&mut self, document: &Document) -> bool {
+        let revision = document.revision();
+        if self.scene.as_ref().is_some_and(|s| s.revision == revision) {
+            return false;
+        }
+        self.scene = SceneOutputs::new(document.scene(), revision);
+        self.onset = self.scene.as_ref().map(OnsetJob::new);
+        if let (Some(job), Some(outputs)) = (&self.bifurcation, &self.scene)
+            && !job.is_for(&outputs.scene, job.index)
+        {
+            self.bifurcation = None;
+        }
+        true
+    }
+
+    /// Brings the grid, the isolines and the streamlines up to date. Returns whether anything
+    /// was recomputed.
+    pub fn update_drawing(&mut self, request: DrawingRequest) -> bool {
+        let Some(outputs) = &self.scene else {
+            return false;
+        };
+        let mut changed = false;
+        if let Some(region) = request.region {
+            let key = GridKey::new(
+                outputs.revision,
+                region,
+                request.detail,
+                request.isoline_count,
+                request.spacing,
+            );
+            if self.grid.as_ref().is_none_or(|g| g.key != key) {
+                self.generation += 1;
+                self.grid = Some(GridOutputs::new(outputs, key, self.generation));
+                changed = true;
+            }
+        }
+        let seeds = request.detail.streamline_seeds;
+        if self
+            .streams
+            .as_ref()
+            .is_none_or(|s| s.revision != outputs.revision || s.seeds != seeds)
+        {
+            self.streams = Some(StreamOutputs::new(outputs, seeds));
+            changed = true;
+        }
+        changed
+    }
+
+    /// Brings the plots' curves up to date for `attractor` and the free `section`, and starts
+    /// the attractor's bifurcation diagram (the plots panel asks each frame it is shown).
+    pub fn request_plots(&mut self, attractor: usize, section: Option<[DVec2; 2]>) {
+        if let Some(outputs) = &self.scene
+            && self
+                .plots
+                .as_ref()
+                .is_none_or(|p| !p.is_for(outputs, attractor, section))
+        {
+            self.plots = Some(PlotData::new(outputs, attractor, section));
+        }
+        self.request_bifurcation(attractor);
+    }
+
+    /// Starts the bifurcation diagram of attractor `index` unless it is computed or under way.
+    pub fn request_bifurcation(&mut self, index: usize) {
+        let Some(outputs) = &self.scene else {
+            return;
+        };
+        if self
+            .bifurcation
+            .as_ref()
+            .is_some_and(|job| job.is_for(&outputs.scene, index))
+        {
+            return;
+        }
+        self.bifurcation = BifurcationJob::new(outputs, index);
+    }
+
+    /// The bifurcation diagram of attractor `index` of the scene shown, when one is computed or
+    /// under way.
+    pub fn bifurcation_for(&self, index: usize) -> Option<&BifurcationJob> {
+        let outputs = self.scene.as_ref()?;
+        self.bifurcation
+            .as_ref()
+            .filter(|job| job.is_for(&outputs.scene, index))
+    }
+
+    /// Runs the jobs for one frame's budget (see [`Scheduler::run`]) and copies the finished
+    /// onsets into the report.
+    pub fn run_jobs(&mut self, interacting: bool, time_left: impl FnMut() -> bool) -> Turn {
+        let mut jobs: Vec<&mut dyn Job> = Vec::new();
+        if let Some(job) = self.onset.as_mut() {
+            jobs.push(job);
+        }
+        if let Some(job) = self.bifurcation.as_mut() {
+            jobs.push(job);
+        }
+        if let Some(job) = self.sweep.as_mut() {
+            jobs.push(job);
+        }
+        let turn = self.scheduler.run(&mut jobs, interacting, time_left);
+        self.apply_onsets();
+        turn
+    }
+
+    /// The names of the jobs with work left, for the status bar.
+    pub fn busy(&self) -> Vec<&'static str> {
+        let jobs: [Option<&dyn Job>; 3] = [
+            self.onset.as_ref().map(|j| j as &dyn Job),
+            self.bifurcation.as_ref().map(|j| j as &dyn Job),
+            self.sweep.as_ref().map(|j| j as &dyn Job),
+        ];
+        jobs.into_iter()
+            .flatten()
+            .filter(|job| job.has_work())
+            .map(|job| job.name())
+            .collect()
+    }
+
+    /// Whether every onset of the revision shown is known.
+    pub fn onset_done(&self) -> bool {
+        self.onset.as_ref().is_none_or(OnsetJob::is_done)
+    }
+
+    /// Copies the finished onsets into the report of the same revision.
+    fn apply_onsets(&mut self) {
+        let (Some(outputs), Some(job)) = (self.scene.as_mut(), self.onset.as_ref()) else {
+            return;
+        };
+        if job.revision != outputs.revision {
+            return;
+        }
+        for (report, result) in outputs.report.attractors.iter_mut().zip(&job.results) {
+            if let Some(result) = result {
+                report.numeric_alpha_onset = result.onset;
+                report.numeric_onset_incomplete = result.incomplete;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use apf_core::Scene;
+
+    #[test]
+    fn the_onset_fills_in_step_by_step_and_matches_the_core() {
+        let scene = Scene::paper_default();
+        let document = Document::new(scene.clone());
+        let mut derived = Derived::default();
+        assert!(derived.update_scene(&document));
+        assert!(!derived.update_scene(&document), "same revision");
+        let mut frames = 0;
+        while derived.run_jobs(false, || false).work_left {
+            frames += 1;
+            assert!(frames < 300);
+        }
+        assert!(frames > 3, "one search a frame, not all at once");
+        let onset = derived
+            .outputs()
+            .and_then(|s| s.report.attractors[0].numeric_alpha_onset);
+        // The same onset from `apf analyze`'s code path.
+        let field = apf_core::Field::new(&scene).expect("valid");
+        let report = apf_core::analysis::report::analyze_field(
+            &scene,
+            &field,
+            apf_core::analysis::AnalysisOptions::default(),
+        );
+        assert_eq!(onset, report.attractors[0].numeric_alpha_onset);
+        assert!(onset.is_some_and(|a| a > 0.0));
+    }
+
+    #[test]
+    fn the_bifurcation_runs_on_request_and_survives_alpha_changes() {
+        let mut document = Document::new(Scene::paper_default());
+        let mut derived = Derived::default();
+        derived.update_scene(&document);
+        assert!(derived.bifurcation_for(0).is_none());
+        derived.request_bifurcation(0);
+        while derived.run_jobs(false, || true).work_left {}
+        let points = derived.bifurcation_for(0).expect("computed").points().len();
+        assert!(points > 41, "{points}");
+        // Changing this attractor's α keeps the diagram; moving it drops it.
+        let edit = crate::document::DocumentEdit::SetAlpha(0, 0.01);
+        document.apply(&edit, None).expect("valid");
+        derived.update_scene(&document);
+        assert!(derived.bifurcation_for(0).is_some_and(|j| j.is_done()));
+        let to = DVec2::new(0.6, -0.6);
+        let edit = crate::document::DocumentEdit::Move(apf_core::edit::Element::Attractor(0), to);
+        document.apply(&edit, None).expect("valid");
+        derived.update_scene(&document);
+        assert!(derived.bifurcation_for(0).is_none());
+    }
+}

@@ -1,0 +1,176 @@
+//! The document: the scene being edited, its revision number and its undo history. This is the
+//! only place the scene changes, and every change goes through [`apf_core::edit`], which keeps
+//! the scene valid (and holds the one `alpha_ratio` rule). No egui here.
+
+use apf_core::edit::{self, Element};
+use apf_core::{DVec2, Scene};
+
+use crate::error::ViewerError;
+use crate::history::{EditGroup, History};
+
+/// An edit of the scene.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DocumentEdit {
+    /// Replace the scene by an edited copy (the parameter editors).
+    Replace(Box<Scene>),
+    /// Move an element.
+    Move(Element, DVec2),
+    /// Point the start heading towards a world point.
+    HeadingTowards(DVec2),
+    /// Set attractor `index`'s absolute intensity α_a.
+    SetAlpha(usize, f64),
+    /// Add an obstacle at a world point.
+    AddObstacle(DVec2),
+    /// Add an attractor at a world point.
+    AddAttractor(DVec2),
+    /// Remove an obstacle or an attractor.
+    Remove(Element),
+}
+
+/// The scene, its revision and its history.
+#[derive(Clone, Debug)]
+pub struct Document {
+    scene: Scene,
+    revision: u64,
+    history: History,
+}
+
+impl Document {
+    /// A document holding `scene`, with an empty history. The scene must be valid.
+    pub fn new(scene: Scene) -> Self {
+        Self {
+            scene,
+            revision: 0,
+            history: History::default(),
+        }
+    }
+
+    /// The scene.
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+
+    /// A number that grows with every change of the scene (undo and redo included), for the
+    /// derived data to know when to recompute.
+    pub fn revision(&self) -> u64 {
+        self.revision
+    }
+
+    /// The undo history.
+    pub fn history(&self) -> &History {
+        &self.history
+    }
+
+    /// Applies an edit made by `group`. Returns whether the scene changed; on error nothing
+    /// changed.
+    pub fn apply(
+        &mut self,
+        edit: &DocumentEdit,
+        group: Option<EditGroup>,
+    ) -> Result<bool, ViewerError> {
+        let scene = &self.scene;
+        let edited = match edit {
+            DocumentEdit::Replace(edited) => edit::settle(scene, (**edited).clone())?,
+            DocumentEdit::Move(element, to) => edit::moved(scene, *element, *to)?,
+            DocumentEdit::HeadingTowards(to) => edit::heading_towards(scene, *to)?,
+            DocumentEdit::SetAlpha(index, alpha) => edit::with_alpha(scene, *index, *alpha)?,
+            DocumentEdit::AddObstacle(at) => edit::add_obstacle(scene, *at)?,
+            DocumentEdit::AddAttractor(at) => edit::add_attractor(scene, *at)?,
+            DocumentEdit::Remove(element) => edit::removed(scene, *element)?,
+        };
+        Ok(self.commit(edited, group))
+    }
+
+    /// Loads a whole new scene (a preset, a file, a link) as one undo step. Returns whether the
+    /// scene changed.
+    pub fn load(&mut self, scene: Scene) -> Result<bool, ViewerError> {
+        scene.validate()?;
+        self.history.close_group();
+        Ok(self.commit(scene, None))
+    }
+
+    fn commit(&mut self, scene: Scene, group: Option<EditGroup>) -> bool {
+        if scene == self.scene {
+            return false;
+        }
+        let previous = std::mem::replace(&mut self.scene, scene);
+        self.history.record(previous, group);
+        self.revision += 1;
+        true
+    }
+
+    /// Undoes the last step. Returns whether there was one.
+    pub fn undo(&mut self) -> bool {
+        let undone = self.history.undo(&mut self.scene);
+        self.revision += u64::from(undone);
+        undone
+    }
+
+    /// Redoes the last undone step. Returns whether there was one.
+    pub fn redo(&mut self) -> bool {
+        let redone = self.history.redo(&mut self.scene);
+        self.revision += u64::from(redone);
+        redone
+    }
+
+    /// Ends the gesture under way (the pointer was released).
+    pub fn end_gesture(&mut self) {
+        self.history.close_group();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn edits_bump_the_revision_and_undo_restores() {
+        let mut document = Document::new(Scene::paper_default());
+        let drag = Some(EditGroup(1));
+        for k in 1..=5 {
+            let to = DVec2::new(0.64, -0.46 - 0.05 * f64::from(k));
+            assert_eq!(
+                document.apply(&DocumentEdit::Move(Element::Attractor(0), to), drag),
+                Ok(true)
+            );
+        }
+        assert_eq!(document.revision(), 5);
+        document.end_gesture();
+        assert_eq!(document.history().undo_len(), 1, "one drag, one step");
+        assert!(document.undo());
+        assert_eq!(document.scene(), &Scene::paper_default());
+        assert!(!document.undo());
+        assert!(document.redo());
+        assert_eq!(document.scene().attractors[0].position.y, -0.46 - 0.25);
+        // A refused edit changes nothing, not even the revision.
+        let revision = document.revision();
+        let error = document
+            .apply(&DocumentEdit::Remove(Element::Obstacle(3)), None)
+            .expect_err("no such obstacle");
+        assert_eq!(
+            error.to_string(),
+            "obstacles[3]: no such element in the scene"
+        );
+        assert_eq!(document.revision(), revision);
+        // An edit that changes nothing is not a step.
+        let same = document.scene().clone();
+        assert_eq!(
+            document.apply(&DocumentEdit::Replace(Box::new(same)), None),
+            Ok(false)
+        );
+    }
+
+    #[test]
+    fn typing_an_attractor_near_the_goal_keeps_its_alpha() {
+        // The parameter editor replaces the scene; the alpha_ratio rule applies to it too.
+        let mut document = Document::new(Scene::paper_default());
+        let before = document.scene().resolved_alphas().expect("valid")[0];
+        let mut typed = document.scene().clone();
+        typed.attractors[0].position = typed.goal.position + DVec2::new(0.05, 0.0);
+        assert_eq!(
+            document.apply(&DocumentEdit::Replace(Box::new(typed)), None),
+            Ok(true)
+        );
+        assert_eq!(document.scene().attractors[0].alpha, Some(before));
+    }
+}

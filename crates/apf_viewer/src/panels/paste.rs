@@ -1,0 +1,50 @@
+//! The paste window, where scene JSON can be pasted and loaded (natively the import opens it).
+
+use super::Panel;
+use crate::command::{CommandQueue, DocumentCommand, UiCommand};
+use crate::context::ViewerContext;
+
+/// The paste window; drawn only while open.
+pub struct PasteWindow;
+
+impl Panel for PasteWindow {
+    fn title(&self) -> &'static str {
+        "Paste scene JSON"
+    }
+
+    fn collapsible(&self) -> bool {
+        false
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+        let Some(text) = ctx.session.paste.as_deref() else {
+            return;
+        };
+        let mut edited = text.to_owned();
+        let mut open = true;
+        egui::Window::new(self.title())
+            .open(&mut open)
+            .default_width(420.0)
+            .show(ui.ctx(), |ui| {
+                ui.label("Paste a scene file (the schema of `apf preset`), then load it.");
+                egui::ScrollArea::vertical()
+                    .max_height(300.0)
+                    .show(ui, |ui| {
+                        ui.add(
+                            egui::TextEdit::multiline(&mut edited)
+                                .code_editor()
+                                .desired_rows(12)
+                                .desired_width(f32::INFINITY),
+                        );
+                    });
+                if ui.button("Load").clicked() {
+                    commands.push(DocumentCommand::LoadText(edited.clone()));
+                }
+            });
+        if !open {
+            commands.push(UiCommand::TogglePaste);
+        } else if edited != text {
+            commands.push(UiCommand::SetPasteText(edited));
+        }
+    }
+}

@@ -1,0 +1,29 @@
+//! One button per preset of `apf presets`.
+
+use apf_core::presets::PRESETS;
+
+use super::Panel;
+use crate::command::{CommandQueue, DocumentCommand};
+use crate::context::ViewerContext;
+
+/// The presets section.
+pub struct PresetsPanel;
+
+impl Panel for PresetsPanel {
+    fn title(&self) -> &'static str {
+        "Presets"
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, _ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+        ui.horizontal_wrapped(|ui| {
+            for preset in PRESETS {
+                let label = preset.name.trim_start_matches("paper-");
+                if ui.button(label).on_hover_text(preset.description).clicked()
+                    && let Ok(scene) = preset.scene()
+                {
+                    commands.push(DocumentCommand::Load(Box::new(scene)));
+                }
+            }
+        });
+    }
+}

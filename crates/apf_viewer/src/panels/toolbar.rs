@@ -1,0 +1,151 @@
+//! The toolbar above the canvas: fit, add and delete, undo and redo, the section tool, the
+//! layers menu (from the layer table), the heatmap scaling and the isolines.
+
+use apf_core::analysis::{HeatScaling, LevelSpacing};
+
+use super::Panel;
+use crate::canvas::Tool;
+use crate::canvas::layers::LAYERS;
+use crate::command::{CommandQueue, DocumentCommand, ViewCommand};
+use crate::context::ViewerContext;
+use crate::document::DocumentEdit;
+use crate::settings::MAX_ISOLINES;
+use crate::shortcuts;
+
+/// The toolbar.
+pub struct Toolbar;
+
+impl Panel for Toolbar {
+    fn title(&self) -> &'static str {
+        "Toolbar"
+    }
+
+    fn collapsible(&self) -> bool {
+        false
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+        ui.horizontal_wrapped(|ui| {
+            ui.strong("APF Lab");
+            ui.separator();
+            edit_buttons(ui, ctx, commands);
+            ui.separator();
+            let drawing = ctx.session.tool == Tool::Section;
+            if ui
+                .selectable_label(drawing, "📏 Section")
+                .on_hover_text("Drag on the canvas to draw a cross-section line (or Shift+drag); U_t along it is in Plots")
+                .clicked()
+            {
+                let tool = if drawing { Tool::Move } else { Tool::Section };
+                commands.push(ViewCommand::SetTool(tool));
+            }
+            display_settings(ui, ctx, commands);
+        });
+    }
+}
+
+fn edit_buttons(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+    if ui
+        .button("⛶ Fit")
+        .on_hover_text("Fit the view to the scene")
+        .clicked()
+    {
+        commands.push(ViewCommand::Fit);
+    }
+    let at = ctx.view_center();
+    if ui
+        .button("+ Obstacle")
+        .on_hover_text("Add an obstacle at the view centre (or right-click the canvas)")
+        .clicked()
+    {
+        commands.push(DocumentCommand::edit(DocumentEdit::AddObstacle(at)));
+    }
+    if ui
+        .button("+ Attractor")
+        .on_hover_text("Add a local attractor at the view centre (or right-click the canvas)")
+        .clicked()
+    {
+        commands.push(DocumentCommand::edit(DocumentEdit::AddAttractor(at)));
+    }
+    let selection = ctx.session.selection;
+    if ui
+        .add_enabled(selection.is_some(), egui::Button::new("🗑 Delete"))
+        .on_hover_text(shortcuts::hint(
+            ui.ctx(),
+            "Delete the selected obstacle or attractor",
+            shortcuts::DELETE,
+        ))
+        .clicked()
+        && let Some(selection) = selection
+    {
+        commands.push(DocumentCommand::edit(DocumentEdit::Remove(
+            selection.element(),
+        )));
+    }
+    ui.separator();
+    let history = ctx.document.history();
+    if ui
+        .add_enabled(history.can_undo(), egui::Button::new("⟲ Undo"))
+        .on_hover_text(shortcuts::hint(ui.ctx(), "Undo", shortcuts::UNDO))
+        .clicked()
+    {
+        commands.push(DocumentCommand::Undo);
+    }
+    if ui
+        .add_enabled(history.can_redo(), egui::Button::new("⟳ Redo"))
+        .on_hover_text(shortcuts::hint(ui.ctx(), "Redo", shortcuts::REDO))
+        .clicked()
+    {
+        commands.push(DocumentCommand::Redo);
+    }
+}
+
+fn display_settings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+    let mut settings = ctx.settings.clone();
+    ui.menu_button("Layers", |ui| {
+        for layer in LAYERS {
+            let mut shown = settings.layers.is_shown(layer.id);
+            if ui.checkbox(&mut shown, layer.label).changed() {
+                settings.layers = settings.layers.clone().with(layer.id, shown);
+            }
+        }
+    });
+    egui::ComboBox::from_label("heatmap")
+        .selected_text(match settings.heat_scale {
+            HeatScaling::Clamped => "clamped",
+            HeatScaling::Log => "log",
+        })
+        .show_ui(ui, |ui| {
+            ui.selectable_value(
+                &mut settings.heat_scale,
+                HeatScaling::Clamped,
+                "Clamped (85th percentile)",
+            );
+            ui.selectable_value(&mut settings.heat_scale, HeatScaling::Log, "Logarithmic");
+        });
+    let name = ui.label("Isolines");
+    ui.add(egui::DragValue::new(&mut settings.isoline_count).range(0..=MAX_ISOLINES))
+        .labelled_by(name.id)
+        .on_hover_text("The number of isolines");
+    egui::ComboBox::from_label("spacing")
+        .selected_text(match settings.level_spacing {
+            LevelSpacing::Linear => "linear",
+            LevelSpacing::Quantile => "quantile",
+            LevelSpacing::Log => "log",
+        })
+        .show_ui(ui, |ui| {
+            for (spacing, label) in [
+                (
+                    LevelSpacing::Quantile,
+                    "Quantile: equal areas, detail where it matters",
+                ),
+                (LevelSpacing::Log, "Log: dense near the minimum"),
+                (LevelSpacing::Linear, "Linear"),
+            ] {
+                ui.selectable_value(&mut settings.level_spacing, spacing, label);
+            }
+        });
+    if settings != *ctx.settings {
+        commands.push(settings);
+    }
+}

@@ -1,0 +1,41 @@
+//! Small widgets and text helpers the panels share.
+
+use std::ops::RangeInclusive;
+
+/// Text from the core in the paper's notation, made drawable: egui does not compose combining
+/// marks, so the combining tilde of α̃ becomes the spacing tilde (α˜).
+pub fn notation(text: &str) -> String {
+    text.replace('\u{303}', "\u{2dc}")
+}
+
+/// A labelled number with its tooltip; the value can be dragged or typed exactly. Returns the
+/// new value and the widget's response when the user changed it.
+pub fn number(
+    ui: &mut egui::Ui,
+    label: &str,
+    tooltip: &str,
+    value: f64,
+    speed: f64,
+    range: RangeInclusive<f64>,
+) -> Option<(f64, egui::Response)> {
+    let mut edited = value;
+    let response = ui
+        .horizontal(|ui| {
+            let name = ui.label(label).on_hover_text(tooltip);
+            ui.add(
+                egui::DragValue::new(&mut edited)
+                    .speed(speed)
+                    .range(range)
+                    .max_decimals(6),
+            )
+            .labelled_by(name.id)
+            .on_hover_text(tooltip)
+        })
+        .inner;
+    response.changed().then_some((edited, response))
+}
+
+/// The undo group of a widget: the edits it makes during one press are one step.
+pub fn group(response: &egui::Response) -> Option<crate::history::EditGroup> {
+    Some(crate::history::EditGroup(response.id.value()))
+}

@@ -1,0 +1,69 @@
+//! The state of one session that is not persisted and not derived: the selection, the tool, the
+//! paste window, the last share link and export, and the messages shown in the status bar.
+
+use apf_core::edit::Element;
+
+use crate::canvas::Tool;
+use crate::error::ViewerError;
+use crate::playback::Playback;
+
+/// A selectable scene element.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Selection {
+    /// `scene.obstacles[i]`.
+    Obstacle(usize),
+    /// `scene.attractors[i]`.
+    Attractor(usize),
+}
+
+impl Selection {
+    /// The element of the scene it selects.
+    pub fn element(self) -> Element {
+        match self {
+            Self::Obstacle(i) => Element::Obstacle(i),
+            Self::Attractor(i) => Element::Attractor(i),
+        }
+    }
+
+    /// The selection of `element`, when it is selectable.
+    pub fn of(element: Element) -> Option<Self> {
+        match element {
+            Element::Obstacle(i) => Some(Self::Obstacle(i)),
+            Element::Attractor(i) => Some(Self::Attractor(i)),
+            Element::Start | Element::Goal => None,
+        }
+    }
+
+    /// Whether it still names an element of a scene with these counts.
+    pub fn exists(self, obstacles: usize, attractors: usize) -> bool {
+        match self {
+            Self::Obstacle(i) => i < obstacles,
+            Self::Attractor(i) => i < attractors,
+        }
+    }
+}
+
+/// The session's state.
+#[derive(Clone, Debug, Default)]
+pub struct Session {
+    /// The selected element.
+    pub selection: Option<Selection>,
+    /// What a drag on empty canvas does.
+    pub tool: Tool,
+    /// The playback of the run.
+    pub playback: Playback,
+    /// The paste window's text, when it is open.
+    pub paste: Option<String>,
+    /// The last share link made.
+    pub share_link: Option<String>,
+    /// The name and size in bytes of the last file exported.
+    pub last_export: Option<(String, usize)>,
+    /// The last error; the scene was left untouched.
+    pub error: Option<ViewerError>,
+    /// A notice shown until dismissed (e.g. "the stored state was corrupt").
+    pub notice: Option<String>,
+    /// Where native exports are written (`None`: the working directory); unused on the web.
+    pub export_dir: Option<std::path::PathBuf>,
+    /// Whether the user is dragging something (a canvas marker, a pan or a widget).
+    pub interacting: bool,
+}

@@ -1,0 +1,184 @@
+//! The viewer's persisted settings, kept apart from the scene: the camera, the visible layers,
+//! the heatmap and isolines, playback, the panels' inputs. Each field is read on its own, so one
+//! stored value that no longer fits falls back to its default and costs nothing else.
+
+use apf_core::DVec2;
+use apf_core::analysis::{HeatScaling, LevelSpacing};
+use apf_core::sim::Model;
+use serde::{Deserialize, Serialize};
+
+use crate::canvas::layers::Layers;
+use crate::lesson::LessonState;
+use crate::sweep::SweepSettings;
+
+/// The part of the view that persists: where the camera looks, in world metres.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct View {
+    /// The world point at the centre of the canvas.
+    pub center: DVec2,
+    /// Screen points per metre; 0 means "fit on the next frame".
+    pub scale: f64,
+}
+
+impl Default for View {
+    fn default() -> Self {
+        Self {
+            center: DVec2::ZERO,
+            scale: 0.0,
+        }
+    }
+}
+
+impl View {
+    /// Whether the view must be fitted to the scene before drawing.
+    pub fn needs_fit(&self) -> bool {
+        !(self.scale.is_finite() && self.scale > 0.0 && self.center.is_finite())
+    }
+}
+
+/// The most isolines drawn.
+pub const MAX_ISOLINES: usize = 80;
+/// The playback speeds offered, in simulated seconds per real second.
+pub const SPEEDS: [f64; 7] = [0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0];
+/// The range of an exported figure's sides, in pixels.
+pub const EXPORT_SIDE: std::ops::RangeInclusive<u32> = 200..=4000;
+
+/// Everything that persists across reloads but the scene.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Settings {
+    /// The camera.
+    #[serde(deserialize_with = "or_default")]
+    pub view: View,
+    /// The visible layers.
+    #[serde(deserialize_with = "or_default")]
+    pub layers: Layers,
+    /// The heatmap's scaling.
+    #[serde(deserialize_with = "or_default")]
+    pub heat_scale: HeatScaling,
+    /// The number of isolines.
+    #[serde(deserialize_with = "or_default")]
+    pub isoline_count: usize,
+    /// Their spacing.
+    #[serde(deserialize_with = "or_default")]
+    pub level_spacing: LevelSpacing,
+    /// The robot model shown on the timeline and reported.
+    #[serde(deserialize_with = "or_default")]
+    pub model: Model,
+    /// The playback speed multiplier.
+    #[serde(deserialize_with = "or_default")]
+    pub speed: f64,
+    /// The attractor the plots and the x' axis are for.
+    #[serde(deserialize_with = "or_default")]
+    pub slider_attractor: usize,
+    /// The design rule's distance R, in metres.
+    #[serde(deserialize_with = "or_default")]
+    pub design_distance: f64,
+    /// The design rule's percentage p.
+    #[serde(deserialize_with = "or_default")]
+    pub design_percent: f64,
+    /// The size of exported figures, in pixels.
+    #[serde(deserialize_with = "or_default")]
+    pub export_size: [u32; 2],
+    /// The sweep panel's settings.
+    #[serde(deserialize_with = "or_default")]
+    pub sweep: SweepSettings,
+    /// Where the guided lesson is.
+    #[serde(deserialize_with = "or_default")]
+    pub lesson: LessonState,
+    /// The free cross-section line drawn on the canvas, from and to, in metres.
+    #[serde(deserialize_with = "or_default")]
+    pub section: Option<[DVec2; 2]>,
+}
+
+/// Reads a stored setting, or its default when the stored value does not fit.
+fn or_default<'de, D, T>(deserializer: D) -> Result<T, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: Deserialize<'de> + Default,
+{
+    let value = serde_json::Value::deserialize(deserializer)?;
+    Ok(T::deserialize(value).unwrap_or_default())
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            view: View::default(),
+            layers: Layers::default(),
+            heat_scale: HeatScaling::default(),
+            isoline_count: 24,
+            level_spacing: LevelSpacing::Quantile,
+            model: Model::Unicycle,
+            speed: 4.0,
+            slider_attractor: 0,
+            design_distance: 0.25,
+            design_percent: 30.0,
+            export_size: [1600, 1200],
+            sweep: SweepSettings::default(),
+            lesson: LessonState::default(),
+            section: None,
+        }
+    }
+}
+
+impl Settings {
+    /// The settings with every value inside the range its control offers (stored values may
+    /// come from an older version or be edited by hand), for a scene of `attractors` attractors.
+    pub fn sanitized(mut self, attractors: usize) -> Self {
+        let defaults = Self::default();
+        if self.view.needs_fit() {
+            self.view = View::default();
+        }
+        self.isoline_count = self.isoline_count.min(MAX_ISOLINES);
+        if !SPEEDS.contains(&self.speed) {
+            self.speed = defaults.speed;
+        }
+        if self.slider_attractor >= attractors {
+            self.slider_attractor = 0;
+        }
+        if !(self.design_distance.is_finite() && (1e-4..=100.0).contains(&self.design_distance)) {
+            self.design_distance = defaults.design_distance;
+        }
+        if !(self.design_percent.is_finite() && (0.01..=100.0).contains(&self.design_percent)) {
+            self.design_percent = defaults.design_percent;
+        }
+        for side in &mut self.export_size {
+            *side = (*side).clamp(*EXPORT_SIDE.start(), *EXPORT_SIDE.end());
+        }
+        if !(self.sweep.from.is_finite() && self.sweep.to.is_finite()) {
+            self.sweep = SweepSettings::default();
+        }
+        self.lesson = self.lesson.clamped();
+        if self
+            .section
+            .is_some_and(|[a, b]| !(a.is_finite() && b.is_finite()))
+        {
+            self.section = None;
+        }
+        self
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_bad_stored_value_falls_back_alone() {
+        let mut value = serde_json::to_value(Settings::default()).expect("json");
+        value["isoline_count"] = serde_json::json!(12);
+        value["sweep"]["from"] = serde_json::Value::Null;
+        value["speed"] = serde_json::json!("fast");
+        value["export_size"] = serde_json::json!([5000, 300]);
+        value["slider_attractor"] = serde_json::json!(5);
+        let settings: Settings = serde_json::from_value(value).expect("read");
+        let settings = settings.sanitized(1);
+        assert_eq!(settings.isoline_count, 12);
+        assert_eq!(settings.sweep, SweepSettings::default());
+        assert_eq!(settings.speed, 4.0);
+        assert_eq!(settings.export_size, [4000, 300]);
+        assert_eq!(settings.slider_attractor, 0);
+    }
+}

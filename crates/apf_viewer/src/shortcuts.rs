@@ -1,0 +1,90 @@
+//! The keyboard shortcuts, each beside the command it triggers, in one table that the key
+//! handling and the tooltips both read.
+
+use egui::{Key, KeyboardShortcut, Modifiers};
+
+use crate::command::{Command, DocumentCommand};
+use crate::context::ViewerContext;
+use crate::document::DocumentEdit;
+
+/// What a shortcut does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Action {
+    /// Undo the last step.
+    Undo,
+    /// Redo the last undone step.
+    Redo,
+    /// Delete the selected element.
+    DeleteSelection,
+}
+
+impl Action {
+    /// The command it stands for in this frame, if any.
+    pub fn command(self, ctx: &ViewerContext<'_>) -> Option<Command> {
+        match self {
+            Self::Undo => Some(DocumentCommand::Undo.into()),
+            Self::Redo => Some(DocumentCommand::Redo.into()),
+            Self::DeleteSelection => ctx.session.selection.map(|selection| {
+                DocumentCommand::edit(DocumentEdit::Remove(selection.element())).into()
+            }),
+        }
+    }
+}
+
+/// The keys of an action; the first is the one shown in tooltips.
+#[derive(Clone, Copy, Debug)]
+pub struct Shortcut {
+    /// The key combinations.
+    pub keys: &'static [KeyboardShortcut],
+    /// What they do.
+    pub action: Action,
+}
+
+/// Redo: Ctrl+Shift+Z or Ctrl+Y (⌘ on a Mac).
+pub const REDO: Shortcut = Shortcut {
+    keys: &[
+        KeyboardShortcut::new(Modifiers::COMMAND.plus(Modifiers::SHIFT), Key::Z),
+        KeyboardShortcut::new(Modifiers::COMMAND, Key::Y),
+    ],
+    action: Action::Redo,
+};
+/// Undo: Ctrl+Z.
+pub const UNDO: Shortcut = Shortcut {
+    keys: &[KeyboardShortcut::new(Modifiers::COMMAND, Key::Z)],
+    action: Action::Undo,
+};
+/// Delete the selection: Delete or Backspace.
+pub const DELETE: Shortcut = Shortcut {
+    keys: &[
+        KeyboardShortcut::new(Modifiers::NONE, Key::Delete),
+        KeyboardShortcut::new(Modifiers::NONE, Key::Backspace),
+    ],
+    action: Action::DeleteSelection,
+};
+
+/// Every shortcut, in the order they are matched (Ctrl+Shift+Z before Ctrl+Z).
+pub const SHORTCUTS: [Shortcut; 3] = [REDO, UNDO, DELETE];
+
+/// The commands of this frame's shortcuts (none while a text field has the keyboard).
+pub fn commands(egui_ctx: &egui::Context, ctx: &ViewerContext<'_>) -> Vec<Command> {
+    if egui_ctx.egui_wants_keyboard_input() {
+        return Vec::new();
+    }
+    let mut commands = Vec::new();
+    for shortcut in SHORTCUTS {
+        let pressed =
+            egui_ctx.input_mut(|i| shortcut.keys.iter().any(|keys| i.consume_shortcut(keys)));
+        if pressed && let Some(command) = shortcut.action.command(ctx) {
+            commands.push(command);
+        }
+    }
+    commands
+}
+
+/// A tooltip: `text` and the shortcut's first key combination, e.g. "Undo (Ctrl+Z)".
+pub fn hint(egui_ctx: &egui::Context, text: &str, shortcut: Shortcut) -> String {
+    match shortcut.keys.first() {
+        Some(keys) => format!("{text} ({})", egui_ctx.format_shortcut(keys)),
+        None => text.to_owned(),
+    }
+}
