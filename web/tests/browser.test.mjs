@@ -316,7 +316,7 @@ try {
   const frameMs = intervals.slice(1).map(([dt]) => dt);
   s = await state();
   check(s.sweep.done === 300 && partial >= 3, `the sweep finished over ${intervals.length} frames with ${partial} partial states (incremental, not one blocking call)`);
-  console.log(`  info sweep: at most ${s.frame.sweep_step_ms.toFixed(1)} ms of sweep runs in one frame (budget 8 ms + one run); frames ${median(frameMs).toFixed(0)} ms apart (median), ${Math.max(...frameMs).toFixed(0)} ms at most: with SwiftShader (software GL) a full repaint costs most of that`);
+  console.log(`  info sweep: at most ${s.frame.jobs_ms.toFixed(1)} ms of background jobs in one frame (budget 10 ms + one step); frames ${median(frameMs).toFixed(0)} ms apart (median), ${Math.max(...frameMs).toFixed(0)} ms at most: with SwiftShader (software GL) a full repaint costs most of that`);
   const sides = new Set(s.sweep.rows.map((r) => r.side));
   check(sides.has("left") && sides.has("right"), `across start heights the family passes o0 on both sides (${[...sides].join(", ")})`);
   check(typeof (await state()).frame.error !== "string", "no error after the exports and sweeps");

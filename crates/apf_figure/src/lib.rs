@@ -42,40 +42,66 @@ pub struct Layers {
 
 impl Default for Layers {
     fn default() -> Self {
-        Self {
-            heatmap: true,
-            isolines: true,
-            streamlines: true,
-            path: true,
-            critical: true,
-        }
+        Self::all(true)
     }
 }
 
-/// The names accepted by [`Layers::parse`].
-pub const LAYER_NAMES: [&str; 5] = ["heatmap", "isolines", "streamlines", "path", "critical"];
+/// A layer's flag in [`Layers`].
+type Flag = fn(&mut Layers) -> &mut bool;
+
+/// Each layer's name in `--layers` and its flag: the one place the names are spelled.
+const LAYER_FLAGS: [(&str, Flag); 5] = [
+    ("heatmap", |l| &mut l.heatmap),
+    ("isolines", |l| &mut l.isolines),
+    ("streamlines", |l| &mut l.streamlines),
+    ("path", |l| &mut l.path),
+    ("critical", |l| &mut l.critical),
+];
+
+/// The names accepted by [`Layers::parse`], in drawing order.
+pub const LAYER_NAMES: [&str; LAYER_FLAGS.len()] = {
+    let mut names = [""; LAYER_FLAGS.len()];
+    let mut i = 0;
+    while i < names.len() {
+        names[i] = LAYER_FLAGS[i].0;
+        i += 1;
+    }
+    names
+};
 
 impl Layers {
+    /// Every layer on, or every layer off.
+    pub fn all(on: bool) -> Self {
+        Self {
+            heatmap: on,
+            isolines: on,
+            streamlines: on,
+            path: on,
+            critical: on,
+        }
+    }
+
     /// Parses a comma-separated list such as `heatmap,isolines,path`.
     pub fn parse(list: &str) -> Result<Self, FigureError> {
-        let mut layers = Self {
-            heatmap: false,
-            isolines: false,
-            streamlines: false,
-            path: false,
-            critical: false,
-        };
+        let mut layers = Self::all(false);
         for name in list.split(',').map(str::trim).filter(|n| !n.is_empty()) {
-            match name {
-                "heatmap" => layers.heatmap = true,
-                "isolines" => layers.isolines = true,
-                "streamlines" => layers.streamlines = true,
-                "path" => layers.path = true,
-                "critical" => layers.critical = true,
-                other => return Err(FigureError::UnknownLayer(other.to_owned())),
-            }
+            let (_, flag) = LAYER_FLAGS
+                .iter()
+                .find(|(known, _)| *known == name)
+                .ok_or_else(|| FigureError::UnknownLayer(name.to_owned()))?;
+            *flag(&mut layers) = true;
         }
         Ok(layers)
+    }
+
+    /// The names of the layers that are on, in drawing order: what [`Layers::parse`] reads back.
+    pub fn names(&self) -> Vec<&'static str> {
+        let mut copy = *self;
+        LAYER_FLAGS
+            .iter()
+            .filter(|(_, flag)| *flag(&mut copy))
+            .map(|(name, _)| *name)
+            .collect()
     }
 }
 
@@ -177,6 +203,23 @@ pub const MAX_FIGURE_PIXELS: u64 = 16_000_000;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn layer_names_parse_back() {
+        assert_eq!(Layers::parse(&LAYER_NAMES.join(",")), Ok(Layers::default()));
+        assert_eq!(Layers::parse(""), Ok(Layers::all(false)));
+        let some = Layers::parse(" path , heatmap ").expect("known");
+        assert_eq!(
+            some,
+            Layers {
+                heatmap: true,
+                path: true,
+                ..Layers::all(false)
+            }
+        );
+        assert_eq!(some.names(), ["heatmap", "path"]);
+        assert_eq!(Layers::parse(&some.names().join(",")), Ok(some));
+    }
 
     #[test]
     fn only_a_failed_rendering_is_not_about_the_input() {

@@ -10,12 +10,28 @@ const CRATE: &str = "apf_viewer";
 /// The static files copied from `web/` into `dist/`.
 const STATIC_FILES: &[&str] = &["manifest.json", "icon.svg", "sw.js"];
 
-/// The workspace root (two levels above this crate's manifest).
+/// The workspace root of the checkout `cargo xtask` runs in: the nearest directory at or above
+/// the working directory whose `Cargo.toml` declares `[workspace]`. The path compiled into the
+/// binary is only the fallback: checkouts that share a target directory (a CI clone beside the
+/// working copy) share this binary too, and must each work on their own files.
 pub fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .ancestors()
-        .nth(2)
-        .map_or_else(|| PathBuf::from("."), Path::to_path_buf)
+    let declares_workspace = |dir: &Path| {
+        std::fs::read_to_string(dir.join("Cargo.toml"))
+            .is_ok_and(|manifest| manifest.lines().any(|line| line.trim() == "[workspace]"))
+    };
+    std::env::current_dir()
+        .ok()
+        .and_then(|cwd| {
+            cwd.ancestors()
+                .find(|dir| declares_workspace(dir))
+                .map(Path::to_path_buf)
+        })
+        .unwrap_or_else(|| {
+            Path::new(env!("CARGO_MANIFEST_DIR"))
+                .ancestors()
+                .nth(2)
+                .map_or_else(|| PathBuf::from("."), Path::to_path_buf)
+        })
 }
 
 /// Where `dist/` goes.

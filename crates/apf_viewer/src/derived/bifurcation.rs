@@ -14,14 +14,23 @@ pub const MAX_RATIO: f64 = 1.5;
 /// How far from the x' axis a critical point may lie to be drawn, in metres.
 pub const BAND: f64 = 0.3;
 
-/// The scene with attractor `index`'s intensity left out: what the diagram depends on.
-pub fn key_scene(scene: &Scene, index: usize) -> Scene {
-    let mut key = scene.clone();
-    if let Some(a) = key.attractors.get_mut(index) {
-        a.alpha = None;
-        a.alpha_ratio = None;
-    }
-    key
+/// Whether the diagram of attractor `index` is the same for scenes `a` and `b`: they differ at
+/// most in that attractor's intensity and in the robot (the critical points depend on neither).
+/// Compared in place, without copying either scene.
+pub fn same_diagram(a: &Scene, b: &Scene, index: usize) -> bool {
+    let attractors_match = a.attractors.len() == b.attractors.len()
+        && a.attractors.iter().zip(&b.attractors).enumerate().all(|(i, (x, y))| {
+            if i == index {
+                x.position == y.position && x.gamma == y.gamma
+            } else {
+                x == y
+            }
+        });
+    attractors_match
+        && a.goal == b.goal
+        && a.obstacles == b.obstacles
+        && a.zero_threshold == b.zero_threshold
+        && a.region == b.region
 }
 
 /// The diagram under way or finished.
@@ -29,8 +38,8 @@ pub fn key_scene(scene: &Scene, index: usize) -> Scene {
 pub struct BifurcationJob {
     /// The attractor.
     pub index: usize,
-    /// The scene it was computed for, without that attractor's intensity.
-    pub key: Scene,
+    /// The scene it was computed for (its intensity of attractor `index` does not matter).
+    pub scene: Scene,
     /// α̃ of the attractor, the unit of the diagram's x axis.
     pub alpha_tilde: f64,
     scan: BifurcationScan,
@@ -52,7 +61,7 @@ impl BifurcationJob {
         )?;
         Some(Self {
             index,
-            key: key_scene(&outputs.scene, index),
+            scene: outputs.scene.clone(),
             alpha_tilde,
             scan,
         })
@@ -60,7 +69,7 @@ impl BifurcationJob {
 
     /// Whether this job is the diagram of attractor `index` of `scene`.
     pub fn is_for(&self, scene: &Scene, index: usize) -> bool {
-        self.index == index && self.key == key_scene(scene, index)
+        self.index == index && same_diagram(&self.scene, scene, index)
     }
 
     /// The fraction of samples done, from 0 to 1.

@@ -33,18 +33,42 @@ pub fn ui(ui: &mut egui::Ui, report: &AttractorReport, index: usize) -> Option<(
     let max = range_max(report);
     let width = ui.available_width().clamp(180.0, 420.0);
     let (rect, response) = ui.allocate_exact_size(vec2(width, 52.0), Sense::click_and_drag());
-    let id = response.id;
     let track = Rect::from_min_max(
         pos2(rect.left() + 8.0, rect.top() + 6.0),
         pos2(rect.right() - 8.0, rect.top() + 20.0),
     );
-    let x_of = |a: f64| track.left() + (a / max).clamp(0.0, 1.0) as f32 * track.width();
-    let a_of = |x: f32| f64::from(((x - track.left()) / track.width()).clamp(0.0, 1.0)) * max;
+    let scale = Scale { track, max };
+    let changed = input(ui, &response, &scale, report.alpha);
+    let value = changed.unwrap_or(report.alpha);
+    accessibility(ui, &response, index, value, max);
+    paint(ui, &response, rect, &scale, report, value);
+    changed.map(|alpha| (alpha, response.id))
+}
 
-    let mut value = report.alpha;
+/// The track on screen and the α at its right end.
+struct Scale {
+    track: Rect,
+    max: f64,
+}
+
+impl Scale {
+    fn x_of(&self, a: f64) -> f32 {
+        self.track.left() + (a / self.max).clamp(0.0, 1.0) as f32 * self.track.width()
+    }
+
+    fn a_of(&self, x: f32) -> f64 {
+        f64::from(((x - self.track.left()) / self.track.width()).clamp(0.0, 1.0)) * self.max
+    }
+}
+
+/// The α the user set this frame with the pointer, the arrow keys or a screen reader, if any.
+fn input(ui: &egui::Ui, response: &egui::Response, scale: &Scale, current: f64) -> Option<f64> {
+    let max = scale.max;
+    let id = response.id;
+    let mut value = current;
     let mut changed = None;
     if let Some(p) = response.interact_pointer_pos() {
-        let v = a_of(p.x);
+        let v = scale.a_of(p.x);
         if (v - value).abs() > 0.0 {
             changed = Some(v);
             value = v;
@@ -88,17 +112,34 @@ pub fn ui(ui: &mut egui::Ui, report: &AttractorReport, index: usize) -> Option<(
         value = (value + increments * step).clamp(0.0, max);
         changed = Some(value);
     }
+    changed
+}
+
+/// The slider's role, label, value and range for screen readers and tests.
+fn accessibility(ui: &egui::Ui, response: &egui::Response, index: usize, value: f64, max: f64) {
     response.widget_info(|| egui::WidgetInfo::slider(true, value, label(index)));
-    ui.ctx().accesskit_node_builder(id, |builder| {
+    ui.ctx().accesskit_node_builder(response.id, |builder| {
         use egui::accesskit::Action;
         builder.set_min_numeric_value(0.0);
         builder.set_max_numeric_value(max);
-        builder.set_numeric_value_step(step);
+        builder.set_numeric_value_step(max / 200.0);
         builder.add_action(Action::SetValue);
         builder.add_action(Action::Increment);
         builder.add_action(Action::Decrement);
     });
+}
 
+/// The track, the band above α̃ with its mark, the onset mark and the handle.
+fn paint(
+    ui: &egui::Ui,
+    response: &egui::Response,
+    rect: Rect,
+    scale: &Scale,
+    report: &AttractorReport,
+    value: f64,
+) {
+    let track = scale.track;
+    let x_of = |a: f64| scale.x_of(a);
     let painter = ui.painter_at(rect.expand(2.0));
     let visuals = ui.visuals();
     painter.rect_filled(track, 4.0, visuals.extreme_bg_color);
@@ -172,5 +213,4 @@ pub fn ui(ui: &mut egui::Ui, report: &AttractorReport, index: usize) -> Option<(
              numeric search with obstacles finds the onset.",
         );
     }
-    changed.map(|alpha| (alpha, id))
 }

@@ -67,10 +67,37 @@ impl Panel for ParametersPanel {
 fn parameters(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
     let mut scene = ctx.scene().clone();
     let mut group = None;
+    goal_rows(ui, &mut group, &mut scene);
+    let mut delete = None;
+    for (i, obstacle) in scene.obstacles.iter_mut().enumerate() {
+        if obstacle_rows(ui, &mut group, i, obstacle) {
+            delete = Some(Selection::Obstacle(i));
+        }
+    }
+    design_rule(ui, ctx, &scene, commands);
+    for (i, attractor) in scene.attractors.iter_mut().enumerate() {
+        if attractor_rows(ui, &mut group, i, attractor) {
+            delete = Some(Selection::Attractor(i));
+        }
+    }
+    if let Some(selection) = delete {
+        commands.push(DocumentCommand::edit(DocumentEdit::Remove(
+            selection.element(),
+        )));
+    } else if group.is_some() {
+        commands.push(DocumentCommand::Edit {
+            edit: DocumentEdit::Replace(Box::new(scene)),
+            group,
+        });
+    }
+}
+
+/// The goal, σ and s_ε.
+fn goal_rows(ui: &mut egui::Ui, group: &mut Option<EditGroup>, scene: &mut apf_core::Scene) {
     ui.label(egui::RichText::new("Goal").strong());
     rows(
         ui,
-        &mut group,
+        group,
         vec![
             (
                 "x_d.x",
@@ -102,134 +129,112 @@ fn parameters(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut Command
             ),
         ],
     );
+}
 
-    let mut delete = None;
-    for (i, o) in scene.obstacles.iter_mut().enumerate() {
-        if element_header(ui, format!("Obstacle o{i}")) {
-            delete = Some(Selection::Obstacle(i));
-        }
-        rows(
-            ui,
-            &mut group,
-            vec![
-                (
-                    "x_o.x",
-                    "The obstacle's centre x_o, x in metres",
-                    &mut o.position.x,
-                    0.01,
-                    COORDINATE,
-                ),
-                (
-                    "x_o.y",
-                    "The obstacle's centre x_o, y in metres",
-                    &mut o.position.y,
-                    0.01,
-                    COORDINATE,
-                ),
-                (
-                    "R_c",
-                    "The physical radius of the obstacle's disc, in metres",
-                    &mut o.radius,
-                    0.005,
-                    0.0..=1e3,
-                ),
-                (
-                    "β_o  (2)",
-                    "The peak of the obstacle's Gaussian U_o = β_o e^{−γ_o/2 ‖x − x_o‖²}, eq. (2)",
-                    &mut o.beta,
-                    0.01,
-                    1e-6..=1e3,
-                ),
-                (
-                    "γ_o  (2)",
-                    "The decay of the obstacle's Gaussian, in 1/m², eq. (2)",
-                    &mut o.gamma,
-                    0.1,
-                    1e-6..=1e6,
-                ),
-            ],
-        );
-    }
-    design_rule(ui, ctx, &scene, commands);
+/// Obstacle `i`: x_o, R_c, β_o, γ_o. Returns whether its delete button was clicked.
+fn obstacle_rows(
+    ui: &mut egui::Ui,
+    group: &mut Option<EditGroup>,
+    i: usize,
+    o: &mut apf_core::Obstacle,
+) -> bool {
+    let delete = element_header(ui, format!("Obstacle o{i}"));
+    rows(
+        ui,
+        group,
+        vec![
+            (
+                "x_o.x",
+                "The obstacle's centre x_o, x in metres",
+                &mut o.position.x,
+                0.01,
+                COORDINATE,
+            ),
+            (
+                "x_o.y",
+                "The obstacle's centre x_o, y in metres",
+                &mut o.position.y,
+                0.01,
+                COORDINATE,
+            ),
+            (
+                "R_c",
+                "The physical radius of the obstacle's disc, in metres",
+                &mut o.radius,
+                0.005,
+                0.0..=1e3,
+            ),
+            (
+                "β_o  (2)",
+                "The peak of the obstacle's Gaussian U_o = β_o e^{−γ_o/2 ‖x − x_o‖²}, eq. (2)",
+                &mut o.beta,
+                0.01,
+                1e-6..=1e3,
+            ),
+            (
+                "γ_o  (2)",
+                "The decay of the obstacle's Gaussian, in 1/m², eq. (2)",
+                &mut o.gamma,
+                0.1,
+                1e-6..=1e6,
+            ),
+        ],
+    );
+    delete
+}
 
-    let alphas: Vec<f64> = ctx
-        .outputs()
-        .map(|s| s.report.attractors.iter().map(|a| a.alpha).collect())
-        .unwrap_or_default();
-    for (i, a) in scene.attractors.iter_mut().enumerate() {
-        if element_header(ui, format!("Attractor a{i}")) {
-            delete = Some(Selection::Attractor(i));
-        }
-        rows(
-            ui,
-            &mut group,
-            vec![
-                (
-                    "x_a.x",
-                    "The local attractor x_a, x in metres",
-                    &mut a.position.x,
-                    0.01,
-                    COORDINATE,
-                ),
-                (
-                    "x_a.y",
-                    "The local attractor x_a, y in metres",
-                    &mut a.position.y,
-                    0.01,
-                    COORDINATE,
-                ),
-                (
-                    "γ_a  (5)",
-                    "The width parameter of the attractor's Gaussian, in 1/m², eq. (5)",
-                    &mut a.gamma,
-                    0.1,
-                    1e-6..=1e6,
-                ),
-            ],
-        );
-        if let Some(ratio) = a.alpha_ratio.as_mut() {
-            rows(
-                ui,
-                &mut group,
-                vec![(
-                    "α_a/α˜  (20)",
-                    "The depth as a fraction of the bound α˜ of eq. (20)",
-                    ratio,
-                    0.01,
-                    0.0..=100.0,
-                )],
-            );
-        } else {
-            let mut alpha = a
-                .alpha
-                .unwrap_or_else(|| alphas.get(i).copied().unwrap_or(0.0));
-            let typed = alpha;
-            rows(
-                ui,
-                &mut group,
-                vec![(
-                    "α_a  (5)",
-                    "The depth of the attractor's negative Gaussian, eq. (5)",
-                    &mut alpha,
-                    0.001,
-                    0.0..=1e3,
-                )],
-            );
-            if alpha != typed {
-                a.alpha = Some(alpha);
-            }
-        }
+/// Attractor `i`: x_a, γ_a and its intensity in the form the scene gives it (α_a/α̃ or α_a).
+/// Returns whether its delete button was clicked.
+fn attractor_rows(
+    ui: &mut egui::Ui,
+    group: &mut Option<EditGroup>,
+    i: usize,
+    a: &mut apf_core::Attractor,
+) -> bool {
+    let delete = element_header(ui, format!("Attractor a{i}"));
+    let mut fields: Vec<Row<'_>> = vec![
+        (
+            "x_a.x",
+            "The local attractor x_a, x in metres",
+            &mut a.position.x,
+            0.01,
+            COORDINATE,
+        ),
+        (
+            "x_a.y",
+            "The local attractor x_a, y in metres",
+            &mut a.position.y,
+            0.01,
+            COORDINATE,
+        ),
+        (
+            "γ_a  (5)",
+            "The width parameter of the attractor's Gaussian, in 1/m², eq. (5)",
+            &mut a.gamma,
+            0.1,
+            1e-6..=1e6,
+        ),
+    ];
+    // A valid scene gives exactly one of the two.
+    if let Some(ratio) = a.alpha_ratio.as_mut() {
+        fields.push((
+            "α_a/α˜  (20)",
+            "The depth as a fraction of the bound α˜ of eq. (20)",
+            ratio,
+            0.01,
+            0.0..=100.0,
+        ));
+    } else if let Some(alpha) = a.alpha.as_mut() {
+        fields.push((
+            "α_a  (5)",
+            "The depth of the attractor's negative Gaussian, eq. (5)",
+            alpha,
+            0.001,
+            0.0..=1e3,
+        ));
     }
-    if let Some(selection) = delete {
-        commands.push(DocumentCommand::edit(DocumentEdit::Remove(
-            selection.element(),
-        )));
-    } else if group.is_some() {
-        commands.push(DocumentCommand::Edit {
-            edit: DocumentEdit::Replace(Box::new(scene)),
-            group,
-        });
-    }
+    rows(ui, group, fields);
+    delete
 }
 
 /// The paper's design rule for γ_o (appendix A2): R and p are settings; the result applies to

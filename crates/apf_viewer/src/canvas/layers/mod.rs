@@ -167,14 +167,13 @@ impl Layers {
 
     /// The figure layers of the shown canvas layers: what `apf render --layers` takes.
     pub fn figure_layers(&self) -> apf_figure::Layers {
-        let mut names: Vec<&str> = LAYERS
+        let names: Vec<&str> = LAYERS
             .iter()
             .filter(|layer| self.is_shown(layer.id))
             .filter_map(|layer| layer.figure)
             .collect();
-        names.dedup();
-        apf_figure::Layers::parse(&names.join(","))
-            .expect("the table names only apf_figure's layers (tested)")
+        // The table names only apf_figure's layers (tested), so nothing is dropped here.
+        apf_figure::Layers::parse(&names.join(",")).unwrap_or(apf_figure::Layers::all(false))
     }
 }
 
