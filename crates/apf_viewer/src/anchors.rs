@@ -3,10 +3,11 @@
 //! costs a map insert per named widget per frame; nothing else reads them.
 
 /// The names in use, so the test hook can list them.
-pub const NAMES: [&str; 7] = [
+pub const NAMES: [&str; 8] = [
     "bifurcation_plot",
     "lesson_header",
     "lesson_next",
+    "play",
     "export_svg",
     "export_png",
     "sweep_header",

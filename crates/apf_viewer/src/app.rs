@@ -564,7 +564,11 @@ impl App {
 
         let end = self.context().simulation_end();
         let dt = f64::from(egui_ctx.input(|i| i.stable_dt));
-        if self.session.playback.advance(dt, self.settings.speed, end) {
+        if self
+            .session
+            .playback
+            .advance(dt, self.settings.speed, end, self.settings.looping)
+        {
             egui_ctx.request_repaint();
         }
 

@@ -60,6 +60,8 @@ pub enum PlaybackCommand {
     Reset,
     /// Jump to simulated time t and pause.
     Seek(f64),
+    /// Move forward by this many simulated seconds (one control tick) and pause.
+    Step(f64),
 }
 
 /// Files in and out.

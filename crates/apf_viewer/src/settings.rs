@@ -69,6 +69,9 @@ pub struct Settings {
     /// The playback speed multiplier.
     #[serde(deserialize_with = "or_default")]
     pub speed: f64,
+    /// Whether the playback starts again at the end.
+    #[serde(deserialize_with = "or_default")]
+    pub looping: bool,
     /// The attractor the plots and the x' axis are for.
     #[serde(deserialize_with = "or_default")]
     pub slider_attractor: usize,
@@ -112,6 +115,7 @@ impl Default for Settings {
             level_spacing: LevelSpacing::Quantile,
             model: Model::Unicycle,
             speed: 4.0,
+            looping: false,
             slider_attractor: 0,
             design_distance: 0.25,
             design_percent: 30.0,

@@ -34,6 +34,13 @@ pub fn state_json(app: &App) -> String {
                 serde_json::json!({ "name": name, "bytes": bytes })
             }),
         },
+        "playback": {
+            "playing": session.playback.playing,
+            "time": session.playback.time,
+            "speed": ctx.settings.speed,
+            "end": ctx.simulation_end(),
+            "looping": ctx.settings.looping,
+        },
         "lesson": {
             "open": lesson.open,
             "step": lesson.step,

@@ -650,3 +650,39 @@ fn the_figure_and_path_exports_write_the_cli_figure() {
     assert_eq!(written, cli);
     std::fs::remove_dir_all(&dir).expect("removed");
 }
+
+#[test]
+fn play_runs_the_timeline_and_ctrl_z_undoes() {
+    let mut harness = harness(default_app());
+    harness
+        .get_by_role_and_label(Role::Button, "▶ Play")
+        .click();
+    harness.run_steps(30);
+    let playback = harness.state().session().playback;
+    assert!(playback.playing, "still playing after 30 frames");
+    assert!(playback.time > 0.5, "the clock ran: t = {}", playback.time);
+    harness
+        .get_by_role_and_label(Role::Button, "⏸ Pause")
+        .click();
+    harness.run_steps(2);
+    let paused = harness.state().session().playback.time;
+    harness.run_steps(10);
+    assert_eq!(harness.state().session().playback.time, paused);
+
+    // An edit, then Ctrl+Z from the keyboard.
+    let before = scene(&harness);
+    harness
+        .get_by_role_and_label(Role::Button, "+ Obstacle")
+        .click();
+    harness.run_steps(2);
+    assert_eq!(scene(&harness).obstacles.len(), 2);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert_eq!(scene(&harness), before);
+    harness.key_press_modifiers(
+        egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+        egui::Key::Z,
+    );
+    harness.run_steps(2);
+    assert_eq!(scene(&harness).obstacles.len(), 2, "Ctrl+Shift+Z redoes");
+}

@@ -54,6 +54,7 @@ pub struct OnsetSearch {
     baseline: usize,
     low: f64,
     phase: Phase,
+    steps: usize,
 }
 
 impl OnsetSearch {
@@ -115,6 +116,7 @@ impl OnsetSearch {
             split: SplitGradients::new(local_index),
             baseline: 0,
             low: 0.0,
+            steps: 0,
             phase: if search_region.is_some() {
                 Phase::Baseline
             } else {
@@ -146,6 +148,9 @@ impl OnsetSearch {
     /// makes a spurious minimum or the work budget ran out ([`OnsetSearch::incomplete`]).
     /// Returns `None` while the search goes on.
     pub fn step(&mut self) -> Option<Option<f64>> {
+        if !matches!(self.phase, Phase::Done(_)) {
+            self.steps += 1;
+        }
         match self.phase {
             Phase::Baseline => match self.minima(0.0) {
                 Some(count) => {
@@ -232,6 +237,19 @@ impl OnsetSearch {
     pub fn index(&self) -> usize {
         self.index
     }
+
+    /// The critical-point searches run so far.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// While bisecting, the interval known to hold the onset, `[below, above]`.
+    pub fn bracket(&self) -> Option<[f64; 2]> {
+        match self.phase {
+            Phase::Bisect { high } => Some([self.low, high]),
+            _ => None,
+        }
+    }
 }
 
 /// The overlap of two regions, `None` when it is thinner than a millionth of `b`.
@@ -314,6 +332,41 @@ mod tests {
                 "{name}: OnsetSearch {onset}, scan and bisection {reference} (α̃ = {alpha_tilde})"
             );
         }
+    }
+
+    #[test]
+    fn the_bracket_narrows_onto_the_onset_one_step_at_a_time() {
+        let scene = Scene::paper_default();
+        let field = Field::new(&scene).expect("valid");
+        let alpha_tilde = attractor_reports(&field)[0].alpha_tilde;
+        let mut search = OnsetSearch::new(
+            &field,
+            scene.default_region(),
+            0,
+            alpha_tilde,
+            OnsetOptions::default(),
+        )
+        .expect("index 0");
+        let mut brackets = Vec::new();
+        let onset = loop {
+            let before = search.steps();
+            let result = search.step();
+            assert_eq!(search.steps(), before + 1, "one search per step");
+            if let Some(result) = result {
+                break result.expect("an onset");
+            }
+            brackets.extend(search.bracket());
+        };
+        assert!(brackets.len() > 5, "{brackets:?}");
+        for pair in brackets.windows(2) {
+            let ([a0, b0], [a1, b1]) = (pair[0], pair[1]);
+            assert!(a1 >= a0 && b1 <= b0 && b1 - a1 < b0 - a0, "{pair:?}");
+        }
+        let [low, high] = *brackets.last().expect("bisected");
+        assert!(low < onset && onset <= high, "{low} < {onset} <= {high}");
+        let steps = search.steps();
+        assert_eq!(search.step(), Some(Some(onset)));
+        assert_eq!(search.steps(), steps, "a finished search does not count on");
     }
 
     #[test]

@@ -19,13 +19,17 @@ pub const BAND: f64 = 0.3;
 /// Compared in place, without copying either scene.
 pub fn same_diagram(a: &Scene, b: &Scene, index: usize) -> bool {
     let attractors_match = a.attractors.len() == b.attractors.len()
-        && a.attractors.iter().zip(&b.attractors).enumerate().all(|(i, (x, y))| {
-            if i == index {
-                x.position == y.position && x.gamma == y.gamma
-            } else {
-                x == y
-            }
-        });
+        && a.attractors
+            .iter()
+            .zip(&b.attractors)
+            .enumerate()
+            .all(|(i, (x, y))| {
+                if i == index {
+                    x.position == y.position && x.gamma == y.gamma
+                } else {
+                    x == y
+                }
+            });
     attractors_match
         && a.goal == b.goal
         && a.obstacles == b.obstacles

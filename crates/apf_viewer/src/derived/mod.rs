@@ -13,7 +13,7 @@ pub mod scheduler;
 
 pub use bifurcation::BifurcationJob;
 pub use drawing::{Detail, GridKey, GridOutputs, StreamOutputs};
-pub use onset::OnsetJob;
+pub use onset::{OnsetJob, OnsetResult};
 pub use plots::PlotData;
 pub use scene_outputs::SceneOutputs;
 pub use scheduler::{Job, Scheduler, Turn};
@@ -42,8 +42,26 @@ pub struct Derived {
     pub plots: Option<PlotData>,
     /// The sweep under way or finished (started by the user, not by the revision).
     pub sweep: Option<SweepJob>,
+    /// The last known onset of each attractor, kept across revisions until the new one is
+    /// known, so the slider can show it as stale meanwhile.
+    last_onsets: Vec<Option<f64>>,
     scheduler: Scheduler,
     generation: u64,
+}
+
+/// What is known of an attractor's numeric onset in this frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum OnsetView {
+    /// Known for this scene.
+    Known(f64),
+    /// Being recomputed; this was the value before the last change.
+    Stale(f64),
+    /// Being computed, with no earlier value.
+    Pending,
+    /// The search ran out of its work budget.
+    Unknown,
+    /// No trial intensity makes a spurious minimum.
+    None,
 }
 
 /// What the canvas needs drawn this frame.
@@ -72,7 +90,21 @@ impl Derived {
         if self.scene.as_ref().is_some_and(|s| s.revision == revision) {
             return false;
         }
+        if let Some(previous) = &self.scene {
+            let count = previous.report.attractors.len();
+            self.last_onsets.resize(count, None);
+            for (last, report) in self.last_onsets.iter_mut().zip(&previous.report.attractors) {
+                if report.numeric_alpha_onset.is_some() {
+                    *last = report.numeric_alpha_onset;
+                }
+            }
+        }
         self.scene = SceneOutputs::new(document.scene(), revision);
+        let count = self.scene.as_ref().map_or(0, |s| s.report.attractors.len());
+        if self.last_onsets.len() != count {
+            // Attractors were added or removed: the old values no longer match by index.
+            self.last_onsets = vec![None; count];
+        }
         self.onset = self.scene.as_ref().map(OnsetJob::new);
         if let (Some(job), Some(outputs)) = (&self.bifurcation, &self.scene)
             && !job.is_for(&outputs.scene, job.index)
@@ -185,6 +217,25 @@ impl Derived {
             .collect()
     }
 
+    /// What is known of attractor `index`'s onset, with the last value while it is recomputed.
+    pub fn onset_view(&self, index: usize) -> OnsetView {
+        let result = self
+            .onset
+            .as_ref()
+            .and_then(|job| job.results.get(index).copied().flatten());
+        match result {
+            Some(result) => match result.onset {
+                Some(onset) => OnsetView::Known(onset),
+                None if result.incomplete => OnsetView::Unknown,
+                None => OnsetView::None,
+            },
+            None => match self.last_onsets.get(index).copied().flatten() {
+                Some(last) => OnsetView::Stale(last),
+                None => OnsetView::Pending,
+            },
+        }
+    }
+
     /// Whether every onset of the revision shown is known.
     pub fn onset_done(&self) -> bool {
         self.onset.as_ref().is_none_or(OnsetJob::is_done)
@@ -237,6 +288,51 @@ mod tests {
         );
         assert_eq!(onset, report.attractors[0].numeric_alpha_onset);
         assert!(onset.is_some_and(|a| a > 0.0));
+    }
+
+    #[test]
+    fn the_last_onset_shows_as_stale_until_the_new_one_is_known() {
+        let mut document = Document::new(Scene::paper_default());
+        let mut derived = Derived::default();
+        derived.update_scene(&document);
+        assert_eq!(derived.onset_view(0), OnsetView::Pending);
+        while derived.run_jobs(false, || true).work_left {}
+        let OnsetView::Known(first) = derived.onset_view(0) else {
+            panic!("known: {:?}", derived.onset_view(0));
+        };
+        let to = DVec2::new(0.6, -0.5);
+        let edit = crate::document::DocumentEdit::Move(apf_core::edit::Element::Attractor(0), to);
+        document.apply(&edit, None).expect("valid");
+        derived.update_scene(&document);
+        assert_eq!(derived.onset_view(0), OnsetView::Stale(first));
+        // Progress is reported while the search runs.
+        derived.run_jobs(false, || false);
+        derived.run_jobs(false, || false);
+        assert!(
+            derived
+                .onset
+                .as_ref()
+                .and_then(|j| j.progress(0))
+                .is_some_and(|(n, _)| n >= 1)
+        );
+        // A second change before the first finished keeps the last known value.
+        let edit = crate::document::DocumentEdit::Move(
+            apf_core::edit::Element::Attractor(0),
+            DVec2::new(0.6, -0.55),
+        );
+        document.apply(&edit, None).expect("valid");
+        derived.update_scene(&document);
+        assert_eq!(derived.onset_view(0), OnsetView::Stale(first));
+        while derived.run_jobs(false, || true).work_left {}
+        let OnsetView::Known(second) = derived.onset_view(0) else {
+            panic!("known: {:?}", derived.onset_view(0));
+        };
+        assert_ne!(first, second, "the attractor moved");
+        // Adding an attractor: no stale value for anyone (indices no longer match).
+        let add = crate::document::DocumentEdit::AddAttractor(DVec2::new(0.5, 1.0));
+        document.apply(&add, None).expect("valid");
+        derived.update_scene(&document);
+        assert_eq!(derived.onset_view(0), OnsetView::Pending);
     }
 
     #[test]

@@ -56,6 +56,15 @@ impl OnsetJob {
     pub fn is_done(&self) -> bool {
         self.results.iter().all(Option::is_some)
     }
+
+    /// How far the search of attractor `index` is: `None` when it is finished or not started,
+    /// else its critical-point searches so far and, while bisecting, the bracket of the onset.
+    pub fn progress(&self, index: usize) -> Option<(usize, Option<[f64; 2]>)> {
+        self.current
+            .as_ref()
+            .filter(|search| search.index() == index)
+            .map(|search| (search.steps(), search.bracket()))
+    }
 }
 
 impl Job for OnsetJob {

@@ -115,7 +115,15 @@ fn attractor_row(
             }
         }
     });
-    if let Some((alpha, id)) = alpha_slider::ui(ui, report, index) {
+    let onset = alpha_slider::OnsetMark {
+        view: ctx.derived.onset_view(index),
+        progress: ctx
+            .derived
+            .onset
+            .as_ref()
+            .and_then(|job| job.progress(index)),
+    };
+    if let Some((alpha, id)) = alpha_slider::ui(ui, report, index, onset) {
         commands.push(DocumentCommand::Edit {
             edit: DocumentEdit::SetAlpha(index, alpha),
             group: Some(EditGroup(id.value())),

@@ -3,16 +3,55 @@
 //! included, and reads out α/α̃. When condition (18) fails it says so in words instead.
 
 use apf_core::analysis::AttractorReport;
+
+use crate::derived::OnsetView;
 use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, pos2, vec2};
 
 /// The accessible label of the slider; tests find it by this label and the slider role.
 pub const LABEL: &str = "α_a";
 
+/// What the slider shows of the numeric onset.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OnsetMark {
+    /// What is known.
+    pub view: OnsetView,
+    /// While it is searched: the searches so far and the bracket, if bisecting.
+    pub progress: Option<(usize, Option<[f64; 2]>)>,
+}
+
+impl OnsetMark {
+    /// The value to mark (known or stale).
+    fn value(&self) -> Option<f64> {
+        match self.view {
+            OnsetView::Known(v) | OnsetView::Stale(v) => Some(v),
+            _ => None,
+        }
+    }
+
+    /// The line under the track that says what the mark is, or why there is none.
+    pub fn caption(&self) -> String {
+        let searching = match self.progress {
+            Some((steps, Some([low, high]))) => {
+                format!("searching: in [{low:.4}, {high:.4}] after {steps} searches")
+            }
+            Some((steps, None)) => format!("searching: {steps} searches"),
+            None => "waiting for the pointer to rest".to_owned(),
+        };
+        match self.view {
+            OnsetView::Known(v) => format!("▼ numeric onset {v:.4}"),
+            OnsetView::Stale(v) => format!("▽ onset {v:.4} before the last change; {searching}"),
+            OnsetView::Pending => format!("numeric onset {searching}"),
+            OnsetView::Unknown => "numeric onset not known: the search ran out of work".to_owned(),
+            OnsetView::None => "no numeric onset up to 8 × the reference α".to_owned(),
+        }
+    }
+}
+
 /// The slider's upper end for this attractor: room above α̃ (or the reference α) and above
 /// the onset.
-pub fn range_max(report: &AttractorReport) -> f64 {
+pub fn range_max(report: &AttractorReport, onset: Option<f64>) -> f64 {
     let mut top = 2.0 * report.reference_alpha;
-    if let Some(onset) = report.numeric_alpha_onset {
+    if let Some(onset) = onset {
         top = top.max(1.25 * onset);
     }
     top.max(1.2 * report.alpha).max(1e-6)
@@ -29,8 +68,13 @@ pub fn label(index: usize) -> String {
 
 /// Shows the slider for attractor `index`. Returns the new α and the slider's id when the user
 /// changed it.
-pub fn ui(ui: &mut egui::Ui, report: &AttractorReport, index: usize) -> Option<(f64, egui::Id)> {
-    let max = range_max(report);
+pub fn ui(
+    ui: &mut egui::Ui,
+    report: &AttractorReport,
+    index: usize,
+    onset: OnsetMark,
+) -> Option<(f64, egui::Id)> {
+    let max = range_max(report, onset.value());
     let width = ui.available_width().clamp(180.0, 420.0);
     let (rect, response) = ui.allocate_exact_size(vec2(width, 52.0), Sense::click_and_drag());
     let track = Rect::from_min_max(
@@ -41,7 +85,7 @@ pub fn ui(ui: &mut egui::Ui, report: &AttractorReport, index: usize) -> Option<(
     let changed = input(ui, &response, &scale, report.alpha);
     let value = changed.unwrap_or(report.alpha);
     accessibility(ui, &response, index, value, max);
-    paint(ui, &response, rect, &scale, report, value);
+    paint(ui, &response, rect, &scale, report, value, onset);
     changed.map(|alpha| (alpha, response.id))
 }
 
@@ -137,6 +181,7 @@ fn paint(
     scale: &Scale,
     report: &AttractorReport,
     value: f64,
+    onset: OnsetMark,
 ) {
     let track = scale.track;
     let x_of = |a: f64| scale.x_of(a);
@@ -162,30 +207,46 @@ fn paint(
             Color32::from_rgb(240, 100, 80),
         );
     }
-    if let Some(onset) = report.numeric_alpha_onset {
-        let x = x_of(onset);
-        let stroke = Stroke::new(2.0, Color32::from_rgb(180, 120, 255));
-        painter.line_segment(
-            [pos2(x, track.top() - 4.0), pos2(x, track.bottom() + 4.0)],
-            stroke,
-        );
-        painter.add(egui::Shape::convex_polygon(
-            vec![
-                pos2(x, track.top() - 1.0),
-                pos2(x - 4.0, track.top() - 7.0),
-                pos2(x + 4.0, track.top() - 7.0),
-            ],
-            Color32::from_rgb(180, 120, 255),
-            Stroke::NONE,
-        ));
-        painter.text(
-            pos2(x, track.bottom() + 18.0),
-            Align2::CENTER_TOP,
-            format!("onset {onset:.4}"),
-            font.clone(),
-            Color32::from_rgb(190, 150, 255),
-        );
+    if let Some(value) = onset.value() {
+        // A known onset is a solid mark; one from before the last change is hollow and faded.
+        let stale = matches!(onset.view, OnsetView::Stale(_));
+        let color = if stale {
+            Color32::from_rgba_unmultiplied(180, 120, 255, 110)
+        } else {
+            Color32::from_rgb(180, 120, 255)
+        };
+        let x = x_of(value);
+        let top = track.top();
+        let stroke = Stroke::new(2.0, color);
+        if stale {
+            painter.extend(egui::Shape::dashed_line(
+                &[pos2(x, top - 4.0), pos2(x, track.bottom() + 4.0)],
+                stroke,
+                3.0,
+                2.0,
+            ));
+        } else {
+            painter.line_segment([pos2(x, top - 4.0), pos2(x, track.bottom() + 4.0)], stroke);
+        }
+        let triangle = vec![
+            pos2(x, top - 1.0),
+            pos2(x - 4.0, top - 7.0),
+            pos2(x + 4.0, top - 7.0),
+        ];
+        let (fill, outline) = if stale {
+            (Color32::TRANSPARENT, stroke)
+        } else {
+            (color, Stroke::NONE)
+        };
+        painter.add(egui::Shape::convex_polygon(triangle, fill, outline));
     }
+    painter.text(
+        pos2(track.left(), track.bottom() + 18.0),
+        Align2::LEFT_TOP,
+        onset.caption(),
+        font.clone(),
+        Color32::from_rgb(190, 150, 255),
+    );
     // The handle.
     let hx = x_of(value);
     let handle_color = if response.dragged() || response.has_focus() {
@@ -206,11 +267,23 @@ fn paint(
         font,
         text,
     );
-    if response.hovered() {
-        response.clone().on_hover_text(
-            "α_a, eq. (5): the depth of the local attractor. Above α˜ (red band) the attractor \
-             creates a local minimum and a saddle on the x' axis; the purple mark is where the \
-             numeric search with obstacles finds the onset.",
-        );
+    if response.hovered() && !response.dragged() {
+        let mut tip = "α_a, eq. (5): the depth of the local attractor.".to_owned();
+        if report.alpha_tilde.is_some() {
+            tip.push_str(
+                " Above α˜ (red line and band) the attractor makes a local minimum and a saddle \
+                 on the x' axis, by the closed form that ignores obstacles.",
+            );
+        }
+        if onset.value().is_some() {
+            tip.push_str(
+                " The purple mark is where the numeric search, with the obstacles, finds the \
+                 first spurious minimum.",
+            );
+        }
+        // Above the slider, not over the captions and the status line under it.
+        let mut tooltip = egui::Tooltip::for_enabled(response);
+        tooltip.popup = tooltip.popup.align(egui::RectAlign::TOP_START);
+        tooltip.show(|ui| ui.label(tip));
     }
 }

@@ -82,18 +82,29 @@ fn playback(
 ) {
     let end = ctx.simulation_end();
     let playback = ctx.session.playback;
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         let play = if playback.playing {
             "⏸ Pause"
         } else {
             "▶ Play"
         };
-        if ui.button(play).clicked() {
+        let play = ui.button(play);
+        crate::anchors::record(ui, "play", &play);
+        if play.clicked() {
             commands.push(PlaybackCommand::TogglePlay);
+        }
+        if ui
+            .button("⏭ Step")
+            .on_hover_text("One control tick forward")
+            .clicked()
+        {
+            commands.push(PlaybackCommand::Step(1.0 / ctx.scene().robot.control_rate));
         }
         if ui.button("⏮ Reset").clicked() {
             commands.push(PlaybackCommand::Reset);
         }
+        ui.checkbox(&mut settings.looping, "loop")
+            .on_hover_text("Start again from t = 0 at the end");
         egui::ComboBox::from_label("speed")
             .selected_text(format!("{}×", settings.speed))
             .show_ui(ui, |ui| {
@@ -104,13 +115,25 @@ fn playback(
             .response
             .on_hover_text("Playback speed: simulated seconds per real second");
     });
-    let mut t = playback.time.min(end);
+    let shown = playback.time.min(end);
+    let mut t = shown;
     let r = ui.add(
         egui::Slider::new(&mut t, 0.0..=end.max(1e-6))
             .text("t [s]")
             .max_decimals(2),
     );
-    if r.changed() {
+    // The slider also reports a change when it rounds the value it is shown (the playing clock
+    // to 2 decimals): only the user's own input seeks, or Play would stop after one frame.
+    let typed = ui.input(|i| {
+        i.events.iter().any(|e| {
+            matches!(
+                e,
+                egui::Event::Key { pressed: true, .. } | egui::Event::Text(_)
+            )
+        })
+    });
+    let by_user = r.dragged() || r.clicked() || (r.has_focus() && typed);
+    if r.changed() && by_user && t != shown {
         commands.push(PlaybackCommand::Seek(t));
     }
 }
