@@ -8,12 +8,12 @@ mod io;
 mod sweep;
 
 use std::io::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use apf_core::analysis::{self, AnalysisOptions};
 use apf_core::{Field, presets, sim};
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use cli_error::CliError;
 use io::{check_not_input, load_scene, print, print_raw, write_file};
@@ -72,38 +72,7 @@ enum Command {
         out: Option<PathBuf>,
     },
     /// Render a publication figure (SVG or PNG): axes in metres, colorbar, legend.
-    Render {
-        /// The scene file (JSON), or `-` for standard input.
-        scene: PathBuf,
-        /// The output file; `.svg` or `.png`.
-        #[arg(long)]
-        out: PathBuf,
-        /// Comma-separated layers: heatmap, isolines, streamlines, path, critical.
-        #[arg(long, default_value = "heatmap,isolines,streamlines,path,critical")]
-        layers: String,
-        /// The size in pixels, WIDTHxHEIGHT.
-        #[arg(long, default_value = "1600x1200")]
-        size: String,
-        /// A title above the plot.
-        #[arg(long)]
-        title: Option<String>,
-        /// Overlay a family of paths, one per value of this scene field path (as `apf sweep
-        /// --param`), e.g. `attractors.0.alpha_ratio` for the paper's Figure 12a.
-        #[arg(long, requires_all = ["from", "to", "count"])]
-        sweep: Option<String>,
-        /// The family's first value.
-        #[arg(long, allow_negative_numbers = true, requires = "sweep")]
-        from: Option<f64>,
-        /// The family's last value.
-        #[arg(long, allow_negative_numbers = true, requires = "sweep")]
-        to: Option<f64>,
-        /// The number of paths in the family.
-        #[arg(long, requires = "sweep")]
-        count: Option<usize>,
-        /// The robot model of the family.
-        #[arg(long, value_enum, default_value_t = ModelArg::Unicycle)]
-        model: ModelArg,
-    },
+    Render(RenderArgs),
     /// List the preset scenes.
     Presets,
     /// Print one preset scene as JSON.
@@ -126,6 +95,41 @@ enum Command {
         #[arg(long, default_value_t = 15)]
         repeat: usize,
     },
+}
+
+/// The arguments of `apf render`.
+#[derive(Args)]
+struct RenderArgs {
+    /// The scene file (JSON), or `-` for standard input.
+    scene: PathBuf,
+    /// The output file; `.svg` or `.png`.
+    #[arg(long)]
+    out: PathBuf,
+    /// Comma-separated layers: heatmap, isolines, streamlines, path, critical.
+    #[arg(long, default_value = "heatmap,isolines,streamlines,path,critical")]
+    layers: String,
+    /// The size in pixels, WIDTHxHEIGHT.
+    #[arg(long, default_value = "1600x1200")]
+    size: String,
+    /// A title above the plot.
+    #[arg(long)]
+    title: Option<String>,
+    /// Overlay a family of paths, one per value of this scene field path (as `apf sweep
+    /// --param`), e.g. `attractors.0.alpha_ratio` for the paper's Figure 12a.
+    #[arg(long, requires_all = ["from", "to", "count"])]
+    sweep: Option<String>,
+    /// The family's first value.
+    #[arg(long, allow_negative_numbers = true, requires = "sweep")]
+    from: Option<f64>,
+    /// The family's last value.
+    #[arg(long, allow_negative_numbers = true, requires = "sweep")]
+    to: Option<f64>,
+    /// The number of paths in the family.
+    #[arg(long, requires = "sweep")]
+    count: Option<usize>,
+    /// The robot model of the family.
+    #[arg(long, value_enum, default_value_t = ModelArg::Unicycle)]
+    model: ModelArg,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -165,131 +169,156 @@ fn main() -> ExitCode {
 
 fn run(command: Command) -> Result<(), CliError> {
     match command {
-        Command::Analyze {
-            scene: path,
-            no_onset,
-        } => {
-            let scene = load_scene(&path)?;
-            let options = AnalysisOptions {
-                onset: (!no_onset).then(Default::default),
-                ..AnalysisOptions::default()
-            };
-            let report =
-                analysis::analyze(&scene, options).map_err(|e| CliError::scene(&path, e))?;
-            print(&report.to_json_pretty().map_err(CliError::internal)?)?;
-        }
-        Command::Simulate {
-            scene: path,
-            model,
-            csv,
-        } => {
-            if let Some(csv) = &csv {
-                check_not_input("--csv", csv, &[&path])?;
-            }
-            let scene = load_scene(&path)?;
-            let field = Field::new(&scene).map_err(|e| CliError::scene(&path, e))?;
-            let run = sim::simulate(&field, &scene.robot, model.into());
-            if let Some(csv) = csv {
-                write_file(&csv, run.to_csv().as_bytes())?;
-            }
-            print(&serde_json::to_string_pretty(&run).map_err(CliError::internal)?)?;
-        }
+        Command::Analyze { scene, no_onset } => run_analyze(&scene, no_onset),
+        Command::Simulate { scene, model, csv } => run_simulate(&scene, model, csv.as_deref()),
         Command::Sweep {
-            scene: path,
+            scene,
             param,
             from,
             to,
             count,
             model,
             out,
-        } => {
-            if let Some(out) = &out {
-                check_not_input("--out", out, &[&path])?;
-                sweep::check_extension(out)?;
-            }
-            let scene = load_scene(&path)?;
-            let outcome = sweep::run(&path, &scene, &param, from, to, count, model.into())?;
-            sweep::write(&param, &outcome.rows, out.as_deref())?;
-            if outcome.interrupted {
-                return Err(CliError::Interrupted {
-                    finished: outcome.rows.len(),
-                    total: count,
-                });
-            }
-        }
-        Command::Render {
-            scene: path,
-            out,
-            layers,
-            size,
-            title,
-            sweep,
-            from,
-            to,
-            count,
-            model,
-        } => {
-            check_not_input("--out", &out, &[&path])?;
-            if !matches!(
-                out.extension().and_then(|e| e.to_str()),
-                Some("svg" | "png")
-            ) {
-                return Err(CliError::Usage(format!(
-                    "--out {}: the file must end in .svg or .png",
-                    out.display()
-                )));
-            }
-            let scene = load_scene(&path)?;
-            let (width, height) =
-                apf_figure::parse_size(&size).map_err(|e| CliError::figure(&path, e))?;
-            let layers =
-                apf_figure::Layers::parse(&layers).map_err(|e| CliError::figure(&path, e))?;
-            let family = match (sweep, from, to, count) {
-                (Some(param), Some(from), Some(to), Some(count)) => Some(
-                    apf_figure::PathFamily::simulate(&scene, &param, from, to, count, model.into())
-                        .map_err(|e| CliError::figure(&path, e))?,
-                ),
-                _ => None,
-            };
-            let figure = apf_figure::Figure {
-                width,
-                height,
-                layers,
-                title,
-                family,
-                ..Default::default()
-            };
-            let svg =
-                apf_figure::figure_svg(&scene, &figure).map_err(|e| CliError::figure(&path, e))?;
-            // The extension was checked before the work.
-            let bytes = if out.extension().is_some_and(|e| e == "png") {
-                apf_figure::svg_to_png(&svg).map_err(|e| CliError::figure(&path, e))?
-            } else {
-                svg.into_bytes()
-            };
-            write_file(&out, &bytes)?;
-        }
-        Command::Presets => {
-            let list: Vec<String> = presets::PRESETS
-                .iter()
-                .map(|preset| format!("{:<28} {}", preset.name, preset.description))
-                .collect();
-            print(&list.join("\n"))?;
-        }
-        Command::Preset { name } => {
-            let preset =
-                presets::preset(&name).ok_or_else(|| CliError::UnknownPreset(name.clone()))?;
-            print_raw(preset.json)?;
-        }
+        } => run_sweep(&scene, &param, from, to, count, model, out.as_deref()),
+        Command::Render(args) => run_render(args),
+        Command::Presets => run_presets(),
+        Command::Preset { name } => run_preset(&name),
         Command::Bench {
             grid,
             levels,
             streamlines,
             repeat,
-        } => {
-            let report = bench::run(grid, levels, streamlines, repeat)?;
-            print(&serde_json::to_string_pretty(&report).map_err(CliError::internal)?)?;
-        }
+        } => run_bench(grid, levels, streamlines, repeat),
+    }
+}
+
+/// `apf analyze`: the analysis of the scene at `path` as JSON, the numeric onset unless
+/// `no_onset`.
+fn run_analyze(path: &Path, no_onset: bool) -> Result<(), CliError> {
+    let scene = load_scene(path)?;
+    let options = AnalysisOptions {
+        onset: (!no_onset).then(Default::default),
+        ..AnalysisOptions::default()
+    };
+    let report = analysis::analyze(&scene, options).map_err(|e| CliError::scene(path, e))?;
+    print(&report.to_json_pretty().map_err(CliError::internal)?)
+}
+
+/// `apf simulate`: one run of the robot as JSON, and its path as CSV into `csv` when given.
+fn run_simulate(path: &Path, model: ModelArg, csv: Option<&Path>) -> Result<(), CliError> {
+    if let Some(csv) = csv {
+        check_not_input("--csv", csv, &[path])?;
+    }
+    let scene = load_scene(path)?;
+    let field = Field::new(&scene).map_err(|e| CliError::scene(path, e))?;
+    let run = sim::simulate(&field, &scene.robot, model.into());
+    if let Some(csv) = csv {
+        write_file(csv, run.to_csv().as_bytes())?;
+    }
+    print(&serde_json::to_string_pretty(&run).map_err(CliError::internal)?)
+}
+
+/// `apf sweep`: `count` runs with `param` from `from` to `to`, printed or written to `out`; an
+/// error after writing the finished rows when Ctrl-C stopped it.
+fn run_sweep(
+    path: &Path,
+    param: &str,
+    from: f64,
+    to: f64,
+    count: usize,
+    model: ModelArg,
+    out: Option<&Path>,
+) -> Result<(), CliError> {
+    if let Some(out) = out {
+        check_not_input("--out", out, &[path])?;
+        sweep::check_extension(out)?;
+    }
+    let scene = load_scene(path)?;
+    let outcome = sweep::run(path, &scene, param, from, to, count, model.into())?;
+    sweep::write(param, &outcome.rows, out)?;
+    if outcome.interrupted {
+        return Err(CliError::Interrupted {
+            finished: outcome.rows.len(),
+            total: count,
+        });
     }
     Ok(())
+}
+
+/// `apf render`: the figure of the scene as SVG or PNG, by the extension of `--out`.
+fn run_render(args: RenderArgs) -> Result<(), CliError> {
+    let RenderArgs {
+        scene: path,
+        out,
+        layers,
+        size,
+        title,
+        sweep,
+        from,
+        to,
+        count,
+        model,
+    } = args;
+    check_not_input("--out", &out, &[&path])?;
+    if !matches!(
+        out.extension().and_then(|e| e.to_str()),
+        Some("svg" | "png")
+    ) {
+        return Err(CliError::Usage(format!(
+            "--out {}: the file must end in .svg or .png",
+            out.display()
+        )));
+    }
+    let scene = load_scene(&path)?;
+    let (width, height) = apf_figure::parse_size(&size).map_err(|e| CliError::figure(&path, e))?;
+    let layers = apf_figure::Layers::parse(&layers).map_err(|e| CliError::figure(&path, e))?;
+    let family = match (sweep, from, to, count) {
+        (Some(param), Some(from), Some(to), Some(count)) => Some(
+            apf_figure::PathFamily::simulate(&scene, &param, from, to, count, model.into())
+                .map_err(|e| CliError::figure(&path, e))?,
+        ),
+        _ => None,
+    };
+    let figure = apf_figure::Figure {
+        width,
+        height,
+        layers,
+        title,
+        family,
+        ..Default::default()
+    };
+    let svg = apf_figure::figure_svg(&scene, &figure).map_err(|e| CliError::figure(&path, e))?;
+    // The extension was checked before the work.
+    let bytes = if out.extension().is_some_and(|e| e == "png") {
+        apf_figure::svg_to_png(&svg).map_err(|e| CliError::figure(&path, e))?
+    } else {
+        svg.into_bytes()
+    };
+    write_file(&out, &bytes)
+}
+
+/// `apf presets`: one line per preset, its name and its description.
+fn run_presets() -> Result<(), CliError> {
+    let list: Vec<String> = presets::PRESETS
+        .iter()
+        .map(|preset| format!("{:<28} {}", preset.name, preset.description))
+        .collect();
+    print(&list.join("\n"))
+}
+
+/// `apf preset`: the scene JSON of preset `name`, as stored.
+fn run_preset(name: &str) -> Result<(), CliError> {
+    let preset = presets::preset(name).ok_or_else(|| CliError::UnknownPreset(name.to_owned()))?;
+    print_raw(preset.json)
+}
+
+/// `apf bench`: the median timings of a full refresh of the paper scene, as JSON.
+fn run_bench(
+    grid: usize,
+    levels: usize,
+    streamlines: usize,
+    repeat: usize,
+) -> Result<(), CliError> {
+    let report = bench::run(grid, levels, streamlines, repeat)?;
+    print(&serde_json::to_string_pretty(&report).map_err(CliError::internal)?)
 }

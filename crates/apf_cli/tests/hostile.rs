@@ -400,7 +400,12 @@ fn a_long_run_renders_a_figure_of_bounded_size() {
 #[test]
 fn ctrl_c_stops_a_sweep_and_writes_the_finished_rows() {
     let dir = folder("interrupt");
-    let scene = write(&dir, "scene.json", paper_scene());
+    // A start 40 m from the goal: every run lasts its full max_time (9000 ticks), so the
+    // 20 000 runs (about the most the tick budget allows) take seconds, far longer than the wait
+    // below. With the paper's start they once all finished before the signal came.
+    let far = paper_scene().replacen("\"start\": [\n      0.0,", "\"start\": [\n      -40.0,", 1);
+    assert_ne!(far, paper_scene(), "the preset's start moved");
+    let scene = write(&dir, "scene.json", &far);
     let out = dir.join("rows.csv");
     let mut child = apf()
         .args([

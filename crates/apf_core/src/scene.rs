@@ -600,13 +600,37 @@ impl Scene {
     /// Validates the scene and resolves each attractor's absolute α_a (from `alpha_ratio` when
     /// given that way). The result has one entry per attractor, in order.
     pub fn resolved_alphas(&self) -> Result<Vec<f64>, SceneError> {
+        self.validate_goal()?;
+        self.validate_counts()?;
+        self.validate_obstacles()?;
+        positive_in(
+            || "zero_threshold".to_owned(),
+            self.zero_threshold,
+            (f64::MIN_POSITIVE, MAX_ZERO_THRESHOLD),
+            "a larger s_ε leaves no active region to any term",
+        )?;
+        self.validate_robot()?;
+        self.validate_region()?;
+        self.attractors
+            .iter()
+            .enumerate()
+            .map(|(i, attractor)| self.resolved_alpha(i, attractor))
+            .collect()
+    }
+
+    /// The goal: a finite position, and σ within [`SIGMA_RANGE`].
+    fn validate_goal(&self) -> Result<(), SceneError> {
         coordinate(|| "goal.position".to_owned(), self.goal.position)?;
         positive_in(
             || "goal.sigma".to_owned(),
             self.goal.sigma,
             SIGMA_RANGE,
             OVERFLOW_REASON,
-        )?;
+        )
+    }
+
+    /// At most [`MAX_OBSTACLES`] obstacles and [`MAX_ATTRACTORS`] attractors.
+    fn validate_counts(&self) -> Result<(), SceneError> {
         if self.obstacles.len() > MAX_OBSTACLES {
             return Err(SceneError::TooMany {
                 field: "obstacles".to_owned(),
@@ -621,6 +645,11 @@ impl Scene {
                 max: MAX_ATTRACTORS,
             });
         }
+        Ok(())
+    }
+
+    /// Each obstacle's position, radius, β_o and γ_o.
+    fn validate_obstacles(&self) -> Result<(), SceneError> {
         for (i, obstacle) in self.obstacles.iter().enumerate() {
             coordinate(|| format!("obstacles[{i}].position"), obstacle.position)?;
             non_negative_to(
@@ -642,13 +671,11 @@ impl Scene {
                 OVERFLOW_REASON,
             )?;
         }
-        positive_in(
-            || "zero_threshold".to_owned(),
-            self.zero_threshold,
-            (f64::MIN_POSITIVE, MAX_ZERO_THRESHOLD),
-            "a larger s_ε leaves no active region to any term",
-        )?;
-        self.validate_robot()?;
+        Ok(())
+    }
+
+    /// The optional `region`: finite corners, at least [`MIN_REGION_SIDE`] each way.
+    fn validate_region(&self) -> Result<(), SceneError> {
         if let Some(region) = &self.region {
             coordinate(|| "region.min".to_owned(), region.min)?;
             coordinate(|| "region.max".to_owned(), region.max)?;
@@ -657,64 +684,70 @@ impl Scene {
                 return Err(SceneError::EmptyRegion);
             }
         }
-        let mut alphas = Vec::with_capacity(self.attractors.len());
-        for (i, attractor) in self.attractors.iter().enumerate() {
-            coordinate(|| format!("attractors[{i}].position"), attractor.position)?;
-            positive_in(
-                || format!("attractors[{i}].gamma"),
-                attractor.gamma,
-                GAMMA_RANGE,
-                OVERFLOW_REASON,
-            )?;
-            let alpha = match (attractor.alpha, attractor.alpha_ratio) {
-                (Some(_), Some(_)) => {
-                    return Err(SceneError::BothIntensities {
-                        field: format!("attractors[{i}]"),
-                    });
-                }
-                (None, None) => {
-                    return Err(SceneError::MissingIntensity {
-                        field: format!("attractors[{i}]"),
-                    });
-                }
-                (Some(alpha), None) => {
-                    non_negative_to(
-                        || format!("attractors[{i}].alpha"),
-                        alpha,
-                        MAX_AMPLITUDE,
-                        OVERFLOW_REASON,
-                    )?;
-                    alpha
-                }
-                (None, Some(ratio)) => {
-                    non_negative_to(
-                        || format!("attractors[{i}].alpha_ratio"),
-                        ratio,
-                        MAX_ALPHA_RATIO,
-                        "a larger ratio makes α_a overflow the field's range",
-                    )?;
-                    let x_prime = attractor.position.distance(self.goal.position);
-                    let bound = bounds::SaddleBound::new(self.goal.sigma, x_prime, attractor.gamma)
-                        .ok_or_else(|| SceneError::NoAlphaTilde {
-                            field: format!("attractors[{i}].alpha_ratio"),
-                            x_prime,
-                            limit: bounds::condition_18_limit(attractor.gamma),
-                        })?;
-                    let alpha = ratio * bound.alpha_tilde;
-                    if alpha > MAX_AMPLITUDE {
-                        return Err(SceneError::AboveMaximum {
-                            field: format!("attractors[{i}].alpha_ratio"),
-                            value: ratio,
-                            max: MAX_AMPLITUDE / bound.alpha_tilde,
-                            reason: "α_a = alpha_ratio × α̃ must stay within the amplitude limit",
-                        });
-                    }
-                    alpha
-                }
-            };
-            alphas.push(alpha);
+        Ok(())
+    }
+
+    /// Validates attractor `i` and resolves its absolute α_a: exactly one of `alpha` and
+    /// `alpha_ratio` must be given.
+    fn resolved_alpha(&self, i: usize, attractor: &Attractor) -> Result<f64, SceneError> {
+        coordinate(|| format!("attractors[{i}].position"), attractor.position)?;
+        positive_in(
+            || format!("attractors[{i}].gamma"),
+            attractor.gamma,
+            GAMMA_RANGE,
+            OVERFLOW_REASON,
+        )?;
+        match (attractor.alpha, attractor.alpha_ratio) {
+            (Some(_), Some(_)) => Err(SceneError::BothIntensities {
+                field: format!("attractors[{i}]"),
+            }),
+            (None, None) => Err(SceneError::MissingIntensity {
+                field: format!("attractors[{i}]"),
+            }),
+            (Some(alpha), None) => {
+                non_negative_to(
+                    || format!("attractors[{i}].alpha"),
+                    alpha,
+                    MAX_AMPLITUDE,
+                    OVERFLOW_REASON,
+                )?;
+                Ok(alpha)
+            }
+            (None, Some(ratio)) => self.alpha_from_ratio(i, attractor, ratio),
         }
-        Ok(alphas)
+    }
+
+    /// α_a = `ratio` × α̃ for attractor `i`, given as `alpha_ratio`; an error where α̃ does not
+    /// exist (condition (18) fails) or α_a leaves the amplitude limit.
+    fn alpha_from_ratio(
+        &self,
+        i: usize,
+        attractor: &Attractor,
+        ratio: f64,
+    ) -> Result<f64, SceneError> {
+        non_negative_to(
+            || format!("attractors[{i}].alpha_ratio"),
+            ratio,
+            MAX_ALPHA_RATIO,
+            "a larger ratio makes α_a overflow the field's range",
+        )?;
+        let x_prime = attractor.position.distance(self.goal.position);
+        let bound = bounds::SaddleBound::new(self.goal.sigma, x_prime, attractor.gamma)
+            .ok_or_else(|| SceneError::NoAlphaTilde {
+                field: format!("attractors[{i}].alpha_ratio"),
+                x_prime,
+                limit: bounds::condition_18_limit(attractor.gamma),
+            })?;
+        let alpha = ratio * bound.alpha_tilde;
+        if alpha > MAX_AMPLITUDE {
+            return Err(SceneError::AboveMaximum {
+                field: format!("attractors[{i}].alpha_ratio"),
+                value: ratio,
+                max: MAX_AMPLITUDE / bound.alpha_tilde,
+                reason: "α_a = alpha_ratio × α̃ must stay within the amplitude limit",
+            });
+        }
+        Ok(alpha)
     }
 
     fn validate_robot(&self) -> Result<(), SceneError> {

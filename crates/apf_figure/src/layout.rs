@@ -134,25 +134,120 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
     // The size limits of `parse_size` hold for every caller (the viewer's export too).
     crate::parse_size(&format!("{}x{}", figure.width, figure.height))?;
     let field = Field::new(scene)?;
+    let plot = plot_size(figure);
+    let frame = plot_frame(scene, plot);
+    let mut svg = String::with_capacity(1 << 20);
+    open_svg(&mut svg, figure, &frame);
+
+    let grid = sample_grid(&field, frame.world, plot);
+    // The log scale of `apf_core`, shared with the viewer's canvas.
+    let color = HeatScale::for_grid(&grid, HeatScaling::Log);
+    let mut legend = Legend::for_scene(scene);
+    if figure.layers.heatmap {
+        draw_heatmap(&mut svg, &frame, &grid, &color)?;
+    }
+    if figure.layers.isolines {
+        draw_isolines(&mut svg, &frame, &grid, figure, &mut legend);
+    }
+    if figure.layers.streamlines {
+        draw_streamlines(&mut svg, &frame, &field, figure.streamlines, &mut legend);
+    }
+    draw_attractor_axes(&mut svg, &frame, scene);
+    draw_obstacles(&mut svg, &frame, scene, &mut legend);
+    draw_attractors(&mut svg, &frame, scene, &field, &mut legend);
+    if figure.layers.path {
+        draw_paths(&mut svg, &frame, scene, &field, &mut legend);
+    }
+    if let Some(paths) = &figure.family {
+        family_paths(&mut svg, &frame, paths, &mut legend.entries);
+        legend.keep_clear.extend(
+            paths
+                .members
+                .iter()
+                .flat_map(|(_, path)| path.iter().copied()),
+        );
+    }
+    draw_goal_and_start(&mut svg, &frame, scene, &field, &mut legend);
+    if figure.layers.critical {
+        draw_critical_points(&mut svg, &frame, scene, &field, &mut legend);
+    }
+    let _ = writeln!(svg, "</g>");
+
+    axes(&mut svg, &frame);
+    if figure.layers.heatmap {
+        colorbar(&mut svg, &frame, &color);
+    }
+    draw_legend(
+        &mut svg,
+        &frame,
+        &legend.entries,
+        &legend.markers,
+        &legend.keep_clear,
+    );
+    svg.push_str("</svg>\n");
+    Ok(svg)
+}
+
+/// What the layers give the legend: its entries, and the points it must not hide.
+struct Legend {
+    /// Each entry's label and its swatch (SVG drawn about the origin), in drawing order.
+    entries: Vec<(String, String)>,
+    /// The markers (goal, start, obstacles, attractors, critical points): never hidden.
+    markers: Vec<DVec2>,
+    /// The points of the paths drawn, kept clear where the legend can be placed elsewhere.
+    keep_clear: Vec<DVec2>,
+}
+
+impl Legend {
+    /// No entry yet; the scene's own markers: the goal, the start, then the obstacles and the
+    /// attractors.
+    fn for_scene(scene: &Scene) -> Self {
+        Self {
+            entries: Vec::new(),
+            markers: [scene.goal.position, scene.robot.start]
+                .into_iter()
+                .chain(scene.obstacles.iter().map(|o| o.position))
+                .chain(scene.attractors.iter().map(|a| a.position))
+                .collect(),
+            keep_clear: Vec::new(),
+        }
+    }
+
+    fn push(&mut self, label: String, swatch: String) {
+        self.entries.push((label, swatch));
+    }
+}
+
+/// The plot's size in pixels: the figure less its margins, at least 50 px each way.
+fn plot_size(figure: &Figure) -> DVec2 {
     let (width, height) = (f64::from(figure.width), f64::from(figure.height));
-    let plot_w = (width - MARGIN_LEFT - MARGIN_RIGHT).max(50.0);
-    let plot_h = (height - MARGIN_TOP - MARGIN_BOTTOM).max(50.0);
-    // Grow the scene's region to the plot's aspect ratio, about its centre.
+    DVec2::new(
+        (width - MARGIN_LEFT - MARGIN_RIGHT).max(50.0),
+        (height - MARGIN_TOP - MARGIN_BOTTOM).max(50.0),
+    )
+}
+
+/// The frame of a plot of `plot` pixels: the scene's region grown to the plot's aspect ratio,
+/// about its centre, at one scale for both axes.
+fn plot_frame(scene: &Scene, plot: DVec2) -> Frame {
     let region = scene.default_region();
-    let scale = (plot_w / region.size().x).min(plot_h / region.size().y);
-    let half = DVec2::new(plot_w, plot_h) / scale * 0.5;
+    let scale = (plot.x / region.size().x).min(plot.y / region.size().y);
+    let half = plot / scale * 0.5;
     let world = Region {
         min: region.center() - half,
         max: region.center() + half,
     };
-    let frame = Frame {
+    Frame {
         world,
         left: MARGIN_LEFT,
         top: MARGIN_TOP,
         scale,
-    };
+    }
+}
 
-    let mut svg = String::with_capacity(1 << 20);
+/// The document's opening: the `<svg>` element, a white background, the plot's clip path, the
+/// optional title, and the opening of the clipped group that holds the layers.
+fn open_svg(svg: &mut String, figure: &Figure, frame: &Frame) {
     let _ = writeln!(
         svg,
         r#"<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" viewBox="0 0 {} {}" font-family="DejaVu Sans, sans-serif" font-size="14">"#,
@@ -176,82 +271,105 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
         );
     }
     let _ = writeln!(svg, r#"<g clip-path="url(#plot)">"#);
+}
 
+/// The grid behind the heatmap and the isolines: about one node per 3 px along the plot's longer
+/// side (64 to 480 nodes), at least 16 along each.
+fn sample_grid(field: &Field, world: Region, plot: DVec2) -> analysis::Grid {
+    let (plot_w, plot_h) = (plot.x, plot.y);
     let resolution = (plot_w.max(plot_h) / 3.0).clamp(64.0, 480.0) as usize;
     let nx = ((resolution as f64) * plot_w / plot_w.max(plot_h)).max(16.0) as usize;
     let ny = ((resolution as f64) * plot_h / plot_w.max(plot_h)).max(16.0) as usize;
-    let grid = analysis::Grid::sample(&field, world, nx, ny);
-    // The log scale of `apf_core`, shared with the viewer's canvas.
-    let color = HeatScale::for_grid(&grid, HeatScaling::Log);
-    let mut legend: Vec<(String, String)> = Vec::new();
-    // What the legend must not hide: the markers, then the paths.
-    let mut markers: Vec<DVec2> = [scene.goal.position, scene.robot.start]
-        .into_iter()
-        .chain(scene.obstacles.iter().map(|o| o.position))
-        .chain(scene.attractors.iter().map(|a| a.position))
-        .collect();
-    let mut keep_clear: Vec<DVec2> = Vec::new();
+    analysis::Grid::sample(field, world, nx, ny)
+}
 
-    if figure.layers.heatmap {
-        let mut rgb = Vec::with_capacity(nx * ny * 3);
-        for j in (0..ny).rev() {
-            for i in 0..nx {
-                rgb.extend(viridis(color.position(grid.value(i, j))));
-            }
+/// U on the grid as an embedded PNG in viridis, one pixel centred on each node.
+fn draw_heatmap(
+    svg: &mut String,
+    frame: &Frame,
+    grid: &analysis::Grid,
+    color: &HeatScale,
+) -> Result<(), FigureError> {
+    let (nx, ny) = (grid.nx, grid.ny);
+    let mut rgb = Vec::with_capacity(nx * ny * 3);
+    for j in (0..ny).rev() {
+        for i in 0..nx {
+            rgb.extend(viridis(color.position(grid.value(i, j))));
         }
-        let png = encode_png(&rgb, nx as u32, ny as u32)?;
-        // The grid's nodes span the world region; each pixel is centred on a node.
-        let (dx, dy) = (
-            frame.width() / (nx - 1) as f64,
-            frame.height() / (ny - 1) as f64,
-        );
-        let _ = writeln!(
-            svg,
-            r#"<image x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" preserveAspectRatio="none" style="image-rendering:optimizeQuality" href="data:image/png;base64,{}"/>"#,
-            frame.left - dx / 2.0,
-            frame.top - dy / 2.0,
-            frame.width() + dx,
-            frame.height() + dy,
-            base64::engine::general_purpose::STANDARD.encode(png)
-        );
     }
-    if figure.layers.isolines {
-        let levels = analysis::isoline_levels(&grid, figure.isolines, LevelSpacing::Quantile);
-        let style = if figure.layers.heatmap {
-            r#"fill="none" stroke="white" stroke-opacity="0.6" stroke-width="0.9""#
-        } else {
-            r##"fill="none" stroke="#555" stroke-width="0.9""##
-        };
-        for isoline in analysis::isolines(&grid, &levels) {
-            for line in &isoline.polylines {
-                polyline(&mut svg, &frame, &line.points, line.closed, style);
-            }
-        }
-        legend.push((
-            "isoline (quantile levels)".to_owned(),
-            r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#888" stroke-width="1.2"/>"##.to_owned(),
-        ));
-    }
-    if figure.layers.streamlines {
-        let seeds = analysis::streamline_seeds(world, figure.streamlines);
-        let options = analysis::StreamlineOptions::for_region(world);
-        let style = r##"fill="none" stroke="#202020" stroke-opacity="0.55" stroke-width="0.8""##;
-        for line in analysis::streamlines(&field, world, &seeds, options) {
-            polyline(&mut svg, &frame, &line.points, false, style);
-            arrow_head(&mut svg, &frame, &line.points);
-        }
-        legend.push((
-            "streamline of −∇U".to_owned(),
-            format!(r#"<line x1="0" y1="0" x2="22" y2="0" {style}/>"#),
-        ));
-    }
+    let png = encode_png(&rgb, nx as u32, ny as u32)?;
+    // The grid's nodes span the world region; each pixel is centred on a node.
+    let (dx, dy) = (
+        frame.width() / (nx - 1) as f64,
+        frame.height() / (ny - 1) as f64,
+    );
+    let _ = writeln!(
+        svg,
+        r#"<image x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" preserveAspectRatio="none" style="image-rendering:optimizeQuality" href="data:image/png;base64,{}"/>"#,
+        frame.left - dx / 2.0,
+        frame.top - dy / 2.0,
+        frame.width() + dx,
+        frame.height() + dy,
+        base64::engine::general_purpose::STANDARD.encode(png)
+    );
+    Ok(())
+}
 
-    // The x' axis of each attractor, with x̃ marked.
+/// `figure.isolines` isolines at quantile levels: white over the heatmap, grey without it.
+fn draw_isolines(
+    svg: &mut String,
+    frame: &Frame,
+    grid: &analysis::Grid,
+    figure: &Figure,
+    legend: &mut Legend,
+) {
+    let levels = analysis::isoline_levels(grid, figure.isolines, LevelSpacing::Quantile);
+    let style = if figure.layers.heatmap {
+        r#"fill="none" stroke="white" stroke-opacity="0.6" stroke-width="0.9""#
+    } else {
+        r##"fill="none" stroke="#555" stroke-width="0.9""##
+    };
+    for isoline in analysis::isolines(grid, &levels) {
+        for line in &isoline.polylines {
+            polyline(svg, frame, &line.points, line.closed, style);
+        }
+    }
+    legend.push(
+        "isoline (quantile levels)".to_owned(),
+        r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#888" stroke-width="1.2"/>"##.to_owned(),
+    );
+}
+
+/// Streamlines of −∇U from `count` seeds over the frame's world, each with an arrow head.
+fn draw_streamlines(
+    svg: &mut String,
+    frame: &Frame,
+    field: &Field,
+    count: usize,
+    legend: &mut Legend,
+) {
+    let world = frame.world;
+    let seeds = analysis::streamline_seeds(world, count);
+    let options = analysis::StreamlineOptions::for_region(world);
+    let style = r##"fill="none" stroke="#202020" stroke-opacity="0.55" stroke-width="0.8""##;
+    for line in analysis::streamlines(field, world, &seeds, options) {
+        polyline(svg, frame, &line.points, false, style);
+        arrow_head(svg, frame, &line.points);
+    }
+    legend.push(
+        "streamline of −∇U".to_owned(),
+        format!(r#"<line x1="0" y1="0" x2="22" y2="0" {style}/>"#),
+    );
+}
+
+/// The x' axis of each attractor (from the goal to the attractor), with x̃ marked where the
+/// saddle bound exists.
+fn draw_attractor_axes(svg: &mut String, frame: &Frame, scene: &Scene) {
     for attractor in &scene.attractors {
         let goal = scene.goal.position;
         polyline(
-            &mut svg,
-            &frame,
+            svg,
+            frame,
             &[goal, attractor.position],
             false,
             r##"fill="none" stroke="#1b7837" stroke-width="1" stroke-dasharray="2 4""##,
@@ -276,19 +394,23 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
             );
         }
     }
-    let zero = scene.zero_threshold;
+}
+
+/// Each obstacle's disc R_c and, where it exists, its dashed active region R_o*.
+fn draw_obstacles(svg: &mut String, frame: &Frame, scene: &Scene, legend: &mut Legend) {
     for obstacle in &scene.obstacles {
         circle(
-            &mut svg,
-            &frame,
+            svg,
+            frame,
             obstacle.position,
             obstacle.radius,
             r##"fill="#3a3a3a" stroke="black" stroke-width="1""##,
         );
-        if let Some(r) = bounds::active_radius(obstacle.beta, obstacle.gamma, zero) {
+        if let Some(r) = bounds::active_radius(obstacle.beta, obstacle.gamma, scene.zero_threshold)
+        {
             circle(
-                &mut svg,
-                &frame,
+                svg,
+                frame,
                 obstacle.position,
                 r,
                 r##"fill="none" stroke="#b2182b" stroke-width="1.5" stroke-dasharray="7 5""##,
@@ -296,17 +418,30 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
         }
     }
     if !scene.obstacles.is_empty() {
-        legend.push((
+        legend.push(
             "obstacle R_c".to_owned(),
             r##"<circle cx="11" cy="0" r="6" fill="#3a3a3a"/>"##.to_owned(),
-        ));
-        legend.push(("active region R_o*".to_owned(), r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#b2182b" stroke-width="1.5" stroke-dasharray="7 5"/>"##.to_owned()));
+        );
+        legend.push("active region R_o*".to_owned(), r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#b2182b" stroke-width="1.5" stroke-dasharray="7 5"/>"##.to_owned());
     }
+}
+
+/// Each attractor's diamond and, where it exists, its dashed active region R_a* (from the
+/// field's resolved amplitude).
+fn draw_attractors(
+    svg: &mut String,
+    frame: &Frame,
+    scene: &Scene,
+    field: &Field,
+    legend: &mut Legend,
+) {
     for (attractor, gaussian) in scene.attractors.iter().zip(field.attractors()) {
-        if let Some(r) = bounds::active_radius(gaussian.amplitude, gaussian.gamma, zero) {
+        if let Some(r) =
+            bounds::active_radius(gaussian.amplitude, gaussian.gamma, scene.zero_threshold)
+        {
             circle(
-                &mut svg,
-                &frame,
+                svg,
+                frame,
                 attractor.position,
                 r,
                 r##"fill="none" stroke="#00441b" stroke-width="2" stroke-dasharray="3 4""##,
@@ -320,96 +455,98 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
         );
     }
     if !scene.attractors.is_empty() {
-        legend.push((
+        legend.push(
             "local attractor, R_a*".to_owned(),
             r##"<path d="M11,-7 l7,7 l-7,7 l-7,-7 Z" fill="#5aae61" stroke="black"/>"##.to_owned(),
-        ));
-    }
-    if figure.layers.path {
-        // A path never needs more points than the figure has pixels along it.
-        let tolerance = 0.25 / frame.scale;
-        let budget = MAX_FIGURE_PATH_POINTS / 4;
-        let point = sim::simulate(&field, &scene.robot, Model::Point);
-        let path = simplify_to(&positions(&point), tolerance, budget);
-        drop(point.ticks);
-        keep_clear.extend(&path);
-        polyline(
-            &mut svg,
-            &frame,
-            &path,
-            false,
-            r##"fill="none" stroke="#fdb863" stroke-width="1.6" stroke-dasharray="6 3""##,
-        );
-        let unicycle = sim::simulate(&field, &scene.robot, Model::Unicycle);
-        let path = simplify_to(&positions(&unicycle), tolerance, budget);
-        keep_clear.extend(&path);
-        polyline(
-            &mut svg,
-            &frame,
-            &path,
-            false,
-            r##"fill="none" stroke="#e66101" stroke-width="3""##,
-        );
-        legend.push((
-            format!("unicycle path ({})", unicycle.outcome.name()),
-            r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#e66101" stroke-width="3"/>"##
-                .to_owned(),
-        ));
-        legend.push((format!("holonomic path ({})", point.outcome.name()), r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#fdb863" stroke-width="1.6" stroke-dasharray="6 3"/>"##.to_owned()));
-    }
-    if let Some(paths) = &figure.family {
-        family_paths(&mut svg, &frame, paths, &mut legend);
-        keep_clear.extend(
-            paths
-                .members
-                .iter()
-                .flat_map(|(_, path)| path.iter().copied()),
         );
     }
-    // The goal and the start with its heading.
+}
+
+/// The simulated holonomic (dashed) and unicycle paths, simplified to the figure's resolution.
+fn draw_paths(svg: &mut String, frame: &Frame, scene: &Scene, field: &Field, legend: &mut Legend) {
+    // A path never needs more points than the figure has pixels along it.
+    let tolerance = 0.25 / frame.scale;
+    let budget = MAX_FIGURE_PATH_POINTS / 4;
+    let point = sim::simulate(field, &scene.robot, Model::Point);
+    let path = simplify_to(&positions(&point), tolerance, budget);
+    drop(point.ticks);
+    legend.keep_clear.extend(&path);
+    polyline(
+        svg,
+        frame,
+        &path,
+        false,
+        r##"fill="none" stroke="#fdb863" stroke-width="1.6" stroke-dasharray="6 3""##,
+    );
+    let unicycle = sim::simulate(field, &scene.robot, Model::Unicycle);
+    let path = simplify_to(&positions(&unicycle), tolerance, budget);
+    legend.keep_clear.extend(&path);
+    polyline(
+        svg,
+        frame,
+        &path,
+        false,
+        r##"fill="none" stroke="#e66101" stroke-width="3""##,
+    );
+    legend.push(
+        format!("unicycle path ({})", unicycle.outcome.name()),
+        r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#e66101" stroke-width="3"/>"##.to_owned(),
+    );
+    legend.push(format!("holonomic path ({})", point.outcome.name()), r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#fdb863" stroke-width="1.6" stroke-dasharray="6 3"/>"##.to_owned());
+}
+
+/// The goal's star and the start's circle with its heading.
+fn draw_goal_and_start(
+    svg: &mut String,
+    frame: &Frame,
+    scene: &Scene,
+    field: &Field,
+    legend: &mut Legend,
+) {
     let (gx, gy) = frame.px(scene.goal.position);
     let _ = writeln!(svg, "{}", star(gx, gy, 11.0));
     let (sx, sy) = frame.px(scene.robot.start);
-    let heading = sim::start_heading(&field, &scene.robot);
+    let heading = sim::start_heading(field, &scene.robot);
     let _ = writeln!(
         svg,
         r##"<circle cx="{sx:.2}" cy="{sy:.2}" r="6" fill="white" stroke="black" stroke-width="2"/><line x1="{sx:.2}" y1="{sy:.2}" x2="{:.2}" y2="{:.2}" stroke="black" stroke-width="2"/>"##,
         sx + 18.0 * heading.cos(),
         sy - 18.0 * heading.sin()
     );
-    legend.push(("goal x_d".to_owned(), star(11.0, 0.0, 8.0)));
-    legend.push((
+    legend.push("goal x_d".to_owned(), star(11.0, 0.0, 8.0));
+    legend.push(
         "start x_s, heading".to_owned(),
         r##"<circle cx="11" cy="0" r="5" fill="white" stroke="black" stroke-width="2"/>"##
             .to_owned(),
-    ));
-    if figure.layers.critical {
-        let found =
-            analysis::find_critical_points(&field, scene.default_region(), Default::default());
-        markers.extend(found.points.iter().map(|p| p.position));
-        for p in &found.points {
-            let (x, y) = frame.px(p.position);
-            let _ = writeln!(svg, "{}", critical_marker(p.kind, x, y));
-        }
-        for (kind, name) in [
-            (CriticalKind::Minimum, "minimum"),
-            (CriticalKind::Saddle, "saddle"),
-            (CriticalKind::Maximum, "maximum"),
-        ] {
-            if found.count(kind) > 0 {
-                legend.push((name.to_owned(), critical_marker(kind, 11.0, 0.0)));
-            }
-        }
-    }
-    let _ = writeln!(svg, "</g>");
+    );
+}
 
-    axes(&mut svg, &frame);
-    if figure.layers.heatmap {
-        colorbar(&mut svg, &frame, &color);
+/// The critical points of U in the scene's region, one marker per kind; the legend lists the
+/// kinds found.
+fn draw_critical_points(
+    svg: &mut String,
+    frame: &Frame,
+    scene: &Scene,
+    field: &Field,
+    legend: &mut Legend,
+) {
+    let found = analysis::find_critical_points(field, scene.default_region(), Default::default());
+    legend
+        .markers
+        .extend(found.points.iter().map(|p| p.position));
+    for p in &found.points {
+        let (x, y) = frame.px(p.position);
+        let _ = writeln!(svg, "{}", critical_marker(p.kind, x, y));
     }
-    draw_legend(&mut svg, &frame, &legend, &markers, &keep_clear);
-    svg.push_str("</svg>\n");
-    Ok(svg)
+    for (kind, name) in [
+        (CriticalKind::Minimum, "minimum"),
+        (CriticalKind::Saddle, "saddle"),
+        (CriticalKind::Maximum, "maximum"),
+    ] {
+        if found.count(kind) > 0 {
+            legend.push(name.to_owned(), critical_marker(kind, 11.0, 0.0));
+        }
+    }
 }
 
 /// Each member of the family, outlined in black under its colour; the legend lists up to three

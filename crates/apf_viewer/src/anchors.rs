@@ -3,11 +3,12 @@
 //! costs a map insert per named widget per frame; nothing else reads them.
 
 /// The names in use, so the test hook can list them.
-pub const NAMES: [&str; 8] = [
+pub const NAMES: [&str; 9] = [
     "bifurcation_plot",
     "lesson_header",
     "lesson_next",
     "play",
+    "sheet_toggle",
     "export_svg",
     "export_png",
     "sweep_header",

@@ -31,6 +31,8 @@ use crate::sweep::SweepJob;
 
 /// How long the background jobs may run in one frame, in ms.
 pub const JOB_BUDGET_MS: f64 = 10.0;
+/// Below this width, in points, the side panel becomes a bottom sheet under the canvas.
+pub const NARROW_WIDTH: f32 = 760.0;
 
 /// The default fonts, with Hack after Ubuntu-Light in the proportional family: Hack has the
 /// glyphs of the paper's notation that Ubuntu-Light lacks (∇, ‖, the combining tilde of α̃).
@@ -441,6 +443,7 @@ impl App {
                     self.session.paste = Some(text);
                 }
             }
+            UiCommand::ToggleSheet => self.session.sheet_open = !self.session.sheet_open,
             UiCommand::DismissError => self.session.error = None,
             UiCommand::DismissNotice => self.session.notice = None,
             UiCommand::Lesson(lesson) => self.settings.lesson = lesson.clamped(),
@@ -538,13 +541,27 @@ impl App {
         for command in shortcuts::commands(ui.ctx(), &ctx) {
             queue.push(command);
         }
-        egui::Panel::top("toolbar").show(ui, |ui| Toolbar.ui(ui, &ctx, queue));
+        let width = ui.available_width();
+        let height = ui.available_height();
+        let narrow = width < NARROW_WIDTH;
+        egui::Panel::top("toolbar").show(ui, |ui| Toolbar { narrow }.ui(ui, &ctx, queue));
         egui::Panel::bottom("status").show(ui, |ui| StatusBar.ui(ui, &ctx, queue));
         let side = &mut self.panels.side;
-        egui::Panel::right("side")
-            .resizable(true)
-            .default_size(380.0)
-            .show(ui, |ui| side.ui(ui, &ctx, queue));
+        if !narrow {
+            // The canvas keeps at least 55 % of the width, so wide content cannot squeeze it.
+            egui::Panel::right("side")
+                .resizable(true)
+                .default_size(380.0)
+                .size_range(300.0..=(0.45 * width).max(300.0))
+                .show(ui, |ui| side.ui(ui, &ctx, queue));
+        } else if self.session.sheet_open {
+            // On a phone the canvas comes first; the panel is a bottom sheet under it.
+            egui::Panel::bottom("sheet")
+                .resizable(true)
+                .default_size(0.45 * height)
+                .size_range((0.2 * height)..=(0.8 * height))
+                .show(ui, |ui| side.ui(ui, &ctx, queue));
+        }
         PasteWindow.ui(ui, &ctx, queue);
         let canvas = &mut self.canvas;
         let output = egui::CentralPanel::no_frame()

@@ -100,6 +100,8 @@ pub enum UiCommand {
     TogglePaste,
     /// The paste window's text as typed.
     SetPasteText(String),
+    /// Open or close the panel's bottom sheet (narrow screens).
+    ToggleSheet,
     /// Hide the error line.
     DismissError,
     /// Hide the notice line.

@@ -64,6 +64,8 @@ pub struct Session {
     pub notice: Option<String>,
     /// Where native exports are written (`None`: the working directory); unused on the web.
     pub export_dir: Option<std::path::PathBuf>,
+    /// Whether the panel's bottom sheet is open (narrow screens only; the canvas comes first).
+    pub sheet_open: bool,
     /// Whether the user is dragging something (a canvas marker, a pan or a widget).
     pub interacting: bool,
 }

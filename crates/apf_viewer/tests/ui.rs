@@ -686,3 +686,51 @@ fn play_runs_the_timeline_and_ctrl_z_undoes() {
     harness.run_steps(2);
     assert_eq!(scene(&harness).obstacles.len(), 2, "Ctrl+Shift+Z redoes");
 }
+
+#[test]
+fn on_a_phone_the_canvas_comes_first_and_the_panel_is_a_sheet() {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(390.0, 844.0))
+        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), default_app());
+    harness.run_steps(3);
+    let canvas = harness.state().canvas_transform().expect("drawn").rect;
+    assert!(
+        canvas.width() > 360.0,
+        "the canvas spans the width: {canvas:?}"
+    );
+    assert!(
+        canvas.height() > 600.0,
+        "and most of the height: {canvas:?}"
+    );
+    assert!(
+        harness
+            .query_by_label("Local attractor intensity")
+            .is_none()
+    );
+    harness
+        .get_by_role_and_label(Role::Button, "☰ Panel")
+        .click();
+    harness.run_steps(3);
+    harness.get_by_label("Local attractor intensity");
+    let canvas = harness.state().canvas_transform().expect("drawn").rect;
+    assert!(
+        canvas.height() > 250.0 && canvas.width() > 360.0,
+        "the sheet leaves the canvas in view: {canvas:?}"
+    );
+    // The α slider works from the sheet.
+    let alpha_tilde = report(&harness).attractors[0].alpha_tilde.expect("α̃");
+    harness
+        .get_by_role_and_label(Role::Slider, alpha_slider::LABEL)
+        .set_value_accesskit(1.5 * alpha_tilde);
+    harness.run_steps(3);
+    assert_eq!(report(&harness).spurious_minima, 1);
+    harness
+        .get_by_role_and_label(Role::Button, "✖ Close panel")
+        .click();
+    harness.run_steps(3);
+    assert!(
+        harness
+            .query_by_label("Local attractor intensity")
+            .is_none()
+    );
+}

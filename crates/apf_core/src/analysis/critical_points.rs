@@ -290,6 +290,7 @@ fn search(
     found
 }
 
+/// One search on a grid of about `spacing` (steps 1 to 4 of the module's list).
 fn search_on_grid(
     field: &Field,
     region: Region,
@@ -298,73 +299,144 @@ fn search_on_grid(
     work: &Work,
     split: Option<&mut SplitGradients>,
 ) -> CriticalPoints {
-    let size = region.size();
-    let extent = size.max_element();
-    let max_nodes = max_nodes.max(8);
-    let nx = ((size.x / spacing).ceil() as usize + 1).clamp(8, max_nodes);
-    let ny = ((size.y / spacing).ceil() as usize + 1).clamp(8, max_nodes);
-    let node = |i: usize, j: usize| {
-        region.min + size * DVec2::new(i as f64 / (nx - 1) as f64, j as f64 / (ny - 1) as f64)
+    let grid = SearchGrid::new(region, spacing, max_nodes);
+    let Some(gradients) = sample_gradients(field, grid, work, split) else {
+        return incomplete();
     };
-    let nodes = || (0..ny).flat_map(|j| (0..nx).map(move |i| node(i, j)));
+    let g = |i: usize, j: usize| gradients[j * grid.nx + i];
+    let solver = Solver::new(field, region, work);
+    let boundary_index = boundary_winding(grid.nx, grid.ny, &g);
+    let seeds = seeds(grid, &g);
+    let mut found = stationary_points(&solver, &seeds);
+    let kick = (0.25 * spacing).min(1e-3 * region.size().max_element());
+    let capped = descend_from_saddles(field, &solver, kick, &mut found);
+    let complete = !work.exhausted() && !capped;
+    let points = classify_all(field, &dedupe(found, solver.merge_distance), &solver);
+    summarize(points, boundary_index, complete)
+}
+
+/// The nodes of one search grid: `nx` × `ny`, evenly spaced over `region`, corners included.
+#[derive(Clone, Copy)]
+struct SearchGrid {
+    region: Region,
+    size: DVec2,
+    nx: usize,
+    ny: usize,
+}
+
+impl SearchGrid {
+    /// Nodes about `spacing` apart: 8 to `max_nodes` (at least 8) along each axis.
+    fn new(region: Region, spacing: f64, max_nodes: usize) -> Self {
+        let size = region.size();
+        let max_nodes = max_nodes.max(8);
+        let nx = ((size.x / spacing).ceil() as usize + 1).clamp(8, max_nodes);
+        let ny = ((size.y / spacing).ceil() as usize + 1).clamp(8, max_nodes);
+        Self {
+            region,
+            size,
+            nx,
+            ny,
+        }
+    }
+
+    /// Node `(i, j)`.
+    fn node(self, i: usize, j: usize) -> DVec2 {
+        self.region.min
+            + self.size
+                * DVec2::new(
+                    i as f64 / (self.nx - 1) as f64,
+                    j as f64 / (self.ny - 1) as f64,
+                )
+    }
+
+    /// Every node, row by row.
+    fn nodes(self) -> impl Iterator<Item = DVec2> {
+        (0..self.ny).flat_map(move |j| (0..self.nx).map(move |i| self.node(i, j)))
+    }
+}
+
+/// Step 1: ∇U at every node, row by row, counted; `None` once the work budget is spent. With
+/// `split` (and its attractor in the field), from the cached split grids.
+fn sample_gradients(
+    field: &Field,
+    grid: SearchGrid,
+    work: &Work,
+    split: Option<&mut SplitGradients>,
+) -> Option<Vec<DVec2>> {
     let split_attractor = split.as_ref().and_then(|s| {
         field
             .attractors()
             .get(s.attractor)
             .map(|g| (s.attractor, *g))
     });
-    let gradients: Vec<DVec2> = match (split, split_attractor) {
+    match (split, split_attractor) {
         (Some(split), Some((index, gaussian))) => {
-            let cached = split
-                .grids
-                .iter()
-                .position(|(x, y, _, _)| (*x, *y) == (nx, ny));
-            let cached = match cached {
-                Some(k) => k,
-                None => {
-                    let rest = field.with_attractor_alpha(index, 0.0);
-                    let unit = crate::field::Gaussian {
-                        amplitude: 1.0,
-                        ..gaussian
-                    };
-                    let mut rest_grid = Vec::with_capacity(nx * ny);
-                    for p in nodes() {
-                        if work.exhausted() {
-                            return incomplete();
-                        }
-                        rest_grid.push(work.gradient(&rest, p));
-                    }
-                    work.spend(nx * ny);
-                    split.grids.push((
-                        nx,
-                        ny,
-                        rest_grid,
-                        nodes().map(|p| unit.gradient(p)).collect(),
-                    ));
-                    split.grids.len() - 1
-                }
-            };
-            let (_, _, rest, unit) = &split.grids[cached];
-            rest.iter()
-                .zip(unit)
-                .map(|(r, u)| *r + gaussian.amplitude * *u)
-                .collect()
+            split_gradients(field, grid, work, split, index, gaussian)
         }
-        _ => {
-            let mut grid = Vec::with_capacity(nx * ny);
-            for p in nodes() {
-                if work.exhausted() {
-                    return incomplete();
-                }
-                grid.push(work.gradient(field, p));
-            }
-            grid
+        _ => counted_gradients(field, grid, work),
+    }
+}
+
+/// ∇U at every node, row by row, each evaluation counted; `None` once the budget is spent.
+fn counted_gradients(field: &Field, grid: SearchGrid, work: &Work) -> Option<Vec<DVec2>> {
+    let mut gradients = Vec::with_capacity(grid.nx * grid.ny);
+    for p in grid.nodes() {
+        if work.exhausted() {
+            return None;
+        }
+        gradients.push(work.gradient(field, p));
+    }
+    Some(gradients)
+}
+
+/// ∇U = ∇U_rest + A ∇g at every node, with the grids of ∇U_rest and ∇g (attractor `index`,
+/// `gaussian`) sampled into `split` on first use of this grid size; `None` once the budget is
+/// spent.
+fn split_gradients(
+    field: &Field,
+    grid: SearchGrid,
+    work: &Work,
+    split: &mut SplitGradients,
+    index: usize,
+    gaussian: crate::field::Gaussian,
+) -> Option<Vec<DVec2>> {
+    let (nx, ny) = (grid.nx, grid.ny);
+    let cached = split
+        .grids
+        .iter()
+        .position(|(x, y, _, _)| (*x, *y) == (nx, ny));
+    let cached = match cached {
+        Some(k) => k,
+        None => {
+            let rest = field.with_attractor_alpha(index, 0.0);
+            let unit = crate::field::Gaussian {
+                amplitude: 1.0,
+                ..gaussian
+            };
+            let rest_grid = counted_gradients(&rest, grid, work)?;
+            work.spend(nx * ny);
+            split.grids.push((
+                nx,
+                ny,
+                rest_grid,
+                grid.nodes().map(|p| unit.gradient(p)).collect(),
+            ));
+            split.grids.len() - 1
         }
     };
-    let g = |i: usize, j: usize| gradients[j * nx + i];
-    let solver = Solver::new(field, region, work);
-    let boundary_index = boundary_winding(nx, ny, &g);
+    let (_, _, rest, unit) = &split.grids[cached];
+    Some(
+        rest.iter()
+            .zip(unit)
+            .map(|(r, u)| *r + gaussian.amplitude * *u)
+            .collect(),
+    )
+}
 
+/// Step 2: the seeds of the solver: the inner nodes where |∇U|² is a discrete local minimum,
+/// then the centres of the cells where ∇U may vanish, both in row-major order.
+fn seeds(grid: SearchGrid, g: &impl Fn(usize, usize) -> DVec2) -> Vec<DVec2> {
+    let (nx, ny) = (grid.nx, grid.ny);
     let mut seeds = Vec::new();
     for j in 1..ny - 1 {
         for i in 1..nx - 1 {
@@ -373,52 +445,63 @@ fn search_on_grid(
                 .flat_map(|jj| (i - 1..=i + 1).map(move |ii| (ii, jj)))
                 .all(|(ii, jj)| (ii, jj) == (i, j) || g(ii, jj).length_squared() >= m);
             if is_local_min {
-                seeds.push(node(i, j));
+                seeds.push(grid.node(i, j));
             }
         }
     }
     for j in 0..ny - 1 {
         for i in 0..nx - 1 {
             let corners = [g(i, j), g(i + 1, j), g(i + 1, j + 1), g(i, j + 1)];
-            // Most cells have every corner's ∇U strictly on one side of an axis: then ∇U cannot
-            // wind and a component keeps its sign, so the cell is skipped without trigonometry.
-            let one_sided = corners.iter().all(|v| v.x > 0.0)
-                || corners.iter().all(|v| v.x < 0.0)
-                || corners.iter().all(|v| v.y > 0.0)
-                || corners.iter().all(|v| v.y < 0.0);
-            if one_sided {
-                continue;
-            }
-            // Seed where ∇U winds, or where both components change sign (their zero lines cross).
-            let changes = |f: fn(DVec2) -> f64| {
-                let values = corners.map(f);
-                values.iter().any(|v| *v <= 0.0) && values.iter().any(|v| *v >= 0.0)
-            };
-            if winding_number(corners) != 0 || (changes(|v| v.x) && changes(|v| v.y)) {
-                seeds.push(0.5 * (node(i, j) + node(i + 1, j + 1)));
+            if may_vanish(corners) {
+                seeds.push(0.5 * (grid.node(i, j) + grid.node(i + 1, j + 1)));
             }
         }
     }
+    seeds
+}
 
+/// Whether ∇U may vanish in the cell with these corner gradients: it winds around the cell, or
+/// both components change sign (their zero lines cross).
+fn may_vanish(corners: [DVec2; 4]) -> bool {
+    // Most cells have every corner's ∇U strictly on one side of an axis: then ∇U cannot wind and
+    // a component keeps its sign, so the cell is skipped without trigonometry.
+    let one_sided = corners.iter().all(|v| v.x > 0.0)
+        || corners.iter().all(|v| v.x < 0.0)
+        || corners.iter().all(|v| v.y > 0.0)
+        || corners.iter().all(|v| v.y < 0.0);
+    if one_sided {
+        return false;
+    }
+    let changes = |f: fn(DVec2) -> f64| {
+        let values = corners.map(f);
+        values.iter().any(|v| *v <= 0.0) && values.iter().any(|v| *v >= 0.0)
+    };
+    winding_number(corners) != 0 || (changes(|v| v.x) && changes(|v| v.y))
+}
+
+/// The stationary point the solver reaches from each seed, in seed order, until the budget is
+/// spent.
+fn stationary_points(solver: &Solver, seeds: &[DVec2]) -> Vec<DVec2> {
     let mut found: Vec<DVec2> = Vec::with_capacity(seeds.len());
-    for &seed in &seeds {
-        if work.exhausted() {
+    for &seed in seeds {
+        if solver.work.exhausted() {
             break;
         }
         if let Some(p) = solver.stationary_point(seed) {
             found.push(p);
         }
     }
-    let kick = (0.25 * spacing).min(1e-3 * extent);
+    found
+}
+
+/// Step 3: descends from each saddle among `found` along both sides of its unstable direction
+/// (starting `kick` away), adding the minima reached to `found`; new saddles found this way are
+/// handled too. Returns whether it stopped at the cap of 256 saddles.
+fn descend_from_saddles(field: &Field, solver: &Solver, kick: f64, found: &mut Vec<DVec2>) -> bool {
+    let work = solver.work;
     let mut saddles_done = 0;
-    let mut capped = false;
-    // Descend from each saddle along its unstable direction; new saddles found here are handled too.
     while !work.exhausted() {
-        let classified = classify_all(
-            field,
-            &dedupe(found.clone(), solver.merge_distance),
-            &solver,
-        );
+        let classified = classify_all(field, &dedupe(found.clone(), solver.merge_distance), solver);
         let saddles: Vec<DVec2> = classified
             .iter()
             .filter(|p| p.kind == CriticalKind::Saddle)
@@ -428,8 +511,7 @@ fn search_on_grid(
             break;
         }
         if saddles_done > 256 {
-            capped = true;
-            break;
+            return true;
         }
         for &saddle in &saddles[saddles_done..] {
             let unstable = work.sample(field, saddle).hessian.min_eigenvector();
@@ -441,9 +523,16 @@ fn search_on_grid(
         }
         saddles_done = saddles.len();
     }
-    let complete = !work.exhausted() && !capped;
+    false
+}
 
-    let mut points = classify_all(field, &dedupe(found, solver.merge_distance), &solver);
+/// The end of step 4: the classified points sorted by kind, then x, then y, with the global
+/// minimum (the lowest one) and the count of the other, spurious, minima.
+fn summarize(
+    mut points: Vec<CriticalPoint>,
+    boundary_index: i64,
+    complete: bool,
+) -> CriticalPoints {
     points.sort_by(|a, b| {
         a.kind
             .cmp(&b.kind)

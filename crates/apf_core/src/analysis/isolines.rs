@@ -304,7 +304,62 @@ fn block_segments(grid: &Grid, nodes: &Nodes, levels: &[f64]) -> Vec<Segments> {
     if levels.is_empty() {
         return segments;
     }
-    let (nx, ny) = (grid.nx, grid.ny);
+    let crossed = crossed_blocks(grid, levels);
+    for (out, &count) in segments.iter_mut().zip(&crossed.per_level) {
+        // A line crosses about B cells of a block; the lists grow if a block holds more.
+        out.reserve(2 * B * count);
+    }
+    let mut masks: Vec<u32> = Vec::new();
+    for (bj, blocks) in crossed.rows().enumerate() {
+        let j0 = bj * B;
+        let j1 = (j0 + B).min(grid.ny - 1);
+        block_row_masks(grid, levels, blocks, j0, j1, &mut masks);
+        for j in j0..j1 {
+            let r = j - j0;
+            for block in blocks {
+                for (k, (&level, out)) in levels[block.first..block.last]
+                    .iter()
+                    .zip(&mut segments[block.first..block.last])
+                    .enumerate()
+                {
+                    let at = block.masks + (B + 1) * k + r;
+                    row_segments(
+                        grid,
+                        nodes,
+                        block,
+                        j,
+                        level,
+                        (masks[at], masks[at + 1]),
+                        out,
+                    );
+                }
+            }
+        }
+    }
+    segments
+}
+
+/// The blocks of a grid that some level crosses, block row by block row.
+struct CrossedBlocks {
+    /// The crossed blocks, block row by block row, left to right.
+    blocks: Vec<CrossedBlock>,
+    /// Where each block row's blocks start in `blocks`, then `blocks.len()`.
+    row_starts: Vec<usize>,
+    /// How many blocks each level crosses.
+    per_level: Vec<usize>,
+}
+
+impl CrossedBlocks {
+    /// The crossed blocks of each block row, bottom to top.
+    fn rows(&self) -> impl Iterator<Item = &[CrossedBlock]> {
+        self.row_starts.windows(2).map(|w| &self.blocks[w[0]..w[1]])
+    }
+}
+
+/// The crossed blocks of every block row, and how many each level crosses, so that the segment
+/// lists can be sized once. `levels` is not empty.
+fn crossed_blocks(grid: &Grid, levels: &[f64]) -> CrossedBlocks {
+    const B: usize = Grid::BLOCK;
     let (blocks_x, blocks_y) = grid.blocks();
     // The band of a value is how many levels lie at or below it. Neighbouring blocks mostly
     // share bands, so walking from the last block's band is O(1).
@@ -317,14 +372,12 @@ fn block_segments(grid: &Grid, nodes: &Nodes, levels: &[f64]) -> Vec<Segments> {
         }
         band
     };
-    // First the crossed blocks of every block row, and how many each level crosses, so that the
-    // segment lists can be sized once.
-    let mut crossed: Vec<CrossedBlock> = Vec::new();
+    let mut blocks: Vec<CrossedBlock> = Vec::new();
     let mut row_starts = Vec::with_capacity(blocks_y + 1);
     let mut per_level = vec![0usize; levels.len()];
     let (mut low_band, mut high_band) = (0, 0);
     for bj in 0..blocks_y {
-        row_starts.push(crossed.len());
+        row_starts.push(blocks.len());
         let mut masks = 0;
         for bi in 0..blocks_x {
             let (lo, hi) = grid.block_range(bi, bj);
@@ -332,9 +385,9 @@ fn block_segments(grid: &Grid, nodes: &Nodes, levels: &[f64]) -> Vec<Segments> {
             high_band = walk(high_band, hi);
             if low_band < high_band {
                 let i0 = bi * B;
-                crossed.push(CrossedBlock {
+                blocks.push(CrossedBlock {
                     i0,
-                    i1: (i0 + B).min(nx - 1),
+                    i1: (i0 + B).min(grid.nx - 1),
                     first: low_band,
                     last: high_band,
                     masks,
@@ -346,71 +399,75 @@ fn block_segments(grid: &Grid, nodes: &Nodes, levels: &[f64]) -> Vec<Segments> {
             }
         }
     }
-    row_starts.push(crossed.len());
-    for (out, &count) in segments.iter_mut().zip(&per_level) {
-        // A line crosses about B cells of a block; the lists grow if a block holds more.
-        out.reserve(2 * B * count);
+    row_starts.push(blocks.len());
+    CrossedBlocks {
+        blocks,
+        row_starts,
+        per_level,
     }
-    let mut masks: Vec<u32> = Vec::new();
-    for (bj, blocks) in row_starts
-        .windows(2)
-        .map(|w| &crossed[w[0]..w[1]])
-        .enumerate()
-    {
-        let j0 = bj * B;
-        let j1 = (j0 + B).min(ny - 1);
-        // The node-row masks of every crossed block and level.
-        masks.clear();
-        for block in blocks {
-            for &level in &levels[block.first..block.last] {
-                let start = masks.len();
-                for j in j0..=j1 {
-                    let nodes = &grid.values[j * nx + block.i0..=j * nx + block.i1];
-                    // Fixed length for a full block, so the loop unrolls.
-                    masks.push(match <&[f64; B + 1]>::try_from(nodes) {
-                        Ok(nodes) => row_mask(nodes, level),
-                        Err(_) => row_mask(nodes, level),
-                    });
-                }
-                masks.resize(start + B + 1, 0);
+}
+
+/// Fills `masks` with the node-row masks of the block row of node rows `j0..=j1`: for each of
+/// its crossed `blocks` and each level inside the block's range, `BLOCK + 1` masks (those past
+/// the grid's last row are zero), as [`CrossedBlock::masks`] indexes them.
+#[inline]
+fn block_row_masks(
+    grid: &Grid,
+    levels: &[f64],
+    blocks: &[CrossedBlock],
+    j0: usize,
+    j1: usize,
+    masks: &mut Vec<u32>,
+) {
+    const B: usize = Grid::BLOCK;
+    let nx = grid.nx;
+    masks.clear();
+    for block in blocks {
+        for &level in &levels[block.first..block.last] {
+            let start = masks.len();
+            for j in j0..=j1 {
+                let nodes = &grid.values[j * nx + block.i0..=j * nx + block.i1];
+                // Fixed length for a full block, so the loop unrolls.
+                masks.push(match <&[f64; B + 1]>::try_from(nodes) {
+                    Ok(nodes) => row_mask(nodes, level),
+                    Err(_) => row_mask(nodes, level),
+                });
             }
-        }
-        for j in j0..j1 {
-            let r = j - j0;
-            for block in blocks {
-                let cells = block.i1 - block.i0;
-                for (k, (&level, out)) in levels[block.first..block.last]
-                    .iter()
-                    .zip(&mut segments[block.first..block.last])
-                    .enumerate()
-                {
-                    let at = block.masks + (B + 1) * k + r;
-                    let (lower, upper) = (masks[at], masks[at + 1]);
-                    // Cell n is crossed unless its corners' bits agree: bottom n with bottom n + 1,
-                    // bottom n with top n, top n with top n + 1.
-                    let mut crossings =
-                        ((lower ^ (lower >> 1)) | (lower ^ upper) | (upper ^ (upper >> 1)))
-                            & ((1 << cells) - 1);
-                    while crossings != 0 {
-                        let n = crossings.trailing_zeros();
-                        crossings &= crossings - 1;
-                        let cell = Cell::new(grid, block.i0 + n as usize, j);
-                        // A cell with a NaN corner has no segments.
-                        if cell.values.iter().any(|x| x.is_nan()) {
-                            continue;
-                        }
-                        let bit = |mask: u32, at: u32| ((mask >> at) & 1) as u8;
-                        let case = bit(lower, n)
-                            | bit(lower, n + 1) << 1
-                            | bit(upper, n + 1) << 2
-                            | bit(upper, n) << 3;
-                        cell.segments(nodes, case, level, out);
-                    }
-                }
-            }
+            masks.resize(start + B + 1, 0);
         }
     }
-    segments
+}
+
+/// Pushes onto `out` the segments at `level` of the crossed cells of `block` in cell row `j`,
+/// whose lower and upper node rows have the masks `lower` and `upper` at that level.
+#[inline]
+fn row_segments(
+    grid: &Grid,
+    nodes: &Nodes,
+    block: &CrossedBlock,
+    j: usize,
+    level: f64,
+    (lower, upper): (u32, u32),
+    out: &mut Segments,
+) {
+    let cells = block.i1 - block.i0;
+    // Cell n is crossed unless its corners' bits agree: bottom n with bottom n + 1, bottom n with
+    // top n, top n with top n + 1.
+    let mut crossings =
+        ((lower ^ (lower >> 1)) | (lower ^ upper) | (upper ^ (upper >> 1))) & ((1 << cells) - 1);
+    while crossings != 0 {
+        let n = crossings.trailing_zeros();
+        crossings &= crossings - 1;
+        let cell = Cell::new(grid, block.i0 + n as usize, j);
+        // A cell with a NaN corner has no segments.
+        if cell.values.iter().any(|x| x.is_nan()) {
+            continue;
+        }
+        let bit = |mask: u32, at: u32| ((mask >> at) & 1) as u8;
+        let case =
+            bit(lower, n) | bit(lower, n + 1) << 1 | bit(upper, n + 1) << 2 | bit(upper, n) << 3;
+        cell.segments(nodes, case, level, out);
+    }
 }
 
 /// Where `level` crosses `edge` (linear interpolation from its lower node), exactly as

@@ -94,10 +94,26 @@ pub fn table1(
     attractors: &[AttractorReport],
     critical: Option<&CriticalPoints>,
 ) -> Vec<Table1Step> {
-    let mut steps = Vec::with_capacity(11);
+    vec![
+        step1_start_and_goal(scene),
+        step2_sigma(scene),
+        step3_obstacles(scene),
+        step4_obstacle_gains(scene),
+        step5_active_radii(scene, obstacles),
+        step6_attractors_outside(obstacles, attractors),
+        step7_condition_18(attractors),
+        step8_alpha_below_bound(attractors),
+        step9_condition_8(scene, attractors),
+        step10_condition_9(attractors),
+        step11_total_potential(attractors, critical),
+    ]
+}
+
+/// Step 1: the start x_s and the goal x_d.
+fn step1_start_and_goal(scene: &Scene) -> Table1Step {
     let start = scene.robot.start;
     let goal = scene.goal.position;
-    steps.push(Table1Step {
+    Table1Step {
         step: 1,
         action: "define x_s and x_d",
         equations: "",
@@ -112,17 +128,25 @@ pub fn table1(
             "Start at ({:.3}, {:.3}) m, goal at ({:.3}, {:.3}) m.",
             start.x, start.y, goal.x, goal.y
         ),
-    });
-    steps.push(Table1Step {
+    }
+}
+
+/// Step 2: the goal's gain σ.
+fn step2_sigma(scene: &Scene) -> Table1Step {
+    Table1Step {
         step: 2,
         action: "choose σ",
         equations: "(1)",
         status: StepStatus::Done,
         values: vec![value("σ", scene.goal.sigma)],
         note: format!("The goal's quadratic gain is σ = {}.", scene.goal.sigma),
-    });
+    }
+}
+
+/// Step 3: each obstacle's centre and physical radius.
+fn step3_obstacles(scene: &Scene) -> Table1Step {
     let no_obstacle = scene.obstacles.is_empty();
-    steps.push(Table1Step {
+    Table1Step {
         step: 3,
         action: "identify the obstacle x_o, R_o",
         equations: "",
@@ -148,8 +172,12 @@ pub fn table1(
         } else {
             format!("{} obstacle(s).", scene.obstacles.len())
         },
-    });
-    steps.push(Table1Step {
+    }
+}
+
+/// Step 4: each obstacle's γ_o and β_o, and the zero threshold s_ε.
+fn step4_obstacle_gains(scene: &Scene) -> Table1Step {
+    Table1Step {
         step: 4,
         action: "choose γ_o, β_o and s_ε",
         equations: "(2)",
@@ -167,14 +195,19 @@ pub fn table1(
             .chain([value("s_ε", scene.zero_threshold)])
             .collect(),
         note: format!("Zero threshold s_ε = {}.", scene.zero_threshold),
-    });
+    }
+}
+
+/// Step 5: each obstacle's active radius R_o* from eq. (3); fails where it does not exist.
+fn step5_active_radii(scene: &Scene, obstacles: &[ObstacleReport]) -> Table1Step {
+    let no_obstacle = scene.obstacles.is_empty();
     let missing: Vec<usize> = obstacles
         .iter()
         .enumerate()
         .filter(|(_, o)| o.active_radius.is_none())
         .map(|(i, _)| i)
         .collect();
-    steps.push(Table1Step {
+    Table1Step {
         step: 5,
         action: "use (3) to find R_o*",
         equations: "(3)",
@@ -204,36 +237,48 @@ pub fn table1(
                 "Obstacle(s) {missing:?}: |∇U_o| never reaches s_ε (s_ε² > β_o²γ_o/e), so eq. (3) has no solution; raise β_o or γ_o, or lower s_ε."
             )
         },
-    });
-    let no_attractor = attractors.is_empty();
-    let per_attractor =
-        |check: &dyn Fn(usize, &AttractorReport) -> Option<String>| -> (StepStatus, Vec<String>) {
-            if no_attractor {
-                return (
-                    StepStatus::NotApplicable,
-                    vec!["The scene has no local attractor.".to_owned()],
-                );
-            }
-            let failures: Vec<String> = attractors
-                .iter()
-                .enumerate()
-                .filter_map(|(i, a)| check(i, a).map(|why| format!("Attractor {i}: {why}")))
-                .collect();
-            if failures.is_empty() {
-                (StepStatus::Pass, Vec::new())
-            } else {
-                (StepStatus::Fail, failures)
-            }
-        };
-    let join = |status: StepStatus, failures: Vec<String>, ok: String| {
-        if status == StepStatus::Pass {
-            ok
-        } else {
-            failures.join(" ")
-        }
-    };
+    }
+}
 
-    let (status, failures) = per_attractor(&|_, a| {
+/// Runs `check` on each attractor: not applicable without attractors, a pass when no check
+/// fails, otherwise a failure with one sentence per failing attractor.
+fn per_attractor(
+    attractors: &[AttractorReport],
+    check: impl Fn(&AttractorReport) -> Option<String>,
+) -> (StepStatus, Vec<String>) {
+    if attractors.is_empty() {
+        return (
+            StepStatus::NotApplicable,
+            vec!["The scene has no local attractor.".to_owned()],
+        );
+    }
+    let failures: Vec<String> = attractors
+        .iter()
+        .enumerate()
+        .filter_map(|(i, a)| check(a).map(|why| format!("Attractor {i}: {why}")))
+        .collect();
+    if failures.is_empty() {
+        (StepStatus::Pass, Vec::new())
+    } else {
+        (StepStatus::Fail, failures)
+    }
+}
+
+/// The note of a per-attractor step: `ok` on a pass, otherwise the failures' sentences.
+fn join(status: StepStatus, failures: Vec<String>, ok: String) -> String {
+    if status == StepStatus::Pass {
+        ok
+    } else {
+        failures.join(" ")
+    }
+}
+
+/// Step 6: every attractor lies outside every obstacle's active region U_o*.
+fn step6_attractors_outside(
+    obstacles: &[ObstacleReport],
+    attractors: &[AttractorReport],
+) -> Table1Step {
+    let (status, failures) = per_attractor(attractors, |a| {
         let inside: Vec<String> = obstacles
             .iter()
             .enumerate()
@@ -250,7 +295,7 @@ pub fn table1(
             )
         })
     });
-    steps.push(Table1Step {
+    Table1Step {
         step: 6,
         action: "place the local attractor x_a outside U_o*",
         equations: "",
@@ -270,12 +315,15 @@ pub fn table1(
             failures,
             "Every attractor lies outside every U_o*.".to_owned(),
         ),
-    });
+    }
+}
 
-    let (status, failures) = per_attractor(&|_, a| {
+/// Step 7: each attractor's distance x'_a to the goal satisfies condition (18).
+fn step7_condition_18(attractors: &[AttractorReport]) -> Table1Step {
+    let (status, failures) = per_attractor(attractors, |a| {
         (!a.condition_18).then(|| crate::bounds::condition_18_failure(a.x_prime, a.gamma))
     });
-    steps.push(Table1Step {
+    Table1Step {
         step: 7,
         action: "obtain x'_a = ‖x_a − x_d‖, choose γ_a and verify (18)",
         equations: "(18)",
@@ -295,9 +343,12 @@ pub fn table1(
             failures,
             "Condition (18) holds for every attractor.".to_owned(),
         ),
-    });
+    }
+}
 
-    let (status, failures) = per_attractor(&|_, a| match a.alpha_tilde {
+/// Step 8: each attractor's α_a lies below its saddle bound α̃ of eq. (20).
+fn step8_alpha_below_bound(attractors: &[AttractorReport]) -> Table1Step {
+    let (status, failures) = per_attractor(attractors, |a| match a.alpha_tilde {
         None => Some("α̃ does not exist because condition (18) fails.".to_owned()),
         Some(bound) if a.alpha >= bound => Some(format!(
             "α_a = {:.4} is not below α̃ = {:.4} (ratio {:.3}): a local minimum appears near x̃'.",
@@ -307,7 +358,7 @@ pub fn table1(
         )),
         Some(_) => None,
     });
-    steps.push(Table1Step {
+    Table1Step {
         step: 8,
         action: "calculate α̃ with (20) and choose α_a < α̃",
         equations: "(19), (20)",
@@ -334,23 +385,28 @@ pub fn table1(
                 .collect::<Vec<_>>()
                 .join(" "),
         ),
-    });
+    }
+}
 
-    let (status, failures) = if no_obstacle && !no_attractor {
+/// Step 9's failure where ε̃ falls back to a missing ε.
+const NO_EPSILON: &str = "the segment x_a–x_d crosses an active region, so ε̃ = ε, but ε does not exist (condition (18) fails).";
+
+/// Step 9: each attractor keeps ε̃ of eq. (21) clear of every obstacle, condition (8); a pass
+/// without obstacles.
+fn step9_condition_8(scene: &Scene, attractors: &[AttractorReport]) -> Table1Step {
+    let (status, failures) = if scene.obstacles.is_empty() && !attractors.is_empty() {
         (StepStatus::Pass, Vec::new())
     } else {
-        per_attractor(&|_, a| {
-            match a.condition_8 {
-            None => Some("the segment x_a–x_d crosses an active region, so ε̃ = ε, but ε does not exist (condition (18) fails).".to_owned()),
+        per_attractor(attractors, |a| match a.condition_8 {
+            None => Some(NO_EPSILON.to_owned()),
             Some(false) => Some(format!(
                 "condition (8) fails: the attractor is within R_o* + ε̃ (ε̃ = {}) of an obstacle, so the saddle may overlap the obstacle; move it further from the obstacle.",
                 fmt(a.epsilon_tilde)
             )),
             Some(true) => None,
-        }
         })
     };
-    steps.push(Table1Step {
+    Table1Step {
         step: 9,
         action: "calculate ε̃ with (21) and verify (8)",
         equations: "(21), (8)",
@@ -374,9 +430,12 @@ pub fn table1(
             failures,
             "Condition (8) holds against every obstacle.".to_owned(),
         ),
-    });
+    }
+}
 
-    let (status, failures) = per_attractor(&|_, a| {
+/// Step 10: each attractor's active radius R_a* of eq. (6) stays within x'_a, condition (9).
+fn step10_condition_9(attractors: &[AttractorReport]) -> Table1Step {
+    let (status, failures) = per_attractor(attractors, |a| {
         (!a.condition_9).then(|| {
             format!(
                 "condition (9) fails: R_a* = {} m exceeds x'_a = {:.4} m, so the attractor perturbs the global minimum; lower α_a or raise γ_a.",
@@ -385,7 +444,7 @@ pub fn table1(
             )
         })
     });
-    steps.push(Table1Step {
+    Table1Step {
         step: 10,
         action: "find R_a* with (6) and verify (9)",
         equations: "(6), (9)",
@@ -400,66 +459,78 @@ pub fn table1(
             failures,
             "Condition (9) holds for every attractor.".to_owned(),
         ),
-    });
+    }
+}
 
+/// Step 11: the total potential U_t of eq. (7), with the numeric check of its critical points
+/// when `critical` is given.
+fn step11_total_potential(
+    attractors: &[AttractorReport],
+    critical: Option<&CriticalPoints>,
+) -> Table1Step {
     let (status, values, note) = match critical {
         None => (
             StepStatus::Done,
             Vec::new(),
             "U_t = U_d + ΣU_o + ΣU_a.".to_owned(),
         ),
-        Some(found) => {
-            let values = vec![
-                value("spurious minima", found.spurious_minima as f64),
-                value("critical points", found.points.len() as f64),
-                value("index sum", found.index_sum() as f64),
-                value("border index", found.boundary_index as f64),
-            ];
-            if let Some(problem) = untrustworthy(found) {
-                (
-                    StepStatus::Unknown,
-                    values,
-                    format!(
-                        "The numeric check cannot decide: {problem}. {} spurious minimum(s) found so far.",
-                        found.spurious_minima
-                    ),
-                )
-            } else if found.spurious_minima == 0 {
-                (
-                    StepStatus::Pass,
-                    values,
-                    format!(
-                        "U_t = U_d + ΣU_o + ΣU_a has {} critical point(s) and no spurious minimum (numeric search).",
-                        found.points.len()
-                    ),
-                )
-            } else {
-                let note = if attractors.len() > 1
-                    && attractors
-                        .iter()
-                        .all(|a| a.alpha_ratio.is_some_and(|r| r < 1.0))
-                {
-                    format!(
-                        "The numeric search finds {} spurious minimum(s) although every α_a < α̃: the bound is derived for one attractor; a spurious minimum exists here.",
-                        found.spurious_minima
-                    )
-                } else {
-                    format!(
-                        "The numeric search finds {} spurious minimum(s) in U_t: a robot following −∇U_t can stop there.",
-                        found.spurious_minima
-                    )
-                };
-                (StepStatus::Fail, values, note)
-            }
-        }
+        Some(found) => critical_point_check(attractors, found),
     };
-    steps.push(Table1Step {
+    Table1Step {
         step: 11,
         action: "obtain U_t as (7)",
         equations: "(7)",
         status,
         values,
         note,
-    });
-    steps
+    }
+}
+
+/// The status, numbers and note of the numeric check of U_t's critical points in step 11.
+fn critical_point_check(
+    attractors: &[AttractorReport],
+    found: &CriticalPoints,
+) -> (StepStatus, Vec<StepValue>, String) {
+    let values = vec![
+        value("spurious minima", found.spurious_minima as f64),
+        value("critical points", found.points.len() as f64),
+        value("index sum", found.index_sum() as f64),
+        value("border index", found.boundary_index as f64),
+    ];
+    if let Some(problem) = untrustworthy(found) {
+        (
+            StepStatus::Unknown,
+            values,
+            format!(
+                "The numeric check cannot decide: {problem}. {} spurious minimum(s) found so far.",
+                found.spurious_minima
+            ),
+        )
+    } else if found.spurious_minima == 0 {
+        (
+            StepStatus::Pass,
+            values,
+            format!(
+                "U_t = U_d + ΣU_o + ΣU_a has {} critical point(s) and no spurious minimum (numeric search).",
+                found.points.len()
+            ),
+        )
+    } else {
+        let note = if attractors.len() > 1
+            && attractors
+                .iter()
+                .all(|a| a.alpha_ratio.is_some_and(|r| r < 1.0))
+        {
+            format!(
+                "The numeric search finds {} spurious minimum(s) although every α_a < α̃: the bound is derived for one attractor; a spurious minimum exists here.",
+                found.spurious_minima
+            )
+        } else {
+            format!(
+                "The numeric search finds {} spurious minimum(s) in U_t: a robot following −∇U_t can stop there.",
+                found.spurious_minima
+            )
+        };
+        (StepStatus::Fail, values, note)
+    }
 }

@@ -6,14 +6,17 @@ use apf_core::analysis::{HeatScaling, LevelSpacing};
 use super::Panel;
 use crate::canvas::Tool;
 use crate::canvas::layers::LAYERS;
-use crate::command::{CommandQueue, DocumentCommand, ViewCommand};
+use crate::command::{CommandQueue, DocumentCommand, UiCommand, ViewCommand};
 use crate::context::ViewerContext;
 use crate::document::DocumentEdit;
 use crate::settings::MAX_ISOLINES;
 use crate::shortcuts;
 
 /// The toolbar.
-pub struct Toolbar;
+pub struct Toolbar {
+    /// Whether the screen is narrow: the panel is then a bottom sheet, opened from here.
+    pub narrow: bool,
+}
 
 impl Panel for Toolbar {
     fn title(&self) -> &'static str {
@@ -27,6 +30,17 @@ impl Panel for Toolbar {
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
         ui.horizontal_wrapped(|ui| {
             ui.strong("APF Lab");
+            if self.narrow {
+                let open = ctx.session.sheet_open;
+                let label = if open { "✖ Close panel" } else { "☰ Panel" };
+                let toggle = ui
+                    .selectable_label(open, label)
+                    .on_hover_text("The α_a slider, Table 1, the simulation and the rest");
+                crate::anchors::record(ui, "sheet_toggle", &toggle);
+                if toggle.clicked() {
+                    commands.push(UiCommand::ToggleSheet);
+                }
+            }
             ui.separator();
             edit_buttons(ui, ctx, commands);
             ui.separator();
