@@ -213,3 +213,41 @@ fn two_attractors_choose_the_corridor() {
         );
     }
 }
+
+#[test]
+fn table1_counts_and_flags_are_typed_so_they_are_not_shown_as_decimals() {
+    let report = analyze_without_onset(&Scene::paper_default());
+    let kind_of = |name: &str| {
+        report
+            .table1
+            .iter()
+            .flat_map(|step| &step.values)
+            .find(|v| v.name == name)
+            .map(|v| (v.kind, v.value))
+    };
+    assert_eq!(
+        kind_of("spurious minima"),
+        Some((analysis::ValueKind::Count, Some(0.0)))
+    );
+    assert_eq!(
+        kind_of("crosses U_o*[0]").map(|(kind, _)| kind),
+        Some(analysis::ValueKind::Flag)
+    );
+    assert_eq!(
+        kind_of("σ").map(|(kind, _)| kind),
+        Some(analysis::ValueKind::Number)
+    );
+    for value in report.table1.iter().flat_map(|step| &step.values) {
+        if value.kind != analysis::ValueKind::Number {
+            let v = value.value.expect("counts and flags exist");
+            assert_eq!(v, v.round(), "{} = {v} is a whole number", value.name);
+            if value.kind == analysis::ValueKind::Flag {
+                assert!(
+                    v == 0.0 || v == 1.0,
+                    "{} = {v} is a yes or a no",
+                    value.name
+                );
+            }
+        }
+    }
+}

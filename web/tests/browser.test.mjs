@@ -57,19 +57,25 @@ const base = `http://127.0.0.1:${server.address().port}/`;
 
 const executablePath = process.env.CHROMIUM ?? execSync("command -v chromium", { shell: "/bin/sh" }).toString().trim();
 // A fresh user-data-dir each run (so no stored state or service worker carries over).
+const chromiumArgs = [
+  "--headless", "--no-sandbox", "--disable-quic", "--no-first-run", "--disable-background-networking",
+  "--disable-component-update", "--disable-sync", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+];
 const browser = await chromium.launchPersistentContext(mkdtempSync(join(tmpdir(), "apf-chromium-")), {
   executablePath,
   headless: true,
-  viewport: { width: 1400, height: 860 },
-  args: [
-    "--headless", "--no-sandbox", "--disable-quic", "--no-first-run", "--disable-background-networking",
-    "--disable-component-update", "--disable-sync", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-  ],
+  viewport: { width: 1280, height: 800 },
+  args: chromiumArgs,
 });
 const page = browser.pages()[0] ?? (await browser.newPage());
+// Every console error and warning is a failure (a user's console should stay clean): eframe's
+// passive touch listeners and wgpu's WebGPU probe each logged one on every load or gesture.
 const consoleErrors = [];
-page.on("console", (m) => { if (m.type() === "error") consoleErrors.push(m.text()); });
-page.on("pageerror", (e) => consoleErrors.push(`pageerror: ${e.message}`));
+const watchConsole = (p) => {
+  p.on("console", (m) => { if (m.type() === "error" || m.type() === "warning") consoleErrors.push(`${m.type()}: ${m.text()}`); });
+  p.on("pageerror", (e) => consoleErrors.push(`pageerror: ${e.message}`));
+};
+watchConsole(page);
 
 const state = async () => JSON.parse(await page.evaluate(() => window.apf.state_json()));
 const frames = (n) => page.evaluate((n) => new Promise((r) => {
@@ -86,6 +92,21 @@ async function waitOnset() {
   await page.waitForFunction(() => JSON.parse(window.apf.state_json()).frame.onset_done, null, { timeout: 120000 });
   await frames(3);
 }
+// Where egui drew a named widget (window.apf.widget), and a real mouse click on it; the side
+// panel is scrolled with the wheel until it is in view.
+const widget = async (name) => JSON.parse((await page.evaluate((n) => window.apf.widget(n), name)) ?? "null");
+async function clickWidget(name) {
+  let w = await widget(name);
+  for (let k = 0; k < 40 && w && (w.y > 760 || w.y < 40 || !w.visible); k++) {
+    await page.mouse.move(1230, 420);
+    await page.mouse.wheel(0, w.y < 40 ? -250 : 250);
+    await frames(4);
+    w = await widget(name);
+  }
+  if (!w || !w.visible) throw new Error(`the widget ${name} is not in view: ${JSON.stringify(w)}`);
+  await page.mouse.click(w.x, w.y);
+  await frames(4);
+}
 const preset = (name) => readFileSync(join(root, "assets/scenes", `${name}.json`), "utf8");
 const b64url = (text) => Buffer.from(text, "utf8").toString("base64url");
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
@@ -96,6 +117,12 @@ try {
   await ready();
   check(!(await page.evaluate(() => window.apf.has_panicked())), "the app runs without a panic");
   let s = await state();
+  // The first visit opens "What am I looking at?"; a real click on "Got it" closes it.
+  check(s.frame.help_open === true, "the first visit opens the introduction");
+  check(typeof s.frame.graphics === "string" && s.frame.graphics.startsWith("wgpu on WebGL2"), `the help names the graphics backend (${s.frame.graphics})`);
+  await clickWidget("help_close");
+  s = await state();
+  check(s.frame.help_open === false, "Got it closes the introduction");
   check(s.scene && s.analysis && s.simulation && s.frame, "state_json has scene, analysis, simulation and frame");
   check(typeof s.frame.compute_ms === "number" && typeof s.frame.fps === "number", "frame has compute_ms and fps");
   check(s.simulation.outcome === "reached", `the default scene reaches the goal (${s.simulation.outcome})`);
@@ -104,7 +131,7 @@ try {
   s = await state();
   check(typeof s.analysis.attractors[0].numeric_alpha_onset === "number", "the numeric onset finished across frames");
 
-  // Pixel checks: the heatmap (viridis), the path (orange) and the attractor marker (cyan).
+  // Pixel checks: the heatmap (viridis), the path (orange) and the attractor marker (magenta).
   const shot = PNG.sync.read(await page.screenshot());
   const px = (x, y) => { const i = (Math.round(y) * shot.width + Math.round(x)) * 4; return [shot.data[i], shot.data[i + 1], shot.data[i + 2]]; };
   const near = (c, t, tol) => Math.abs(c[0] - t[0]) + Math.abs(c[1] - t[1]) + Math.abs(c[2] - t[2]) <= tol;
@@ -121,9 +148,10 @@ try {
   check(orange > 20, `the robot path is drawn (${orange} orange samples)`);
   const a0 = s.scene.attractors[0].position;
   const [ax, ay] = await toScreen(a0[0], a0[1]);
-  let cyan = 0;
-  for (let dy = -4; dy <= 4; dy++) for (let dx = -4; dx <= 4; dx++) if (near(px(ax + dx, ay + dy), [0, 220, 255], 90)) cyan += 1;
-  check(cyan > 10, `the attractor marker is at world_to_screen (${cyan} cyan pixels)`);
+  // The attractor's magenta diamond (#ff40c8, apf_figure's style table).
+  let magenta = 0;
+  for (let dy = -4; dy <= 4; dy++) for (let dx = -4; dx <= 4; dx++) if (near(px(ax + dx, ay + dy), [255, 64, 200], 90)) magenta += 1;
+  check(magenta > 10, `the attractor marker is at world_to_screen (${magenta} magenta pixels)`);
 
   // Drag the attractor with the mouse and measure the per-frame compute while dragging.
   const before = s.analysis.attractors[0];
@@ -150,6 +178,17 @@ try {
   info(`median per-frame compute while dragging is ${dragMedian.toFixed(2)} ms (target < 16 ms; max ${Math.max(...computeMs).toFixed(2)} ms, grid ${s.frame.grid_nodes})`);
   console.log(`  info fps ${s.frame.fps.toFixed(1)}, compute_ms samples: ${computeMs.map((v) => v.toFixed(1)).join(" ")}`);
 
+  // Play with a real click on ▶ Play: t runs to the end of the run at the default 4×.
+  await page.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test1"));
+  await frames(3);
+  s = await state();
+  const playEnd = s.playback.end;
+  await clickWidget("play");
+  check((await state()).playback.playing === true, "a click on Play starts the playback");
+  await page.waitForFunction(() => { const p = JSON.parse(window.apf.state_json()).playback; return !p.playing; }, null, { timeout: 180000 });
+  s = await state();
+  check(Math.abs(s.playback.time - playEnd) < 1e-9 && playEnd > 10, `Play ran to the end at ${s.playback.speed}× (t = ${s.playback.time.toFixed(2)} s of ${playEnd.toFixed(2)} s)`);
+
   // Presets through load_scene_json.
   for (const [name, outcome] of [["paper-test1", "reached"], ["paper-test2", "reached"], ["paper-fig2b-local-minimum", "stuck"]]) {
     const result = await page.evaluate((t) => window.apf.load_scene_json(t), preset(name));
@@ -161,7 +200,7 @@ try {
   // Bad JSON: one message, scene unchanged.
   const sceneBefore = JSON.stringify((await state()).scene);
   const bad = await page.evaluate(() => window.apf.load_scene_json('{"goal": {"position": [1, 2], "sigma": -1}}'));
-  check(bad === "goal.sigma: must be a finite number greater than zero, got -1", `bad JSON gives one message: ${bad}`);
+  check(bad === "This is not a scene APF Lab can open: goal.sigma: must be a finite number greater than zero, got -1. Your scene is unchanged.", `bad JSON gives one message: ${bad}`);
   const notJson = await page.evaluate(() => window.apf.load_scene_json("{ nope"));
   check(typeof notJson === "string" && !notJson.includes("\n"), `malformed JSON gives one line: ${notJson}`);
   check(JSON.stringify((await state()).scene) === sceneBefore, "the scene is unchanged after bad JSON");
@@ -185,7 +224,7 @@ try {
   await frames(5);
   s = await state();
   check(JSON.stringify(s.scene) === beforeBad, "a bad link leaves the scene unchanged");
-  check(typeof s.frame.error === "string" && s.frame.error.startsWith("share link:"), `a bad link shows a message: ${s.frame.error}`);
+  check(typeof s.frame.error === "string" && s.frame.error.startsWith("This link does not hold a scene") && s.frame.error.endsWith("Your scene is unchanged."), `a bad link says what happened and that the scene is unchanged: ${s.frame.error}`);
 
   // The README screenshot: the default scene with the onset computed, written to $APF_SCREENSHOT
   // (APF_SCREENSHOT=../../docs/screenshot.png refreshes the README's) or to a temporary file.
@@ -199,19 +238,6 @@ try {
 
   // The lesson, clicked through with the mouse on the real widgets (window.apf.widget says
   // where egui drew them; the side panel is scrolled with the wheel until they are in view).
-  const widget = async (name) => JSON.parse((await page.evaluate((n) => window.apf.widget(n), name)) ?? "null");
-  async function clickWidget(name) {
-    let w = await widget(name);
-    for (let k = 0; k < 40 && w && (w.y > 820 || w.y < 40 || !w.visible); k++) {
-      await page.mouse.move(1250, 420);
-      await page.mouse.wheel(0, w.y < 40 ? -250 : 250);
-      await frames(4);
-      w = await widget(name);
-    }
-    if (!w || !w.visible) throw new Error(`the widget ${name} is not in view: ${JSON.stringify(w)}`);
-    await page.mouse.click(w.x, w.y);
-    await frames(4);
-  }
   const magentaNear = async (x, y, r) => {
     const img = PNG.sync.read(await page.screenshot());
     let n = 0;
@@ -358,6 +384,96 @@ try {
     }
     await page.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test1"));
     await frames(3);
+  }
+
+  // Offline, as the service worker promises: the last scene comes back without a network.
+  {
+    await page.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test2"));
+    await frames(3);
+    const saved = JSON.stringify((await state()).scene);
+    // eframe stores the app state every 3 s (auto_save_interval).
+    await page.waitForTimeout(4500);
+    await frames(2);
+    await page.evaluate(() => navigator.serviceWorker.ready);
+    await browser.setOffline(true);
+    await page.reload();
+    await ready();
+    s = await state();
+    check(JSON.stringify(s.scene) === saved && s.frame.help_open === false, `offline, a reload starts the app from the service worker's cache with the last scene (test 2) and no introduction`);
+    await browser.setOffline(false);
+  }
+
+  // A phone: 390×844 CSS px at 2 device pixels each, touch only. The canvas comes first and the
+  // panel is a bottom sheet; a finger drags the attractor, a pinch zooms, two fingers pan.
+  {
+    const mobileBrowser = await chromium.launch({ executablePath, headless: true, args: chromiumArgs });
+    const phone = await (await mobileBrowser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true })).newPage();
+    watchConsole(phone);
+    const phoneState = async () => JSON.parse(await phone.evaluate(() => window.apf.state_json()));
+    const phoneFrames = (n) => phone.evaluate((n) => new Promise((r) => { let k = 0; const f = () => (++k >= n ? r() : requestAnimationFrame(f)); requestAnimationFrame(f); }), n);
+    const phoneWidget = async (name) => JSON.parse((await phone.evaluate((n) => window.apf.widget(n), name)) ?? "null");
+    const cdp = await phone.context().newCDPSession(phone);
+    const touch = async (type, points) => {
+      await cdp.send("Input.dispatchTouchEvent", { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+      await phoneFrames(1);
+    };
+    // One gesture: fingers from `from` to `to` (arrays of [x, y]) in `steps` moves.
+    const gesture = async (from, to, steps = 12) => {
+      await touch("touchStart", from);
+      for (let k = 1; k <= steps; k++) {
+        await touch("touchMove", from.map(([x, y], i) => [x + ((to[i][0] - x) * k) / steps, y + ((to[i][1] - y) * k) / steps]));
+      }
+      await touch("touchEnd", []);
+      await phoneFrames(3);
+    };
+    try {
+      await phone.goto(base);
+      await phone.waitForFunction(() => window.apf && window.apf.state_json() && window.apf.world_to_screen(0, 0), null, { timeout: 120000 });
+      await phoneFrames(5);
+      let p = await phoneState();
+      check(p.frame.help_open === true, "phone: the first visit opens the introduction");
+      const close = await phoneWidget("help_close");
+      check(close && close.visible && close.x > 0 && close.x < 390 && close.y < 844, `phone: its close button is on screen (${JSON.stringify(close)})`);
+      await phone.touchscreen.tap(close.x, close.y);
+      await phoneFrames(4);
+      check((await phoneState()).frame.help_open === false, "phone: a tap on Got it closes it");
+      const a = (await phoneState()).scene.attractors[0].position;
+      const goalAt = await phone.evaluate(([x, y]) => window.apf.world_to_screen(x, y), (await phoneState()).scene.goal.position);
+      const [ax, ay] = await phone.evaluate(([x, y]) => window.apf.world_to_screen(x, y), a);
+      check(ax > 0 && ax < 390 && goalAt[0] > ax && goalAt[0] < 390, `phone: the canvas spans the screen (attractor at x = ${ax.toFixed(0)}, goal at x = ${goalAt[0].toFixed(0)} of 390 px)`);
+      const sheet = await phoneWidget("sheet_toggle");
+      check(sheet && sheet.visible, "phone: the panel is a sheet opened from the toolbar");
+      // A finger drags the attractor 60 px down.
+      await gesture([[ax, ay]], [[ax, ay + 60]]);
+      p = await phoneState();
+      const moved = p.scene.attractors[0].position;
+      const [mx, my] = await phone.evaluate(([x, y]) => window.apf.world_to_screen(x, y), moved);
+      check(Math.hypot(mx - ax, my - (ay + 60)) < 6, `phone: a finger drags the attractor (to ${mx.toFixed(0)}, ${my.toFixed(0)}; aimed at ${ax.toFixed(0)}, ${(ay + 60).toFixed(0)})`);
+      // A pinch in empty space zooms in; the scene does not change.
+      const scene = JSON.stringify(p.scene);
+      const view = p.frame.view;
+      const [cx, cy] = [195, 250];
+      await gesture([[cx - 30, cy], [cx + 30, cy]], [[cx - 110, cy], [cx + 110, cy]]);
+      p = await phoneState();
+      check(p.frame.view.scale > 2 * view.scale && JSON.stringify(p.scene) === scene, `phone: a pinch zooms in (scale ${view.scale.toFixed(0)} -> ${p.frame.view.scale.toFixed(0)} px/m) and moves nothing`);
+      // Two fingers pan.
+      const zoomed = p.frame.view;
+      await gesture([[cx - 40, cy], [cx + 40, cy]], [[cx - 40 + 80, cy], [cx + 40 + 80, cy]]);
+      p = await phoneState();
+      const panned = (zoomed.center[0] - p.frame.view.center[0]) * p.frame.view.scale;
+      check(Math.abs(panned - 80) < 16 && Math.abs(p.frame.view.scale / zoomed.scale - 1) < 0.05 && JSON.stringify(p.scene) === scene, `phone: two fingers pan the view 80 px (${panned.toFixed(0)} px) and move nothing`);
+      // The sheet opens with a tap; the α slider's section is in it; the README's phone screenshot.
+      await phone.touchscreen.tap(sheet.x, sheet.y);
+      await phoneFrames(6);
+      const lesson = await phoneWidget("lesson_header");
+      check(lesson && lesson.visible && lesson.y > 844 * 0.3, `phone: the sheet shows the panel under the canvas (the lesson's header at y = ${lesson?.y.toFixed(0)})`);
+      const phoneShot = process.env.APF_SCREENSHOT_PHONE ? resolve(process.env.APF_SCREENSHOT_PHONE) : join(dirname(screenshotPath), "screenshot-phone.png");
+      writeFileSync(phoneShot, await phone.screenshot());
+      console.log(`  info phone screenshot saved to ${phoneShot}`);
+      check(!(await phone.evaluate(() => window.apf.has_panicked())), "phone: no panic");
+    } finally {
+      await mobileBrowser.close();
+    }
   }
 
   check(!(await page.evaluate(() => window.apf.has_panicked())), "no panic at the end");

@@ -11,7 +11,7 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use apf_core::analysis::{self, AnalysisOptions};
+use apf_core::analysis::{self, AnalysisOptions, HeatScaling};
 use apf_core::{Field, presets, sim};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
@@ -130,6 +130,28 @@ struct RenderArgs {
     /// The robot model of the family.
     #[arg(long, value_enum, default_value_t = ModelArg::Unicycle)]
     model: ModelArg,
+    /// The heatmap's colour scale, fitted to the scene as the viewer's canvas fits it (the
+    /// viewer's default is the same).
+    #[arg(long, value_enum, default_value_t = HeatScaleArg::Log)]
+    heat_scale: HeatScaleArg,
+}
+
+/// `--heat-scale`: the heatmap's scaling.
+#[derive(Clone, Copy, ValueEnum)]
+enum HeatScaleArg {
+    /// Logarithmic in the height above the minimum.
+    Log,
+    /// Linear, saturating at a percentile of the values.
+    Clamped,
+}
+
+impl From<HeatScaleArg> for HeatScaling {
+    fn from(scale: HeatScaleArg) -> Self {
+        match scale {
+            HeatScaleArg::Log => Self::Log,
+            HeatScaleArg::Clamped => Self::Clamped,
+        }
+    }
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -258,6 +280,7 @@ fn run_render(args: RenderArgs) -> Result<(), CliError> {
         to,
         count,
         model,
+        heat_scale,
     } = args;
     check_not_input("--out", &out, &[&path])?;
     if !matches!(
@@ -285,6 +308,7 @@ fn run_render(args: RenderArgs) -> Result<(), CliError> {
         layers,
         title,
         family,
+        heat_scale: apf_figure::HeatmapScale::Fitted(heat_scale.into()),
         ..Default::default()
     };
     let svg = apf_figure::figure_svg(&scene, &figure).map_err(|e| CliError::figure(&path, e))?;
@@ -321,4 +345,33 @@ fn run_bench(
 ) -> Result<(), CliError> {
     let report = bench::run(grid, levels, streamlines, repeat)?;
     print(&serde_json::to_string_pretty(&report).map_err(CliError::internal)?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn render_takes_the_viewers_default_heat_scale() {
+        let cli = Cli::try_parse_from(["apf", "render", "scene.json", "--out", "fig.svg"])
+            .expect("parses");
+        let Command::Render(args) = cli.command else {
+            panic!("not render");
+        };
+        assert_eq!(HeatScaling::from(args.heat_scale), HeatScaling::default());
+        let cli = Cli::try_parse_from([
+            "apf",
+            "render",
+            "scene.json",
+            "--out",
+            "fig.svg",
+            "--heat-scale",
+            "clamped",
+        ])
+        .expect("parses");
+        let Command::Render(args) = cli.command else {
+            panic!("not render");
+        };
+        assert_eq!(HeatScaling::from(args.heat_scale), HeatScaling::Clamped);
+    }
 }

@@ -33,9 +33,33 @@ pub enum EditError {
     /// The element does not exist.
     #[error("{0}: no such element in the scene")]
     NoSuchElement(String),
+    /// α/α̃ cannot be held where α̃ does not exist.
+    #[error("{0}: α̃ does not exist here (condition 18 fails), so α/α̃ cannot be held; α_a is held")]
+    NoBound(String),
     /// The edited scene is invalid.
     #[error(transparent)]
     Scene(#[from] SceneError),
+}
+
+/// What an attractor keeps when it or the goal moves: its absolute depth α_a (`alpha` in the
+/// scene file), or its ratio α/α̃ to the bound (`alpha_ratio`), in which case α_a follows α̃.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AlphaHold {
+    /// α_a stays; α/α̃ changes with α̃.
+    Alpha,
+    /// α/α̃ stays; α_a changes with α̃.
+    Ratio,
+}
+
+impl AlphaHold {
+    /// What attractor `attractor` holds in its scene file.
+    pub fn of(attractor: &Attractor) -> Self {
+        if attractor.alpha_ratio.is_some() {
+            Self::Ratio
+        } else {
+            Self::Alpha
+        }
+    }
 }
 
 impl Element {
@@ -132,6 +156,32 @@ pub fn with_alpha(scene: &Scene, index: usize, alpha: f64) -> Result<Scene, Edit
     Ok(settle(scene, edited)?)
 }
 
+/// The scene with attractor `index` holding `hold`, at the intensity it has now: the same U_t,
+/// only what later moves keep changes. Holding α/α̃ needs α̃ to exist.
+pub fn holding(scene: &Scene, index: usize, hold: AlphaHold) -> Result<Scene, EditError> {
+    let name = || Element::Attractor(index).field_name();
+    let alpha = *scene
+        .resolved_alphas()?
+        .get(index)
+        .ok_or_else(|| EditError::NoSuchElement(name()))?;
+    let mut edited = scene.clone();
+    let attractor = &mut edited.attractors[index];
+    match hold {
+        AlphaHold::Alpha => {
+            attractor.alpha = Some(alpha);
+            attractor.alpha_ratio = None;
+        }
+        AlphaHold::Ratio => {
+            let x_prime = attractor.position.distance(scene.goal.position);
+            let bound = SaddleBound::new(scene.goal.sigma, x_prime, attractor.gamma)
+                .ok_or_else(|| EditError::NoBound(name()))?;
+            attractor.alpha = None;
+            attractor.alpha_ratio = Some(alpha / bound.alpha_tilde);
+        }
+    }
+    Ok(settle(scene, edited)?)
+}
+
 /// The scene with an obstacle added at `at`: a copy of the last obstacle, or the paper's.
 pub fn add_obstacle(scene: &Scene, at: DVec2) -> Result<Scene, EditError> {
     let mut edited = scene.clone();
@@ -183,6 +233,30 @@ mod tests {
 
     fn alphas(scene: &Scene) -> Vec<f64> {
         scene.resolved_alphas().expect("valid")
+    }
+
+    #[test]
+    fn holding_alpha_or_the_ratio_keeps_the_field_and_changes_what_a_move_keeps() {
+        let scene = Scene::paper_default();
+        let alpha = alphas(&scene)[0];
+        let absolute = holding(&scene, 0, AlphaHold::Alpha).expect("valid");
+        assert_eq!(AlphaHold::of(&absolute.attractors[0]), AlphaHold::Alpha);
+        assert_eq!(alphas(&absolute)[0], alpha, "the same field");
+        let to = DVec2::new(0.6, -0.5);
+        let kept = moved(&absolute, Element::Attractor(0), to).expect("valid");
+        assert_eq!(alphas(&kept)[0], alpha, "α_a held through a move");
+        let ratio = moved(&scene, Element::Attractor(0), to).expect("valid");
+        assert_ne!(alphas(&ratio)[0], alpha, "α/α̃ held: α_a follows α̃");
+        let back = holding(&absolute, 0, AlphaHold::Ratio).expect("valid");
+        assert_eq!(AlphaHold::of(&back.attractors[0]), AlphaHold::Ratio);
+        let ratio_back = back.attractors[0].alpha_ratio.expect("a ratio");
+        assert!((ratio_back - 0.8).abs() < 1e-12, "{ratio_back}");
+        assert!((alphas(&back)[0] - alpha).abs() < 1e-15);
+        // Next to the goal α̃ does not exist: the ratio cannot be held, and the scene is kept.
+        let near = moved(&absolute, Element::Attractor(0), DVec2::new(2.4, 0.0)).expect("valid");
+        let error = holding(&near, 0, AlphaHold::Ratio).expect_err("no α̃");
+        assert_eq!(error, EditError::NoBound("attractors[0]".to_owned()));
+        assert!(holding(&scene, 5, AlphaHold::Alpha).is_err());
     }
 
     #[test]

@@ -3,9 +3,7 @@
 
 use std::fmt::Write as _;
 
-use apf_core::analysis::{self, CriticalKind, HeatScale, HeatScaling, LevelSpacing};
-use apf_core::bounds::{self, SaddleBound};
-use apf_core::sim::{self, Model};
+use apf_core::analysis::{self, HeatScale, HeatScaling, LevelSpacing};
 use apf_core::{DVec2, Field, Region, Scene};
 use base64::Engine as _;
 
@@ -13,8 +11,41 @@ use crate::clip::{CircleOutline, circle_outline};
 use crate::colormap::{family, viridis};
 use crate::decimate::{MAX_FIGURE_PATH_POINTS, simplify_to};
 use crate::family::PathFamily;
-use crate::ticks::{nice_ticks, tick_label};
+use crate::scene_marks::{
+    draw_attractor_axes, draw_attractors, draw_critical_points, draw_goal_and_start,
+    draw_obstacles, draw_paths,
+};
+use crate::style::{Rgba, Symbol};
+use crate::symbols::{stroke_layers, swatch};
+use crate::ticks::{heat_ticks, nice_ticks, tick_label};
 use crate::{FigureError, Layers};
+
+/// How a figure's heatmap maps U_t to colours.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum HeatmapScale {
+    /// Fitted to the scene with this scaling, by [`HeatScale::for_scene`] over the scene's
+    /// region, as the viewer fits its canvas: `apf render`'s default.
+    Fitted(HeatScaling),
+    /// This scale, as it is: the viewer's export passes its canvas's.
+    Fixed(HeatScale),
+}
+
+impl Default for HeatmapScale {
+    /// Fitted, with the default scaling (the viewer's default too).
+    fn default() -> Self {
+        Self::Fitted(HeatScaling::default())
+    }
+}
+
+impl HeatmapScale {
+    /// The scale for the field of `scene`.
+    pub fn resolve(&self, field: &Field, scene: &Scene) -> HeatScale {
+        match *self {
+            Self::Fitted(scaling) => HeatScale::for_scene(field, scene.default_region(), scaling),
+            Self::Fixed(scale) => scale,
+        }
+    }
+}
 
 /// What to draw and how large.
 #[derive(Clone, Debug, PartialEq)]
@@ -33,6 +64,8 @@ pub struct Figure {
     pub title: Option<String>,
     /// A family of paths (a sweep) drawn over the layers, coloured by value, with the legend.
     pub family: Option<PathFamily>,
+    /// The heatmap's colour scale.
+    pub heat_scale: HeatmapScale,
 }
 
 impl Default for Figure {
@@ -45,6 +78,7 @@ impl Default for Figure {
             streamlines: 48,
             title: None,
             family: None,
+            heat_scale: HeatmapScale::default(),
         }
     }
 }
@@ -55,15 +89,20 @@ const MARGIN_TOP: f64 = 44.0;
 const MARGIN_BOTTOM: f64 = 64.0;
 
 /// World (metres, y up) to SVG pixels (y down), with equal scales on both axes.
-struct Frame {
-    world: Region,
-    left: f64,
-    top: f64,
-    scale: f64,
+pub(crate) struct Frame {
+    /// The world region the plot shows.
+    pub world: Region,
+    /// The plot's left edge, in pixels.
+    pub left: f64,
+    /// The plot's top edge, in pixels.
+    pub top: f64,
+    /// Pixels per metre.
+    pub scale: f64,
 }
 
 impl Frame {
-    fn px(&self, p: DVec2) -> (f64, f64) {
+    /// World → pixels.
+    pub fn px(&self, p: DVec2) -> (f64, f64) {
         (
             self.left + (p.x - self.world.min.x) * self.scale,
             self.top + (self.world.max.y - p.y) * self.scale,
@@ -77,11 +116,14 @@ impl Frame {
     }
 }
 
-fn positions(run: &sim::Simulation) -> Vec<DVec2> {
-    run.ticks.iter().map(|t| t.position).collect()
-}
-
-fn polyline(out: &mut String, frame: &Frame, points: &[DVec2], closed: bool, style: &str) {
+/// A path through world `points` with the attributes `style`.
+pub(crate) fn polyline(
+    out: &mut String,
+    frame: &Frame,
+    points: &[DVec2],
+    closed: bool,
+    style: &str,
+) {
     if points.len() < 2 {
         return;
     }
@@ -99,7 +141,7 @@ fn polyline(out: &mut String, frame: &Frame, points: &[DVec2], closed: bool, sty
 /// A circle of `radius_m` metres. One that misses the plot is left out; one far larger than the
 /// plot (an active region R* of thousands of pixels) is drawn as the arc over the plot only, so
 /// that its dashes do not run around millions of pixels of circumference.
-fn circle(out: &mut String, frame: &Frame, center: DVec2, radius_m: f64, style: &str) {
+pub(crate) fn circle(out: &mut String, frame: &Frame, center: DVec2, radius_m: f64, style: &str) {
     let (x, y) = frame.px(center);
     let r = radius_m * frame.scale;
     let plot = (
@@ -140,8 +182,8 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
     open_svg(&mut svg, figure, &frame);
 
     let grid = sample_grid(&field, frame.world, plot);
-    // The log scale of `apf_core`, shared with the viewer's canvas.
-    let color = HeatScale::for_grid(&grid, HeatScaling::Log);
+    // The scale of `apf_core`, fitted to the scene as the viewer's canvas fits it.
+    let color = figure.heat_scale.resolve(&field, scene);
     let mut legend = Legend::for_scene(scene);
     if figure.layers.heatmap {
         draw_heatmap(&mut svg, &frame, &grid, &color)?;
@@ -152,14 +194,14 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
     if figure.layers.streamlines {
         draw_streamlines(&mut svg, &frame, &field, figure.streamlines, &mut legend);
     }
-    draw_attractor_axes(&mut svg, &frame, scene);
+    draw_attractor_axes(&mut svg, &frame, scene, &mut legend);
     draw_obstacles(&mut svg, &frame, scene, &mut legend);
     draw_attractors(&mut svg, &frame, scene, &field, &mut legend);
     if figure.layers.path {
         draw_paths(&mut svg, &frame, scene, &field, &mut legend);
     }
     if let Some(paths) = &figure.family {
-        family_paths(&mut svg, &frame, paths, &mut legend.entries);
+        family_paths(&mut svg, &frame, paths, &mut legend);
         legend.keep_clear.extend(
             paths
                 .members
@@ -177,6 +219,7 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
     if figure.layers.heatmap {
         colorbar(&mut svg, &frame, &color);
     }
+    legend.sort();
     draw_legend(
         &mut svg,
         &frame,
@@ -189,13 +232,16 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
 }
 
 /// What the layers give the legend: its entries, and the points it must not hide.
-struct Legend {
-    /// Each entry's label and its swatch (SVG drawn about the origin), in drawing order.
-    entries: Vec<(String, String)>,
+pub(crate) struct Legend {
+    /// Each entry's label and its swatch (SVG drawn about the origin): the scene's symbols in
+    /// the style table's order once sorted, then the family's.
+    pub entries: Vec<(String, String)>,
+    /// The symbol of each entry (`None` for the family's), by which they are sorted.
+    symbols: Vec<Option<Symbol>>,
     /// The markers (goal, start, obstacles, attractors, critical points): never hidden.
-    markers: Vec<DVec2>,
+    pub markers: Vec<DVec2>,
     /// The points of the paths drawn, kept clear where the legend can be placed elsewhere.
-    keep_clear: Vec<DVec2>,
+    pub keep_clear: Vec<DVec2>,
 }
 
 impl Legend {
@@ -204,6 +250,7 @@ impl Legend {
     fn for_scene(scene: &Scene) -> Self {
         Self {
             entries: Vec::new(),
+            symbols: Vec::new(),
             markers: [scene.goal.position, scene.robot.start]
                 .into_iter()
                 .chain(scene.obstacles.iter().map(|o| o.position))
@@ -213,8 +260,37 @@ impl Legend {
         }
     }
 
-    fn push(&mut self, label: String, swatch: String) {
+    /// An entry for `symbol`, named as the style table names it.
+    pub fn push_symbol(&mut self, symbol: Symbol) {
+        self.push_named(symbol, symbol.name().to_owned());
+    }
+
+    /// An entry for `symbol` with its swatch and this `label` (the table's name and more).
+    pub fn push_named(&mut self, symbol: Symbol, label: String) {
+        self.entries.push((label, swatch(symbol.style())));
+        self.symbols.push(Some(symbol));
+    }
+
+    /// An entry that is not a symbol of the table (a member of the family).
+    fn push_other(&mut self, label: String, swatch: String) {
         self.entries.push((label, swatch));
+        self.symbols.push(None);
+    }
+
+    /// The entries in the style table's order, the family's last in their own order.
+    fn sort(&mut self) {
+        let mut keyed: Vec<_> = self
+            .symbols
+            .drain(..)
+            .zip(self.entries.drain(..))
+            .enumerate()
+            .map(|(k, (symbol, entry))| ((symbol.is_none(), symbol, k), symbol, entry))
+            .collect();
+        keyed.sort_by_key(|(key, _, _)| *key);
+        for (_, symbol, entry) in keyed {
+            self.symbols.push(symbol);
+            self.entries.push(entry);
+        }
     }
 }
 
@@ -315,7 +391,8 @@ fn draw_heatmap(
     Ok(())
 }
 
-/// `figure.isolines` isolines at quantile levels: white over the heatmap, grey without it.
+/// `figure.isolines` isolines at quantile levels, in the style table's stroke over the heatmap
+/// or over white.
 fn draw_isolines(
     svg: &mut String,
     frame: &Frame,
@@ -324,19 +401,17 @@ fn draw_isolines(
     legend: &mut Legend,
 ) {
     let levels = analysis::isoline_levels(grid, figure.isolines, LevelSpacing::Quantile);
-    let style = if figure.layers.heatmap {
-        r#"fill="none" stroke="white" stroke-opacity="0.6" stroke-width="0.9""#
-    } else {
-        r##"fill="none" stroke="#555" stroke-width="0.9""##
-    };
+    let strokes = stroke_layers(Symbol::Isoline.style(), figure.layers.heatmap, false);
     for isoline in analysis::isolines(grid, &levels) {
         for line in &isoline.polylines {
-            polyline(svg, frame, &line.points, line.closed, style);
+            for style in &strokes {
+                polyline(svg, frame, &line.points, line.closed, style);
+            }
         }
     }
-    legend.push(
-        "isoline (quantile levels)".to_owned(),
-        r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#888" stroke-width="1.2"/>"##.to_owned(),
+    legend.push_named(
+        Symbol::Isoline,
+        format!("{} (quantile levels)", Symbol::Isoline.name()),
     );
 }
 
@@ -351,212 +426,20 @@ fn draw_streamlines(
     let world = frame.world;
     let seeds = analysis::streamline_seeds(world, count);
     let options = analysis::StreamlineOptions::for_region(world);
-    let style = r##"fill="none" stroke="#202020" stroke-opacity="0.55" stroke-width="0.8""##;
+    let style = Symbol::Streamline.style();
+    let strokes = stroke_layers(style, true, false);
     for line in analysis::streamlines(field, world, &seeds, options) {
-        polyline(svg, frame, &line.points, false, style);
-        arrow_head(svg, frame, &line.points);
-    }
-    legend.push(
-        "streamline of −∇U".to_owned(),
-        format!(r#"<line x1="0" y1="0" x2="22" y2="0" {style}/>"#),
-    );
-}
-
-/// The x' axis of each attractor (from the goal to the attractor), with x̃ marked where the
-/// saddle bound exists.
-fn draw_attractor_axes(svg: &mut String, frame: &Frame, scene: &Scene) {
-    for attractor in &scene.attractors {
-        let goal = scene.goal.position;
-        polyline(
-            svg,
-            frame,
-            &[goal, attractor.position],
-            false,
-            r##"fill="none" stroke="#1b7837" stroke-width="1" stroke-dasharray="2 4""##,
-        );
-        let x_prime = attractor.position.distance(goal);
-        if let Some(bound) = SaddleBound::new(scene.goal.sigma, x_prime, attractor.gamma) {
-            let x_tilde = goal + (attractor.position - goal) * (bound.x_tilde_prime / x_prime);
-            let (x, y) = frame.px(x_tilde);
-            let _ = writeln!(
-                svg,
-                r##"<path d="M{:.2},{:.2} l8,8 M{:.2},{:.2} l-8,8" stroke="#1b7837" stroke-width="2"/>"##,
-                x - 4.0,
-                y - 4.0,
-                x + 4.0,
-                y - 4.0
-            );
-            let _ = writeln!(
-                svg,
-                r##"<text x="{:.1}" y="{:.1}" fill="#1b7837" font-size="13">x̃</text>"##,
-                x + 7.0,
-                y - 6.0
-            );
+        for attrs in &strokes {
+            polyline(svg, frame, &line.points, false, attrs);
         }
+        arrow_head(svg, frame, &line.points, style.stroke);
     }
-}
-
-/// Each obstacle's disc R_c and, where it exists, its dashed active region R_o*.
-fn draw_obstacles(svg: &mut String, frame: &Frame, scene: &Scene, legend: &mut Legend) {
-    for obstacle in &scene.obstacles {
-        circle(
-            svg,
-            frame,
-            obstacle.position,
-            obstacle.radius,
-            r##"fill="#3a3a3a" stroke="black" stroke-width="1""##,
-        );
-        if let Some(r) = bounds::active_radius(obstacle.beta, obstacle.gamma, scene.zero_threshold)
-        {
-            circle(
-                svg,
-                frame,
-                obstacle.position,
-                r,
-                r##"fill="none" stroke="#b2182b" stroke-width="1.5" stroke-dasharray="7 5""##,
-            );
-        }
-    }
-    if !scene.obstacles.is_empty() {
-        legend.push(
-            "obstacle R_c".to_owned(),
-            r##"<circle cx="11" cy="0" r="6" fill="#3a3a3a"/>"##.to_owned(),
-        );
-        legend.push("active region R_o*".to_owned(), r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#b2182b" stroke-width="1.5" stroke-dasharray="7 5"/>"##.to_owned());
-    }
-}
-
-/// Each attractor's diamond and, where it exists, its dashed active region R_a* (from the
-/// field's resolved amplitude).
-fn draw_attractors(
-    svg: &mut String,
-    frame: &Frame,
-    scene: &Scene,
-    field: &Field,
-    legend: &mut Legend,
-) {
-    for (attractor, gaussian) in scene.attractors.iter().zip(field.attractors()) {
-        if let Some(r) =
-            bounds::active_radius(gaussian.amplitude, gaussian.gamma, scene.zero_threshold)
-        {
-            circle(
-                svg,
-                frame,
-                attractor.position,
-                r,
-                r##"fill="none" stroke="#00441b" stroke-width="2" stroke-dasharray="3 4""##,
-            );
-        }
-        let (x, y) = frame.px(attractor.position);
-        let _ = writeln!(
-            svg,
-            r##"<path d="M{x:.2},{:.2} l7,7 l-7,7 l-7,-7 Z" fill="#5aae61" stroke="black" stroke-width="1"/>"##,
-            y - 7.0
-        );
-    }
-    if !scene.attractors.is_empty() {
-        legend.push(
-            "local attractor, R_a*".to_owned(),
-            r##"<path d="M11,-7 l7,7 l-7,7 l-7,-7 Z" fill="#5aae61" stroke="black"/>"##.to_owned(),
-        );
-    }
-}
-
-/// The simulated holonomic (dashed) and unicycle paths, simplified to the figure's resolution.
-fn draw_paths(svg: &mut String, frame: &Frame, scene: &Scene, field: &Field, legend: &mut Legend) {
-    // A path never needs more points than the figure has pixels along it.
-    let tolerance = 0.25 / frame.scale;
-    let budget = MAX_FIGURE_PATH_POINTS / 4;
-    let point = sim::simulate(field, &scene.robot, Model::Point);
-    let path = simplify_to(&positions(&point), tolerance, budget);
-    drop(point.ticks);
-    legend.keep_clear.extend(&path);
-    polyline(
-        svg,
-        frame,
-        &path,
-        false,
-        r##"fill="none" stroke="#fdb863" stroke-width="1.6" stroke-dasharray="6 3""##,
-    );
-    let unicycle = sim::simulate(field, &scene.robot, Model::Unicycle);
-    let path = simplify_to(&positions(&unicycle), tolerance, budget);
-    legend.keep_clear.extend(&path);
-    polyline(
-        svg,
-        frame,
-        &path,
-        false,
-        r##"fill="none" stroke="#e66101" stroke-width="3""##,
-    );
-    legend.push(
-        format!("unicycle path ({})", unicycle.outcome.name()),
-        r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#e66101" stroke-width="3"/>"##.to_owned(),
-    );
-    legend.push(format!("holonomic path ({})", point.outcome.name()), r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#fdb863" stroke-width="1.6" stroke-dasharray="6 3"/>"##.to_owned());
-}
-
-/// The goal's star and the start's circle with its heading.
-fn draw_goal_and_start(
-    svg: &mut String,
-    frame: &Frame,
-    scene: &Scene,
-    field: &Field,
-    legend: &mut Legend,
-) {
-    let (gx, gy) = frame.px(scene.goal.position);
-    let _ = writeln!(svg, "{}", star(gx, gy, 11.0));
-    let (sx, sy) = frame.px(scene.robot.start);
-    let heading = sim::start_heading(field, &scene.robot);
-    let _ = writeln!(
-        svg,
-        r##"<circle cx="{sx:.2}" cy="{sy:.2}" r="6" fill="white" stroke="black" stroke-width="2"/><line x1="{sx:.2}" y1="{sy:.2}" x2="{:.2}" y2="{:.2}" stroke="black" stroke-width="2"/>"##,
-        sx + 18.0 * heading.cos(),
-        sy - 18.0 * heading.sin()
-    );
-    legend.push("goal x_d".to_owned(), star(11.0, 0.0, 8.0));
-    legend.push(
-        "start x_s, heading".to_owned(),
-        r##"<circle cx="11" cy="0" r="5" fill="white" stroke="black" stroke-width="2"/>"##
-            .to_owned(),
-    );
-}
-
-/// The critical points of U in the scene's region, one marker per kind; the legend lists the
-/// kinds found.
-fn draw_critical_points(
-    svg: &mut String,
-    frame: &Frame,
-    scene: &Scene,
-    field: &Field,
-    legend: &mut Legend,
-) {
-    let found = analysis::find_critical_points(field, scene.default_region(), Default::default());
-    legend
-        .markers
-        .extend(found.points.iter().map(|p| p.position));
-    for p in &found.points {
-        let (x, y) = frame.px(p.position);
-        let _ = writeln!(svg, "{}", critical_marker(p.kind, x, y));
-    }
-    for (kind, name) in [
-        (CriticalKind::Minimum, "minimum"),
-        (CriticalKind::Saddle, "saddle"),
-        (CriticalKind::Maximum, "maximum"),
-    ] {
-        if found.count(kind) > 0 {
-            legend.push(name.to_owned(), critical_marker(kind, 11.0, 0.0));
-        }
-    }
+    legend.push_symbol(Symbol::Streamline);
 }
 
 /// Each member of the family, outlined in black under its colour; the legend lists up to three
 /// members by value, or gives the range with a swatch of the family's colours.
-fn family_paths(
-    out: &mut String,
-    frame: &Frame,
-    paths: &PathFamily,
-    legend: &mut Vec<(String, String)>,
-) {
+fn family_paths(out: &mut String, frame: &Frame, paths: &PathFamily, legend: &mut Legend) {
     let _ = writeln!(out, r#"<g id="family">"#);
     // Each member is drawn twice (outline and colour); together they stay within the budget.
     let cap = (MAX_FIGURE_PATH_POINTS / 2 / paths.members.len().max(1)).max(16);
@@ -583,12 +466,12 @@ fn family_paths(
     if count <= 3 {
         for (value, _) in &paths.members {
             let [r, g, b] = family(paths.position(*value));
-            legend.push((
+            legend.push_other(
                 format!("{} = {value:.4}", paths.param),
                 format!(
                     r#"<line x1="0" y1="0" x2="22" y2="0" stroke="rgb({r},{g},{b})" stroke-width="3"/>"#
                 ),
-            ));
+            );
         }
     } else {
         // One entry: a swatch running through the family's colours, first to last value.
@@ -601,12 +484,12 @@ fn family_paths(
             .collect();
         let first = paths.members.first().map_or(0.0, |m| m.0);
         let last = paths.members.last().map_or(0.0, |m| m.0);
-        legend.push((
+        legend.push_other(
             format!("{} from {first:.4} to {last:.4} ({count} runs)", paths.param),
             format!(
                 r#"<defs><linearGradient id="family-swatch">{stops}</linearGradient></defs><rect x="0" y="-2.5" width="22" height="5" fill="url(#family-swatch)"/>"#
             ),
-        ));
+        );
     }
 }
 
@@ -645,7 +528,8 @@ fn encode_png(rgb: &[u8], width: u32, height: u32) -> Result<Vec<u8>, FigureErro
     Ok(bytes)
 }
 
-fn arrow_head(out: &mut String, frame: &Frame, points: &[DVec2]) {
+/// An arrow head of `color` at the middle of a streamline, pointing along it.
+fn arrow_head(out: &mut String, frame: &Frame, points: &[DVec2], color: Rgba) {
     if points.len() < 8 {
         return;
     }
@@ -661,52 +545,14 @@ fn arrow_head(out: &mut String, frame: &Frame, points: &[DVec2]) {
     let (bx, by) = (tip_x - 7.0 * ux, tip_y - 7.0 * uy);
     let _ = writeln!(
         out,
-        r##"<path d="M{tip_x:.2},{tip_y:.2} L{:.2},{:.2} L{:.2},{:.2} Z" fill="#202020" fill-opacity="0.6"/>"##,
+        r#"<path d="M{tip_x:.2},{tip_y:.2} L{:.2},{:.2} L{:.2},{:.2} Z" fill="{}" fill-opacity="{:.3}"/>"#,
         bx - 3.5 * uy,
         by + 3.5 * ux,
         bx + 3.5 * uy,
-        by - 3.5 * ux
+        by - 3.5 * ux,
+        color.hex(),
+        color.opacity()
     );
-}
-
-fn critical_marker(kind: CriticalKind, x: f64, y: f64) -> String {
-    match kind {
-        CriticalKind::Minimum => format!(
-            r##"<circle cx="{x:.2}" cy="{y:.2}" r="6" fill="#2166ac" stroke="white" stroke-width="2"/>"##
-        ),
-        CriticalKind::Saddle => format!(
-            r##"<path d="M{:.2},{:.2} l12,12 M{:.2},{:.2} l-12,12" stroke="#d6604d" stroke-width="3"/>"##,
-            x - 6.0,
-            y - 6.0,
-            x + 6.0,
-            y - 6.0
-        ),
-        CriticalKind::Maximum => format!(
-            r##"<path d="M{x:.2},{:.2} l7,12 l-14,0 Z" fill="#d6604d" stroke="white" stroke-width="1.5"/>"##,
-            y - 8.0
-        ),
-        CriticalKind::Degenerate => format!(
-            r##"<rect x="{:.2}" y="{:.2}" width="10" height="10" fill="#999" stroke="black"/>"##,
-            x - 5.0,
-            y - 5.0
-        ),
-    }
-}
-
-fn star(x: f64, y: f64, r: f64) -> String {
-    let mut d = String::new();
-    for k in 0..10 {
-        let angle = std::f64::consts::FRAC_PI_2 + k as f64 * std::f64::consts::PI / 5.0;
-        let radius = if k % 2 == 0 { r } else { 0.45 * r };
-        let _ = write!(
-            d,
-            "{}{:.2},{:.2}",
-            if k == 0 { "M" } else { " L" },
-            x + radius * angle.cos(),
-            y - radius * angle.sin()
-        );
-    }
-    format!(r##"<path d="{d} Z" fill="#ffd92f" stroke="black" stroke-width="1.2"/>"##)
 }
 
 fn axes(out: &mut String, frame: &Frame) {
@@ -764,9 +610,20 @@ fn axes(out: &mut String, frame: &Frame) {
     );
 }
 
+/// The colour bar right of the plot, in a group that records the scale it shows
+/// (`data-scaling`, `data-low`, `data-high`: the values at its ends, exactly).
 fn colorbar(out: &mut String, frame: &Frame, color: &HeatScale) {
     let x = frame.left + frame.width() + 24.0;
     let (top, height, width) = (frame.top, frame.height(), 22.0);
+    let scaling = match color.scaling {
+        HeatScaling::Log => "log",
+        HeatScaling::Clamped => "clamped",
+    };
+    let _ = writeln!(
+        out,
+        r#"<g id="colorbar" data-scaling="{scaling}" data-low="{}" data-high="{}">"#,
+        color.low, color.high
+    );
     let steps = 64;
     for k in 0..steps {
         let t0 = k as f64 / steps as f64;
@@ -782,32 +639,34 @@ fn colorbar(out: &mut String, frame: &Frame, color: &HeatScale) {
         out,
         r#"<rect x="{x:.2}" y="{top:.2}" width="{width}" height="{height:.2}" fill="none" stroke="black"/>"#
     );
-    // Ticks at nice values of U, placed through the same log scaling.
-    let ticks = nice_ticks(color.low, color.high, 6);
-    let step = ticks.get(1).zip(ticks.first()).map_or(1.0, |(b, a)| b - a);
-    let mut last_y = f64::INFINITY;
-    for value in ticks.iter().chain(std::iter::once(&color.low)) {
-        let y = top + (1.0 - color.position(*value)) * height;
-        if (last_y - y).abs() < 16.0 {
-            continue;
-        }
-        last_y = y;
+    // Ticks at nice values of U, placed through the same scaling.
+    for (position, label) in heat_ticks(color, 6, height, 16.0) {
+        let y = top + (1.0 - position) * height;
         let _ = writeln!(
             out,
-            r#"<line x1="{:.2}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" stroke="black"/><text x="{:.2}" y="{:.2}" font-size="12">{}</text>"#,
+            r#"<line x1="{:.2}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" stroke="black"/><text x="{:.2}" y="{:.2}" font-size="12">{label}</text>"#,
             x + width,
             x + width + 5.0,
             x + width + 8.0,
             y + 4.0,
-            tick_label(*value, step.min(0.1))
         );
     }
     let _ = writeln!(
         out,
-        r#"<text x="{:.2}" y="{:.2}" font-size="14">U_t (log)</text>"#,
+        r#"<text x="{:.2}" y="{:.2}" font-size="14">{}</text>"#,
         x - 6.0,
-        top - 10.0
+        top - 10.0,
+        colorbar_title(color.scaling)
     );
+    let _ = writeln!(out, "</g>");
+}
+
+/// The colour bar's title: U_t and its scaling, as the canvas's colour bar names it.
+pub fn colorbar_title(scaling: HeatScaling) -> &'static str {
+    match scaling {
+        HeatScaling::Log => "U_t (log)",
+        HeatScaling::Clamped => "U_t (clamped)",
+    }
 }
 
 /// The legend box, in the corner of the plot that hides the fewest `markers` (the goal, the
@@ -875,4 +734,87 @@ fn draw_legend(
         );
     }
     let _ = writeln!(out, "</g>");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::symbols::marker;
+
+    fn svg(scene: &Scene, heat_scale: HeatmapScale) -> String {
+        let figure = Figure {
+            width: 800,
+            height: 600,
+            heat_scale,
+            ..Figure::default()
+        };
+        figure_svg(scene, &figure).expect("figure")
+    }
+
+    #[test]
+    fn the_symbols_and_legend_names_come_from_the_style_table() {
+        let scene = Scene::paper_default();
+        let out = svg(&scene, HeatmapScale::default());
+        let frame = plot_frame(
+            &scene,
+            plot_size(&Figure {
+                width: 800,
+                height: 600,
+                ..Figure::default()
+            }),
+        );
+        let (x, y) = frame.px(scene.goal.position);
+        let goal = marker(Symbol::Goal.style(), x, y, (1.0, 0.0));
+        assert!(out.contains(&goal), "the goal is the table's star");
+        let (x, y) = frame.px(scene.attractors[0].position);
+        assert!(out.contains(&marker(Symbol::Attractor.style(), x, y, (1.0, 0.0))));
+        // Every symbol of the default scene but the paths (named with their outcome) and the
+        // canvas's robot; no spurious minimum nor degenerate point there.
+        let absent = [Symbol::SpuriousMinimum, Symbol::Degenerate];
+        let named_apart = [Symbol::UnicyclePath, Symbol::HolonomicPath, Symbol::Robot];
+        for symbol in Symbol::ALL
+            .into_iter()
+            .filter(|s| !absent.contains(s) && !named_apart.contains(s))
+        {
+            let name = escape(symbol.name());
+            assert!(out.contains(&format!(">{name}")), "the legend names {name}");
+        }
+        assert!(out.contains("unicycle path (reached)"));
+        // Below the bound there is no spurious minimum, so the legend does not list one.
+        assert!(!out.contains(Symbol::SpuriousMinimum.name()));
+        let active = Symbol::ObstacleActiveRegion.style();
+        assert!(out.contains(&format!(r#"stroke="{}""#, active.stroke.hex())));
+        assert!(!out.contains("#ffd92f"), "the old goal colour is gone");
+    }
+
+    #[test]
+    fn the_heatmap_uses_the_scale_passed_in() {
+        let scene = Scene::paper_default();
+        let field = Field::new(&scene).expect("valid");
+        let fitted = HeatScale::for_scene(&field, scene.default_region(), HeatScaling::Clamped);
+        let clamped = svg(&scene, HeatmapScale::Fitted(HeatScaling::Clamped));
+        assert!(clamped.contains(&format!(
+            r#"<g id="colorbar" data-scaling="clamped" data-low="{}" data-high="{}">"#,
+            fitted.low, fitted.high
+        )));
+        assert!(clamped.contains("U_t (clamped)"));
+        // The same scale passed as it is draws the same figure.
+        assert_eq!(svg(&scene, HeatmapScale::Fixed(fitted)), clamped);
+        // Another scale draws other colours.
+        let narrow = HeatScale {
+            high: fitted.low + 0.5 * (fitted.high - fitted.low),
+            ..fitted
+        };
+        let other = svg(&scene, HeatmapScale::Fixed(narrow));
+        assert!(other.contains(&format!(r#"data-high="{}""#, narrow.high)));
+        let image = |s: &str| {
+            s.split("base64,")
+                .nth(1)
+                .and_then(|r| r.split('"').next())
+                .map(str::to_owned)
+        };
+        assert_ne!(image(&other), image(&clamped));
+        let log = svg(&scene, HeatmapScale::default());
+        assert!(log.contains(r#"data-scaling="log""#) && log.contains("U_t (log)"));
+    }
 }

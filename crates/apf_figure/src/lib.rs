@@ -3,7 +3,9 @@
 //! export share this code, so a scene renders identically in both.
 //!
 //! Every number drawn comes from `apf_core`; this crate only lays it out. It has no GUI, no I/O
-//! and no clock.
+//! and no clock. [`style`] is the one table of how each symbol is drawn and named, which the
+//! viewer's canvas draws from too; the heatmap's colour scale is the caller's choice
+//! ([`HeatmapScale`]), so that an export shows the canvas's colours.
 
 pub mod clip;
 pub mod colormap;
@@ -12,10 +14,13 @@ mod family;
 mod layout;
 #[cfg(feature = "png")]
 mod raster;
-mod ticks;
+mod scene_marks;
+pub mod style;
+mod symbols;
+pub mod ticks;
 
 pub use family::{MAX_MEMBERS, PathFamily};
-pub use layout::{Figure, figure_svg};
+pub use layout::{Figure, HeatmapScale, colorbar_title, figure_svg};
 #[cfg(feature = "png")]
 pub use raster::svg_to_png;
 

@@ -1,4 +1,7 @@
-//! "Nice" axis ticks: steps of 1, 2 or 5 times a power of ten.
+//! "Nice" axis ticks: steps of 1, 2 or 5 times a power of ten; the colour bar's ticks; the
+//! scale bar's length.
+
+use apf_core::analysis::{HeatScale, HeatScaling};
 
 /// Tick values covering [`lo`, `hi`] with about `target` intervals, ascending.
 /// Empty when the range is empty or not finite.
@@ -35,6 +38,99 @@ pub fn tick_label(value: f64, step: f64) -> String {
     }
 }
 
+/// The ticks of a colour bar of `length` pixels for `scale`, each as (position in [0, 1],
+/// label), leaving out any closer than `min_gap` pixels to the one before it; the figure's
+/// colour bar and the canvas's share them. A clamped (linear) scale gets about `target` nice
+/// values of U_t and its low end; a log scale gets its ends and `target − 1` values evenly
+/// spaced along the bar, each rounded to two significant digits, so that the ticks spread over
+/// the bar as the colours do.
+pub fn heat_ticks(
+    scale: &HeatScale,
+    target: usize,
+    length: f64,
+    min_gap: f64,
+) -> Vec<(f64, String)> {
+    let values: Vec<(f64, String)> = match scale.scaling {
+        HeatScaling::Clamped => {
+            let ticks = nice_ticks(scale.low, scale.high, target);
+            let step = ticks.get(1).zip(ticks.first()).map_or(1.0, |(b, a)| b - a);
+            ticks
+                .into_iter()
+                .chain(std::iter::once(scale.low))
+                .map(|v| (v, tick_label(v, step.min(0.1))))
+                .collect()
+        }
+        HeatScaling::Log => {
+            let inner = (1..target.max(1)).map(|k| {
+                let t = k as f64 / target as f64;
+                significant(scale.value_at(t), 2)
+            });
+            // The low end to the precision of a hundredth of the range: the minimum of U_t is
+            // often a hair from zero, and its digits are noise next to the range.
+            let low = (
+                scale.low,
+                tick_label(scale.low, 0.01 * (scale.high - scale.low)),
+            );
+            std::iter::once(low)
+                .chain(
+                    inner
+                        .chain(std::iter::once(scale.high))
+                        .map(|v| (v, significant_label(v))),
+                )
+                .collect()
+        }
+    };
+    let mut last = f64::NEG_INFINITY;
+    let mut out = Vec::new();
+    for (value, label) in values {
+        let position = scale.position(value);
+        if (position * length - last).abs() < min_gap {
+            continue;
+        }
+        last = position * length;
+        out.push((position, label));
+    }
+    out
+}
+
+/// `value` rounded to `digits` significant digits (0 stays 0).
+fn significant(value: f64, digits: i32) -> f64 {
+    if value == 0.0 || !value.is_finite() {
+        return value;
+    }
+    let scale = 10f64.powi(digits - 1 - value.abs().log10().floor() as i32);
+    (value * scale).round() / scale
+}
+
+/// A label with two significant digits and no needless ones: `0.035`, `1.2`, `46`.
+fn significant_label(value: f64) -> String {
+    let value = significant(value, 2);
+    if value == 0.0 || !value.is_finite() {
+        return "0".to_owned();
+    }
+    let decimals = (1 - value.abs().log10().floor() as i32).max(0) as usize;
+    let text = format!("{value:.decimals$}");
+    let text = if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_owned()
+    } else {
+        text
+    };
+    if text == "-0" { "0".to_owned() } else { text }
+}
+
+/// The "nice" length (1, 2 or 5 times a power of ten) nearest to `target` on a log scale, for a
+/// scale bar; `None` when `target` is not a positive finite number.
+pub fn nice_length(target: f64) -> Option<f64> {
+    if !(target.is_finite() && target > 0.0) {
+        return None;
+    }
+    let magnitude = 10f64.powf(target.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * magnitude)
+        .min_by(|a, b| (a / target).ln().abs().total_cmp(&(b / target).ln().abs()))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -49,5 +145,33 @@ mod tests {
         assert!(nice_ticks(1.0, 1.0, 4).is_empty());
         assert_eq!(tick_label(-0.0, 0.5), "0.0");
         assert_eq!(tick_label(2.5, 0.5), "2.5");
+        assert_eq!(nice_length(0.65), Some(0.5));
+        assert_eq!(nice_length(0.3), Some(0.2));
+        assert_eq!(nice_length(0.8), Some(1.0));
+        assert_eq!(nice_length(140.0), Some(100.0));
+        assert_eq!(nice_length(0.0), None);
+        assert_eq!(significant_label(0.03456), "0.035");
+        assert_eq!(significant_label(1.234), "1.2");
+        assert_eq!(significant_label(46.2), "46");
+        assert_eq!(significant_label(2.0), "2");
+        assert_eq!(significant_label(-0.0001), "-0.0001");
+    }
+
+    #[test]
+    fn log_ticks_spread_along_the_bar() {
+        let scale = HeatScale {
+            scaling: HeatScaling::Log,
+            low: 0.0,
+            high: 4.0,
+            knee: 0.1,
+        };
+        let ticks = heat_ticks(&scale, 4, 200.0, 10.0);
+        assert_eq!(ticks.len(), 5, "{ticks:?}");
+        assert_eq!(ticks[0], (0.0, "0.00".to_owned()));
+        assert_eq!(ticks[4], (1.0, "4".to_owned()));
+        for pair in ticks.windows(2) {
+            let gap = pair[1].0 - pair[0].0;
+            assert!((0.15..0.35).contains(&gap), "{ticks:?}");
+        }
     }
 }

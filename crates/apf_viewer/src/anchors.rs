@@ -3,8 +3,12 @@
 //! costs a map insert per named widget per frame; nothing else reads them.
 
 /// The names in use, so the test hook can list them.
-pub const NAMES: [&str; 9] = [
+pub const NAMES: [&str; 13] = [
     "bifurcation_plot",
+    "help_button",
+    "help_close",
+    "reset_scene",
+    "share_link",
     "lesson_header",
     "lesson_next",
     "play",

@@ -20,7 +20,7 @@ use crate::document::{Document, DocumentEdit};
 use crate::error::ViewerError;
 use crate::export::{self, ExportFile};
 use crate::frame_stats::FrameStats;
-use crate::panels::{Panel, PasteWindow, SidePanel, StatusBar, Toolbar};
+use crate::panels::{HelpWindow, Panel, PasteWindow, SidePanel, StatusBar, Toolbar};
 use crate::persistence::{self, Stored};
 use crate::platform::{self, Delivery, Inbox};
 use crate::session::{Selection, Session};
@@ -73,6 +73,10 @@ impl App {
         install_fonts(&cc.egui_ctx);
         let stored = Stored::read(|key| cc.storage.and_then(|s| s.get_string(key)));
         let mut app = Self::from_stored(&stored);
+        app.session.graphics = cc
+            .wgpu_render_state
+            .as_ref()
+            .map(|render| crate::graphics::describe(&render.adapter.get_info()));
         if let Some(fragment) = fragment.filter(|f| share::has_scene(f)) {
             app.run(Command::Ui(UiCommand::DismissError));
             app.load_fragment(&fragment);
@@ -86,8 +90,11 @@ impl App {
     /// The app from stored texts (see [`persistence::restore`]).
     pub fn from_stored(stored: &Stored) -> Self {
         let (scene, settings, notice) = persistence::restore(stored);
+        // A first visit (or one before the introduction existed) opens it.
+        let help_open = !settings.intro_seen;
         let mut app = Self::with_scene(scene, settings);
         app.session.notice = notice;
+        app.session.help_open = help_open;
         app
     }
 
@@ -346,8 +353,16 @@ impl App {
                     },
                 };
                 let layers = self.settings.layers.figure_layers();
-                let file =
-                    export::figure(scene, layers, self.settings.export_size, family, format)?;
+                // The figure's colours are the canvas's: the same scaling and the same values.
+                let heat_scale = export::canvas_heat_scale(&self.context());
+                let file = export::figure_with_scale(
+                    scene,
+                    layers,
+                    self.settings.export_size,
+                    family,
+                    heat_scale,
+                    format,
+                )?;
                 self.deliver(file)?;
                 if let Some(why) = left_out {
                     self.session.notice = Some(format!("The figure leaves the sweep out: {why}."));
@@ -386,6 +401,11 @@ impl App {
                     ctx.copy_text(link.clone());
                 }
                 self.session.share_link = Some(link);
+                self.session.notice = Some(
+                    "Share link copied to the clipboard (and put in the address bar): anyone \
+                     who opens it sees this scene."
+                        .to_owned(),
+                );
                 return Ok(());
             }
         };
@@ -444,6 +464,11 @@ impl App {
                 }
             }
             UiCommand::ToggleSheet => self.session.sheet_open = !self.session.sheet_open,
+            UiCommand::ToggleHelp => self.session.help_open = !self.session.help_open,
+            UiCommand::CloseHelp => {
+                self.session.help_open = false;
+                self.settings.intro_seen = true;
+            }
             UiCommand::DismissError => self.session.error = None,
             UiCommand::DismissNotice => self.session.notice = None,
             UiCommand::Lesson(lesson) => self.settings.lesson = lesson.clamped(),
@@ -563,6 +588,7 @@ impl App {
                 .show(ui, |ui| side.ui(ui, &ctx, queue));
         }
         PasteWindow.ui(ui, &ctx, queue);
+        HelpWindow.ui(ui, &ctx, queue);
         let canvas = &mut self.canvas;
         let output = egui::CentralPanel::no_frame()
             .show(ui, |ui| canvas::ui(ui, &ctx, canvas, queue))
@@ -670,7 +696,12 @@ mod tests {
         let scene = app.document().scene().clone();
         let revision = app.document().revision();
         let error = app.load_text("{ bad").expect_err("not json");
-        assert!(error.to_string().starts_with("scene"), "{error}");
+        let message = error.to_string();
+        assert!(
+            message.starts_with("This is not a scene APF Lab can open: ")
+                && message.ends_with("Your scene is unchanged."),
+            "{message}"
+        );
         assert_eq!(app.document().scene(), &scene);
         assert_eq!(app.document().revision(), revision);
         assert_eq!(app.session().error, Some(error));
@@ -686,7 +717,7 @@ mod tests {
             .expect_err("bad path");
         assert_eq!(
             error.to_string(),
-            "sweep: parameter robot.strat.1: `robot` has no field `strat`"
+            "The sweep could not run: parameter robot.strat.1: `robot` has no field `strat`."
         );
         assert!(!error.to_string().contains("--"));
     }

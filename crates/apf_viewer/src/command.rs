@@ -102,6 +102,10 @@ pub enum UiCommand {
     SetPasteText(String),
     /// Open or close the panel's bottom sheet (narrow screens).
     ToggleSheet,
+    /// Opens or closes the help window.
+    ToggleHelp,
+    /// Closes the help window and remembers that the first-visit introduction was read.
+    CloseHelp,
     /// Hide the error line.
     DismissError,
     /// Hide the notice line.

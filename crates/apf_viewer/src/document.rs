@@ -19,6 +19,8 @@ pub enum DocumentEdit {
     HeadingTowards(DVec2),
     /// Set attractor `index`'s absolute intensity α_a.
     SetAlpha(usize, f64),
+    /// Make attractor `index` hold its α_a or its α/α̃ through later moves.
+    Hold(usize, edit::AlphaHold),
     /// Add an obstacle at a world point.
     AddObstacle(DVec2),
     /// Add an attractor at a world point.
@@ -74,6 +76,7 @@ impl Document {
             DocumentEdit::Move(element, to) => edit::moved(scene, *element, *to)?,
             DocumentEdit::HeadingTowards(to) => edit::heading_towards(scene, *to)?,
             DocumentEdit::SetAlpha(index, alpha) => edit::with_alpha(scene, *index, *alpha)?,
+            DocumentEdit::Hold(index, hold) => edit::holding(scene, *index, *hold)?,
             DocumentEdit::AddObstacle(at) => edit::add_obstacle(scene, *at)?,
             DocumentEdit::AddAttractor(at) => edit::add_attractor(scene, *at)?,
             DocumentEdit::Remove(element) => edit::removed(scene, *element)?,
@@ -149,7 +152,7 @@ mod tests {
             .expect_err("no such obstacle");
         assert_eq!(
             error.to_string(),
-            "obstacles[3]: no such element in the scene"
+            "That change was not made: obstacles[3]: no such element in the scene."
         );
         assert_eq!(document.revision(), revision);
         // An edit that changes nothing is not a step.

@@ -1,5 +1,6 @@
-//! The viewer's errors: typed, each shown as one line in the status bar. The scene the user had
-//! is never changed by a command that fails.
+//! The viewer's errors: typed, each shown as one line in the status bar, written for the person
+//! at the screen: what happened and what to do. The scene the user had is never changed by a
+//! command that fails, and the scene-text errors say so.
 
 use apf_core::SceneError;
 use apf_core::edit::EditError;
@@ -8,24 +9,150 @@ use apf_core::edit::EditError;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ViewerError {
     /// An edit would make the scene invalid.
-    #[error(transparent)]
+    #[error("That change was not made: {0}.")]
     Edit(#[from] EditError),
-    /// Scene text (a file, pasted JSON, stored state) is not a valid scene.
-    #[error(transparent)]
+    /// Scene text (a file or pasted JSON) is not a valid scene.
+    #[error("This is not a scene APF Lab can open: {}. Your scene is unchanged.", plain(.0))]
     Scene(#[from] SceneError),
     /// A `#scene=` share link cannot be read.
-    #[error("share link: {0}")]
-    ShareLink(String),
+    #[error("This link does not hold a scene: {0}. Your scene is unchanged.")]
+    ShareLink(LinkProblem),
     /// A sweep cannot start or stopped at a member.
-    #[error("sweep: {0}")]
+    #[error("The sweep could not run: {0}.")]
     Sweep(String),
     /// The figure cannot be made.
-    #[error("export: {0}")]
+    #[error("The figure could not be made: {0}.")]
     Figure(#[from] apf_figure::FigureError),
     /// An export has nothing to export, or the file could not be delivered.
-    #[error("export: {0}")]
+    #[error("Nothing was exported: {0}.")]
     Export(String),
     /// The file picker could not open.
-    #[error("import: {0}")]
+    #[error("The file could not be opened: {0}.")]
     Import(String),
+}
+
+/// What is wrong with a share link.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum LinkProblem {
+    /// The address has no `#scene=` part.
+    #[error("the address has no #scene= part; ask for the link again")]
+    NoScene,
+    /// The encoded scene is over the size limit.
+    #[error(
+        "its scene is larger than the limit of {} bytes",
+        apf_core::scene::MAX_SCENE_BYTES
+    )]
+    TooLarge,
+    /// The text after `#scene=` is not what a share link holds (cut short or altered).
+    #[error("the link was cut short or altered on its way; copy it again from its sender")]
+    Garbled,
+    /// The link decodes to a scene that does not validate.
+    #[error("its scene is not valid ({})", plain(.0))]
+    Invalid(SceneError),
+}
+
+impl LinkProblem {
+    /// The problem of a link whose bytes decoded but did not parse as a scene: a JSON syntax
+    /// error means the text was damaged; anything else is a real, invalid scene.
+    pub fn of_scene_error(error: SceneError) -> Self {
+        match &error {
+            SceneError::TooLarge { .. } => Self::TooLarge,
+            SceneError::Syntax { message, .. } if plain_syntax(message).is_some() => Self::Garbled,
+            _ => Self::Invalid(error),
+        }
+    }
+}
+
+/// A scene error in plain words: JSON syntax errors rephrased, the rest as the core wrote them
+/// (they name the field and the problem).
+fn plain(error: &SceneError) -> String {
+    match error {
+        SceneError::Syntax { field, message } => match plain_syntax(message) {
+            Some(words) if field == "scene" => words,
+            Some(words) => format!("{words}, in {field}"),
+            None => error.to_string(),
+        },
+        _ => error.to_string(),
+    }
+}
+
+/// serde_json's syntax messages ("expected value at line 1 column 1") in plain words, with
+/// the place; `None` for a message that is not about JSON syntax.
+fn plain_syntax(message: &str) -> Option<String> {
+    let (what, place) = match message.rsplit_once(" at line ") {
+        Some((what, place)) => (what, Some(place.replacen(" column ", ", column ", 1))),
+        None => (message, None),
+    };
+    let words = match what {
+        "expected value" => "the text is not JSON (a scene file starts with {)",
+        "EOF while parsing a value"
+        | "EOF while parsing an object"
+        | "EOF while parsing a list"
+        | "EOF while parsing a string" => "the text ends too early; is it cut short?",
+        "trailing characters" => "there is more text after the scene's closing }",
+        "key must be a string" => "a name is not in double quotes",
+        "expected `,` or `}`" => "a comma or a closing } is missing",
+        "expected `,` or `]`" => "a comma or a closing ] is missing",
+        "expected `:`" => "a colon after a name is missing",
+        "invalid number" | "expected ident" => "a value is misspelt",
+        "control character (\\u0000-\\u001F) found while parsing a string" => {
+            "a string holds a line break or a control character"
+        }
+        _ => return None,
+    };
+    Some(match place {
+        Some(place) => format!("{words} (line {place})"),
+        None => words.to_owned(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn syntax(message: &str) -> SceneError {
+        SceneError::Syntax {
+            field: "scene".to_owned(),
+            message: message.to_owned(),
+        }
+    }
+
+    #[test]
+    fn json_syntax_errors_read_as_plain_words_with_the_place() {
+        let error = ViewerError::Scene(syntax("expected value at line 1 column 1"));
+        assert_eq!(
+            error.to_string(),
+            "This is not a scene APF Lab can open: the text is not JSON (a scene file starts \
+             with {) (line 1, column 1). Your scene is unchanged."
+        );
+        let error = ViewerError::Scene(syntax("EOF while parsing an object at line 3 column 0"));
+        assert!(error.to_string().contains("cut short"), "{error}");
+    }
+
+    #[test]
+    fn field_errors_keep_the_field_name() {
+        let error = ViewerError::Scene(SceneError::NotPositive {
+            field: "goal.sigma".to_owned(),
+            value: -1.0,
+        });
+        let text = error.to_string();
+        assert!(text.contains("goal.sigma"), "{text}");
+        assert!(text.ends_with("Your scene is unchanged."), "{text}");
+    }
+
+    #[test]
+    fn a_damaged_link_says_so_and_an_invalid_scene_says_why() {
+        let damaged = LinkProblem::of_scene_error(syntax("expected value at line 1 column 1"));
+        assert_eq!(damaged, LinkProblem::Garbled);
+        let invalid = LinkProblem::of_scene_error(SceneError::NotPositive {
+            field: "goal.sigma".to_owned(),
+            value: 0.0,
+        });
+        assert!(matches!(invalid, LinkProblem::Invalid(_)));
+        let text = ViewerError::ShareLink(invalid).to_string();
+        assert!(
+            text.starts_with("This link does not hold a scene: its scene is not valid (goal.sigma"),
+            "{text}"
+        );
+    }
 }

@@ -42,24 +42,39 @@ pub struct ExportFile {
 }
 
 /// The figure options for a scene with these figure `layers` (see
-/// [`crate::canvas::layers::Layers::figure_layers`]), at `size` pixels, with a sweep's family:
-/// `apf render` with the same `--layers`, `--size WxH` and `--sweep` makes the same figure,
-/// byte for byte.
+/// [`crate::canvas::layers::Layers::figure_layers`]), at `size` pixels, with a sweep's family
+/// and the canvas's heat scale (see [`canvas_heat_scale`]): `apf render` with the same
+/// `--layers`, `--size WxH`, `--sweep` and `--heat-scale` makes the same figure, byte for byte.
 pub fn figure_options(
     layers: apf_figure::Layers,
     size: [u32; 2],
     family: Option<apf_figure::PathFamily>,
+    heat_scale: apf_figure::HeatmapScale,
 ) -> apf_figure::Figure {
     apf_figure::Figure {
         width: size[0],
         height: size[1],
         layers,
         family,
+        heat_scale,
         ..apf_figure::Figure::default()
     }
 }
 
-/// The figure of `scene` as a file, with a sweep's family if given.
+/// The heat scale the canvas draws with in `ctx` (the scene's, with the chosen scaling), for
+/// the figure: the same colours for the same values on screen and on paper. Before the scene is
+/// analysed, the figure fits the same scale itself.
+pub fn canvas_heat_scale(ctx: &crate::context::ViewerContext<'_>) -> apf_figure::HeatmapScale {
+    let scaling = ctx.settings.heat_scale;
+    ctx.outputs()
+        .map_or(apf_figure::HeatmapScale::Fitted(scaling), |outputs| {
+            apf_figure::HeatmapScale::Fixed(outputs.heat_scale(scaling))
+        })
+}
+
+/// The figure of `scene` as a file, with a sweep's family if given, and the heatmap in the
+/// default scaling fitted to the scene (the canvas's scale while its scaling is the default):
+/// prefer [`figure_with_scale`] with [`canvas_heat_scale`].
 pub fn figure(
     scene: &Scene,
     layers: apf_figure::Layers,
@@ -67,7 +82,22 @@ pub fn figure(
     family: Option<apf_figure::PathFamily>,
     format: FigureFormat,
 ) -> Result<ExportFile, ViewerError> {
-    let svg = apf_figure::figure_svg(scene, &figure_options(layers, size, family))?;
+    let heat_scale = apf_figure::HeatmapScale::default();
+    figure_with_scale(scene, layers, size, family, heat_scale, format)
+}
+
+/// The figure of `scene` as a file, with a sweep's family if given and the heatmap drawn with
+/// `heat_scale` (the canvas's: [`canvas_heat_scale`]).
+pub fn figure_with_scale(
+    scene: &Scene,
+    layers: apf_figure::Layers,
+    size: [u32; 2],
+    family: Option<apf_figure::PathFamily>,
+    heat_scale: apf_figure::HeatmapScale,
+    format: FigureFormat,
+) -> Result<ExportFile, ViewerError> {
+    let options = figure_options(layers, size, family, heat_scale);
+    let svg = apf_figure::figure_svg(scene, &options)?;
     Ok(match format {
         FigureFormat::Svg => ExportFile {
             name: "apf-figure.svg",
@@ -104,6 +134,18 @@ pub fn sweep_csv(param: &str, rows: &[apf_core::sweep::SweepRow]) -> ExportFile 
 mod tests {
     use super::*;
 
+    /// `apf render --layers heatmap,isolines,path,critical --size 800x600` with `heat_scale`.
+    fn cli_figure(scene: &Scene, heat_scale: apf_figure::HeatmapScale) -> String {
+        let figure = apf_figure::Figure {
+            width: 800,
+            height: 600,
+            layers: apf_figure::Layers::parse("heatmap,isolines,path,critical").expect("ok"),
+            heat_scale,
+            ..apf_figure::Figure::default()
+        };
+        apf_figure::figure_svg(scene, &figure).expect("svg")
+    }
+
     #[test]
     fn the_figure_is_the_cli_figure() {
         let scene = Scene::paper_default();
@@ -112,24 +154,29 @@ mod tests {
             .with("streamlines", false)
             .figure_layers();
         let file = figure(&scene, layers, [800, 600], None, FigureFormat::Svg).expect("svg");
-        let cli = apf_figure::figure_svg(
-            &scene,
-            &apf_figure::Figure {
-                width: 800,
-                height: 600,
-                layers: apf_figure::Layers::parse("heatmap,isolines,path,critical").expect("ok"),
-                ..apf_figure::Figure::default()
-            },
-        )
-        .expect("svg");
+        let cli = cli_figure(&scene, apf_figure::HeatmapScale::default());
         assert_eq!(String::from_utf8(file.bytes).expect("utf-8"), cli);
         let png = figure(&scene, layers, [400, 300], None, FigureFormat::Png).expect("png");
         assert_eq!(&png.bytes[..8], b"\x89PNG\r\n\x1a\n");
         // The IHDR chunk holds the width and height, big-endian, at bytes 16..24.
         assert_eq!(&png.bytes[16..24], &[0, 0, 1, 144, 0, 0, 1, 44]);
         assert!(FigureFormat::parse("gif").is_err());
+        // With the canvas's clamped scale: `apf render --heat-scale clamped`.
+        let outputs = crate::derived::SceneOutputs::new(&scene, 0).expect("valid");
+        let canvas = apf_figure::HeatmapScale::Fixed(
+            outputs.heat_scale(apf_core::analysis::HeatScaling::Clamped),
+        );
+        let file = figure_with_scale(&scene, layers, [800, 600], None, canvas, FigureFormat::Svg)
+            .expect("svg");
+        let clamped = apf_figure::HeatmapScale::Fitted(apf_core::analysis::HeatScaling::Clamped);
+        let cli = cli_figure(&scene, clamped);
+        assert_eq!(String::from_utf8(file.bytes).expect("utf-8"), cli);
         // Too small a figure: the figure's own error, one line.
         let error = figure(&scene, layers, [10, 10], None, FigureFormat::Svg).expect_err("small");
-        assert!(error.to_string().starts_with("export: "), "{error}");
+        let message = error.to_string();
+        assert!(
+            message.contains("size: ") && !message.contains('\n'),
+            "{message}"
+        );
     }
 }

@@ -27,6 +27,7 @@ pub mod document;
 pub mod error;
 pub mod export;
 pub mod frame_stats;
+pub mod graphics;
 pub mod history;
 pub mod lesson;
 pub mod panels;

@@ -29,6 +29,18 @@ mod imp {
         web_sys::window()?.location().hash().ok()
     }
 
+    /// Whether the page's query string (`?a&b=c`) has the key `key`.
+    pub fn query_has(key: &str) -> bool {
+        web_sys::window()
+            .and_then(|w| w.location().search().ok())
+            .is_some_and(|search| {
+                search
+                    .trim_start_matches('?')
+                    .split('&')
+                    .any(|part| part.split('=').next() == Some(key))
+            })
+    }
+
     /// The page's URL without its fragment, to build share links on.
     pub fn base_url() -> String {
         web_sys::window()
@@ -168,6 +180,6 @@ mod imp {
     pub fn watch_hash(_inbox: &Inbox, _ctx: &egui::Context) {}
 }
 
-#[cfg(target_arch = "wasm32")]
-pub use imp::location_hash;
 pub use imp::{base_url, download, set_hash, upload, watch_hash};
+#[cfg(target_arch = "wasm32")]
+pub use imp::{location_hash, query_has};

@@ -66,6 +66,10 @@ pub struct Session {
     pub export_dir: Option<std::path::PathBuf>,
     /// Whether the panel's bottom sheet is open (narrow screens only; the canvas comes first).
     pub sheet_open: bool,
+    /// Whether the help window is open (on the first visit it opens by itself).
+    pub help_open: bool,
+    /// The graphics backend in words ("wgpu on WebGL2 (…)"), once the renderer is known.
+    pub graphics: Option<String>,
     /// Whether the user is dragging something (a canvas marker, a pan or a widget).
     pub interacting: bool,
 }

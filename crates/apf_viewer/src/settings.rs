@@ -54,7 +54,7 @@ pub struct Settings {
     /// The visible layers.
     #[serde(deserialize_with = "or_default")]
     pub layers: Layers,
-    /// The heatmap's scaling.
+    /// The heatmap's scaling (the log scale by default; a stored choice is kept).
     #[serde(deserialize_with = "or_default")]
     pub heat_scale: HeatScaling,
     /// The number of isolines.
@@ -90,6 +90,9 @@ pub struct Settings {
     /// Where the guided lesson is.
     #[serde(deserialize_with = "or_default")]
     pub lesson: LessonState,
+    /// Whether the first-visit introduction was read and closed.
+    #[serde(deserialize_with = "or_default")]
+    pub intro_seen: bool,
     /// The free cross-section line drawn on the canvas, from and to, in metres.
     #[serde(deserialize_with = "or_default")]
     pub section: Option<[DVec2; 2]>,
@@ -122,6 +125,7 @@ impl Default for Settings {
             export_size: [1600, 1200],
             sweep: SweepSettings::default(),
             lesson: LessonState::default(),
+            intro_seen: false,
             section: None,
         }
     }
@@ -184,5 +188,24 @@ mod tests {
         assert_eq!(settings.speed, 4.0);
         assert_eq!(settings.export_size, [4000, 300]);
         assert_eq!(settings.slider_attractor, 0);
+    }
+
+    #[test]
+    fn a_stored_heat_scale_is_kept_and_a_missing_one_takes_the_default() {
+        let read = |json: &str| -> Settings { serde_json::from_str(json).expect("read") };
+        // Settings stored before the default became the log scale keep the user's choice.
+        assert_eq!(
+            read(r#"{"heat_scale": "clamped"}"#).heat_scale,
+            HeatScaling::Clamped
+        );
+        assert_eq!(
+            read(r#"{"heat_scale": "log"}"#).heat_scale,
+            HeatScaling::Log
+        );
+        assert_eq!(read("{}").heat_scale, HeatScaling::Log, "the default");
+        let unknown = read(r#"{"heat_scale": "sqrt", "isoline_count": 7}"#);
+        assert_eq!(unknown.heat_scale, HeatScaling::Log);
+        assert_eq!(unknown.isoline_count, 7, "the rest is read");
+        assert_eq!(Settings::default().heat_scale, HeatScaling::Log);
     }
 }

@@ -2,7 +2,7 @@
 
 use apf_core::Scene;
 
-use crate::error::ViewerError;
+use crate::error::{LinkProblem, ViewerError};
 use base64::Engine as _;
 use base64::engine::general_purpose::{URL_SAFE, URL_SAFE_NO_PAD};
 
@@ -33,24 +33,24 @@ pub fn has_scene(fragment: &str) -> bool {
 }
 
 /// Decodes the scene of a share-link fragment (with or without the leading `#`). Padded base64url
-/// is accepted as well as unpadded. The error is one line, prefixed with `share link:`.
+/// is accepted as well as unpadded. The error is one line that says what is wrong with the link.
 pub fn scene_from_fragment(fragment: &str) -> Result<Scene, ViewerError> {
     let link = ViewerError::ShareLink;
     let encoded = fragment
         .trim_start_matches('#')
         .split('&')
         .find_map(|part| part.strip_prefix(FRAGMENT_KEY))
-        .ok_or_else(|| link("no `scene=` in the URL fragment".to_owned()))?;
+        .ok_or(link(LinkProblem::NoScene))?;
     if encoded.len() > MAX_SCENE_BYTES * 4 / 3 + 4 {
-        return Err(link("the scene is too large".to_owned()));
+        return Err(link(LinkProblem::TooLarge));
     }
     let bytes = if encoded.ends_with('=') {
         URL_SAFE.decode(encoded)
     } else {
         URL_SAFE_NO_PAD.decode(encoded)
     }
-    .map_err(|e| link(format!("not base64url ({e})")))?;
-    Scene::from_json_bytes(&bytes).map_err(|e| link(e.to_string()))
+    .map_err(|_| link(LinkProblem::Garbled))?;
+    Scene::from_json_bytes(&bytes).map_err(|e| link(LinkProblem::of_scene_error(e)))
 }
 
 #[cfg(test)]
@@ -72,7 +72,11 @@ mod tests {
     fn bad_links_give_one_line() {
         for bad in ["#scene=!!!", "#nothing", "#scene=e30"] {
             let error = scene_from_fragment(bad).expect_err(bad).to_string();
-            assert!(error.starts_with("share link:"), "{error}");
+            assert!(
+                error.starts_with("This link does not hold a scene: "),
+                "{error}"
+            );
+            assert!(error.ends_with("Your scene is unchanged."), "{error}");
             assert!(!error.contains('\n'), "{error}");
         }
         assert!(scene_from_text(&" ".repeat(MAX_SCENE_BYTES + 1)).is_err());
@@ -83,12 +87,16 @@ mod tests {
         let error = scene_from_fragment(&huge)
             .expect_err("too large")
             .to_string();
-        assert!(error.starts_with("share link: "), "{error}");
+        assert!(error.contains("larger than the limit of"), "{error}");
         // A share link of a JSON array is refused like the file would be.
         let array = format!("#scene={}", URL_SAFE_NO_PAD.encode("[[[1,2]]]"));
         assert_eq!(
             scene_from_fragment(&array).map_err(|e| e.to_string()),
-            Err("share link: scene: must be a JSON object, got an array".to_owned())
+            Err(
+                "This link does not hold a scene: its scene is not valid (scene: must be a JSON \
+                 object, got an array). Your scene is unchanged."
+                    .to_owned()
+            )
         );
     }
 

@@ -3,7 +3,7 @@
 
 use egui::{Key, KeyboardShortcut, Modifiers};
 
-use crate::command::{Command, DocumentCommand};
+use crate::command::{Command, DocumentCommand, PlaybackCommand, UiCommand, ViewCommand};
 use crate::context::ViewerContext;
 use crate::document::DocumentEdit;
 
@@ -16,6 +16,12 @@ pub enum Action {
     Redo,
     /// Delete the selected element.
     DeleteSelection,
+    /// Play or pause the run.
+    TogglePlay,
+    /// Fit the view to the scene.
+    Fit,
+    /// Open or close the help window.
+    ToggleHelp,
 }
 
 impl Action {
@@ -27,6 +33,9 @@ impl Action {
             Self::DeleteSelection => ctx.session.selection.map(|selection| {
                 DocumentCommand::edit(DocumentEdit::Remove(selection.element())).into()
             }),
+            Self::TogglePlay => Some(PlaybackCommand::TogglePlay.into()),
+            Self::Fit => Some(ViewCommand::Fit.into()),
+            Self::ToggleHelp => Some(UiCommand::ToggleHelp.into()),
         }
     }
 }
@@ -38,6 +47,8 @@ pub struct Shortcut {
     pub keys: &'static [KeyboardShortcut],
     /// What they do.
     pub action: Action,
+    /// What they do, in words, for the help window.
+    pub description: &'static str,
 }
 
 /// Redo: Ctrl+Shift+Z or Ctrl+Y (⌘ on a Mac).
@@ -47,11 +58,13 @@ pub const REDO: Shortcut = Shortcut {
         KeyboardShortcut::new(Modifiers::COMMAND, Key::Y),
     ],
     action: Action::Redo,
+    description: "Redo",
 };
 /// Undo: Ctrl+Z.
 pub const UNDO: Shortcut = Shortcut {
     keys: &[KeyboardShortcut::new(Modifiers::COMMAND, Key::Z)],
     action: Action::Undo,
+    description: "Undo",
 };
 /// Delete the selection: Delete or Backspace.
 pub const DELETE: Shortcut = Shortcut {
@@ -60,18 +73,42 @@ pub const DELETE: Shortcut = Shortcut {
         KeyboardShortcut::new(Modifiers::NONE, Key::Backspace),
     ],
     action: Action::DeleteSelection,
+    description: "Delete the selected obstacle or attractor",
+};
+/// Play or pause: Space.
+pub const PLAY: Shortcut = Shortcut {
+    keys: &[KeyboardShortcut::new(Modifiers::NONE, Key::Space)],
+    action: Action::TogglePlay,
+    description: "Play or pause the robot's run",
+};
+/// Fit the view: F.
+pub const FIT: Shortcut = Shortcut {
+    keys: &[KeyboardShortcut::new(Modifiers::NONE, Key::F)],
+    action: Action::Fit,
+    description: "Fit the view to the scene",
+};
+/// Help: ? (Shift is not required, so it works on every layout).
+pub const HELP: Shortcut = Shortcut {
+    keys: &[KeyboardShortcut::new(Modifiers::NONE, Key::Questionmark)],
+    action: Action::ToggleHelp,
+    description: "Open or close this help",
 };
 
 /// Every shortcut, in the order they are matched (Ctrl+Shift+Z before Ctrl+Z).
-pub const SHORTCUTS: [Shortcut; 3] = [REDO, UNDO, DELETE];
+pub const SHORTCUTS: [Shortcut; 6] = [REDO, UNDO, DELETE, PLAY, FIT, HELP];
 
 /// The commands of this frame's shortcuts (none while a text field has the keyboard).
 pub fn commands(egui_ctx: &egui::Context, ctx: &ViewerContext<'_>) -> Vec<Command> {
     if egui_ctx.egui_wants_keyboard_input() {
         return Vec::new();
     }
+    // A focused button takes Space and Enter itself (egui clicks it): no second action then.
+    let focused = egui_ctx.memory(|m| m.focused().is_some());
     let mut commands = Vec::new();
     for shortcut in SHORTCUTS {
+        if focused && shortcut.action == Action::TogglePlay {
+            continue;
+        }
         let pressed =
             egui_ctx.input_mut(|i| shortcut.keys.iter().any(|keys| i.consume_shortcut(keys)));
         if pressed && let Some(command) = shortcut.action.command(ctx) {

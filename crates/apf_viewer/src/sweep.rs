@@ -89,6 +89,29 @@ pub fn parameter_choices(scene: &Scene) -> Vec<(String, String)> {
     choices
 }
 
+/// A sweep parameter's path in the paper's notation, for axis labels and legends:
+/// `attractors.0.alpha_ratio` is "α_a[0] / α̃", `robot.start.1` is "y_s [m]"; a path it does not
+/// know is shown as it is.
+pub fn parameter_label(path: &str) -> String {
+    let parts: Vec<&str> = path.split('.').collect();
+    let label = match parts.as_slice() {
+        ["attractors", i, "alpha_ratio"] => format!("α_a[{i}] / α̃"),
+        ["attractors", i, "alpha"] => format!("α_a[{i}]"),
+        ["attractors", i, "gamma"] => format!("γ_a[{i}] [1/m²]"),
+        ["attractors", i, "position", "0"] => format!("x of x_a[{i}] [m]"),
+        ["attractors", i, "position", "1"] => format!("y of x_a[{i}] [m]"),
+        ["obstacles", i, "position", "0"] => format!("x of x_o[{i}] [m]"),
+        ["obstacles", i, "position", "1"] => format!("y of x_o[{i}] [m]"),
+        ["obstacles", i, "beta"] => format!("β_o[{i}]"),
+        ["obstacles", i, "gamma"] => format!("γ_o[{i}] [1/m²]"),
+        ["robot", "start", "0"] => "x of the start x_s [m]".to_owned(),
+        ["robot", "start", "1"] => "y of the start x_s [m]".to_owned(),
+        _ if path == sweep::START_ANGLE => "start angle around the goal [°]".to_owned(),
+        _ => return path.to_owned(),
+    };
+    crate::panels::widgets::notation(&label)
+}
+
 /// One finished run of the family.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SweepMember {
@@ -262,6 +285,16 @@ impl SweepJob {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn parameters_are_named_in_the_papers_notation() {
+        assert_eq!(parameter_label("attractors.0.alpha_ratio"), "α_a[0] / α˜");
+        assert_eq!(parameter_label("robot.start.1"), "y of the start x_s [m]");
+        assert_eq!(parameter_label("goal.sigma"), "goal.sigma");
+        for (path, _) in parameter_choices(&Scene::paper_default()) {
+            assert_ne!(parameter_label(&path), path, "{path} has a name");
+        }
+    }
     use apf_core::sim::{Outcome, Side};
 
     #[test]

@@ -4,11 +4,27 @@
 
 use crate::App;
 
-/// The state as the test hook's JSON: `{"scene", "analysis", "simulation", "frame", "lesson",
-/// "sweep"}`.
+/// The state as the test hook's JSON: `{"scene", "analysis", "simulation", "frame", "playback",
+/// "lesson", "sweep", "legend", "heat_scale"}`. `legend` lists the names the canvas legend
+/// shows (empty before the first canvas frame or with the legend hidden); `heat_scale` is the
+/// heatmap's `{scaling, low, high}`.
 pub fn state_json(app: &App) -> String {
     let ctx = app.context();
     let outputs = ctx.outputs();
+    let legend: Vec<&str> = match (outputs, ctx.transform) {
+        (Some(outputs), Some(t)) if ctx.settings.layers.is_shown("legend") => {
+            crate::canvas::layers::legend_names(&crate::canvas::layers::LayerView {
+                ctx: &ctx,
+                outputs,
+                t: &t,
+            })
+        }
+        _ => Vec::new(),
+    };
+    let heat_scale = outputs.map(|s| {
+        let scale = s.heat_scale(ctx.settings.heat_scale);
+        serde_json::json!({ "scaling": scale.scaling, "low": scale.low, "high": scale.high })
+    });
     let session = ctx.session;
     let frame = ctx.frame;
     let lesson = ctx.settings.lesson.clamped();
@@ -30,6 +46,9 @@ pub fn state_json(app: &App) -> String {
             "playing": session.playback.playing,
             "error": session.error.as_ref().map(ToString::to_string),
             "notice": session.notice,
+            "help_open": session.help_open,
+            "graphics": session.graphics,
+            "view": ctx.settings.view,
             "last_export": session.last_export.as_ref().map(|(name, bytes)| {
                 serde_json::json!({ "name": name, "bytes": bytes })
             }),
@@ -53,6 +72,8 @@ pub fn state_json(app: &App) -> String {
             "done": job.members.len(),
             "rows": job.rows(),
         })),
+        "legend": legend,
+        "heat_scale": heat_scale,
     });
     value.to_string()
 }
@@ -80,13 +101,23 @@ mod tests {
     fn the_state_has_every_part_and_reads_back() {
         let app = App::with_scene(apf_core::Scene::paper_default(), Default::default());
         let json: serde_json::Value = serde_json::from_str(&state_json(&app)).expect("json");
-        for key in ["scene", "analysis", "simulation", "frame", "lesson"] {
+        for key in [
+            "scene",
+            "analysis",
+            "simulation",
+            "frame",
+            "lesson",
+            "legend",
+            "heat_scale",
+        ] {
             assert!(json.get(key).is_some(), "{key}");
         }
         let scene: apf_core::Scene =
             serde_json::from_value(json["scene"].clone()).expect("a scene");
         assert_eq!(&scene, app.document().scene());
         assert_eq!(json["simulation"]["outcome"], "reached");
+        assert_eq!(json["heat_scale"]["scaling"], "log", "the default");
+        assert_eq!(json["legend"], serde_json::json!([]), "nothing drawn yet");
         assert_eq!(
             json["frame"]["onset_done"], false,
             "no frame has run the jobs"

@@ -5,6 +5,27 @@ use wasm_bindgen::prelude::*;
 
 use crate::App;
 
+/// The runner's options. WebGL2 unless the page's query asks for `webgpu`: the app needs nothing
+/// WebGPU adds, WebGL2 works wherever WebGPU does, and asking a browser without a WebGPU adapter
+/// for one logs "No available adapters." on every load.
+///
+/// Touch moves arrive through a listener on `document`, which Chrome makes passive, so calling
+/// `preventDefault` there logs "Unable to preventDefault inside passive event listener" for each
+/// event. The canvas's CSS `touch-action: none` (in `index.html`) already keeps the browser from
+/// scrolling or zooming the page under a gesture, so pointer moves are not prevented.
+fn web_options(webgpu: bool) -> eframe::WebOptions {
+    let mut options = eframe::WebOptions::default();
+    if !webgpu
+        && let eframe::egui_wgpu::WgpuSetup::CreateNew(create) =
+            &mut options.wgpu_options.wgpu_setup
+    {
+        create.instance_descriptor.backends = eframe::wgpu::Backends::GL;
+    }
+    options.should_prevent_default =
+        Box::new(|event| !matches!(event, egui::Event::PointerMoved(_)));
+    options
+}
+
 /// The running app in the page, and the test hook.
 #[wasm_bindgen]
 pub struct WebHandle {
@@ -35,7 +56,7 @@ impl WebHandle {
         self.runner
             .start(
                 canvas,
-                eframe::WebOptions::default(),
+                web_options(crate::platform::query_has("webgpu")),
                 Box::new(move |cc| Ok(Box::new(App::new(cc, fragment)))),
             )
             .await

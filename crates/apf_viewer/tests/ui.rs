@@ -15,8 +15,13 @@ use egui_kittest::kittest::Queryable as _;
 
 const SIZE: egui::Vec2 = egui::vec2(1280.0, 800.0);
 
+/// The app of a returning visitor: nothing stored but the read introduction, so that the help
+/// window does not cover the canvas (the first visit has its own test).
 fn default_app() -> App {
-    App::from_stored(&Stored::default())
+    App::from_stored(&Stored {
+        scene: None,
+        settings: Some(r#"{"intro_seen": true}"#.to_owned()),
+    })
 }
 
 /// A fresh directory for the files a test exports.
@@ -208,7 +213,8 @@ fn bad_json_keeps_the_scene_and_says_why() {
         .expect_err("invalid");
     assert_eq!(
         error.to_string(),
-        "goal.sigma: must be a finite number greater than zero, got -1"
+        "This is not a scene APF Lab can open: goal.sigma: must be a finite number greater \
+         than zero, got -1. Your scene is unchanged."
     );
     harness.run_steps(2);
     assert_eq!(scene(&harness), before);
@@ -452,7 +458,8 @@ fn the_figure_12a_button_sweeps_test_3_and_plots_its_measures() {
         "min clearance [m]",
         "max curvature [1/m]",
     ] {
-        harness.get_by_label(&format!("{name} against attractors.0.alpha_ratio"));
+        // The parameter in the paper's notation, not its path in the scene file.
+        harness.get_by_label(&format!("{name} against α_a[0] / α˜"));
     }
     // A bad path: one line, and the finished family is kept.
     let mut settings = harness.state().settings().clone();
@@ -470,9 +477,12 @@ fn the_figure_12a_button_sweeps_test_3_and_plots_its_measures() {
             .error
             .as_ref()
             .map(ToString::to_string),
-        Some("sweep: parameter robot.strat.1: `robot` has no field `strat`".to_owned())
+        Some(
+            "The sweep could not run: parameter robot.strat.1: `robot` has no field `strat`."
+                .to_owned()
+        )
     );
-    harness.get_by_label_contains("sweep: parameter robot.strat.1");
+    harness.get_by_label_contains("The sweep could not run: parameter robot.strat.1");
     assert_eq!(
         harness
             .state()
@@ -733,4 +743,282 @@ fn on_a_phone_the_canvas_comes_first_and_the_panel_is_a_sheet() {
             .query_by_label("Local attractor intensity")
             .is_none()
     );
+}
+
+#[test]
+fn the_first_visit_explains_the_picture_and_help_comes_back_with_the_question_mark() {
+    let mut first = harness(App::from_stored(&Stored::default()));
+    assert!(
+        first.state().session().help_open,
+        "opened on the first visit"
+    );
+    first.get_by_label("What am I looking at?");
+    first.get_by_label_contains("Open or close this help");
+    // The window settles its size over a few frames; then the button is clicked where it is.
+    first.run_steps(8);
+    first.get_by_role_and_label(Role::Button, "Got it").click();
+    first.run_steps(2);
+    assert!(!first.state().session().help_open);
+    assert!(first.state().settings().intro_seen, "remembered");
+    assert!(first.query_by_label("What am I looking at?").is_none());
+    first.key_press(egui::Key::Questionmark);
+    first.run_steps(2);
+    assert!(first.state().session().help_open, "? opens it");
+    first.get_by_label("What am I looking at?");
+    first.key_press(egui::Key::Questionmark);
+    first.run_steps(2);
+    assert!(!first.state().session().help_open, "? closes it");
+    // A returning visitor is not greeted again.
+    let texts =
+        apf_viewer::persistence::texts(first.state().document().scene(), first.state().settings());
+    let settings = texts
+        .into_iter()
+        .find(|(key, _)| *key == apf_viewer::persistence::SETTINGS_KEY)
+        .map(|(_, text)| text);
+    let again = harness(App::from_stored(&Stored {
+        scene: None,
+        settings,
+    }));
+    assert!(!again.state().session().help_open);
+}
+
+#[test]
+fn reset_brings_back_the_paper_scene_and_undo_the_students_scene() {
+    let mut harness = harness(default_app());
+    load_preset(&mut harness, "corridor-two-attractors");
+    let students = scene(&harness);
+    harness
+        .get_by_role_and_label(Role::Button, "↺ Paper scene")
+        .click();
+    harness.run_steps(3);
+    assert_eq!(scene(&harness), apf_core::Scene::paper_default());
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(3);
+    assert_eq!(scene(&harness), students);
+}
+
+#[test]
+fn space_plays_and_f_fits() {
+    let mut harness = harness(default_app());
+    harness.key_press(egui::Key::Space);
+    harness.run_steps(3);
+    assert!(harness.state().session().playback.playing, "Space plays");
+    harness.key_press(egui::Key::Space);
+    harness.run_steps(1);
+    assert!(!harness.state().session().playback.playing, "Space pauses");
+    // The view fitted to the canvas as it is now (the first frames' canvas was a little larger).
+    harness.key_press(egui::Key::F);
+    harness.run_steps(2);
+    let fitted = harness.state().settings().view;
+    let mut moved = fitted;
+    moved.center.x += 1.0;
+    moved.scale *= 2.0;
+    harness
+        .state_mut()
+        .submit(apf_viewer::command::ViewCommand::SetView(moved))
+        .expect("a view");
+    harness.run_steps(2);
+    assert_ne!(harness.state().settings().view, fitted);
+    harness.key_press(egui::Key::F);
+    harness.run_steps(2);
+    assert_eq!(harness.state().settings().view, fitted, "F fits");
+}
+
+#[test]
+fn copying_the_share_link_says_so_and_a_bad_link_says_what_to_do() {
+    let mut harness = harness(default_app());
+    // At the bottom of the side panel: scrolled into view, as a user would.
+    harness
+        .get_by_role_and_label(Role::Button, "🔗 Copy share link")
+        .scroll_to_me();
+    harness.run_steps(3);
+    harness
+        .get_by_role_and_label(Role::Button, "🔗 Copy share link")
+        .click();
+    harness.run_steps(2);
+    let notice = harness.state().session().notice.clone().expect("a notice");
+    assert!(notice.contains("copied to the clipboard"), "{notice}");
+    harness.get_by_label_contains("Share link copied");
+    let before = scene(&harness);
+    harness
+        .state_mut()
+        .submit(DocumentCommand::LoadText("{\"goal\": ".to_owned()))
+        .expect_err("cut short");
+    harness.run_steps(2);
+    let error = harness.state().session().error.clone().expect("an error");
+    assert_eq!(
+        error.to_string(),
+        "This is not a scene APF Lab can open: the text ends too early; is it cut short? \
+         (line 1, column 9), in goal. Your scene is unchanged."
+    );
+    assert_eq!(scene(&harness), before);
+}
+
+#[test]
+fn the_panel_says_what_a_drag_keeps_and_toggles_it() {
+    let mut harness = harness(default_app());
+    harness.get_by_label_contains("it is held at 0.800 α");
+    let alpha = report(&harness).attractors[0].alpha;
+    harness.get_by_role_and_label(Role::Button, "α_a").click();
+    harness.run_steps(3);
+    assert_eq!(scene(&harness).attractors[0].alpha, Some(alpha));
+    assert_eq!(scene(&harness).attractors[0].alpha_ratio, None);
+    harness.get_by_label_contains("α_a stays 0.26");
+    // Now a drag keeps α_a.
+    harness
+        .state_mut()
+        .submit(DocumentCommand::edit(
+            apf_viewer::document::DocumentEdit::Move(
+                apf_core::edit::Element::Attractor(0),
+                apf_core::DVec2::new(0.6, -0.5),
+            ),
+        ))
+        .expect("valid");
+    harness.run_steps(3);
+    assert_eq!(report(&harness).attractors[0].alpha, alpha);
+}
+
+#[test]
+fn a_global_minimum_pulled_off_the_goal_is_explained() {
+    let mut harness = harness(default_app());
+    let mut scene = scene(&harness);
+    scene.attractors.push(apf_core::scene::Attractor {
+        position: apf_core::DVec2::new(2.3, 0.15),
+        gamma: 17.02,
+        alpha: Some(0.2),
+        alpha_ratio: None,
+    });
+    harness
+        .state_mut()
+        .submit(DocumentCommand::Load(Box::new(scene)))
+        .expect("valid");
+    harness.run_steps(3);
+    assert_eq!(report(&harness).spurious_minima, 0);
+    harness.get_by_label_contains("No spurious minimum");
+    harness.get_by_label_contains("the global minimum of U_t has moved off the goal x_d");
+}
+
+/// Two touches on the canvas, each frame at the given positions, with the pointer events that
+/// eframe's web runner sends for the first finger (a press, moves, a release).
+fn touch_frames(harness: &mut Harness<'_, App>, frames: &[[egui::Pos2; 2]]) {
+    let device_id = egui::TouchDeviceId(1);
+    for (k, points) in frames.iter().enumerate() {
+        let primary = points[0];
+        harness.event(egui::Event::PointerMoved(primary));
+        if k == 0 || k + 1 == frames.len() {
+            harness.event(egui::Event::PointerButton {
+                pos: primary,
+                button: egui::PointerButton::Primary,
+                pressed: k == 0,
+                modifiers: egui::Modifiers::NONE,
+            });
+        }
+        let phase = if k == 0 {
+            egui::TouchPhase::Start
+        } else if k + 1 == frames.len() {
+            egui::TouchPhase::End
+        } else {
+            egui::TouchPhase::Move
+        };
+        for (finger, pos) in points.iter().enumerate() {
+            harness.event(egui::Event::Touch {
+                device_id,
+                id: egui::TouchId(finger as u64),
+                phase,
+                pos: *pos,
+                force: None,
+            });
+        }
+        harness.run_steps(1);
+    }
+    harness.run_steps(2);
+}
+
+#[test]
+fn a_pinch_zooms_and_two_fingers_pan_without_moving_the_scene() {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(390.0, 844.0))
+        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), default_app());
+    harness.run_steps(3);
+    let before_scene = scene(&harness);
+    let rect = harness.state().canvas_transform().expect("drawn").rect;
+    // Away from every marker: the top of the canvas. The finger is there first, so that the
+    // status bar's position line (which changes the canvas's height) is already shown.
+    let c = egui::pos2(rect.center().x, rect.top() + 60.0);
+    harness.event(egui::Event::PointerMoved(c));
+    harness.run_steps(5);
+    let view = harness.state().settings().view;
+    let under = harness
+        .state()
+        .canvas_transform()
+        .expect("drawn")
+        .to_world(c);
+    let spread: Vec<[egui::Pos2; 2]> = (0..8)
+        .map(|k| {
+            let d = 30.0 + 10.0 * k as f32;
+            [c - egui::vec2(d, 0.0), c + egui::vec2(d, 0.0)]
+        })
+        .collect();
+    touch_frames(&mut harness, &spread);
+    let zoomed = harness.state().settings().view;
+    assert!(
+        zoomed.scale > 1.5 * view.scale,
+        "the pinch zoomed in: {} -> {}",
+        view.scale,
+        zoomed.scale
+    );
+    // About the fingers' centre: what was under it still is (the first finger's own movement
+    // does not pan the view as a one-finger drag would).
+    let still = screen(&harness, under);
+    assert!(
+        still.distance(c) < 3.0,
+        "the point under the pinch stayed: {still:?} vs {c:?}"
+    );
+    let pan: Vec<[egui::Pos2; 2]> = (0..8)
+        .map(|k| {
+            let dx = 10.0 * k as f32;
+            [
+                c + egui::vec2(dx - 40.0, 0.0),
+                c + egui::vec2(dx + 40.0, 0.0),
+            ]
+        })
+        .collect();
+    touch_frames(&mut harness, &pan);
+    let panned = harness.state().settings().view;
+    let moved_px = (zoomed.center.x - panned.center.x) * panned.scale;
+    assert!(
+        (moved_px - 70.0).abs() < 15.0,
+        "two fingers moved 70 px right, the world followed: {moved_px} px"
+    );
+    assert!(
+        (panned.scale / zoomed.scale - 1.0).abs() < 0.05,
+        "no zoom in a pan"
+    );
+    assert_eq!(scene(&harness), before_scene, "no marker moved");
+}
+
+#[test]
+fn on_a_phone_the_introduction_fits_the_screen() {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(390.0, 844.0))
+        .build_ui_state(
+            |ui, app: &mut App| app.ui_root(ui),
+            App::from_stored(&Stored::default()),
+        );
+    harness.run_steps(10);
+    let close = harness.get_by_role_and_label(Role::Button, "Got it").rect();
+    assert!(
+        close.min.x >= 0.0 && close.max.x <= 390.0 && close.max.y <= 844.0,
+        "{close:?}"
+    );
+    let heading = harness.get_by_label("What am I looking at?").rect();
+    assert!(
+        heading.min.x >= 0.0 && heading.max.x <= 390.0,
+        "{heading:?}"
+    );
+    harness
+        .get_by_role_and_label(Role::Button, "Got it")
+        .click();
+    harness.run_steps(2);
+    assert!(!harness.state().session().help_open);
 }

@@ -1,19 +1,26 @@
 //! How a heatmap maps U_t to a colour position in [0, 1]: one definition for the viewer's canvas
 //! and the exported figures, so that both show the same colours for the same values.
 
+use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 use super::Grid;
+use crate::field::Field;
+use crate::scene::Region;
 
 /// The mapping of U_t to [0, 1].
+///
+/// The default is [`HeatScaling::Log`]: fitted to a scene ([`HeatScale::for_scene`]) it leaves
+/// under 1 % of a fitted view at either end of the colour map, where the clamp paints the top
+/// 15 % of the values it was fitted to one flat colour.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum HeatScaling {
     /// Linear from the minimum up to the 85th percentile of the values, clamped above.
-    #[default]
     Clamped,
     /// Logarithmic in the height above the minimum, with a knee at 1/40 of the range, so that
     /// the goal's quadratic bowl does not wash out the detail near obstacles and attractors.
+    #[default]
     Log,
 }
 
@@ -21,6 +28,11 @@ pub enum HeatScaling {
 pub const LOG_KNEE_FRACTION: f64 = 1.0 / 40.0;
 /// The percentile at which [`HeatScaling::Clamped`] saturates.
 pub const CLAMP_PERCENTILE: usize = 85;
+/// The nodes along each side of the coarse grid [`HeatScale::for_scene`] fits a scene's scale to.
+pub const SCENE_FIT_NODES: usize = 129;
+/// The side of the square [`HeatScale::for_scene`] fits a scene's scale over, in multiples of
+/// the larger side of the scene's region.
+pub const SCENE_FIT_GROWTH: f64 = 1.5;
 
 /// A heat scale fitted to a set of values: [`HeatScale::position`] maps a value into [0, 1].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -36,6 +48,25 @@ pub struct HeatScale {
 }
 
 impl HeatScale {
+    /// The scale of a scene: fitted once, by [`HeatScale::for_grid`], to a coarse grid of
+    /// [`SCENE_FIT_NODES`]² nodes over `region` (the scene's analysis region) grown to a square
+    /// [`SCENE_FIT_GROWTH`] times its larger side, about its centre. The region alone would leave
+    /// the margins that a screen shows around it (a canvas fitted to a wide region shows far more
+    /// above and below it) past the scale's top, one flat colour; over the square the log scale
+    /// leaves under 1 % of the views fitted on a desktop or a phone at either end of the colour
+    /// map. The scale depends on the field and the region only: one colour means one value
+    /// whatever part of the scene is shown, at any zoom, on the canvas and in the exported
+    /// figures alike.
+    pub fn for_scene(field: &Field, region: Region, scaling: HeatScaling) -> Self {
+        let half = DVec2::splat(0.5 * SCENE_FIT_GROWTH * region.size().max_element());
+        let square = Region {
+            min: region.center() - half,
+            max: region.center() + half,
+        };
+        let grid = Grid::sample(field, square, SCENE_FIT_NODES, SCENE_FIT_NODES);
+        Self::for_grid(&grid, scaling)
+    }
+
     /// The scale fitted to the values of `grid`. A flat grid gets a tiny positive span, so every
     /// position is finite.
     pub fn for_grid(grid: &Grid, scaling: HeatScaling) -> Self {
@@ -124,6 +155,26 @@ mod tests {
             .count() as f64
             / grid.values.len() as f64;
         assert!((saturated - 0.15).abs() < 0.03, "{saturated}");
+        // The scene's scale: the same for the region whatever view is drawn, and over a view
+        // fitted to the region (here a square one) almost nothing lies at either end.
+        let region = scene.default_region();
+        let log = HeatScale::for_scene(&field, region, HeatScaling::Log);
+        assert_eq!(log, HeatScale::for_scene(&field, region, HeatScaling::Log));
+        let half = DVec2::splat(0.5 / 0.95 * region.size().max_element());
+        let view = Region {
+            min: region.center() - half,
+            max: region.center() + half,
+        };
+        let shown = Grid::sample(&field, view, 200, 200);
+        let flat = shown
+            .values
+            .iter()
+            .map(|v| log.position(*v))
+            .filter(|t| *t <= 0.01 || *t >= 0.99)
+            .count() as f64
+            / shown.values.len() as f64;
+        assert!(flat < 0.01, "{flat}");
+        assert_eq!(HeatScaling::default(), HeatScaling::Log);
         // The log scale lifts the low values above the linear map's.
         let log = HeatScale::for_grid(&grid, HeatScaling::Log);
         let quarter = low + 0.1 * (high - low);

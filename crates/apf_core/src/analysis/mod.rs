@@ -27,4 +27,4 @@ pub use report::{
 pub use streamlines::{
     Streamline, StreamlineOptions, StreamlineStop, streamline, streamline_seeds, streamlines,
 };
-pub use table1::{StepStatus, Table1Step, table1};
+pub use table1::{StepStatus, StepValue, Table1Step, ValueKind, table1};

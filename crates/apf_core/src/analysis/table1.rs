@@ -25,13 +25,28 @@ pub enum StepStatus {
     Unknown,
 }
 
+/// What a step value counts or measures, so that it is shown as such (a count as `3`, a
+/// yes-or-no as `yes`, a measure as a decimal).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ValueKind {
+    /// A measured or designed quantity.
+    Number,
+    /// A whole number of things (critical points, an index).
+    Count,
+    /// A yes (1) or no (0).
+    Flag,
+}
+
 /// A named number shown with a step. `value` is `None` where it does not exist.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct StepValue {
     /// The symbol, e.g. `R_o*[0]`.
     pub name: String,
-    /// The number.
+    /// The number (a count or a flag as 0 or 1, see `kind`).
     pub value: Option<f64>,
+    /// What it is.
+    pub kind: ValueKind,
 }
 
 /// One step of Table 1.
@@ -53,8 +68,23 @@ pub struct Table1Step {
 
 fn value(name: impl Into<String>, value: impl Into<Option<f64>>) -> StepValue {
     StepValue {
+        kind: ValueKind::Number,
         name: name.into(),
         value: value.into(),
+    }
+}
+
+fn count(name: impl Into<String>, count: f64) -> StepValue {
+    StepValue {
+        kind: ValueKind::Count,
+        ..value(name, count)
+    }
+}
+
+fn flag(name: impl Into<String>, flag: bool) -> StepValue {
+    StepValue {
+        kind: ValueKind::Flag,
+        ..value(name, f64::from(u8::from(flag)))
     }
 }
 
@@ -418,10 +448,7 @@ fn step9_condition_8(scene: &Scene, attractors: &[AttractorReport]) -> Table1Ste
                 [
                     value(format!("ε[{i}]"), a.epsilon),
                     value(format!("ε̃[{i}]"), a.epsilon_tilde),
-                    value(
-                        format!("crosses U_o*[{i}]"),
-                        f64::from(u8::from(a.segment_crosses_obstacle)),
-                    ),
+                    flag(format!("crosses U_o*[{i}]"), a.segment_crosses_obstacle),
                 ]
             })
             .collect(),
@@ -492,10 +519,10 @@ fn critical_point_check(
     found: &CriticalPoints,
 ) -> (StepStatus, Vec<StepValue>, String) {
     let values = vec![
-        value("spurious minima", found.spurious_minima as f64),
-        value("critical points", found.points.len() as f64),
-        value("index sum", found.index_sum() as f64),
-        value("border index", found.boundary_index as f64),
+        count("spurious minima", found.spurious_minima as f64),
+        count("critical points", found.points.len() as f64),
+        count("index sum", found.index_sum() as f64),
+        count("border index", found.boundary_index as f64),
     ];
     if let Some(problem) = untrustworthy(found) {
         (

@@ -101,7 +101,18 @@ pub fn handle(
     commands: &mut CommandQueue,
 ) -> ViewTransform {
     let before = t;
-    if response.drag_started() {
+    // Two fingers on the canvas: the pinch zooms and the pair's movement pans, about the
+    // fingers' centre. The one-finger drag under way (a marker, a pan) stops until they lift.
+    let two_fingers = ui
+        .input(|i| i.multi_touch())
+        .filter(|touch| t.rect.contains(touch.center_pos));
+    if let Some(touch) = two_fingers {
+        memory.drag = None;
+        let d = touch.translation_delta;
+        t.center -= DVec2::new(f64::from(d.x), -f64::from(d.y)) / t.scale;
+        t = t.zoomed(f64::from(touch.zoom_delta), touch.center_pos);
+    }
+    if response.drag_started() && two_fingers.is_none() {
         let origin = ui
             .input(|i| i.pointer.press_origin())
             .unwrap_or(t.rect.center());
@@ -168,8 +179,9 @@ pub fn handle(
             commands.push(ViewCommand::Select(Some(selection)));
         }
     }
-    // Zoom with the wheel or a pinch, about the cursor.
-    if let Some(hover) = response.hover_pos() {
+    // Zoom with the wheel or a trackpad pinch (Ctrl+wheel), about the cursor; a touch pinch
+    // was handled above.
+    if let Some(hover) = response.hover_pos().filter(|_| two_fingers.is_none()) {
         let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta().y, i.zoom_delta()));
         let factor = f64::from(zoom) * (f64::from(scroll) * 0.002).exp();
         if (factor - 1.0).abs() > 1e-6 {

@@ -1,11 +1,13 @@
 //! The canvas: the world view with its layers. [`interaction`] turns the mouse into commands,
-//! [`layers`] paints what the derived data holds; neither changes any state but the canvas's
-//! own memory (the drag under way, the heatmap texture).
+//! [`layers`] paints what the derived data holds, every symbol through [`style`] (the adapter
+//! to `apf_figure`'s style table); neither changes any state but the canvas's own memory (the
+//! drag under way, the heatmap texture).
 
 mod colormap;
 pub mod interaction;
 pub mod layers;
 mod overlays;
+pub mod style;
 mod transform;
 
 pub use colormap::{family as family_color, viridis};
@@ -95,7 +97,18 @@ pub fn ui(
     let t = interaction::handle(ui, &response, ctx, memory, t, commands);
 
     let painter = ui.painter_at(rect);
-    painter.rect_filled(rect, 0.0, Color32::from_gray(20));
+    // Without the heatmap the scene lies on white, as in a figure: the style table's colours
+    // are chosen for viridis and for white.
+    let background = if layers::heatmap_shown(ctx) {
+        Color32::from_gray(20)
+    } else {
+        Color32::WHITE
+    };
+    painter.rect_filled(rect, 0.0, background);
+    let hovered = response
+        .hover_pos()
+        .filter(|_| memory.drag.is_none())
+        .and_then(|p| interaction::hit(ctx, &t, p));
     if let Some(outputs) = ctx.outputs() {
         layers::paint_all(&mut Painting {
             painter: &painter,
@@ -104,6 +117,8 @@ pub fn ui(
             outputs,
             response: &response,
             heat: &mut memory.heat,
+            hovered,
+            tooltips: &mut Vec::new(),
         });
     }
     overlays::section_line(&painter, ctx, &t);

@@ -21,7 +21,7 @@ pub fn sweep_legend(painter: &Painter, ctx: &ViewerContext<'_>, t: &ViewTransfor
     };
     let origin = t.rect.left_top() + vec2(12.0, 12.0);
     let title = painter.layout_no_wrap(
-        format!("sweep of {}", job.param),
+        format!("sweep of {}", crate::sweep::parameter_label(&job.param)),
         FontId::proportional(13.0),
         Color32::WHITE,
     );

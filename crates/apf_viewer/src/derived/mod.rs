@@ -15,7 +15,7 @@ pub use bifurcation::BifurcationJob;
 pub use drawing::{Detail, GridKey, GridOutputs, StreamOutputs};
 pub use onset::{OnsetJob, OnsetResult};
 pub use plots::PlotData;
-pub use scene_outputs::SceneOutputs;
+pub use scene_outputs::{HeatScales, SceneOutputs};
 pub use scheduler::{Job, Scheduler, Turn};
 
 use apf_core::DVec2;

@@ -2,17 +2,16 @@
 //! spurious minimum (with the interaction flag of several attractors).
 
 use apf_core::analysis::{AnalysisReport, AttractorReport};
-use egui::{Color32, RichText};
+use apf_core::edit::AlphaHold;
+use egui::RichText;
 
-use super::status_bar::ERROR;
+use super::widgets::{notation, verdict_color};
 use super::{Panel, alpha_slider};
 use crate::command::{CommandQueue, DocumentCommand};
 use crate::context::ViewerContext;
 use crate::document::DocumentEdit;
 use crate::history::EditGroup;
 use crate::lesson::Highlight;
-
-const GOOD: Color32 = Color32::from_rgb(120, 220, 120);
 
 /// The α_a section.
 pub struct AlphaSection;
@@ -75,14 +74,19 @@ impl Panel for AlphaSection {
             });
         let spurious = outputs.report.spurious_minima;
         if spurious == 0 {
-            ui.colored_label(GOOD, "No spurious minimum in U_t.");
-        } else {
             ui.colored_label(
-                ERROR,
-                format!("{spurious} spurious local minimum(s) in U_t."),
+                verdict_color(ui, Some(true)),
+                "✔ No spurious minimum in U_t.",
+            );
+            moved_minimum(ui, ctx);
+        } else {
+            let bad = verdict_color(ui, Some(false));
+            ui.colored_label(
+                bad,
+                format!("✖ {spurious} spurious local minimum(s) in U_t."),
             );
             if let Some(message) = interaction_message(&outputs.report) {
-                ui.colored_label(ERROR, message);
+                ui.colored_label(bad, message);
             }
         }
     }
@@ -107,11 +111,11 @@ fn attractor_row(
         ui.monospace(format!("= {:.5}", report.alpha));
         match report.alpha_ratio {
             Some(ratio) => {
-                let color = if ratio < 1.0 { GOOD } else { ERROR };
-                ui.colored_label(color, format!("α/α˜ = {ratio:.3}"));
+                let color = verdict_color(ui, Some(ratio < 1.0));
+                ui.colored_label(color, notation(&format!("α/α̃ = {ratio:.3}")));
             }
             None => {
-                ui.weak("α/α˜: no bound");
+                ui.weak(notation("α/α̃: no bound"));
             }
         }
     });
@@ -129,13 +133,78 @@ fn attractor_row(
             group: Some(EditGroup(id.value())),
         });
     }
+    hold_toggle(ui, ctx, report, index, commands);
     if report.alpha_tilde.is_none() {
         ui.colored_label(
-            Color32::from_rgb(255, 170, 90),
-            super::widgets::notation(&format!(
+            ui.visuals().warn_fg_color,
+            notation(&format!(
                 "No bound α̃: {}",
                 apf_core::bounds::condition_18_failure(report.x_prime, report.gamma)
             )),
+        );
+    }
+}
+
+/// What a move of x_a (or of x_d) keeps, said next to the slider, with the toggle between
+/// holding α_a and holding α/α̃.
+fn hold_toggle(
+    ui: &mut egui::Ui,
+    ctx: &ViewerContext<'_>,
+    report: &AttractorReport,
+    index: usize,
+    commands: &mut CommandQueue,
+) {
+    let Some(attractor) = ctx.scene().attractors.get(index) else {
+        return;
+    };
+    let hold = AlphaHold::of(attractor);
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Moving x_a or x_d keeps");
+        let mut chosen = hold;
+        ui.selectable_value(&mut chosen, AlphaHold::Alpha, "α_a")
+            .on_hover_text("The depth α_a stays; α/α̃ changes as α̃ does");
+        let ratio = ui
+            .add_enabled(
+                report.alpha_tilde.is_some(),
+                egui::Button::selectable(chosen == AlphaHold::Ratio, notation("α/α̃")),
+            )
+            .on_hover_text(notation(
+                "α/α̃ stays, so α_a follows α̃ (which depends on x′_a and γ_a)",
+            ))
+            .on_disabled_hover_text(notation("α̃ does not exist here, so only α_a can be held"));
+        if ratio.clicked() {
+            chosen = AlphaHold::Ratio;
+        }
+        if chosen != hold {
+            commands.push(DocumentCommand::edit(DocumentEdit::Hold(index, chosen)));
+        }
+    });
+    ui.weak(notation(&match hold {
+        AlphaHold::Ratio => format!(
+            "α_a changes when you drag: it is held at {:.3} α̃.",
+            report.alpha_ratio.unwrap_or_default()
+        ),
+        AlphaHold::Alpha => format!("α_a stays {:.5} when you drag.", report.alpha),
+    }));
+}
+
+/// Says so when the global minimum of U_t is no longer at the goal (an attractor near x_d pulls
+/// it away): the robot then stops short of x_d although no minimum is spurious.
+fn moved_minimum(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
+    let Some(global) = ctx.outputs().and_then(|o| o.report.global_minimum) else {
+        return;
+    };
+    let scene = ctx.scene();
+    let offset = global.distance(scene.goal.position);
+    if offset > scene.robot.goal_tolerance {
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            format!(
+                "But the global minimum of U_t has moved off the goal x_d, to ({:.3}, {:.3}), \
+                 {offset:.3} m away (more than the goal tolerance): the robot stops there. An \
+                 attractor close to x_d does this; see condition (9).",
+                global.x, global.y
+            ),
         );
     }
 }

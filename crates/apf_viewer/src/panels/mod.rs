@@ -4,6 +4,7 @@
 
 pub mod alpha;
 pub mod alpha_slider;
+mod help;
 mod lesson;
 mod parameters;
 mod paste;
@@ -15,8 +16,9 @@ mod status_bar;
 mod sweep;
 mod table1;
 mod toolbar;
-mod widgets;
+pub mod widgets;
 
+pub use help::HelpWindow;
 pub use paste::PasteWindow;
 pub use status_bar::StatusBar;
 pub use toolbar::Toolbar;

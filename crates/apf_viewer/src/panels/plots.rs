@@ -6,9 +6,10 @@
 use apf_core::analysis::CriticalKind;
 use apf_core::analysis::cross_section::AxisProfile;
 use egui::Color32;
-use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, Points, VLine};
+use egui_plot::{Corner, Legend, Line, LineStyle, Plot, PlotPoints, Points, VLine};
 
 use super::Panel;
+use super::widgets::notation;
 use crate::command::{CommandQueue, DocumentCommand, JobCommand, ViewCommand};
 use crate::context::ViewerContext;
 use crate::derived::{PlotData, SceneOutputs, bifurcation};
@@ -20,6 +21,23 @@ type NamedSeries = (&'static str, Vec<f64>);
 
 /// The anchor name of the bifurcation plot (see [`crate::anchors`]).
 pub const BIFURCATION_ANCHOR: &str = "bifurcation_plot";
+
+/// A plot of this panel: the wheel scrolls the panel (not the plot), the legend sits in
+/// `corner` on a see-through background, and `reset` (the panel's "Reset the plots" button)
+/// brings back the automatic bounds of a plot that was panned or zoomed away.
+fn plot(id: &'static str, corner: Corner, reset: bool) -> Plot<'static> {
+    let plot = Plot::new(id)
+        .allow_scroll(false)
+        .legend(Legend::default().position(corner).background_alpha(0.55));
+    if reset { plot.reset() } else { plot }
+}
+
+/// The current α as a line that does not read as a grid line: thick, in the highlight colour.
+fn current_alpha_line(name: String, x: f64) -> VLine {
+    VLine::new(name, x)
+        .color(Color32::from_rgb(255, 200, 0))
+        .width(2.5)
+}
 
 fn line(name: &str, xs: &[f64], ys: &[f64]) -> Line<'static> {
     let points: Vec<[f64; 2]> = xs.iter().zip(ys).map(|(x, y)| [*x, *y]).collect();
@@ -54,26 +72,30 @@ impl Panel for PlotsPanel {
             ui.weak("Computing the plots…");
             return;
         };
+        let reset = ui
+            .small_button("⟲ Reset the plots")
+            .on_hover_text("Bring back the whole of every plot (after a drag or a zoom; a double-click resets one plot)")
+            .clicked();
         match &plots.axis {
-            Some(profile) => axis_plots(ui, index, profile),
+            Some(profile) => axis_plots(ui, index, profile, reset),
             None => {
                 ui.weak("Add an attractor (away from the goal) to see its cross-section.");
             }
         }
-        bifurcation_plot(ui, ctx, outputs, index, commands);
-        section_plot(ui, plots, commands);
-        time_plots(ui, ctx, outputs, plots);
+        bifurcation_plot(ui, ctx, outputs, index, commands, reset);
+        section_plot(ui, plots, commands, reset);
+        time_plots(ui, ctx, outputs, plots, reset);
     }
 }
 
-fn axis_plots(ui: &mut egui::Ui, index: usize, profile: &AxisProfile) {
+fn axis_plots(ui: &mut egui::Ui, index: usize, profile: &AxisProfile, reset: bool) {
     ui.label(format!(
         "Attractor {index}: along x' (goal at 0, attractor at x'_a = {:.3} m)",
         profile.x_prime
     ));
-    Plot::new("cross_section_u")
+    // U_da rises away from the goal and dips at the attractor: the top left is clear of it.
+    plot("cross_section_u", Corner::LeftTop, reset)
         .height(HEIGHT)
-        .legend(Legend::default())
         .x_axis_label("x' [m]")
         .show(ui, |plot| {
             plot.line(line("U_da (10)", &profile.x, &profile.u_da));
@@ -82,9 +104,9 @@ fn axis_plots(ui: &mut egui::Ui, index: usize, profile: &AxisProfile) {
                 plot.vline(VLine::new("x˜'", x_tilde).color(Color32::from_rgb(90, 200, 120)));
             }
         });
-    Plot::new("cross_section_ab")
+    // −A falls and B is a bump: the bottom left is clear of both.
+    plot("cross_section_ab", Corner::LeftBottom, reset)
         .height(HEIGHT)
-        .legend(Legend::default())
         .x_axis_label("x' [m]")
         .show(ui, |plot| {
             plot.line(line("−A = −σx' (15)", &profile.x, &profile.minus_a));
@@ -99,7 +121,7 @@ fn axis_plots(ui: &mut egui::Ui, index: usize, profile: &AxisProfile) {
 }
 
 /// U_t along the free cross-section line drawn on the canvas.
-fn section_plot(ui: &mut egui::Ui, plots: &PlotData, commands: &mut CommandQueue) {
+fn section_plot(ui: &mut egui::Ui, plots: &PlotData, commands: &mut CommandQueue, reset: bool) {
     let Some(([from, to], profile)) = &plots.section else {
         ui.weak("Draw a cross-section on the canvas (📏 Section in the toolbar, or Shift+drag) to plot U_t along it.");
         return;
@@ -115,7 +137,7 @@ fn section_plot(ui: &mut egui::Ui, plots: &PlotData, commands: &mut CommandQueue
     if ui.small_button("✖ Clear the section").clicked() {
         commands.push(ViewCommand::SetSection(None));
     }
-    Plot::new("free_section")
+    plot("free_section", Corner::RightTop, reset)
         .height(HEIGHT)
         .x_axis_label("distance from A [m]")
         .show(ui, |plot| {
@@ -128,6 +150,7 @@ fn time_plots(
     ctx: &ViewerContext<'_>,
     outputs: &SceneOutputs,
     plots: &PlotData,
+    reset: bool,
 ) {
     let run = &outputs.unicycle;
     if run.ticks.len() < 2 {
@@ -160,15 +183,14 @@ fn time_plots(
     ];
     let now = ctx.session.playback.time;
     for (id, curves) in curves {
-        Plot::new(id)
+        plot(id, Corner::RightTop, reset)
             .height(HEIGHT * 0.8)
-            .legend(Legend::default())
             .x_axis_label("t [s]")
             .show(ui, |plot| {
                 for (name, values) in &curves {
                     plot.line(line(name, &t, values));
                 }
-                plot.vline(VLine::new("t", now).color(Color32::from_gray(200)));
+                plot.vline(current_alpha_line(format!("t = {now:.2} s"), now));
             });
     }
 }
@@ -179,6 +201,7 @@ fn bifurcation_plot(
     outputs: &SceneOutputs,
     index: usize,
     commands: &mut CommandQueue,
+    reset: bool,
 ) {
     let Some(report) = outputs.report.attractors.get(index) else {
         return;
@@ -202,9 +225,10 @@ fn bifurcation_plot(
     }
     let onset = report.numeric_alpha_onset.map(|onset| onset / alpha_tilde);
     let current = report.alpha_ratio.unwrap_or(report.alpha / alpha_tilde);
-    let shown = Plot::new("bifurcation")
+    // The branches born above α/α̃ = 1 are on the right, and the goal's minimum at x' = 0 at
+    // the bottom: the top left is clear.
+    let shown = plot("bifurcation", Corner::LeftTop, reset)
         .height(HEIGHT)
-        .legend(Legend::default())
         .x_axis_label("α/α˜")
         .y_axis_label("x' [m]")
         .include_x(0.0)
@@ -240,7 +264,10 @@ fn bifurcation_plot(
             if let Some(onset) = onset {
                 plot.vline(VLine::new("numeric onset", onset).style(LineStyle::dashed_dense()));
             }
-            plot.vline(VLine::new("current α", current).color(Color32::from_gray(220)));
+            plot.vline(current_alpha_line(
+                notation(&format!("current α/α̃ = {current:.2}")),
+                current,
+            ));
         });
     crate::anchors::record(ui, BIFURCATION_ANCHOR, &shown.response);
     let clicked = shown.response.clicked();

@@ -31,7 +31,11 @@ impl Panel for SceneIoPanel {
             if ui.button("📋 Paste JSON").clicked() {
                 commands.push(UiCommand::TogglePaste);
             }
-            if ui.button("🔗 Copy share link").clicked() {
+            let share = ui
+                .button("🔗 Copy share link")
+                .on_hover_text("A link that opens this scene, copied to the clipboard");
+            crate::anchors::record(ui, "share_link", &share);
+            if share.clicked() {
                 commands.push(IoCommand::CopyShareLink);
             }
         });
@@ -75,7 +79,7 @@ impl Panel for SceneIoPanel {
         if let Some(link) = &ctx.session.share_link {
             let mut shown = link.clone();
             ui.add(egui::TextEdit::singleline(&mut shown).desired_width(f32::INFINITY))
-                .on_hover_text("Copied to the clipboard");
+                .on_hover_text("The link copied to the clipboard; select it to copy it again");
         }
     }
 }

@@ -206,7 +206,7 @@ fn results(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, job: &SweepJob) {
             "The scene changed since this sweep: its paths are faded. Run it again.",
         );
     }
-    let param = job.param.clone();
+    let param = crate::sweep::parameter_label(&job.param);
     let series = |f: &dyn Fn(&apf_core::sweep::SweepRow) -> Option<f64>| -> Vec<[f64; 2]> {
         job.members
             .iter()
@@ -241,7 +241,20 @@ fn results(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, job: &SweepJob) {
             .allow_drag(false)
             .allow_scroll(false);
         if let Some(labels) = labels {
+            // A tick and a label for each category a run had, and none for the others.
+            let mut present: Vec<f64> = points.iter().map(|p| p[1]).collect();
+            present.sort_by(f64::total_cmp);
+            present.dedup();
             plot = plot
+                .y_grid_spacer(move |_| {
+                    present
+                        .iter()
+                        .map(|&value| egui_plot::GridMark {
+                            value,
+                            step_size: 1.0,
+                        })
+                        .collect()
+                })
                 .y_axis_formatter(move |mark, _| labels(mark.value).to_owned())
                 .include_y(-1.2)
                 .include_y(3.2);

@@ -2,11 +2,11 @@
 //! numbers and its sentence; then the attractor checks with one column per attractor, since each
 //! has its own x'_a, α̃ and conditions.
 
-use apf_core::analysis::{AttractorReport, StepStatus};
-use egui::{Color32, RichText};
+use apf_core::analysis::{AttractorReport, StepStatus, StepValue, ValueKind};
+use egui::RichText;
 
 use super::Panel;
-use super::widgets::notation;
+use super::widgets::{notation, verdict_color};
 use crate::command::CommandQueue;
 use crate::context::ViewerContext;
 
@@ -32,12 +32,13 @@ impl Panel for Table1Panel {
 /// The 11 steps.
 fn steps(ui: &mut egui::Ui, report: &apf_core::analysis::AnalysisReport) {
     for step in &report.table1 {
+        // A shape and a word as well as a colour, so that pass and fail read without colour.
         let (mark, color) = match step.status {
-            StepStatus::Pass => ("✔", Color32::from_rgb(110, 220, 110)),
-            StepStatus::Done => ("✔", Color32::from_rgb(150, 170, 190)),
-            StepStatus::Fail => ("✖", Color32::from_rgb(255, 100, 90)),
-            StepStatus::NotApplicable => ("–", Color32::GRAY),
-            StepStatus::Unknown => ("?", Color32::from_rgb(240, 190, 80)),
+            StepStatus::Pass => ("✔ pass", verdict_color(ui, Some(true))),
+            StepStatus::Done => ("✔ done", ui.visuals().text_color()),
+            StepStatus::Fail => ("✖ fail", verdict_color(ui, Some(false))),
+            StepStatus::NotApplicable => ("– n/a", ui.visuals().weak_text_color()),
+            StepStatus::Unknown => ("? unknown", ui.visuals().warn_fg_color),
         };
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new(mark).color(color).strong());
@@ -47,35 +48,43 @@ fn steps(ui: &mut egui::Ui, report: &apf_core::analysis::AnalysisReport) {
             }
         });
         if !step.values.is_empty() {
-            let values: Vec<String> = step
-                .values
-                .iter()
-                .map(|v| match v.value {
-                    Some(x) => format!("{} = {x:.4}", v.name),
-                    None => format!("{} = none", v.name),
-                })
-                .collect();
-            ui.label(
-                RichText::new(notation(&values.join("   ")))
-                    .small()
-                    .monospace(),
-            );
+            let values: Vec<String> = step.values.iter().map(shown).collect();
+            ui.label(RichText::new(notation(&values.join("   "))).monospace());
         }
-        let note = RichText::new(notation(&step.note)).small();
+        let note = RichText::new(notation(&step.note));
         ui.label(if step.status == StepStatus::Fail {
             note.color(color)
         } else {
-            note.weak()
+            note
         });
         ui.add_space(3.0);
     }
+}
+
+/// `name = value`, a count as a whole number, a flag as yes or no, a measure with at most four
+/// decimals (trailing zeros dropped).
+fn shown(value: &StepValue) -> String {
+    let text = match (value.value, value.kind) {
+        (None, _) => "none".to_owned(),
+        (Some(v), ValueKind::Count) => format!("{v:.0}"),
+        (Some(v), ValueKind::Flag) => if v != 0.0 { "yes" } else { "no" }.to_owned(),
+        (Some(v), ValueKind::Number) => decimal(v),
+    };
+    format!("{} = {text}", value.name)
+}
+
+/// At most four decimals, trailing zeros dropped ("1", "0.135", "80.35").
+fn decimal(v: f64) -> String {
+    let text = format!("{v:.4}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    if text == "-0" { "0" } else { text }.to_owned()
 }
 
 /// A cell of the per-attractor grid: a verdict (`Some(true)` passes) and its text.
 type Cell = (Option<bool>, String);
 
 fn number(value: Option<f64>) -> String {
-    value.map_or_else(|| "none".to_owned(), |v| format!("{v:.4}"))
+    value.map_or_else(|| "none".to_owned(), decimal)
 }
 
 /// The rows of the per-attractor checklist: (label, cell of one attractor).
@@ -147,13 +156,10 @@ fn per_attractor(ui: &mut egui::Ui, report: &apf_core::analysis::AnalysisReport)
                 for attractor in attractors {
                     let (verdict, text) = cell(attractor);
                     let text = notation(&text);
+                    let color = verdict_color(ui, verdict);
                     match verdict {
-                        Some(true) => {
-                            ui.colored_label(Color32::from_rgb(110, 220, 110), format!("✔ {text}"))
-                        }
-                        Some(false) => {
-                            ui.colored_label(Color32::from_rgb(255, 100, 90), format!("✖ {text}"))
-                        }
+                        Some(true) => ui.colored_label(color, format!("✔ {text}")),
+                        Some(false) => ui.colored_label(color, format!("✖ {text} (fails)")),
                         None => ui.label(text),
                     };
                 }
@@ -161,6 +167,6 @@ fn per_attractor(ui: &mut egui::Ui, report: &apf_core::analysis::AnalysisReport)
             }
         });
     if let Some(message) = super::alpha::interaction_message(report) {
-        ui.colored_label(Color32::from_rgb(255, 100, 90), message);
+        ui.colored_label(verdict_color(ui, Some(false)), message);
     }
 }

@@ -41,6 +41,17 @@ impl Panel for Toolbar {
                     commands.push(UiCommand::ToggleSheet);
                 }
             }
+            let help = ui
+                .selectable_label(ctx.session.help_open, "? Help")
+                .on_hover_text(shortcuts::hint(
+                    ui.ctx(),
+                    "What the picture shows, the gestures and the shortcuts",
+                    shortcuts::HELP,
+                ));
+            crate::anchors::record(ui, "help_button", &help);
+            if help.clicked() {
+                commands.push(UiCommand::ToggleHelp);
+            }
             ui.separator();
             edit_buttons(ui, ctx, commands);
             ui.separator();
@@ -61,10 +72,23 @@ impl Panel for Toolbar {
 fn edit_buttons(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
     if ui
         .button("⛶ Fit")
-        .on_hover_text("Fit the view to the scene")
+        .on_hover_text(shortcuts::hint(
+            ui.ctx(),
+            "Fit the view to the scene",
+            shortcuts::FIT,
+        ))
         .clicked()
     {
         commands.push(ViewCommand::Fit);
+    }
+    let reset = ui.button("↺ Paper scene").on_hover_text(
+        "Reset to the paper's scene (test 1), fitted to the view; Undo brings this one back",
+    );
+    crate::anchors::record(ui, "reset_scene", &reset);
+    if reset.clicked() {
+        commands.push(DocumentCommand::Load(Box::new(
+            apf_core::Scene::paper_default(),
+        )));
     }
     let at = ctx.view_center();
     if ui

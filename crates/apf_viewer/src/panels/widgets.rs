@@ -1,5 +1,6 @@
 //! Small widgets and text helpers the panels share.
 
+use egui::Color32;
 use std::ops::RangeInclusive;
 
 /// Text from the core in the paper's notation, made drawable: egui does not compose combining
@@ -38,4 +39,17 @@ pub fn number(
 /// The undo group of a widget: the edits it makes during one press are one step.
 pub fn group(response: &egui::Response) -> Option<crate::history::EditGroup> {
     Some(crate::history::EditGroup(response.id.value()))
+}
+
+/// The colour of a verdict that reads on the current theme: a pass green and a fail red dark
+/// enough on a light panel and light enough on a dark one.
+pub fn verdict_color(ui: &egui::Ui, verdict: Option<bool>) -> Color32 {
+    let dark = ui.visuals().dark_mode;
+    match (verdict, dark) {
+        (Some(true), true) => Color32::from_rgb(120, 225, 120),
+        (Some(true), false) => Color32::from_rgb(0, 110, 20),
+        (Some(false), true) => Color32::from_rgb(255, 120, 110),
+        (Some(false), false) => Color32::from_rgb(180, 20, 10),
+        (None, _) => ui.visuals().text_color(),
+    }
 }

@@ -1,35 +1,63 @@
-//! Each attractor's x' axis from the goal, with the tangency point x̃' of eq. (19).
+//! Each attractor's x' axis from the goal, with the tangency point x̃' of eq. (19), drawn from
+//! the style table.
 
-use egui::{Align2, Color32, FontId, Shape, Stroke, vec2};
+use apf_core::DVec2;
+use apf_core::analysis::AttractorReport;
+use apf_figure::style::Symbol;
+use egui::{Align2, vec2};
 
-use super::Painting;
+use super::shapes::{label, on_screen, segment_on_screen};
+use super::{LayerView, Painting};
+use crate::canvas::style;
 
-const AXIS: Color32 = Color32::from_rgb(255, 240, 120);
+/// The axis's end (a quarter past the attractor) and the tangency point, in metres.
+fn axis(goal: DVec2, a: &AttractorReport) -> (DVec2, Option<DVec2>) {
+    let dir = (a.position - goal).normalize_or_zero();
+    (
+        goal + dir * a.x_prime * 1.25,
+        a.x_tilde_prime.map(|x| goal + dir * x),
+    )
+}
+
+/// The legend's symbols of the layer: the axes and the tangency points on screen.
+pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
+    let goal = view.ctx.scene().goal.position;
+    let axes: Vec<_> = view
+        .outputs
+        .report
+        .attractors
+        .iter()
+        .map(|a| axis(goal, a))
+        .collect();
+    let mut symbols = Vec::new();
+    if axes
+        .iter()
+        .any(|(end, _)| segment_on_screen(view.t, goal, *end))
+    {
+        symbols.push(Symbol::AttractorAxis);
+    }
+    if axes
+        .iter()
+        .any(|(_, x)| x.is_some_and(|x| on_screen(view.t, x)))
+    {
+        symbols.push(Symbol::TangencyPoint);
+    }
+    symbols
+}
 
 /// Paints the layer.
 pub fn paint(p: &mut Painting<'_>) {
     let goal = p.ctx.scene().goal.position;
+    let heatmap = p.heatmap_shown();
     for a in &p.outputs.report.attractors {
-        let dir = (a.position - goal).normalize_or_zero();
-        let end = goal + dir * a.x_prime * 1.25;
-        p.painter.extend(Shape::dashed_line(
-            &[p.t.to_screen(goal), p.t.to_screen(end)],
-            Stroke::new(1.0, AXIS),
-            5.0,
-            5.0,
-        ));
-        if let Some(x_tilde) = a.x_tilde_prime {
-            let c = p.t.to_screen(goal + dir * x_tilde);
-            let n = vec2(-(dir.y as f32), -(dir.x as f32)).normalized() * 7.0;
-            p.painter
-                .line_segment([c - n, c + n], Stroke::new(2.0, AXIS));
-            p.painter.text(
-                c + n * 1.6,
-                Align2::CENTER_CENTER,
-                "x˜'",
-                FontId::proportional(13.0),
-                AXIS,
-            );
+        let (end, x_tilde) = axis(goal, a);
+        let (g, e) = (p.t.to_screen(goal), p.t.to_screen(end));
+        style::line(p.painter, &[g, e], Symbol::AttractorAxis.style(), heatmap);
+        if let Some(x_tilde) = x_tilde {
+            let c = p.t.to_screen(x_tilde);
+            let along = (e - g).normalized();
+            style::marker(p.painter, c, Symbol::TangencyPoint.style(), along);
+            label(p.painter, c + vec2(8.0, -8.0), Align2::LEFT_BOTTOM, "x˜'");
         }
     }
 }

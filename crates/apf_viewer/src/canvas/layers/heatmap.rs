@@ -1,20 +1,22 @@
-//! The heatmap of U_t: the grid's values through `apf_core`'s heat scale and viridis, as one
-//! texture that is rebuilt only when the grid or the scaling changes.
+//! The heatmap of U_t: the visible grid's values through the scene's heat scale (fitted once
+//! per revision over the analysis region, in `derived::scene_outputs`, so that a zoom changes no
+//! colour's value) and viridis, as one texture that is rebuilt only when the grid or the scale
+//! changes.
 
-use apf_core::analysis::{Grid, HeatScale, HeatScaling};
+use apf_core::analysis::{Grid, HeatScale};
+use apf_figure::style::Symbol;
 use egui::{Color32, pos2};
 
-use super::Painting;
+use super::{LayerView, Painting};
 use crate::canvas::viridis;
 
-/// The heatmap texture and what it shows (the grid's generation and the scaling).
+/// The heatmap texture and what it shows (the grid's generation and the scale).
 pub(crate) struct HeatTexture {
-    key: (u64, HeatScaling),
+    key: (u64, HeatScale),
     texture: egui::TextureHandle,
 }
 
-fn image(grid: &Grid, scaling: HeatScaling) -> egui::ColorImage {
-    let scale = HeatScale::for_grid(grid, scaling);
+fn image(grid: &Grid, scale: &HeatScale) -> egui::ColorImage {
     let mut pixels = Vec::with_capacity(grid.nx * grid.ny);
     for row in (0..grid.ny).rev() {
         for i in 0..grid.nx {
@@ -24,14 +26,22 @@ fn image(grid: &Grid, scaling: HeatScaling) -> egui::ColorImage {
     egui::ColorImage::new([grid.nx, grid.ny], pixels)
 }
 
+/// The legend's symbols of the layer: none (the colour bar explains the heatmap).
+pub fn symbols(_view: &LayerView<'_>) -> Vec<Symbol> {
+    Vec::new()
+}
+
 /// Paints the layer.
 pub fn paint(p: &mut Painting<'_>) {
     let Some(grid) = &p.ctx.derived.grid else {
         return;
     };
-    let key = (grid.generation, p.ctx.settings.heat_scale);
+    let key = (
+        grid.generation,
+        p.outputs.heat_scale(p.ctx.settings.heat_scale),
+    );
     if p.heat.as_ref().is_none_or(|h| h.key != key) {
-        let image = image(&grid.grid, key.1);
+        let image = image(&grid.grid, &key.1);
         match p.heat.as_mut() {
             Some(heat) => {
                 heat.texture.set(image, egui::TextureOptions::LINEAR);

@@ -1,15 +1,23 @@
-//! The holonomic point's path, for comparison with the unicycle's.
+//! The holonomic point's path, for comparison with the unicycle's, drawn from the style table.
 
-use egui::{Color32, Shape, Stroke};
+use apf_figure::style::Symbol;
 
-use super::Painting;
-use super::shapes::polyline;
+use super::shapes::{any_on_screen, polyline};
+use super::{LayerView, Painting};
+use crate::canvas::style;
 
-const HOLONOMIC: Color32 = Color32::from_rgb(255, 215, 160);
+/// The legend's symbols of the layer: the path, where on screen.
+pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
+    let ticks = view.outputs.point.ticks.iter().map(|k| k.position);
+    if any_on_screen(view.t, ticks) {
+        vec![Symbol::HolonomicPath]
+    } else {
+        Vec::new()
+    }
+}
 
 /// Paints the layer.
 pub fn paint(p: &mut Painting<'_>) {
     let points = polyline(p.t, p.outputs.point.ticks.iter().map(|k| k.position));
-    p.painter
-        .add(Shape::line(points, Stroke::new(1.2, HOLONOMIC)));
+    style::line(p.painter, &points, Symbol::HolonomicPath.style(), true);
 }

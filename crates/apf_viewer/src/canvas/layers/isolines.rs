@@ -1,25 +1,41 @@
-//! The isolines of U_t at the levels `apf_core` chose.
+//! The isolines of U_t at the levels `apf_core` chose, drawn from the style table.
 
-use egui::{Color32, Shape, Stroke};
+use apf_figure::style::Symbol;
 
-use super::Painting;
 use super::shapes::polyline;
+use super::{LayerView, Painting};
+use crate::canvas::style;
+
+/// The legend's symbols of the layer: the isolines, when the visible grid has any.
+pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
+    let drawn = view.ctx.derived.grid.as_ref().is_some_and(|grid| {
+        grid.isolines
+            .iter()
+            .any(|isoline| isoline.polylines.iter().any(|line| line.points.len() >= 2))
+    });
+    if drawn {
+        vec![Symbol::Isoline]
+    } else {
+        Vec::new()
+    }
+}
 
 /// Paints the layer.
 pub fn paint(p: &mut Painting<'_>) {
     let Some(grid) = &p.ctx.derived.grid else {
         return;
     };
-    let stroke = Stroke::new(1.0, Color32::from_white_alpha(110));
-    for isoline in &grid.isolines {
-        for line in &isoline.polylines {
+    let heatmap = p.heatmap_shown();
+    let isoline = Symbol::Isoline.style();
+    for isoline_at_level in &grid.isolines {
+        for line in &isoline_at_level.polylines {
             let mut points = polyline(p.t, line.points.iter().copied());
             if line.closed
                 && let Some(&first) = points.first()
             {
                 points.push(first);
             }
-            p.painter.add(Shape::line(points, stroke));
+            style::line(p.painter, &points, isoline, heatmap);
         }
     }
 }

@@ -1,32 +1,64 @@
 //! The canvas layers: one table, [`LAYERS`], holds each layer's id, label, default visibility,
-//! the `apf render` figure layer it maps to, and its paint function (one file per layer). The
-//! Layers menu, the persisted [`Layers`], the painting order and the figure export all read the
-//! table, so a new layer is one row and one file.
+//! the `apf render` figure layer it maps to, its paint function and the symbols of the style
+//! table it shows (one file per layer). The Layers menu, the persisted [`Layers`], the painting
+//! order, the legend and the figure export all read the table, so a new layer is one row and one
+//! file.
 //!
 //! Layers only draw what is already computed: nothing here computes anything about the field.
 
 mod attractors;
 mod axis;
+mod colorbar;
 mod critical_points;
 mod goal_start;
 mod heatmap;
 mod holonomic;
 mod isolines;
+mod legend;
 mod obstacles;
 mod robot;
+mod scale_bar;
 pub(crate) mod shapes;
 mod streamlines;
 mod sweep_family;
 
 use std::collections::BTreeMap;
 
+use apf_core::edit::Element;
+use apf_figure::style::Symbol;
 use serde::{Deserialize, Serialize};
 
 use super::ViewTransform;
+use super::interaction::Handle;
 use crate::context::ViewerContext;
 use crate::derived::SceneOutputs;
 
 pub(crate) use heatmap::HeatTexture;
+pub use legend::{COMPACT_WIDTH, KeyRects, key_rects};
+
+/// What a layer reads to know what it shows: the frame's context, the outputs drawn and the
+/// transform. Enough to list a layer's symbols without painting it (the legend, the test hook).
+#[derive(Clone, Copy)]
+pub struct LayerView<'a> {
+    /// The frame's context.
+    pub ctx: &'a ViewerContext<'a>,
+    /// The scene-level outputs drawn.
+    pub outputs: &'a SceneOutputs,
+    /// The world↔screen transform of this frame.
+    pub t: &'a ViewTransform,
+}
+
+impl LayerView<'_> {
+    /// Whether the heatmap lies under the layers (otherwise the canvas is white, as a figure).
+    pub fn heatmap_shown(&self) -> bool {
+        heatmap_shown(self.ctx)
+    }
+}
+
+/// Whether the heatmap is drawn under the layers in this frame.
+pub fn heatmap_shown(ctx: &ViewerContext<'_>) -> bool {
+    ctx.settings.layers.is_shown("heatmap") && ctx.derived.grid.is_some()
+}
 
 /// What a layer's paint function gets.
 pub struct Painting<'a> {
@@ -42,6 +74,39 @@ pub struct Painting<'a> {
     pub response: &'a egui::Response,
     /// The heatmap's texture cache.
     pub(crate) heat: &'a mut Option<HeatTexture>,
+    /// The marker under the pointer, when no drag is under way (for the tooltips).
+    pub hovered: Option<Handle>,
+    /// The tooltips the layers ask for this frame, shown together at the pointer after them.
+    pub tooltips: &'a mut Vec<String>,
+}
+
+impl Painting<'_> {
+    /// What the layer reads.
+    pub fn view(&self) -> LayerView<'_> {
+        LayerView {
+            ctx: self.ctx,
+            outputs: self.outputs,
+            t: self.t,
+        }
+    }
+
+    /// Whether the heatmap lies under the layers.
+    pub fn heatmap_shown(&self) -> bool {
+        heatmap_shown(self.ctx)
+    }
+
+    /// The scene element under the pointer (the heading tip counts as the start).
+    pub fn hovered_element(&self) -> Option<Element> {
+        match self.hovered? {
+            Handle::Element(element) => Some(element),
+            Handle::Heading => Some(Element::Start),
+        }
+    }
+
+    /// Asks for `text` in the tooltip at the pointer (one tooltip holds every layer's).
+    pub fn tooltip(&mut self, text: String) {
+        self.tooltips.push(text);
+    }
 }
 
 /// One row of the layer table.
@@ -57,6 +122,8 @@ pub struct LayerSpec {
     pub figure: Option<&'static str>,
     /// Paints it.
     pub paint: fn(&mut Painting<'_>),
+    /// The symbols of the style table it shows in this frame, for the legend.
+    pub symbols: fn(&LayerView<'_>) -> Vec<Symbol>,
 }
 
 /// Every layer, in painting order (back to front).
@@ -67,6 +134,7 @@ pub const LAYERS: &[LayerSpec] = &[
         default: true,
         figure: Some("heatmap"),
         paint: heatmap::paint,
+        symbols: heatmap::symbols,
     },
     LayerSpec {
         id: "isolines",
@@ -74,6 +142,7 @@ pub const LAYERS: &[LayerSpec] = &[
         default: true,
         figure: Some("isolines"),
         paint: isolines::paint,
+        symbols: isolines::symbols,
     },
     LayerSpec {
         id: "streamlines",
@@ -81,6 +150,7 @@ pub const LAYERS: &[LayerSpec] = &[
         default: true,
         figure: Some("streamlines"),
         paint: streamlines::paint,
+        symbols: streamlines::symbols,
     },
     LayerSpec {
         id: "axis",
@@ -88,6 +158,7 @@ pub const LAYERS: &[LayerSpec] = &[
         default: true,
         figure: None,
         paint: axis::paint,
+        symbols: axis::symbols,
     },
     LayerSpec {
         id: "obstacles",
@@ -95,6 +166,7 @@ pub const LAYERS: &[LayerSpec] = &[
         default: true,
         figure: None,
         paint: obstacles::paint,
+        symbols: obstacles::symbols,
     },
     LayerSpec {
         id: "attractors",
@@ -102,6 +174,7 @@ pub const LAYERS: &[LayerSpec] = &[
         default: true,
         figure: None,
         paint: attractors::paint,
+        symbols: attractors::symbols,
     },
     LayerSpec {
         id: "goal_start",
@@ -109,6 +182,7 @@ pub const LAYERS: &[LayerSpec] = &[
         default: true,
         figure: None,
         paint: goal_start::paint,
+        symbols: goal_start::symbols,
     },
     LayerSpec {
         id: "sweep_family",
@@ -116,6 +190,7 @@ pub const LAYERS: &[LayerSpec] = &[
         default: true,
         figure: None,
         paint: sweep_family::paint,
+        symbols: sweep_family::symbols,
     },
     LayerSpec {
         id: "holonomic",
@@ -123,6 +198,7 @@ pub const LAYERS: &[LayerSpec] = &[
         default: true,
         figure: Some("path"),
         paint: holonomic::paint,
+        symbols: holonomic::symbols,
     },
     LayerSpec {
         id: "robot",
@@ -130,6 +206,7 @@ pub const LAYERS: &[LayerSpec] = &[
         default: true,
         figure: Some("path"),
         paint: robot::paint,
+        symbols: robot::symbols,
     },
     LayerSpec {
         id: "critical_points",
@@ -137,6 +214,15 @@ pub const LAYERS: &[LayerSpec] = &[
         default: true,
         figure: Some("critical"),
         paint: critical_points::paint,
+        symbols: critical_points::symbols,
+    },
+    LayerSpec {
+        id: "legend",
+        label: "Legend, colour bar and scale bar",
+        default: true,
+        figure: None,
+        paint: legend::paint,
+        symbols: legend::symbols,
     },
 ];
 
@@ -177,12 +263,36 @@ impl Layers {
     }
 }
 
-/// Paints every shown layer, back to front.
+/// The symbols the shown layers draw in this frame, in the style table's order, each once:
+/// what the canvas legend lists.
+pub fn legend_symbols(view: &LayerView<'_>) -> Vec<Symbol> {
+    let mut symbols: Vec<Symbol> = LAYERS
+        .iter()
+        .filter(|layer| view.ctx.settings.layers.is_shown(layer.id))
+        .flat_map(|layer| (layer.symbols)(view))
+        .collect();
+    symbols.sort_unstable();
+    symbols.dedup();
+    symbols
+}
+
+/// The names of [`legend_symbols`], as the legend shows them (the test hook's `legend`).
+pub fn legend_names(view: &LayerView<'_>) -> Vec<&'static str> {
+    legend_symbols(view).into_iter().map(Symbol::name).collect()
+}
+
+/// Paints every shown layer, back to front, then the tooltip the layers asked for.
 pub fn paint_all(painting: &mut Painting<'_>) {
     for layer in LAYERS {
         if painting.ctx.settings.layers.is_shown(layer.id) {
             (layer.paint)(painting);
         }
+    }
+    if !painting.tooltips.is_empty() {
+        let text = painting.tooltips.join("\n\n");
+        painting.response.clone().on_hover_ui_at_pointer(|ui| {
+            ui.label(text);
+        });
     }
 }
 

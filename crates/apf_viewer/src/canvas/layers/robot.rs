@@ -1,31 +1,55 @@
-//! The robot's path (the run of the chosen model) and its footprint at the playback time.
+//! The robot's path (the run of the chosen model) and its footprint at the playback time, drawn
+//! from the style table.
 
-use egui::{Color32, Shape, Stroke, vec2};
+use apf_core::sim::Model;
+use apf_figure::style::Symbol;
+use egui::vec2;
 
-use super::Painting;
-use super::shapes::polyline;
+use super::shapes::{any_on_screen, on_screen, polyline};
+use super::{LayerView, Painting};
+use crate::canvas::style;
 
-const PATH: Color32 = Color32::from_rgb(255, 140, 30);
+/// The symbol of the path of `model`.
+fn path_symbol(model: Model) -> Symbol {
+    match model {
+        Model::Unicycle => Symbol::UnicyclePath,
+        Model::Point => Symbol::HolonomicPath,
+    }
+}
+
+/// The legend's symbols of the layer: the path and the footprint, where on screen.
+pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
+    let model = view.ctx.settings.model;
+    let run = view.outputs.simulation(model);
+    let mut symbols = Vec::new();
+    if any_on_screen(view.t, run.ticks.iter().map(|k| k.position)) {
+        symbols.push(path_symbol(model));
+    }
+    if run
+        .tick_at(view.ctx.session.playback.time)
+        .is_some_and(|tick| on_screen(view.t, tick.position))
+    {
+        symbols.push(Symbol::Robot);
+    }
+    symbols
+}
 
 /// Paints the layer.
 pub fn paint(p: &mut Painting<'_>) {
-    let run = p.outputs.simulation(p.ctx.settings.model);
+    let model = p.ctx.settings.model;
+    let run = p.outputs.simulation(model);
     let points = polyline(p.t, run.ticks.iter().map(|k| k.position));
-    p.painter.add(Shape::line(points, Stroke::new(2.5, PATH)));
+    style::line(p.painter, &points, path_symbol(model).style(), true);
     let Some(tick) = run.tick_at(p.ctx.session.playback.time) else {
         return;
     };
+    let robot = Symbol::Robot.style();
     let radius = p.ctx.scene().robot.radius;
     let c = p.t.to_screen(tick.position);
-    p.painter.circle(
-        c,
-        p.t.length(radius).max(3.0),
-        Color32::from_rgba_unmultiplied(255, 140, 30, 70),
-        Stroke::new(1.5, PATH),
-    );
+    style::disc(p.painter, c, p.t.length(radius).max(3.0), robot);
     let dir = vec2(tick.heading.cos() as f32, -(tick.heading.sin() as f32));
     p.painter.line_segment(
         [c, c + dir * p.t.length(radius).max(8.0)],
-        Stroke::new(2.0, PATH),
+        style::stroke(robot, true),
     );
 }

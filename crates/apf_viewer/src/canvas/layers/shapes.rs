@@ -1,7 +1,9 @@
-//! Shapes the layers share: clipped circles, dashed circles, polylines and arrow heads.
+//! Shapes the layers share: clipped circles, polylines, arrow heads and labels, and the tests of
+//! what is on screen that the legend's entries rest on.
 
 use apf_core::DVec2;
-use egui::{Color32, Painter, Pos2, Shape, Stroke, pos2};
+use apf_figure::style::Symbol;
+use egui::{Align2, Color32, FontId, Painter, Pos2, Shape, Stroke, pos2, vec2};
 
 use crate::canvas::ViewTransform;
 
@@ -38,22 +40,41 @@ pub fn circle_points(t: &ViewTransform, center: DVec2, radius: f64) -> Vec<Pos2>
         .collect()
 }
 
-/// A dashed circle of `radius` metres about `center`.
-pub fn dashed_circle(
-    painter: &Painter,
-    t: &ViewTransform,
-    center: DVec2,
-    radius: f64,
-    stroke: Stroke,
-) {
-    let points = circle_points(t, center, radius);
-    painter.extend(Shape::dashed_line(&points, stroke, 6.0, 4.0));
+/// World points as screen points.
+///
+/// Points less than [`MIN_STEP_PX`] from the last one kept are dropped (the last point is always
+/// kept), so that a path of millions of ticks becomes at most a few thousand screen points: a
+/// line never needs more points than it has pixels, and egui's index buffer has a size limit
+/// (a 2·10⁶-tick run once made a 573 MB mesh and a wgpu validation panic).
+pub fn polyline(t: &ViewTransform, points: impl IntoIterator<Item = DVec2>) -> Vec<Pos2> {
+    let mut out: Vec<Pos2> = Vec::new();
+    let mut pending = None;
+    for p in points {
+        let p = t.to_screen(p);
+        match out.last() {
+            Some(last) if last.distance_sq(p) < MIN_STEP_PX * MIN_STEP_PX => pending = Some(p),
+            _ => {
+                out.push(p);
+                pending = None;
+            }
+        }
+    }
+    out.extend(pending);
+    // Zoomed far in, a long run still has a point per tick: thin it evenly (the view shows a
+    // small piece of it there) rather than ask egui for a mesh it cannot hold.
+    if out.len() > MAX_POLYLINE_POINTS {
+        let stride = out.len().div_ceil(MAX_POLYLINE_POINTS);
+        let last = out[out.len() - 1];
+        out = out.into_iter().step_by(stride).collect();
+        out.push(last);
+    }
+    out
 }
 
-/// World points as screen points.
-pub fn polyline(t: &ViewTransform, points: impl IntoIterator<Item = DVec2>) -> Vec<Pos2> {
-    points.into_iter().map(|p| t.to_screen(p)).collect()
-}
+/// The shortest step between two points of a drawn polyline, in screen points.
+pub const MIN_STEP_PX: f32 = 0.75;
+/// The most points of one drawn polyline.
+pub const MAX_POLYLINE_POINTS: usize = 20_000;
 
 /// A filled triangular arrow head at `tip`, pointing along `dir`.
 pub fn arrow_head(painter: &Painter, tip: Pos2, dir: egui::Vec2, size: f32, color: Color32) {
@@ -68,4 +89,139 @@ pub fn arrow_head(painter: &Painter, tip: Pos2, dir: egui::Vec2, size: f32, colo
         color,
         Stroke::NONE,
     ));
+}
+
+/// How far outside the canvas a marker's centre may lie and still show, in screen points.
+const MARKER_REACH: f32 = 8.0;
+
+/// Whether the marker at world point `p` shows on the canvas.
+pub fn on_screen(t: &ViewTransform, p: DVec2) -> bool {
+    t.rect.expand(MARKER_REACH).contains(t.to_screen(p))
+}
+
+/// Whether any of the world `points` shows on the canvas.
+pub fn any_on_screen(t: &ViewTransform, points: impl IntoIterator<Item = DVec2>) -> bool {
+    points.into_iter().any(|p| t.rect.contains(t.to_screen(p)))
+}
+
+/// Whether the disc of `radius` metres about `center` shows on the canvas.
+pub fn circle_on_screen(t: &ViewTransform, center: DVec2, radius: f64) -> bool {
+    let r = t.length(radius).max(2.0);
+    t.rect.distance_to_pos(t.to_screen(center)) <= r
+}
+
+/// Whether the outline of any of the circles (centre and radius in metres; `None` for none)
+/// shows on the canvas.
+pub fn any_outline_on_screen(
+    t: &ViewTransform,
+    circles: impl IntoIterator<Item = (DVec2, Option<f64>)>,
+) -> bool {
+    circles.into_iter().any(|(center, radius)| {
+        radius.is_some_and(|radius| !circle_points(t, center, radius).is_empty())
+    })
+}
+
+/// The legend entries of a kind of scene element with an active region: `[marker, region]`,
+/// the marker's when `markers` show, the region's when the outline of one of `regions` (centre
+/// and R*, `None` where there is none) does.
+pub fn element_symbols(
+    t: &ViewTransform,
+    [marker, region]: [Symbol; 2],
+    markers: bool,
+    regions: impl IntoIterator<Item = (DVec2, Option<f64>)>,
+) -> Vec<Symbol> {
+    shown([
+        (marker, markers),
+        (region, any_outline_on_screen(t, regions)),
+    ])
+}
+
+/// The symbols whose flag is set, in the order given: a layer's legend entries.
+pub fn shown(flags: impl IntoIterator<Item = (Symbol, bool)>) -> Vec<Symbol> {
+    flags
+        .into_iter()
+        .filter_map(|(symbol, shown)| shown.then_some(symbol))
+        .collect()
+}
+
+/// Whether the segment from `a` to `b` (metres) crosses the canvas.
+pub fn segment_on_screen(t: &ViewTransform, a: DVec2, b: DVec2) -> bool {
+    let (a, b) = (t.to_screen(a), t.to_screen(b));
+    let rect = t.rect;
+    // Clip in the segment's parameter against each side (Liang–Barsky).
+    let (mut low, mut high) = (0.0f32, 1.0f32);
+    let d = b - a;
+    for (p, q) in [
+        (-d.x, a.x - rect.left()),
+        (d.x, rect.right() - a.x),
+        (-d.y, a.y - rect.top()),
+        (d.y, rect.bottom() - a.y),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return false;
+            }
+        } else {
+            let r = q / p;
+            if p < 0.0 {
+                low = low.max(r);
+            } else {
+                high = high.min(r);
+            }
+        }
+    }
+    low <= high
+}
+
+/// A short text label beside a marker: white on a thin dark shadow, so that it reads on every
+/// colour of the heatmap and on white.
+pub fn label(painter: &Painter, at: Pos2, align: Align2, text: &str) {
+    let font = FontId::proportional(13.0);
+    for offset in [
+        vec2(1.0, 1.0),
+        vec2(-1.0, -1.0),
+        vec2(1.0, -1.0),
+        vec2(-1.0, 1.0),
+    ] {
+        painter.text(
+            at + offset,
+            align,
+            text,
+            font.clone(),
+            Color32::from_black_alpha(200),
+        );
+    }
+    painter.text(at, align, text, font, Color32::WHITE);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_long_path_is_drawn_with_about_a_point_per_pixel_and_keeps_its_ends() {
+        let t = ViewTransform {
+            rect: egui::Rect::from_min_size(pos2(0.0, 0.0), vec2(800.0, 600.0)),
+            center: DVec2::ZERO,
+            scale: 100.0,
+        };
+        // Two million ticks along 4 m: 400 px on screen.
+        let n = 2_000_000;
+        let points = (0..=n).map(|k| DVec2::new(-2.0 + 4.0 * k as f64 / n as f64, 0.0));
+        let drawn = polyline(&t, points);
+        assert!(
+            drawn.len() < 600 && drawn.len() > 300,
+            "{} points",
+            drawn.len()
+        );
+        assert_eq!(drawn[0], t.to_screen(DVec2::new(-2.0, 0.0)));
+        assert_eq!(
+            *drawn.last().expect("points"),
+            t.to_screen(DVec2::new(2.0, 0.0))
+        );
+        // Zoomed in a million-fold the count is capped.
+        let close = ViewTransform { scale: 1e8, ..t };
+        let points = (0..=n).map(|k| DVec2::new(-2.0 + 4.0 * k as f64 / n as f64, 0.0));
+        assert!(polyline(&close, points).len() <= MAX_POLYLINE_POINTS + 1);
+    }
 }

@@ -3,9 +3,17 @@
 
 use egui::{Color32, Shape, Stroke};
 
-use super::Painting;
+use apf_figure::style::Symbol;
+
 use super::shapes::polyline;
+use super::{LayerView, Painting};
 use crate::canvas::family_color;
+
+/// The legend's symbols of the layer: none from the style table; the sweep has its own legend
+/// (`overlays::sweep_legend`).
+pub fn symbols(_view: &LayerView<'_>) -> Vec<Symbol> {
+    Vec::new()
+}
 
 /// Paints the layer.
 pub fn paint(p: &mut Painting<'_>) {

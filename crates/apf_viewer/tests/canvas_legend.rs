@@ -1,0 +1,400 @@
+//! The canvas's key and its agreement with the exported figure, through egui_kittest and the
+//! public API: the legend names exactly the symbols drawn, the heat scale belongs to the scene
+//! (a zoom keeps it, the default view has next to no flat colour), the export draws with the
+//! canvas's scale, the key fits a phone's canvas, and the markers have readable tooltips. No
+//! GPU is needed.
+
+use apf_core::analysis::{Grid, HeatScale, HeatScaling};
+use apf_figure::style::Symbol;
+use apf_viewer::App;
+use apf_viewer::canvas::layers::{COMPACT_WIDTH, key_rects};
+use apf_viewer::panels::alpha_slider;
+use apf_viewer::persistence::Stored;
+use apf_viewer::settings::View;
+use apf_viewer::test_hook;
+use egui::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+
+/// The app with its default scene and settings, the first-visit introduction already read (its
+/// window would cover the canvas).
+fn default_app() -> App {
+    App::from_stored(&Stored {
+        scene: None,
+        settings: Some(r#"{"intro_seen": true}"#.to_owned()),
+    })
+}
+
+/// `app` in a window of `size`, after its first frames.
+fn harness_with(app: App, size: egui::Vec2) -> Harness<'static, App> {
+    let mut harness = Harness::builder()
+        .with_size(size)
+        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), app);
+    harness.run_steps(4);
+    harness
+}
+
+fn harness_of_size(size: egui::Vec2) -> Harness<'static, App> {
+    harness_with(default_app(), size)
+}
+
+fn harness() -> Harness<'static, App> {
+    harness_of_size(egui::vec2(1280.0, 800.0))
+}
+
+fn state(harness: &Harness<'_, App>) -> serde_json::Value {
+    serde_json::from_str(&test_hook::state_json(harness.state())).expect("json")
+}
+
+fn legend(harness: &Harness<'_, App>) -> Vec<String> {
+    serde_json::from_value(state(harness)["legend"].clone()).expect("a list of names")
+}
+
+/// The region the visible grid samples.
+fn grid_region(harness: &Harness<'_, App>) -> apf_core::scene::Region {
+    let grid = harness.state().derived().grid.as_ref().expect("grid");
+    grid.key.region
+}
+
+fn names(symbols: &[Symbol]) -> Vec<String> {
+    symbols.iter().map(|s| s.name().to_owned()).collect()
+}
+
+/// Applies `edit` to a copy of the settings and submits it.
+fn change_settings(
+    harness: &mut Harness<'_, App>,
+    edit: impl FnOnce(&mut apf_viewer::settings::Settings),
+) {
+    let mut settings = harness.state().settings().clone();
+    edit(&mut settings);
+    harness
+        .state_mut()
+        .submit(settings)
+        .expect("valid settings");
+    harness.run_steps(3);
+}
+
+/// The share of the grid's nodes at either end of the colour map (position ≤ 0.01 or ≥ 0.99):
+/// the part of the view painted one flat colour.
+fn flat_fraction(grid: &Grid, scale: &HeatScale) -> f64 {
+    let flat = grid
+        .values
+        .iter()
+        .map(|v| scale.position(*v))
+        .filter(|t| *t <= 0.01 || *t >= 0.99)
+        .count();
+    flat as f64 / grid.values.len() as f64
+}
+
+#[test]
+fn the_legend_lists_exactly_the_symbols_drawn() {
+    let mut harness = harness();
+    // The default scene draws every symbol but a spurious minimum and a degenerate point (its
+    // critical points are the global minimum, the obstacle's peak and the saddle beside it).
+    let default_view: Vec<Symbol> = Symbol::ALL
+        .into_iter()
+        .filter(|s| !matches!(s, Symbol::SpuriousMinimum | Symbol::Degenerate))
+        .collect();
+    assert_eq!(legend(&harness), names(&default_view));
+    let report = &harness
+        .state()
+        .derived()
+        .outputs()
+        .expect("computed")
+        .report;
+    let kinds: Vec<_> = report.critical_points.iter().map(|p| p.kind).collect();
+    use apf_core::analysis::CriticalKind;
+    assert_eq!(
+        kinds,
+        [
+            CriticalKind::Minimum,
+            CriticalKind::Saddle,
+            CriticalKind::Maximum
+        ]
+    );
+
+    // A layer turned off takes its entries with it.
+    change_settings(&mut harness, |s| {
+        s.layers = s
+            .layers
+            .clone()
+            .with("streamlines", false)
+            .with("obstacles", false);
+    });
+    let without: Vec<Symbol> = default_view
+        .iter()
+        .copied()
+        .filter(|s| {
+            !matches!(
+                s,
+                Symbol::Streamline | Symbol::Obstacle | Symbol::ObstacleActiveRegion
+            )
+        })
+        .collect();
+    assert_eq!(legend(&harness), names(&without));
+
+    // Past the saddle bound a spurious minimum (and a second saddle) appear, and so does the
+    // spurious minimum's entry.
+    let alpha_tilde = harness
+        .state()
+        .derived()
+        .outputs()
+        .expect("computed")
+        .report
+        .attractors[0]
+        .alpha_tilde
+        .expect("α̃ exists in test 1");
+    harness
+        .get_by_role_and_label(Role::Slider, alpha_slider::LABEL)
+        .set_value_accesskit(1.5 * alpha_tilde);
+    harness.run_steps(3);
+    let mut expected = without.clone();
+    expected.insert(
+        expected
+            .iter()
+            .position(|s| *s == Symbol::Saddle)
+            .expect("saddle"),
+        Symbol::SpuriousMinimum,
+    );
+    assert_eq!(legend(&harness), names(&expected));
+
+    // With the legend layer off there is no legend.
+    change_settings(&mut harness, |s| {
+        s.layers = s.layers.clone().with("legend", false)
+    });
+    assert!(legend(&harness).is_empty());
+}
+
+#[test]
+fn the_heat_scale_is_the_scenes_and_a_zoom_keeps_it() {
+    let mut harness = harness();
+    let before = state(&harness)["heat_scale"].clone();
+    let region_before = grid_region(&harness);
+    let view = harness.state().settings().view;
+    harness
+        .state_mut()
+        .submit(apf_viewer::command::ViewCommand::SetView(View {
+            center: view.center + apf_core::DVec2::new(0.4, -0.2),
+            scale: view.scale * 3.0,
+        }))
+        .expect("zoomed");
+    harness.run_steps(3);
+    let region_after = grid_region(&harness);
+    assert!(
+        region_after.size().x < 0.5 * region_before.size().x,
+        "the view zoomed in: {region_before:?} → {region_after:?}"
+    );
+    assert_eq!(
+        state(&harness)["heat_scale"],
+        before,
+        "the same scale after the zoom"
+    );
+    // The scale is the scene's: the outputs of the revision hold it, whatever the view.
+    let outputs = harness.state().derived().outputs().expect("computed");
+    let scene_scale = HeatScale::for_scene(&outputs.field, outputs.report.region, HeatScaling::Log);
+    assert_eq!(outputs.heat_scale(HeatScaling::Log), scene_scale);
+    assert_eq!(before["scaling"], "log");
+    assert_eq!(before["low"], scene_scale.low);
+    assert_eq!(before["high"], scene_scale.high);
+}
+
+#[test]
+fn the_default_view_has_almost_no_flat_colour() {
+    let harness = harness();
+    let app = harness.state();
+    assert_eq!(app.settings().heat_scale, HeatScaling::Log, "the default");
+    let grid = &app.derived().grid.as_ref().expect("the visible grid").grid;
+    let scale = app
+        .derived()
+        .outputs()
+        .expect("computed")
+        .heat_scale(app.settings().heat_scale);
+    let now = flat_fraction(grid, &scale);
+    // What the canvas did before: the clamped scale fitted to the visible grid.
+    let before = flat_fraction(grid, &HeatScale::for_grid(grid, HeatScaling::Clamped));
+    eprintln!("flat share of the default view: {before:.4} before, {now:.4} now");
+    assert!(now < 0.02, "{now}");
+    assert!(before > 0.10, "the old scale saturated the view: {before}");
+    // The clamped scale, still offered, is fitted to the scene too.
+    let clamped = app
+        .derived()
+        .outputs()
+        .expect("computed")
+        .heat_scale(HeatScaling::Clamped);
+    eprintln!(
+        "flat share with the scene's clamped scale: {:.4}",
+        flat_fraction(grid, &clamped)
+    );
+}
+
+/// The `data-…` attribute `name` of the figure's colour bar.
+fn colorbar_attribute(svg: &str, name: &str) -> String {
+    let group = svg
+        .split(r#"<g id="colorbar""#)
+        .nth(1)
+        .expect("a colour bar");
+    let value = group
+        .split(&format!(r#"{name}=""#))
+        .nth(1)
+        .and_then(|rest| rest.split('"').next())
+        .expect("the attribute");
+    value.to_owned()
+}
+
+#[test]
+fn the_export_draws_with_the_canvas_scale() {
+    let dir = std::env::temp_dir().join(format!("apf-viewer-legend-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temporary directory");
+    let mut harness = harness_with(
+        default_app().with_export_dir(dir.clone()),
+        egui::vec2(1280.0, 800.0),
+    );
+    for scaling in [HeatScaling::Clamped, HeatScaling::Log] {
+        change_settings(&mut harness, |s| s.heat_scale = scaling);
+        let canvas = state(&harness)["heat_scale"].clone();
+        let app = harness.state();
+        let file = apf_viewer::export::figure_with_scale(
+            app.document().scene(),
+            app.settings().layers.figure_layers(),
+            [800, 600],
+            None,
+            apf_viewer::export::canvas_heat_scale(&app.context()),
+            apf_viewer::export::FigureFormat::Svg,
+        )
+        .expect("figure");
+        let svg = String::from_utf8(file.bytes).expect("utf-8");
+        assert_eq!(canvas["scaling"], colorbar_attribute(&svg, "data-scaling"));
+        for end in ["low", "high"] {
+            let value: f64 = colorbar_attribute(&svg, &format!("data-{end}"))
+                .parse()
+                .expect("a number");
+            assert_eq!(canvas[end], value, "{scaling:?} {end}");
+        }
+        assert!(svg.contains(apf_figure::colorbar_title(scaling)));
+    }
+    // The export button of the app (the default scaling): the same scale as the canvas.
+    harness
+        .state_mut()
+        .submit(apf_viewer::command::IoCommand::ExportFigure(
+            apf_viewer::export::FigureFormat::Svg,
+        ))
+        .expect("exported");
+    let svg = std::fs::read_to_string(dir.join("apf-figure.svg")).expect("written");
+    let canvas = state(&harness)["heat_scale"].clone();
+    assert_eq!(canvas["scaling"], colorbar_attribute(&svg, "data-scaling"));
+    let high: f64 = colorbar_attribute(&svg, "data-high")
+        .parse()
+        .expect("a number");
+    assert_eq!(canvas["high"], high);
+    // Its legend names its symbols as the canvas legend does.
+    for name in legend(&harness) {
+        let name = name.replace('<', "&lt;");
+        if name != Symbol::Robot.name() {
+            assert!(svg.contains(&name), "the figure's legend names {name}");
+        }
+    }
+    std::fs::remove_dir_all(&dir).expect("removed");
+}
+
+/// The key's three parts in a canvas of `size`: inside it, apart, off its centre and clear
+/// of the scene's markers. Returns the canvas and the parts.
+fn check_key(size: egui::Vec2) -> (egui::Rect, [egui::Rect; 3]) {
+    let harness = harness_of_size(size);
+    let canvas = harness.state().canvas_transform().expect("drawn").rect;
+    let rects = key_rects(&harness.ctx).expect("the key was drawn");
+    let parts = [
+        rects.legend.expect("a legend"),
+        rects.colorbar.expect("a colour bar"),
+        rects.scale_bar.expect("a scale bar"),
+    ];
+    for (k, part) in parts.iter().enumerate() {
+        assert!(canvas.contains_rect(*part), "{part:?} inside {canvas:?}");
+        assert!(!part.contains(canvas.center()), "{part:?} off the centre");
+        for other in &parts[k + 1..] {
+            assert!(!part.intersects(*other), "{part:?} and {other:?} apart");
+        }
+    }
+    // The default scene's markers and critical points stay clear of the key.
+    let app = harness.state();
+    let scene = app.document().scene();
+    let report = &app.derived().outputs().expect("computed").report;
+    let markers = [
+        scene.goal.position,
+        scene.robot.start,
+        scene.attractors[0].position,
+    ]
+    .into_iter()
+    .chain(scene.obstacles.iter().map(|o| o.position))
+    .chain(report.critical_points.iter().map(|p| p.position));
+    for p in markers {
+        let [x, y] = test_hook::world_to_screen(app, p.x, p.y).expect("drawn");
+        let at = egui::pos2(x as f32, y as f32);
+        assert!(
+            parts.iter().all(|r| !r.contains(at)),
+            "{at:?} hidden by the key in {size:?}"
+        );
+    }
+    (canvas, parts)
+}
+
+#[test]
+fn the_key_keeps_to_the_corners_and_is_compact_on_a_phone() {
+    let (desktop, parts) = check_key(egui::vec2(1280.0, 800.0));
+    assert!(desktop.width() >= COMPACT_WIDTH);
+    let [legend, ..] = parts;
+    assert!(
+        legend.height() < 0.3 * desktop.height(),
+        "two columns: {legend:?}"
+    );
+    let (phone, parts) = check_key(egui::vec2(390.0, 844.0));
+    assert!(phone.width() < COMPACT_WIDTH, "{phone:?}");
+    for part in parts {
+        assert!(part.width() < 0.5 * phone.width(), "{part:?} is compact");
+    }
+}
+
+/// Hovers `p` (world metres) and lets the tooltip appear; the text of the tooltip that holds
+/// `name`.
+fn tooltip_at(harness: &mut Harness<'_, App>, p: apf_core::DVec2, name: &str) -> String {
+    let [x, y] = test_hook::world_to_screen(harness.state(), p.x, p.y).expect("drawn");
+    harness.hover_at(egui::pos2(x as f32, y as f32));
+    harness.run_steps(6);
+    let texts: Vec<String> = harness
+        .query_all_by_role(Role::Tooltip)
+        .flat_map(|tooltip| {
+            tooltip
+                .query_all_by_role(Role::Label)
+                .filter_map(|label| label.value())
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    texts
+        .iter()
+        .find(|text| text.contains(name))
+        .cloned()
+        .unwrap_or_else(|| panic!("no tooltip with {name}: {texts:?}"))
+}
+
+#[test]
+fn the_markers_have_tooltips_with_their_names_and_numbers() {
+    let mut harness = harness();
+    let scene = harness.state().document().scene().clone();
+    let goal = tooltip_at(&mut harness, scene.goal.position, "goal x_d");
+    assert!(goal.contains("x = (2.500, 0.000) m"), "{goal}");
+    let start = tooltip_at(&mut harness, scene.robot.start, "start x_s");
+    assert!(start.contains("heading"), "{start}");
+    let obstacle = tooltip_at(&mut harness, scene.obstacles[0].position, "obstacle x_o[0]");
+    assert!(
+        obstacle.contains("β = 1") && obstacle.contains("γ = 80.35"),
+        "{obstacle}"
+    );
+    let attractor = tooltip_at(
+        &mut harness,
+        scene.attractors[0].position,
+        "local attractor x_a[0]",
+    );
+    assert!(
+        attractor.contains("α = ") && attractor.contains("γ = 17.02"),
+        "{attractor}"
+    );
+}
