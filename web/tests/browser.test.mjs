@@ -238,25 +238,26 @@ try {
 
   // The lesson, clicked through with the mouse on the real widgets (window.apf.widget says
   // where egui drew them; the side panel is scrolled with the wheel until they are in view).
-  const magentaNear = async (x, y, r) => {
+  // The lesson's halo is a highlighter yellow-green (190, 255, 0), a colour no symbol uses.
+  const haloNear = async (x, y, r) => {
     const img = PNG.sync.read(await page.screenshot());
     let n = 0;
     for (let dy = -r; dy <= r; dy += 1) for (let dx = -r; dx <= r; dx += 1) {
       const i = (Math.round(y + dy) * img.width + Math.round(x + dx)) * 4;
       const [cr, cg, cb] = [img.data[i], img.data[i + 1], img.data[i + 2]];
-      if (cr > 140 && cb > 110 && cr - cg > 70 && cb - cg > 50) n += 1;
+      if (cg > 200 && cr > 130 && cr < 230 && cb < 90) n += 1;
     }
     return n;
   };
   s = await state();
   const goal = s.scene.goal.position;
   const [gx, gy] = await toScreen(goal[0], goal[1]);
-  const haloBefore = await magentaNear(gx, gy, 22);
+  const haloBefore = await haloNear(gx, gy, 22);
   check(s.lesson.open === false, "the lesson starts closed");
   await clickWidget("lesson_header");
   s = await state();
   check(s.lesson.open && s.lesson.step === 0 && s.lesson.highlight === "Goal", `a click opens the lesson at step 1 (${s.lesson.title}, highlight ${s.lesson.highlight})`);
-  const haloAfter = await magentaNear(gx, gy, 22);
+  const haloAfter = await haloNear(gx, gy, 22);
   check(haloAfter > haloBefore + 40, `the canvas highlights the goal for step 1 (${haloBefore} -> ${haloAfter} halo pixels)`);
   const lessonSteps = [s.lesson.step];
   const highlights = new Set([s.lesson.highlight]);
@@ -403,11 +404,14 @@ try {
     await browser.setOffline(false);
   }
 
-  // A phone: 390×844 CSS px at 2 device pixels each, touch only. The canvas comes first and the
-  // panel is a bottom sheet; a finger drags the attractor, a pinch zooms, two fingers pan.
+  // A phone: 390×844 CSS px, touch only. The canvas comes first and the panel is a bottom
+  // sheet; a finger drags the attractor, a pinch zooms, two fingers pan. At one device pixel per
+  // CSS px: with an emulated devicePixelRatio, headless Chromium reports the canvas's
+  // devicePixelContentBoxSize in CSS px, so eframe would lay the UI out at half the width (a
+  // real phone reports device pixels).
   {
     const mobileBrowser = await chromium.launch({ executablePath, headless: true, args: chromiumArgs });
-    const phone = await (await mobileBrowser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true })).newPage();
+    const phone = await (await mobileBrowser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 1, isMobile: true, hasTouch: true })).newPage();
     watchConsole(phone);
     const phoneState = async () => JSON.parse(await phone.evaluate(() => window.apf.state_json()));
     const phoneFrames = (n) => phone.evaluate((n) => new Promise((r) => { let k = 0; const f = () => (++k >= n ? r() : requestAnimationFrame(f)); requestAnimationFrame(f); }), n);
@@ -432,7 +436,14 @@ try {
       await phoneFrames(5);
       let p = await phoneState();
       check(p.frame.help_open === true, "phone: the first visit opens the introduction");
-      const close = await phoneWidget("help_close");
+      // The window settles its size over a few frames before its button is where it stays.
+      let close = await phoneWidget("help_close");
+      for (let k = 0; k < 30 && !(close && close.visible); k++) {
+        await phoneFrames(2);
+        close = await phoneWidget("help_close");
+      }
+      await phoneFrames(4);
+      close = await phoneWidget("help_close");
       check(close && close.visible && close.x > 0 && close.x < 390 && close.y < 844, `phone: its close button is on screen (${JSON.stringify(close)})`);
       await phone.touchscreen.tap(close.x, close.y);
       await phoneFrames(4);
@@ -462,7 +473,10 @@ try {
       p = await phoneState();
       const panned = (zoomed.center[0] - p.frame.view.center[0]) * p.frame.view.scale;
       check(Math.abs(panned - 80) < 16 && Math.abs(p.frame.view.scale / zoomed.scale - 1) < 0.05 && JSON.stringify(p.scene) === scene, `phone: two fingers pan the view 80 px (${panned.toFixed(0)} px) and move nothing`);
-      // The sheet opens with a tap; the α slider's section is in it; the README's phone screenshot.
+      // The paper's scene again (loading fits the view), then the sheet opens with a tap; the
+      // α slider's section is in it; the README's phone screenshot.
+      await phone.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test1"));
+      await phoneFrames(4);
       await phone.touchscreen.tap(sheet.x, sheet.y);
       await phoneFrames(6);
       const lesson = await phoneWidget("lesson_header");

@@ -584,7 +584,7 @@ impl App {
             egui::Panel::bottom("sheet")
                 .resizable(true)
                 .default_size(0.45 * height)
-                .size_range((0.2 * height)..=(0.8 * height))
+                .size_range((0.2 * height)..=(0.6 * height))
                 .show(ui, |ui| side.ui(ui, &ctx, queue));
         }
         PasteWindow.ui(ui, &ctx, queue);

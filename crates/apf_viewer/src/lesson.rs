@@ -203,13 +203,15 @@ impl Highlight {
     /// Where to look, in words.
     pub fn describe(self) -> &'static str {
         match self {
-            Self::Goal => "the goal x_d (the star) and the bowl of isolines around it",
+            Self::Goal => "the goal x_d (the white star) and the bowl of isolines around it",
             Self::Obstacles => "the obstacle's disc and the hill of isolines around it",
-            Self::ObstacleActiveRegion => "the dashed circle R_o* around the obstacle",
-            Self::Attractors => "the attractor's diamond",
-            Self::Axis => "the dotted x' axis from the goal through the attractor, with x̃ marked",
+            Self::ObstacleActiveRegion => "the red dashed circle R_o* around the obstacle",
+            Self::Attractors => "the attractor's magenta diamond",
+            Self::Axis => {
+                "the dashed magenta x' axis from the goal through the attractor, with x̃' marked by a tick"
+            }
             Self::AlphaBand => "the α_a slider: the α̃ mark and the tinted band above it",
-            Self::AttractorActiveRegion => "the dashed circle R_a* around the attractor",
+            Self::AttractorActiveRegion => "the dotted magenta circle R_a* around the attractor",
             Self::CriticalPoints => "the critical-point markers (minimum, saddle, maximum)",
             Self::Path => "the robot's path and the outcome badge",
         }

@@ -30,6 +30,7 @@ pub mod frame_stats;
 pub mod graphics;
 pub mod history;
 pub mod lesson;
+pub mod math_text;
 pub mod panels;
 pub mod persistence;
 mod platform;

@@ -713,6 +713,18 @@ fn on_a_phone_the_canvas_comes_first_and_the_panel_is_a_sheet() {
         "and most of the height: {canvas:?}"
     );
     assert!(
+        canvas.top() < 60.0,
+        "the toolbar is one row (the rest is in its More menu): {canvas:?}"
+    );
+    // The status bar keeps its height when a finger or the pointer is over the canvas.
+    harness.event(egui::Event::PointerMoved(canvas.center()));
+    harness.run_steps(4);
+    assert_eq!(
+        harness.state().canvas_transform().expect("drawn").rect,
+        canvas,
+        "the canvas does not jump"
+    );
+    assert!(
         harness
             .query_by_label("Local attractor intensity")
             .is_none()
@@ -735,7 +747,7 @@ fn on_a_phone_the_canvas_comes_first_and_the_panel_is_a_sheet() {
     harness.run_steps(3);
     assert_eq!(report(&harness).spurious_minima, 1);
     harness
-        .get_by_role_and_label(Role::Button, "✖ Close panel")
+        .get_by_role_and_label(Role::Button, "✖ Panel")
         .click();
     harness.run_steps(3);
     assert!(

@@ -9,8 +9,9 @@ use super::{ViewTransform, family_color};
 use crate::context::ViewerContext;
 use crate::lesson::Highlight;
 
-/// The colour of the lesson's halo.
-pub const HALO: Color32 = Color32::from_rgba_premultiplied(200, 40, 170, 170);
+/// The colour of the lesson's halo: a highlighter yellow-green, a colour no symbol of the style
+/// table uses (the attractor is magenta).
+pub const HALO: Color32 = Color32::from_rgb(190, 255, 0);
 const SECTION: Color32 = Color32::from_rgb(120, 255, 230);
 
 /// The legend of the sweep, in the canvas's top-left corner: the parameter, a colour bar from

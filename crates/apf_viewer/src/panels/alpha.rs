@@ -3,7 +3,6 @@
 
 use apf_core::analysis::{AnalysisReport, AttractorReport};
 use apf_core::edit::AlphaHold;
-use egui::RichText;
 
 use super::widgets::{notation, verdict_color};
 use super::{Panel, alpha_slider};
@@ -12,6 +11,7 @@ use crate::context::ViewerContext;
 use crate::document::DocumentEdit;
 use crate::history::EditGroup;
 use crate::lesson::Highlight;
+use crate::math_text::MathLabel;
 
 /// The α_a section.
 pub struct AlphaSection;
@@ -106,16 +106,16 @@ fn attractor_row(
         } else {
             format!("a{index}: α_a  (5)")
         };
-        ui.label(RichText::new(name).strong())
+        ui.add(MathLabel::new(&name).strong())
             .on_hover_text("The depth α_a of the local attractor's negative Gaussian, eq. (5)");
         ui.monospace(format!("= {:.5}", report.alpha));
         match report.alpha_ratio {
             Some(ratio) => {
                 let color = verdict_color(ui, Some(ratio < 1.0));
-                ui.colored_label(color, notation(&format!("α/α̃ = {ratio:.3}")));
+                ui.add(MathLabel::new(&format!("α/α̃ = {ratio:.3}")).color(color));
             }
             None => {
-                ui.weak(notation("α/α̃: no bound"));
+                ui.add(MathLabel::new("α/α̃: no bound").color(ui.visuals().weak_text_color()));
             }
         }
     });
@@ -135,12 +135,13 @@ fn attractor_row(
     }
     hold_toggle(ui, ctx, report, index, commands);
     if report.alpha_tilde.is_none() {
-        ui.colored_label(
-            ui.visuals().warn_fg_color,
-            notation(&format!(
+        let warn = ui.visuals().warn_fg_color;
+        ui.add(
+            MathLabel::new(&format!(
                 "No bound α̃: {}",
                 apf_core::bounds::condition_18_failure(report.x_prime, report.gamma)
-            )),
+            ))
+            .color(warn),
         );
     }
 }
@@ -179,13 +180,17 @@ fn hold_toggle(
             commands.push(DocumentCommand::edit(DocumentEdit::Hold(index, chosen)));
         }
     });
-    ui.weak(notation(&match hold {
-        AlphaHold::Ratio => format!(
-            "α_a changes when you drag: it is held at {:.3} α̃.",
-            report.alpha_ratio.unwrap_or_default()
-        ),
-        AlphaHold::Alpha => format!("α_a stays {:.5} when you drag.", report.alpha),
-    }));
+    let weak = ui.visuals().weak_text_color();
+    ui.add(
+        MathLabel::new(&match hold {
+            AlphaHold::Ratio => format!(
+                "α_a changes when you drag: it is held at {:.3} α̃.",
+                report.alpha_ratio.unwrap_or_default()
+            ),
+            AlphaHold::Alpha => format!("α_a stays {:.5} when you drag.", report.alpha),
+        })
+        .color(weak),
+    );
 }
 
 /// Says so when the global minimum of U_t is no longer at the goal (an attractor near x_d pulls

@@ -62,22 +62,25 @@ impl Panel for HelpWindow {
         let mut open = true;
         let screen = ui.ctx().content_rect();
         let width = (screen.width() - 24.0).clamp(200.0, 560.0);
-        egui::Window::new(if first_visit {
+        let window = egui::Window::new(if first_visit {
             "Welcome to APF Lab"
         } else {
             "Help"
         })
         .open(&mut open)
         .collapsible(false)
+        // Sized by its content (the scrolled text is capped below), so the button always shows.
+        .resizable(false)
         // On a phone it must fit the screen: a fixed width, and the text wraps inside it.
         .default_width(width)
         .min_width(width)
         .max_width(width)
-        .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
-        .show(ui.ctx(), |ui| {
+        .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO);
+        let shown = window.show(ui.ctx(), |ui| {
             // The close button stays in view below the scrolled text, even on a phone.
             egui::ScrollArea::vertical()
-                .max_height((screen.height() - 160.0).max(120.0))
+                // Room for the toolbar, the status bar, the title and the button.
+                .max_height((screen.height() - 280.0).max(120.0))
                 .show(ui, |ui| body(ui, ctx));
             ui.separator();
             let close = ui.button(if first_visit { "Got it" } else { "Close" });
@@ -86,6 +89,17 @@ impl Panel for HelpWindow {
                 commands.push(UiCommand::CloseHelp);
             }
         });
+        // A window settles its size over a few frames; without input (a touch screen before
+        // the first tap) nothing else asks for them, so ask until the rectangle stops changing.
+        if let Some(shown) = shown {
+            let id = egui::Id::NULL.with("help_window_rect");
+            let rect = shown.response.rect;
+            let before = ui.ctx().data(|d| d.get_temp::<egui::Rect>(id));
+            ui.ctx().data_mut(|d| d.insert_temp(id, rect));
+            if before != Some(rect) {
+                ui.ctx().request_repaint();
+            }
+        }
         if !open {
             commands.push(UiCommand::CloseHelp);
         }

@@ -7,6 +7,7 @@ use super::widgets::notation;
 use crate::command::{CommandQueue, DocumentCommand, UiCommand};
 use crate::context::ViewerContext;
 use crate::lesson::{LESSON, LessonContext, LessonState, Task};
+use crate::math_text::MathLabel;
 
 /// The lesson section.
 pub struct LessonPanel;
@@ -50,12 +51,12 @@ impl Panel for LessonPanel {
             }
         });
         let lesson = &LESSON[step];
-        ui.strong(notation(lesson.title));
-        ui.label(egui::RichText::new(notation(lesson.equation)).monospace());
-        ui.label(notation(lesson.explanation));
+        ui.add(MathLabel::new(lesson.title).strong());
+        ui.add(MathLabel::new(lesson.equation));
+        ui.add(MathLabel::new(lesson.explanation));
         ui.label(
             egui::RichText::new(format!(
-                "Look at {} (highlighted in magenta).",
+                "Look at {} (highlighted in yellow-green).",
                 notation(lesson.highlight.describe())
             ))
             .italics(),

@@ -53,9 +53,17 @@ fn outcome(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
         Outcome::Collision => ("COLLISION", Color32::from_rgb(210, 60, 50)),
         Outcome::Timeout => ("TIMEOUT", Color32::from_rgb(120, 120, 140)),
     };
+    // The lesson's step on the path points at this badge too: it gets the same halo.
+    let highlighted = ctx.settings.lesson.highlight() == Some(crate::lesson::Highlight::Path);
+    let halo = if highlighted {
+        egui::Stroke::new(3.0, crate::canvas::LESSON_HALO)
+    } else {
+        egui::Stroke::NONE
+    };
     ui.horizontal(|ui| {
         egui::Frame::new()
             .fill(color)
+            .stroke(halo)
             .corner_radius(4.0)
             .inner_margin(egui::Margin::symmetric(8, 3))
             .show(ui, |ui| {

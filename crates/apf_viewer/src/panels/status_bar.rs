@@ -26,21 +26,26 @@ impl Panel for StatusBar {
 
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
         ui.horizontal_wrapped(|ui| {
-            match (ctx.hover_world, ctx.outputs()) {
+            // One template, blank or filled, in monospace: the line keeps its width (and so its
+            // wrapping and the canvas's height) whether or not the pointer is over the canvas.
+            let line = match (ctx.hover_world, ctx.outputs()) {
                 (Some(p), Some(outputs)) => {
                     let sample = outputs.field.sample(p);
-                    ui.monospace(format!(
-                        "x = ({:+.3}, {:+.3}) m   U_t = {:.5}   |∇U_t| = {:.5}",
+                    format!(
+                        "x = ({:+8.3}, {:+8.3}) m  U_t = {:>11.5}  |∇U_t| = {:>11.5}",
                         p.x,
                         p.y,
                         sample.value,
                         sample.gradient.length()
-                    ));
+                    )
                 }
-                _ => {
-                    ui.monospace("hover the canvas for x, U_t and |∇U_t|");
-                }
-            }
+                _ => format!(
+                    "x = ({:>8}, {:>8}) m  U_t = {:>11}  |∇U_t| = {:>11}",
+                    "–", "–", "–", "–"
+                ),
+            };
+            ui.monospace(line)
+                .on_hover_text("Hover the canvas for x, U_t and |∇U_t| there");
             ui.separator();
             let f = ctx.frame;
             ui.weak(format!(

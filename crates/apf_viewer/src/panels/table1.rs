@@ -6,9 +6,10 @@ use apf_core::analysis::{AttractorReport, StepStatus, StepValue, ValueKind};
 use egui::RichText;
 
 use super::Panel;
-use super::widgets::{notation, verdict_color};
+use super::widgets::verdict_color;
 use crate::command::CommandQueue;
 use crate::context::ViewerContext;
+use crate::math_text::MathLabel;
 
 /// The Table 1 checklist section.
 pub struct Table1Panel;
@@ -42,17 +43,17 @@ fn steps(ui: &mut egui::Ui, report: &apf_core::analysis::AnalysisReport) {
         };
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new(mark).color(color).strong());
-            ui.label(RichText::new(notation(&format!("{}. {}", step.step, step.action))).strong());
+            ui.add(MathLabel::new(&format!("{}. {}", step.step, step.action)).strong());
             if !step.equations.is_empty() {
                 ui.weak(step.equations);
             }
         });
         if !step.values.is_empty() {
             let values: Vec<String> = step.values.iter().map(shown).collect();
-            ui.label(RichText::new(notation(&values.join("   "))).monospace());
+            ui.add(MathLabel::new(&values.join("   ")));
         }
-        let note = RichText::new(notation(&step.note));
-        ui.label(if step.status == StepStatus::Fail {
+        let note = MathLabel::new(&step.note);
+        ui.add(if step.status == StepStatus::Fail {
             note.color(color)
         } else {
             note
@@ -97,14 +98,14 @@ const ROWS: [(&str, fn(&AttractorReport) -> Cell); 8] = [
             format!("{:.4} > {:.4}", a.x_prime, a.condition_18_limit),
         )
     }),
-    ("α˜ (20)", |a| {
+    ("α̃ (20)", |a| {
         (a.alpha_tilde.map(|_| true), number(a.alpha_tilde))
     }),
-    ("α_a < α˜", |a| {
+    ("α_a < α̃", |a| {
         (
             a.alpha_ratio.map(|r| r < 1.0),
             a.alpha_ratio
-                .map_or_else(|| "no bound".to_owned(), |r| format!("{r:.3} α˜")),
+                .map_or_else(|| "no bound".to_owned(), |r| format!("{r:.3} α̃")),
         )
     }),
     ("ε̃ (21)", |a| (None, number(a.epsilon_tilde))),
@@ -124,7 +125,7 @@ const ROWS: [(&str, fn(&AttractorReport) -> Cell); 8] = [
             format!("R_a* = {}", number(a.active_radius)),
         )
     }),
-    ("numeric onset / α˜", |a| {
+    ("numeric onset / α̃", |a| {
         let ratio = a
             .numeric_alpha_onset
             .zip(a.alpha_tilde)
@@ -152,16 +153,15 @@ fn per_attractor(ui: &mut egui::Ui, report: &apf_core::analysis::AnalysisReport)
             }
             ui.end_row();
             for (label, cell) in ROWS {
-                ui.label(notation(label));
+                ui.add(MathLabel::new(label));
                 for attractor in attractors {
                     let (verdict, text) = cell(attractor);
-                    let text = notation(&text);
                     let color = verdict_color(ui, verdict);
-                    match verdict {
-                        Some(true) => ui.colored_label(color, format!("✔ {text}")),
-                        Some(false) => ui.colored_label(color, format!("✖ {text} (fails)")),
-                        None => ui.label(text),
-                    };
+                    ui.add(match verdict {
+                        Some(true) => MathLabel::new(&format!("✔ {text}")).color(color),
+                        Some(false) => MathLabel::new(&format!("✖ {text} (fails)")).color(color),
+                        None => MathLabel::new(&text),
+                    });
                 }
                 ui.end_row();
             }

@@ -32,7 +32,7 @@ impl Panel for Toolbar {
             ui.strong("APF Lab");
             if self.narrow {
                 let open = ctx.session.sheet_open;
-                let label = if open { "✖ Close panel" } else { "☰ Panel" };
+                let label = if open { "✖ Panel" } else { "☰ Panel" };
                 let toggle = ui
                     .selectable_label(open, label)
                     .on_hover_text("The α_a slider, Table 1, the simulation and the rest");
@@ -53,25 +53,59 @@ impl Panel for Toolbar {
                 commands.push(UiCommand::ToggleHelp);
             }
             ui.separator();
-            edit_buttons(ui, ctx, commands);
-            ui.separator();
-            let drawing = ctx.session.tool == Tool::Section;
-            if ui
-                .selectable_label(drawing, "📏 Section")
-                .on_hover_text("Drag on the canvas to draw a cross-section line (or Shift+drag); U_t along it is in Plots")
-                .clicked()
-            {
-                let tool = if drawing { Tool::Move } else { Tool::Section };
-                commands.push(ViewCommand::SetTool(tool));
+            view_and_history_buttons(ui, ctx, commands, self.narrow);
+            if self.narrow {
+                // On a phone the rest is one menu, so the toolbar stays one row and the canvas
+                // keeps the screen.
+                ui.menu_button("⋯ More", |ui| {
+                    scene_buttons(ui, ctx, commands);
+                    ui.separator();
+                    section_tool(ui, ctx, commands);
+                    display_settings(ui, ctx, commands);
+                });
+            } else {
+                ui.separator();
+                scene_buttons(ui, ctx, commands);
+                ui.separator();
+                section_tool(ui, ctx, commands);
+                display_settings(ui, ctx, commands);
             }
-            display_settings(ui, ctx, commands);
         });
     }
 }
 
-fn edit_buttons(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+/// The draw-a-section tool.
+fn section_tool(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+    let drawing = ctx.session.tool == Tool::Section;
     if ui
-        .button("⛶ Fit")
+        .selectable_label(drawing, "📏 Section")
+        .on_hover_text(
+            "Drag on the canvas to draw a cross-section line (or Shift+drag); U_t along it is in Plots",
+        )
+        .clicked()
+    {
+        let tool = if drawing { Tool::Move } else { Tool::Section };
+        commands.push(ViewCommand::SetTool(tool));
+    }
+}
+
+/// Fit, undo and redo: on every screen.
+fn view_and_history_buttons(
+    ui: &mut egui::Ui,
+    ctx: &ViewerContext<'_>,
+    commands: &mut CommandQueue,
+    narrow: bool,
+) {
+    // On a phone the icons alone (their tooltips and the help say what they do).
+    let label = |icon: &'static str, word: &'static str| {
+        if narrow {
+            icon.to_owned()
+        } else {
+            format!("{icon} {word}")
+        }
+    };
+    if ui
+        .button(label("⛶", "Fit"))
         .on_hover_text(shortcuts::hint(
             ui.ctx(),
             "Fit the view to the scene",
@@ -81,6 +115,25 @@ fn edit_buttons(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut Comma
     {
         commands.push(ViewCommand::Fit);
     }
+    let history = ctx.document.history();
+    if ui
+        .add_enabled(history.can_undo(), egui::Button::new(label("⟲", "Undo")))
+        .on_hover_text(shortcuts::hint(ui.ctx(), "Undo", shortcuts::UNDO))
+        .clicked()
+    {
+        commands.push(DocumentCommand::Undo);
+    }
+    if ui
+        .add_enabled(history.can_redo(), egui::Button::new(label("⟳", "Redo")))
+        .on_hover_text(shortcuts::hint(ui.ctx(), "Redo", shortcuts::REDO))
+        .clicked()
+    {
+        commands.push(DocumentCommand::Redo);
+    }
+}
+
+/// Reset to the paper's scene, add an obstacle or an attractor, delete the selection.
+fn scene_buttons(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
     let reset = ui.button("↺ Paper scene").on_hover_text(
         "Reset to the paper's scene (test 1), fitted to the view; Undo brings this one back",
     );
@@ -120,24 +173,10 @@ fn edit_buttons(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut Comma
             selection.element(),
         )));
     }
-    ui.separator();
-    let history = ctx.document.history();
-    if ui
-        .add_enabled(history.can_undo(), egui::Button::new("⟲ Undo"))
-        .on_hover_text(shortcuts::hint(ui.ctx(), "Undo", shortcuts::UNDO))
-        .clicked()
-    {
-        commands.push(DocumentCommand::Undo);
-    }
-    if ui
-        .add_enabled(history.can_redo(), egui::Button::new("⟳ Redo"))
-        .on_hover_text(shortcuts::hint(ui.ctx(), "Redo", shortcuts::REDO))
-        .clicked()
-    {
-        commands.push(DocumentCommand::Redo);
-    }
 }
 
+/// The layers, the heatmap's scaling and the isolines, each a menu (so that they also fit in
+/// the phone's "More" menu).
 fn display_settings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
     let mut settings = ctx.settings.clone();
     ui.menu_button("Layers", |ui| {
@@ -148,41 +187,39 @@ fn display_settings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut C
             }
         }
     });
-    egui::ComboBox::from_label("heatmap")
-        .selected_text(match settings.heat_scale {
-            HeatScaling::Clamped => "clamped",
-            HeatScaling::Log => "log",
-        })
-        .show_ui(ui, |ui| {
-            ui.selectable_value(
-                &mut settings.heat_scale,
-                HeatScaling::Clamped,
-                "Clamped (85th percentile)",
-            );
-            ui.selectable_value(&mut settings.heat_scale, HeatScaling::Log, "Logarithmic");
-        });
-    let name = ui.label("Isolines");
-    ui.add(egui::DragValue::new(&mut settings.isoline_count).range(0..=MAX_ISOLINES))
-        .labelled_by(name.id)
-        .on_hover_text("The number of isolines");
-    egui::ComboBox::from_label("spacing")
-        .selected_text(match settings.level_spacing {
-            LevelSpacing::Linear => "linear",
-            LevelSpacing::Quantile => "quantile",
-            LevelSpacing::Log => "log",
-        })
-        .show_ui(ui, |ui| {
-            for (spacing, label) in [
-                (
-                    LevelSpacing::Quantile,
-                    "Quantile: equal areas, detail where it matters",
-                ),
-                (LevelSpacing::Log, "Log: dense near the minimum"),
-                (LevelSpacing::Linear, "Linear"),
-            ] {
-                ui.selectable_value(&mut settings.level_spacing, spacing, label);
-            }
-        });
+    let scaling = match settings.heat_scale {
+        HeatScaling::Clamped => "clamped",
+        HeatScaling::Log => "log",
+    };
+    ui.menu_button(format!("Heatmap: {scaling}"), |ui| {
+        ui.radio_value(
+            &mut settings.heat_scale,
+            HeatScaling::Log,
+            "Logarithmic (the default)",
+        );
+        ui.radio_value(
+            &mut settings.heat_scale,
+            HeatScaling::Clamped,
+            "Clamped (85th percentile)",
+        );
+    });
+    ui.menu_button(format!("Isolines: {}", settings.isoline_count), |ui| {
+        let name = ui.label("Number");
+        ui.add(egui::DragValue::new(&mut settings.isoline_count).range(0..=MAX_ISOLINES))
+            .labelled_by(name.id)
+            .on_hover_text("The number of isolines");
+        ui.separator();
+        for (spacing, label) in [
+            (
+                LevelSpacing::Quantile,
+                "Quantile: equal areas, detail where it matters",
+            ),
+            (LevelSpacing::Log, "Log: dense near the minimum"),
+            (LevelSpacing::Linear, "Linear"),
+        ] {
+            ui.radio_value(&mut settings.level_spacing, spacing, label);
+        }
+    });
     if settings != *ctx.settings {
         commands.push(settings);
     }

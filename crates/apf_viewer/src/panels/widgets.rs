@@ -22,7 +22,9 @@ pub fn number(
     let mut edited = value;
     let response = ui
         .horizontal(|ui| {
-            let name = ui.label(label).on_hover_text(tooltip);
+            let name = ui
+                .add(crate::math_text::MathLabel::new(label))
+                .on_hover_text(tooltip);
             ui.add(
                 egui::DragValue::new(&mut edited)
                     .speed(speed)

@@ -1,0 +1,419 @@
+//! A small math-text layout on egui's `LayoutJob`, for the paper's notation in the lesson, the
+//! parameter labels and Table 1: subscripts (`α_a`, `U_da`, `x_{s}`), superscripts (`e^{…}`,
+//! `R_o*`), slashed fractions (`\frac{a}{b}`: a raised numerator, a fraction slash and a lowered
+//! denominator) and accents over a letter (the combining tilde of `α̃` and `x̃'`, a bar, a hat),
+//! which egui does not compose: the accent is drawn over the laid-out glyph.
+//!
+//! An underscore is a subscript only before one or two letters or digits that end there, so
+//! identifiers such as `alpha_ratio` stay as they are.
+
+use egui::text::{CCursor, LayoutJob, TextFormat};
+use egui::{Align, Color32, FontId, Galley, Pos2, Response, Sense, Stroke, Ui, Widget};
+use std::sync::Arc;
+
+/// How high a piece of text sits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Level {
+    /// On the baseline.
+    Normal,
+    /// Lowered and smaller.
+    Sub,
+    /// Raised and smaller.
+    Sup,
+}
+
+/// A mark drawn over one character.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Accent {
+    /// ˜ (U+0303).
+    Tilde,
+    /// ¯ (U+0304).
+    Bar,
+    /// ˆ (U+0302).
+    Hat,
+}
+
+impl Accent {
+    fn of_combining(c: char) -> Option<Self> {
+        match c {
+            '\u{303}' => Some(Self::Tilde),
+            '\u{304}' => Some(Self::Bar),
+            '\u{302}' => Some(Self::Hat),
+            _ => None,
+        }
+    }
+}
+
+/// The parsed text: runs of plain characters at a level, and the accents by character index.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MathText {
+    /// The runs, in order.
+    pub runs: Vec<(String, Level)>,
+    /// The accents: (index of the accented character in the concatenated runs, accent).
+    pub accents: Vec<(usize, Accent)>,
+}
+
+impl MathText {
+    /// Parses `text` (see the module documentation for the notation).
+    pub fn parse(text: &str) -> Self {
+        let mut out = Self::default();
+        let chars: Vec<char> = text.chars().collect();
+        out.parse_into(&chars, Level::Normal);
+        out
+    }
+
+    /// The characters so far.
+    fn len(&self) -> usize {
+        self.runs.iter().map(|(text, _)| text.chars().count()).sum()
+    }
+
+    fn push(&mut self, c: char, level: Level) {
+        if let Some(accent) = Accent::of_combining(c) {
+            if let Some(index) = self.len().checked_sub(1) {
+                self.accents.push((index, accent));
+            }
+            return;
+        }
+        match self.runs.last_mut() {
+            Some((text, last)) if *last == level => text.push(c),
+            _ => self.runs.push((c.to_string(), level)),
+        }
+    }
+
+    fn parse_into(&mut self, chars: &[char], level: Level) {
+        let inner = |l: Level| if level == Level::Normal { l } else { level };
+        let mut i = 0;
+        while i < chars.len() {
+            let c = chars[i];
+            if c == '\\'
+                && let Some((num, den, end)) = fraction(chars, i)
+            {
+                self.parse_into(num, inner(Level::Sup));
+                self.push('\u{2044}', level);
+                self.parse_into(den, inner(Level::Sub));
+                i = end;
+                continue;
+            }
+            if (c == '_' || c == '^') && i > 0 {
+                let script = if c == '_' { Level::Sub } else { Level::Sup };
+                if let Some((group, end)) = script_group(chars, i + 1, c == '_') {
+                    self.parse_into(group, inner(script));
+                    i = end;
+                    // R_o* is R with o below and * above.
+                    if script == Level::Sub && chars.get(i) == Some(&'*') {
+                        self.push('*', inner(Level::Sup));
+                        i += 1;
+                    }
+                    continue;
+                }
+            }
+            self.push(c, level);
+            i += 1;
+        }
+    }
+
+    /// The layout job of the runs in `font` and `color`, scripts at 72 % of its size.
+    pub fn layout_job(&self, font: &FontId, color: Color32, wrap_width: f32) -> LayoutJob {
+        let mut job = LayoutJob::default();
+        job.wrap.max_width = wrap_width;
+        for (text, level) in &self.runs {
+            let (size, valign) = match level {
+                Level::Normal => (font.size, Align::BOTTOM),
+                Level::Sub => (font.size * 0.72, Align::BOTTOM),
+                Level::Sup => (font.size * 0.72, Align::TOP),
+            };
+            job.append(
+                text,
+                0.0,
+                TextFormat {
+                    font_id: FontId::new(size, font.family.clone()),
+                    color,
+                    valign,
+                    ..TextFormat::default()
+                },
+            );
+        }
+        job
+    }
+}
+
+/// `\frac{num}{den}` starting at `start`: the two groups and the index after them.
+fn fraction(chars: &[char], start: usize) -> Option<(&[char], &[char], usize)> {
+    let name: String = chars.get(start + 1..start + 5)?.iter().collect();
+    if name != "frac" {
+        return None;
+    }
+    let (num, after) = braced(chars, start + 5)?;
+    let (den, end) = braced(chars, after)?;
+    Some((num, den, end))
+}
+
+/// A `{…}` group at `start`: its content and the index after the closing brace.
+fn braced(chars: &[char], start: usize) -> Option<(&[char], usize)> {
+    if chars.get(start) != Some(&'{') {
+        return None;
+    }
+    let mut depth = 0;
+    for (offset, &c) in chars[start..].iter().enumerate() {
+        match c {
+            '{' => depth += 1,
+            '}' => {
+                depth -= 1;
+                if depth == 0 {
+                    return Some((&chars[start + 1..start + offset], start + offset + 1));
+                }
+            }
+            _ => {}
+        }
+    }
+    None
+}
+
+/// The group of a sub- or superscript at `start`: `{…}`, or (a subscript) one or two letters or
+/// digits that end there, or (a superscript) one character; with the index after it.
+fn script_group(chars: &[char], start: usize, subscript: bool) -> Option<(&[char], usize)> {
+    if let Some(group) = braced(chars, start) {
+        return Some(group);
+    }
+    let is_word = |c: &char| c.is_alphanumeric() || Accent::of_combining(*c).is_some();
+    if subscript {
+        let run = chars[start..].iter().take_while(|c| is_word(c)).count();
+        let letters = chars[start..start + run]
+            .iter()
+            .filter(|c| Accent::of_combining(**c).is_none())
+            .count();
+        (1..=2)
+            .contains(&letters)
+            .then(|| (&chars[start..start + run], start + run))
+    } else {
+        let first = chars.get(start).filter(|c| !c.is_whitespace())?;
+        let mut end = start + 1;
+        while chars
+            .get(end)
+            .is_some_and(|c| Accent::of_combining(*c).is_some())
+        {
+            end += 1;
+        }
+        let _ = first;
+        Some((&chars[start..end], end))
+    }
+}
+
+/// A label of math text: a widget with the body font (or `font`), wrapping to the available
+/// width, with its accents drawn over their letters.
+pub struct MathLabel {
+    source: String,
+    text: MathText,
+    font: Option<FontId>,
+    color: Option<Color32>,
+    strong: bool,
+}
+
+impl MathLabel {
+    /// The label of `text`.
+    pub fn new(text: &str) -> Self {
+        Self {
+            source: text.to_owned(),
+            text: MathText::parse(text),
+            font: None,
+            color: None,
+            strong: false,
+        }
+    }
+
+    /// In the strong text colour (a heading), unless a colour is given.
+    pub fn strong(mut self) -> Self {
+        self.strong = true;
+        self
+    }
+
+    /// In the monospace font of the body size.
+    pub fn monospace(self) -> Self {
+        self.font(FontId::monospace(14.0))
+    }
+
+    /// In `font` instead of the body font.
+    pub fn font(mut self, font: FontId) -> Self {
+        self.font = Some(font);
+        self
+    }
+
+    /// In `color` instead of the text colour.
+    pub fn color(mut self, color: Color32) -> Self {
+        self.color = Some(color);
+        self
+    }
+}
+
+impl Widget for MathLabel {
+    fn ui(self, ui: &mut Ui) -> Response {
+        let font = self
+            .font
+            .unwrap_or_else(|| egui::TextStyle::Body.resolve(ui.style()));
+        let color = self.color.unwrap_or_else(|| {
+            if self.strong {
+                ui.visuals().strong_text_color()
+            } else {
+                ui.visuals().text_color()
+            }
+        });
+        let job = self
+            .text
+            .layout_job(&font, color, ui.available_width().max(40.0));
+        let galley = ui.fonts_mut(|f| f.layout_job(job));
+        let (rect, response) = ui.allocate_exact_size(galley.size(), Sense::hover());
+        // Screen readers (and the UI tests) get the text as written, accents included.
+        response.widget_info(|| {
+            egui::WidgetInfo::labeled(egui::Role::Label, true, self.source.clone())
+        });
+        if ui.is_rect_visible(rect) {
+            for &(index, accent) in &self.text.accents {
+                paint_accent(ui, &galley, rect.min, index, accent, font.size, color);
+            }
+            ui.painter().galley(rect.min, galley, color);
+        }
+        response
+    }
+}
+
+/// Draws `accent` over character `index` of `galley`, laid out at `origin`.
+fn paint_accent(
+    ui: &Ui,
+    galley: &Arc<Galley>,
+    origin: Pos2,
+    index: usize,
+    accent: Accent,
+    size: f32,
+    color: Color32,
+) {
+    let left = galley.pos_from_cursor(CCursor::new(index));
+    let right = galley.pos_from_cursor(CCursor::new(index + 1));
+    let right_x = if (right.min.y - left.min.y).abs() < 1.0 {
+        right.min.x
+    } else {
+        left.min.x + 0.5 * size
+    };
+    let (x0, x1) = (origin.x + left.min.x, origin.x + right_x);
+    let width = (x1 - x0).max(0.3 * size);
+    let centre_x = 0.5 * (x0 + x1);
+    // Just above a lowercase letter: a row's top is its ascent line.
+    let y = origin.y + left.min.y + 0.27 * size;
+    let half = 0.36 * width;
+    let stroke = Stroke::new((size / 14.0).max(1.0), color);
+    let painter = ui.painter();
+    match accent {
+        Accent::Tilde => {
+            let amplitude = 0.07 * size;
+            let points: Vec<Pos2> = (0..=12)
+                .map(|k| {
+                    let u = k as f32 / 12.0;
+                    Pos2::new(
+                        centre_x - half + 2.0 * half * u,
+                        y - amplitude * (std::f32::consts::TAU * u).sin(),
+                    )
+                })
+                .collect();
+            painter.add(egui::Shape::line(points, stroke));
+        }
+        Accent::Bar => {
+            painter.line_segment(
+                [Pos2::new(centre_x - half, y), Pos2::new(centre_x + half, y)],
+                stroke,
+            );
+        }
+        Accent::Hat => {
+            let h = 0.1 * size;
+            painter.add(egui::Shape::line(
+                vec![
+                    Pos2::new(centre_x - half, y + h),
+                    Pos2::new(centre_x, y - h),
+                    Pos2::new(centre_x + half, y + h),
+                ],
+                stroke,
+            ));
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn runs(text: &str) -> Vec<(String, Level)> {
+        MathText::parse(text).runs
+    }
+
+    fn run(text: &str, level: Level) -> (String, Level) {
+        (text.to_owned(), level)
+    }
+
+    #[test]
+    fn subscripts_of_one_or_two_letters_and_braces() {
+        assert_eq!(
+            runs("α_a"),
+            vec![run("α", Level::Normal), run("a", Level::Sub)]
+        );
+        assert_eq!(
+            runs("U_da (10)"),
+            vec![
+                run("U", Level::Normal),
+                run("da", Level::Sub),
+                run(" (10)", Level::Normal)
+            ]
+        );
+        assert_eq!(
+            runs("x_{start}"),
+            vec![run("x", Level::Normal), run("start", Level::Sub)]
+        );
+        // An identifier stays as it is.
+        assert_eq!(runs("alpha_ratio"), vec![run("alpha_ratio", Level::Normal)]);
+        assert_eq!(runs("_a"), vec![run("_a", Level::Normal)]);
+    }
+
+    #[test]
+    fn superscripts_stars_and_fractions() {
+        assert_eq!(
+            runs("R_o*[0]"),
+            vec![
+                run("R", Level::Normal),
+                run("o", Level::Sub),
+                run("*", Level::Sup),
+                run("[0]", Level::Normal)
+            ]
+        );
+        assert_eq!(
+            runs("e^{−γ_a x}"),
+            vec![run("e", Level::Normal), run("−γa x", Level::Sup)],
+            "a subscript inside a superscript stays raised"
+        );
+        assert_eq!(
+            runs(r"\frac{27}{4γ_a}"),
+            vec![
+                run("27", Level::Sup),
+                run("\u{2044}", Level::Normal),
+                run("4γa", Level::Sub)
+            ]
+        );
+    }
+
+    #[test]
+    fn accents_are_taken_off_the_text_and_placed_by_index() {
+        let text = MathText::parse("x̃' and α̃_a");
+        let plain: String = text.runs.iter().map(|(t, _)| t.as_str()).collect();
+        assert_eq!(plain, "x' and αa");
+        assert_eq!(text.accents, vec![(0, Accent::Tilde), (7, Accent::Tilde)]);
+        assert!(!plain.contains('\u{303}'));
+    }
+
+    #[test]
+    fn the_layout_has_a_section_per_run_with_smaller_scripts() {
+        let font = FontId::proportional(14.0);
+        let job = MathText::parse("α_a^2").layout_job(&font, Color32::WHITE, 200.0);
+        let sizes: Vec<f32> = job.sections.iter().map(|s| s.format.font_id.size).collect();
+        assert_eq!(sizes.len(), 3);
+        assert_eq!(sizes[0], 14.0);
+        assert!(sizes[1] < 11.0 && sizes[2] < 11.0);
+        assert_eq!(job.sections[1].format.valign, Align::BOTTOM);
+        assert_eq!(job.sections[2].format.valign, Align::TOP);
+    }
+}
