@@ -163,7 +163,7 @@ fn hold_toggle(
         ui.label("Moving x_a or x_d keeps");
         let mut chosen = hold;
         ui.selectable_value(&mut chosen, AlphaHold::Alpha, "α_a")
-            .on_hover_text("The depth α_a stays; α/α̃ changes as α̃ does");
+            .on_hover_text(notation("The depth α_a stays; α/α̃ changes as α̃ does"));
         let ratio = ui
             .add_enabled(
                 report.alpha_tilde.is_some(),

@@ -109,7 +109,7 @@ impl Panel for HelpWindow {
 fn body(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
     ui.heading("What am I looking at?");
     for paragraph in INTRO {
-        ui.label(*paragraph);
+        ui.add(crate::math_text::MathLabel::new(paragraph));
     }
     ui.add_space(6.0);
     ui.heading("The canvas");
