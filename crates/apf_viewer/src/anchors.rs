@@ -3,10 +3,11 @@
 //! costs a map insert per named widget per frame; nothing else reads them.
 
 /// The names in use, so the test hook can list them.
-pub const NAMES: [&str; 13] = [
+pub const NAMES: [&str; 14] = [
     "bifurcation_plot",
     "help_button",
     "help_close",
+    "legend_button",
     "reset_scene",
     "share_link",
     "lesson_header",

@@ -465,6 +465,7 @@ impl App {
             }
             UiCommand::ToggleSheet => self.session.sheet_open = !self.session.sheet_open,
             UiCommand::ToggleHelp => self.session.help_open = !self.session.help_open,
+            UiCommand::ToggleLegend => self.session.legend_open = !self.session.legend_open,
             UiCommand::CloseHelp => {
                 self.session.help_open = false;
                 self.settings.intro_seen = true;

@@ -104,6 +104,8 @@ pub enum UiCommand {
     ToggleSheet,
     /// Opens or closes the help window.
     ToggleHelp,
+    /// Unfolds or folds the legend of a compact canvas.
+    ToggleLegend,
     /// Closes the help window and remembers that the first-visit introduction was read.
     CloseHelp,
     /// Hide the error line.

@@ -66,6 +66,8 @@ pub struct Session {
     pub export_dir: Option<std::path::PathBuf>,
     /// Whether the panel's bottom sheet is open (narrow screens only; the canvas comes first).
     pub sheet_open: bool,
+    /// Whether the legend is unfolded on a compact (phone) canvas; a wide canvas always shows it.
+    pub legend_open: bool,
     /// Whether the help window is open (on the first visit it opens by itself).
     pub help_open: bool,
     /// The graphics backend in words ("wgpu on WebGL2 (…)"), once the renderer is known.

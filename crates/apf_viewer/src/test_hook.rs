@@ -12,7 +12,10 @@ pub fn state_json(app: &App) -> String {
     let ctx = app.context();
     let outputs = ctx.outputs();
     let legend: Vec<&str> = match (outputs, ctx.transform) {
-        (Some(outputs), Some(t)) if ctx.settings.layers.is_shown("legend") => {
+        (Some(outputs), Some(t))
+            if ctx.settings.layers.is_shown("legend")
+                && crate::canvas::layers::legend::expanded(ctx.session, t.rect) =>
+        {
             crate::canvas::layers::legend_names(&crate::canvas::layers::LayerView {
                 ctx: &ctx,
                 outputs,

@@ -299,7 +299,15 @@ fn the_export_draws_with_the_canvas_scale() {
 /// The key's three parts in a canvas of `size`: inside it, apart, off its centre and clear
 /// of the scene's markers. Returns the canvas and the parts.
 fn check_key(size: egui::Vec2) -> (egui::Rect, [egui::Rect; 3]) {
-    let harness = harness_of_size(size);
+    let mut harness = harness_of_size(size);
+    if size.x < COMPACT_WIDTH {
+        // On a phone the legend is folded behind its button until it is tapped.
+        harness
+            .state_mut()
+            .submit(apf_viewer::command::UiCommand::ToggleLegend)
+            .expect("unfolded");
+        harness.run_steps(3);
+    }
     let canvas = harness.state().canvas_transform().expect("drawn").rect;
     let rects = key_rects(&harness.ctx).expect("the key was drawn");
     let parts = [

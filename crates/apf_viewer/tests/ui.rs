@@ -1034,3 +1034,28 @@ fn on_a_phone_the_introduction_fits_the_screen() {
     harness.run_steps(2);
     assert!(!harness.state().session().help_open);
 }
+
+#[test]
+fn on_a_phone_the_legend_folds_behind_a_button() {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(390.0, 844.0))
+        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), default_app());
+    harness.run_steps(3);
+    let legend = |harness: &Harness<'_, App>| -> Vec<serde_json::Value> {
+        let json: serde_json::Value =
+            serde_json::from_str(&test_hook::state_json(harness.state())).expect("json");
+        json["legend"].as_array().cloned().unwrap_or_default()
+    };
+    assert!(legend(&harness).is_empty(), "folded at first");
+    harness
+        .get_by_role_and_label(Role::Button, "☰ Legend")
+        .click();
+    harness.run_steps(3);
+    let names = legend(&harness);
+    assert!(names.iter().any(|n| n == "goal x_d"), "unfolded: {names:?}");
+    harness
+        .get_by_role_and_label(Role::Button, "✖ Legend")
+        .click();
+    harness.run_steps(3);
+    assert!(legend(&harness).is_empty(), "folded again");
+}

@@ -125,9 +125,38 @@ pub fn ui(
     overlays::lesson_halo(&painter, ctx, &t);
     overlays::sweep_legend(&painter, ctx, &t);
     interaction::context_menu(&response, ctx, memory, &t, commands);
+    legend_button(ui, ctx, rect, commands);
     CanvasOutput {
         transform: t,
         hover_world: response.hover_pos().map(|p| t.to_world(p)),
         dragging: memory.drag.is_some(),
     }
+}
+
+/// On a compact (phone) canvas the legend folds behind a button in the top-right corner; a tap
+/// unfolds it below the button, another folds it again.
+fn legend_button(
+    ui: &egui::Ui,
+    ctx: &ViewerContext<'_>,
+    rect: egui::Rect,
+    commands: &mut CommandQueue,
+) {
+    if rect.width() >= layers::legend::COMPACT_WIDTH || !ctx.settings.layers.is_shown("legend") {
+        return;
+    }
+    let open = ctx.session.legend_open;
+    let label = if open { "✖ Legend" } else { "☰ Legend" };
+    egui::Area::new(egui::Id::NULL.with("legend_button"))
+        .order(egui::Order::Foreground)
+        .pivot(egui::Align2::RIGHT_TOP)
+        .fixed_pos(rect.right_top() + egui::vec2(-6.0, 6.0))
+        .show(ui.ctx(), |ui| {
+            let button = ui
+                .button(label)
+                .on_hover_text("The names of the symbols on the canvas");
+            crate::anchors::record(ui, "legend_button", &button);
+            if button.clicked() {
+                commands.push(crate::command::UiCommand::ToggleLegend);
+            }
+        });
 }

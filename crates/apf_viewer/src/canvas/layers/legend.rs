@@ -9,8 +9,17 @@ use egui::{Color32, FontId, Painter, Pos2, Rect, Stroke, StrokeKind, pos2, vec2}
 use super::{LayerView, Painting, colorbar, legend_symbols, scale_bar};
 use crate::canvas::style;
 
-/// Below this canvas width, in points, the key is drawn compact.
+/// Below this canvas width, in points, the key is drawn compact, and the legend folds behind
+/// its "Legend" button (it would cover a third of a phone's canvas).
 pub const COMPACT_WIDTH: f32 = 520.0;
+/// The height kept above a compact legend for its button.
+pub const BUTTON_ROOM: f32 = 28.0;
+
+/// Whether the legend is drawn on a canvas of `rect`: always on a wide one; on a compact one
+/// once its button opened it.
+pub fn expanded(session: &crate::session::Session, rect: Rect) -> bool {
+    rect.width() >= COMPACT_WIDTH || session.legend_open
+}
 
 /// The sizes of the key's parts, in screen points.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -112,7 +121,7 @@ fn legend_box(
         .collect();
     let width = column_widths.iter().sum::<f32>() + gap * (column_widths.len() - 1) as f32;
     let size = vec2(width, m.row * rows as f32);
-    let top = canvas.top() + 2.0 * m.margin;
+    let top = canvas.top() + 2.0 * m.margin + if compact { BUTTON_ROOM } else { 0.0 };
     let right = Rect::from_min_size(pos2(canvas.right() - 2.0 * m.margin - width, top), size);
     let left = Rect::from_min_size(pos2(canvas.left() + 2.0 * m.margin, top), size);
     let hidden = |r: Rect| {
@@ -197,14 +206,18 @@ pub fn symbols(_view: &LayerView<'_>) -> Vec<Symbol> {
 pub fn paint(p: &mut Painting<'_>) {
     let view = p.view();
     let metrics = KeyMetrics::for_canvas(p.t.rect);
-    let legend = legend_box(
-        p.painter,
-        p.t.rect,
-        &legend_symbols(&view),
-        &marker_points(&view),
-        p.ctx.derived.sweep.is_none(),
-        &metrics,
-    );
+    let legend = expanded(p.ctx.session, p.t.rect)
+        .then(|| {
+            legend_box(
+                p.painter,
+                p.t.rect,
+                &legend_symbols(&view),
+                &marker_points(&view),
+                p.ctx.derived.sweep.is_none(),
+                &metrics,
+            )
+        })
+        .flatten();
     let colorbar = view.heatmap_shown().then(|| {
         let scale = p.outputs.heat_scale(p.ctx.settings.heat_scale);
         colorbar::paint(p.painter, p.t.rect, &scale, &metrics)

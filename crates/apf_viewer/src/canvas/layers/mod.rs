@@ -14,7 +14,7 @@ mod goal_start;
 mod heatmap;
 mod holonomic;
 mod isolines;
-mod legend;
+pub mod legend;
 mod obstacles;
 mod robot;
 mod scale_bar;
