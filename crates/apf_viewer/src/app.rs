@@ -355,7 +355,7 @@ impl App {
                 let layers = self.settings.layers.figure_layers();
                 // The figure's colours are the canvas's: the same scaling and the same values.
                 let heat_scale = export::canvas_heat_scale(&self.context());
-                let file = export::figure_with_scale(
+                let file = export::figure(
                     scene,
                     layers,
                     self.settings.export_size,

@@ -72,23 +72,9 @@ pub fn canvas_heat_scale(ctx: &crate::context::ViewerContext<'_>) -> apf_figure:
         })
 }
 
-/// The figure of `scene` as a file, with a sweep's family if given, and the heatmap in the
-/// default scaling fitted to the scene (the canvas's scale while its scaling is the default):
-/// prefer [`figure_with_scale`] with [`canvas_heat_scale`].
-pub fn figure(
-    scene: &Scene,
-    layers: apf_figure::Layers,
-    size: [u32; 2],
-    family: Option<apf_figure::PathFamily>,
-    format: FigureFormat,
-) -> Result<ExportFile, ViewerError> {
-    let heat_scale = apf_figure::HeatmapScale::default();
-    figure_with_scale(scene, layers, size, family, heat_scale, format)
-}
-
 /// The figure of `scene` as a file, with a sweep's family if given and the heatmap drawn with
 /// `heat_scale` (the canvas's: [`canvas_heat_scale`]).
-pub fn figure_with_scale(
+pub fn figure(
     scene: &Scene,
     layers: apf_figure::Layers,
     size: [u32; 2],
@@ -153,10 +139,26 @@ mod tests {
         let layers = crate::canvas::layers::Layers::default()
             .with("streamlines", false)
             .figure_layers();
-        let file = figure(&scene, layers, [800, 600], None, FigureFormat::Svg).expect("svg");
+        let file = figure(
+            &scene,
+            layers,
+            [800, 600],
+            None,
+            apf_figure::HeatmapScale::default(),
+            FigureFormat::Svg,
+        )
+        .expect("svg");
         let cli = cli_figure(&scene, apf_figure::HeatmapScale::default());
         assert_eq!(String::from_utf8(file.bytes).expect("utf-8"), cli);
-        let png = figure(&scene, layers, [400, 300], None, FigureFormat::Png).expect("png");
+        let png = figure(
+            &scene,
+            layers,
+            [400, 300],
+            None,
+            apf_figure::HeatmapScale::default(),
+            FigureFormat::Png,
+        )
+        .expect("png");
         assert_eq!(&png.bytes[..8], b"\x89PNG\r\n\x1a\n");
         // The IHDR chunk holds the width and height, big-endian, at bytes 16..24.
         assert_eq!(&png.bytes[16..24], &[0, 0, 1, 144, 0, 0, 1, 44]);
@@ -166,13 +168,21 @@ mod tests {
         let canvas = apf_figure::HeatmapScale::Fixed(
             outputs.heat_scale(apf_core::analysis::HeatScaling::Clamped),
         );
-        let file = figure_with_scale(&scene, layers, [800, 600], None, canvas, FigureFormat::Svg)
-            .expect("svg");
+        let file =
+            figure(&scene, layers, [800, 600], None, canvas, FigureFormat::Svg).expect("svg");
         let clamped = apf_figure::HeatmapScale::Fitted(apf_core::analysis::HeatScaling::Clamped);
         let cli = cli_figure(&scene, clamped);
         assert_eq!(String::from_utf8(file.bytes).expect("utf-8"), cli);
         // Too small a figure: the figure's own error, one line.
-        let error = figure(&scene, layers, [10, 10], None, FigureFormat::Svg).expect_err("small");
+        let error = figure(
+            &scene,
+            layers,
+            [10, 10],
+            None,
+            apf_figure::HeatmapScale::default(),
+            FigureFormat::Svg,
+        )
+        .expect_err("small");
         let message = error.to_string();
         assert!(
             message.contains("size: ") && !message.contains('\n'),

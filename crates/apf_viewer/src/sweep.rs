@@ -61,32 +61,35 @@ impl SweepSettings {
     }
 }
 
-/// The parameters offered in the picker for `scene`, as (path, description), in scene order.
+/// The parameters offered in the picker for `scene`, as (path, description), in scene order;
+/// the descriptions are [`parameter_label`]'s, with the paper's test a choice reproduces.
 pub fn parameter_choices(scene: &Scene) -> Vec<(String, String)> {
-    let mut choices = vec![
-        (
-            "robot.start.1".to_owned(),
-            "start y, as in test 1".to_owned(),
-        ),
-        ("robot.start.0".to_owned(), "start x".to_owned()),
-        (
-            sweep::START_ANGLE.to_owned(),
-            "start angle around the goal [°]".to_owned(),
-        ),
+    let mut paths = vec![
+        "robot.start.1".to_owned(),
+        "robot.start.0".to_owned(),
+        sweep::START_ANGLE.to_owned(),
     ];
     for i in 0..scene.attractors.len() {
-        choices.push((
-            format!("attractors.{i}.alpha_ratio"),
-            format!("a{i}: α/α˜, as in test 3"),
-        ));
-        choices.push((format!("attractors.{i}.position.0"), format!("a{i}: x")));
-        choices.push((format!("attractors.{i}.position.1"), format!("a{i}: y")));
+        paths.push(format!("attractors.{i}.alpha_ratio"));
+        paths.push(format!("attractors.{i}.position.0"));
+        paths.push(format!("attractors.{i}.position.1"));
     }
     for i in 0..scene.obstacles.len() {
-        choices.push((format!("obstacles.{i}.position.0"), format!("o{i}: x")));
-        choices.push((format!("obstacles.{i}.position.1"), format!("o{i}: y")));
+        paths.push(format!("obstacles.{i}.position.0"));
+        paths.push(format!("obstacles.{i}.position.1"));
     }
-    choices
+    paths
+        .into_iter()
+        .map(|path| {
+            let label = parameter_label(&path);
+            let description = match path.as_str() {
+                "robot.start.1" => format!("{label}, as in test 1"),
+                p if p.ends_with(".alpha_ratio") => format!("{label}, as in test 3"),
+                _ => label,
+            };
+            (path, description)
+        })
+        .collect()
 }
 
 /// A sweep parameter's path in the paper's notation, for axis labels and legends:

@@ -253,7 +253,7 @@ fn the_export_draws_with_the_canvas_scale() {
         change_settings(&mut harness, |s| s.heat_scale = scaling);
         let canvas = state(&harness)["heat_scale"].clone();
         let app = harness.state();
-        let file = apf_viewer::export::figure_with_scale(
+        let file = apf_viewer::export::figure(
             app.document().scene(),
             app.settings().layers.figure_layers(),
             [800, 600],

@@ -89,16 +89,8 @@ impl Panel for HelpWindow {
                 commands.push(UiCommand::CloseHelp);
             }
         });
-        // A window settles its size over a few frames; without input (a touch screen before
-        // the first tap) nothing else asks for them, so ask until the rectangle stops changing.
         if let Some(shown) = shown {
-            let id = egui::Id::NULL.with("help_window_rect");
-            let rect = shown.response.rect;
-            let before = ui.ctx().data(|d| d.get_temp::<egui::Rect>(id));
-            ui.ctx().data_mut(|d| d.insert_temp(id, rect));
-            if before != Some(rect) {
-                ui.ctx().request_repaint();
-            }
+            super::widgets::repaint_until_settled(ui.ctx(), "help_window", shown.response.rect);
         }
         if !open {
             commands.push(UiCommand::CloseHelp);

@@ -22,7 +22,7 @@ impl Panel for PasteWindow {
         };
         let mut edited = text.to_owned();
         let mut open = true;
-        egui::Window::new(self.title())
+        let shown = egui::Window::new(self.title())
             .open(&mut open)
             .default_width(420.0)
             .show(ui.ctx(), |ui| {
@@ -41,6 +41,9 @@ impl Panel for PasteWindow {
                     commands.push(DocumentCommand::LoadText(edited.clone()));
                 }
             });
+        if let Some(shown) = shown {
+            super::widgets::repaint_until_settled(ui.ctx(), "paste_window", shown.response.rect);
+        }
         if !open {
             commands.push(UiCommand::TogglePaste);
         } else if edited != text {

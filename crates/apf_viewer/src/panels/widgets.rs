@@ -55,3 +55,15 @@ pub fn verdict_color(ui: &egui::Ui, verdict: Option<bool>) -> Color32 {
         (None, _) => ui.visuals().text_color(),
     }
 }
+
+/// Asks for another frame while the window `name` is still changing its rectangle. An egui
+/// window settles its size over a few frames, and without input (a touch screen before the
+/// first tap) nothing else asks for them: the window would stay half-drawn.
+pub fn repaint_until_settled(ctx: &egui::Context, name: &'static str, rect: egui::Rect) {
+    let id = egui::Id::NULL.with(("window_rect", name));
+    let before = ctx.data(|d| d.get_temp::<egui::Rect>(id));
+    ctx.data_mut(|d| d.insert_temp(id, rect));
+    if before != Some(rect) {
+        ctx.request_repaint();
+    }
+}
