@@ -366,18 +366,23 @@ try {
       }, JSON.stringify(scene));
       check(result === null, `${name}: accepted (${result})`);
       info(`${name}: loading and analysing it blocked the page for ${loadMs.toFixed(0)} ms`);
+      // The search and the runs fill in over frames (a fixed amount of work each): wait for
+      // the analysis to finish, and report each frame's compute.
       const computes = [];
-      for (let k = 0; k < 10; k++) {
+      for (let k = 0; k < 600; k++) {
         await frames(1);
         if (await page.evaluate(() => window.apf.has_panicked())) {
           check(false, `${name}: panicked: ${await page.evaluate(() => window.apf.panic_message())}`);
           break;
         }
-        computes.push((await state()).frame.compute_ms);
+        const now = await state();
+        computes.push(now.frame.compute_ms);
+        if (!now.frame.busy.includes("analysis")) break;
       }
+      check(!(await state()).frame.busy.includes("analysis"), `${name}: the analysis finished over ${computes.length} frames`);
       const s = await state();
       check(!(await page.evaluate(() => window.apf.has_panicked())), `${name}: no panic`);
-      info(`${name}: per-frame compute max ${Math.max(...computes).toFixed(1)} ms, median ${median(computes).toFixed(1)} ms over 10 frames; critical points complete: ${s.analysis.critical_points_complete}; outcome ${s.simulation.outcome}`);
+      info(`${name}: per-frame compute max ${Math.max(...computes).toFixed(1)} ms, median ${median(computes).toFixed(1)} ms over ${computes.length} frames; critical points complete: ${s.analysis.critical_points_complete}; outcome ${s.simulation.outcome}`);
       if (name.startsWith("64+64")) {
         check(s.analysis.critical_points_complete === false && s.analysis.table1[10].status === "unknown",
           `${name}: the search says it ran out of budget and Table 1 step 11 is unknown, not pass (${s.analysis.table1[10].status})`);

@@ -627,7 +627,11 @@ impl App {
             self.session.error = Some(ViewerError::Sweep(failure));
         }
         // Refine after a drag; keep going while jobs have work.
-        if turn.work_left || self.session.interacting || self.frame.draft {
+        if turn.work_left
+            || self.derived.scene_has_work()
+            || self.session.interacting
+            || self.frame.draft
+        {
             egui_ctx.request_repaint();
         }
     }

@@ -136,7 +136,7 @@ fn every_preset_loads_with_one_click_and_has_its_outcome() {
             .derived()
             .outputs()
             .expect("computed")
-            .unicycle
+            .simulation(apf_core::sim::Model::Unicycle)
             .outcome;
         let expected = if preset.name == "paper-fig2b-local-minimum" {
             Outcome::Stuck
@@ -604,7 +604,7 @@ fn the_figure_and_path_exports_write_the_cli_figure() {
         .state()
         .derived()
         .outputs()
-        .map(|s| s.unicycle.ticks.len())
+        .map(|s| s.simulation(apf_core::sim::Model::Unicycle).ticks.len())
         .expect("run");
     assert_eq!(csv.lines().count(), rows + 1);
 

@@ -214,6 +214,21 @@ pub fn analyze(scene: &Scene, options: AnalysisOptions) -> Result<AnalysisReport
 
 /// The whole analysis of an already validated field (`field` must be built from `scene`).
 pub fn analyze_field(scene: &Scene, field: &Field, options: AnalysisOptions) -> AnalysisReport {
+    let mut report = analyze_field_before_search(scene, field, options);
+    let critical = find_critical_points(field, report.region, options.search);
+    report.set_critical_points(scene, critical);
+    report
+}
+
+/// [`analyze_field`] without the critical-point search, whose result
+/// [`AnalysisReport::set_critical_points`] fills in later (the viewer spreads the search over
+/// frames with a [`super::critical_points::CriticalPointSearch`]). Until then the report has no
+/// critical point, `critical_points_complete` is false and Table 1's step 11 has no numeric check.
+pub fn analyze_field_before_search(
+    scene: &Scene,
+    field: &Field,
+    options: AnalysisOptions,
+) -> AnalysisReport {
     let region = scene.default_region();
     let obstacles = obstacle_reports(field);
     let mut attractors = attractor_reports(field);
@@ -235,29 +250,41 @@ pub fn analyze_field(scene: &Scene, field: &Field, options: AnalysisOptions) -> 
             }
         }
     }
-    let critical: CriticalPoints = find_critical_points(field, region, options.search);
-    let table1 = table1(scene, &obstacles, &attractors, Some(&critical));
-    let attractor_interaction = attractors.len() > 1
-        && attractors
-            .iter()
-            .all(|a| a.alpha_ratio.is_some_and(|r| r < 1.0))
-        && critical.spurious_minima > 0;
+    let table1 = table1(scene, &obstacles, &attractors, None);
     AnalysisReport {
-        attractor_interaction,
+        attractor_interaction: false,
         attractors,
         obstacles,
-        index_sum: critical.index_sum(),
-        boundary_index: critical.boundary_index,
-        critical_points_complete: critical.complete,
-        global_minimum: critical.global_minimum,
-        spurious_minima: critical.spurious_minima,
-        critical_points: critical.points,
+        index_sum: 0,
+        boundary_index: 1,
+        critical_points_complete: false,
+        global_minimum: None,
+        spurious_minima: 0,
+        critical_points: Vec::new(),
         region,
         table1,
     }
 }
 
 impl AnalysisReport {
+    /// Fills in the result of the critical-point search over [`AnalysisReport::region`] of
+    /// `scene` (the scene of this report), with Table 1's numeric check.
+    pub fn set_critical_points(&mut self, scene: &Scene, critical: CriticalPoints) {
+        self.table1 = table1(scene, &self.obstacles, &self.attractors, Some(&critical));
+        self.attractor_interaction = self.attractors.len() > 1
+            && self
+                .attractors
+                .iter()
+                .all(|a| a.alpha_ratio.is_some_and(|r| r < 1.0))
+            && critical.spurious_minima > 0;
+        self.index_sum = critical.index_sum();
+        self.boundary_index = critical.boundary_index;
+        self.critical_points_complete = critical.complete;
+        self.global_minimum = critical.global_minimum;
+        self.spurious_minima = critical.spurious_minima;
+        self.critical_points = critical.points;
+    }
+
     /// The report as pretty JSON.
     pub fn to_json_pretty(&self) -> Result<String, serde_json::Error> {
         serde_json::to_string_pretty(self)

@@ -7,11 +7,13 @@
 mod metrics;
 mod outcome;
 mod point;
+mod run;
 mod side;
 mod unicycle;
 
 pub use metrics::max_curvature;
 pub use outcome::{Outcome, ProgressMonitor, STUCK_WINDOW};
+pub use run::Run;
 pub use side::{Side, passing_side, side_of};
 
 use glam::DVec2;
@@ -147,86 +149,12 @@ struct Step {
 }
 
 /// Simulates `model` on `field` from `robot.start` until it reaches the goal, gets stuck, collides
-/// or runs out of time. Never loops more than `max_time × control_rate + 1` times.
+/// or runs out of time: a [`Run`] advanced to its end. Never loops more than
+/// `max_time × control_rate + 1` times.
 pub fn simulate(field: &Field, robot: &Robot, model: Model) -> Simulation {
-    let dt = 1.0 / robot.control_rate;
-    let max_ticks = (robot.max_time * robot.control_rate).ceil().clamp(0.0, 1e7) as usize;
-    let goal = field.goal();
-    let clearance = |p: DVec2| {
-        field
-            .obstacles()
-            .iter()
-            .map(|o| p.distance(o.gaussian.center) - o.radius - robot.radius)
-            .reduce(f64::min)
-    };
-    let mut position = robot.start;
-    let mut heading = wrap_angle(start_heading(field, robot));
-    let mut ticks: Vec<Tick> = Vec::with_capacity(max_ticks.min(20_000) + 1);
-    let mut monitor = ProgressMonitor::new(field.value(position));
-    let mut path_length = 0.0;
-    let mut min_clearance: Option<f64> = None;
-    let mut steps = 0;
-    let outcome = loop {
-        let t = steps as f64 * dt;
-        let gap = clearance(position);
-        if let Some(gap) = gap {
-            min_clearance = Some(min_clearance.map_or(gap, |m: f64| m.min(gap)));
-        }
-        let distance = position.distance(goal);
-        let stop = if gap.is_some_and(|g| g < 0.0) {
-            Some(Outcome::Collision)
-        } else if distance <= robot.goal_tolerance {
-            Some(Outcome::Reached)
-        } else if steps >= max_ticks {
-            Some(Outcome::Timeout)
-        } else if monitor.is_stuck(t, distance, field.value(position)) {
-            Some(Outcome::Stuck)
-        } else {
-            None
-        };
-        if let Some(outcome) = stop {
-            ticks.push(Tick {
-                t,
-                position,
-                heading,
-                v: 0.0,
-                omega: 0.0,
-                heading_error: 0.0,
-            });
-            break outcome;
-        }
-        let v = speed_law(robot, t, distance);
-        let step = match model {
-            Model::Unicycle => unicycle::step(field, robot, position, heading, v, dt),
-            Model::Point => point::step(field, position, heading, v, dt),
-        };
-        ticks.push(Tick {
-            t,
-            position,
-            heading,
-            v: step.v,
-            omega: step.omega,
-            heading_error: step.heading_error,
-        });
-        if !(step.position.is_finite() && step.heading.is_finite()) {
-            // Unreachable for a validated field; stop rather than propagate NaN.
-            break Outcome::Stuck;
-        }
-        path_length += step.position.distance(position);
-        position = step.position;
-        heading = step.heading;
-        steps += 1;
-    };
-    Simulation {
-        model,
-        outcome,
-        time: steps as f64 * dt,
-        final_position: position,
-        path_length,
-        min_clearance,
-        steps,
-        ticks,
-    }
+    let mut run = Run::new(field, robot, model);
+    while !run.advance(field, usize::MAX) {}
+    run.into_simulation()
 }
 
 #[cfg(test)]

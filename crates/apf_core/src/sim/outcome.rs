@@ -14,6 +14,9 @@ pub enum Outcome {
     Collision,
     /// `max_time` was exceeded.
     Timeout,
+    /// The run is still being computed: only the run so far of a [`super::Run`] under way has
+    /// it, never a finished simulation.
+    Running,
 }
 
 impl Outcome {
@@ -24,6 +27,7 @@ impl Outcome {
             Self::Stuck => "stuck",
             Self::Collision => "collision",
             Self::Timeout => "timeout",
+            Self::Running => "running",
         }
     }
 }

@@ -83,12 +83,17 @@ impl Derived {
         self.scene.as_ref()
     }
 
-    /// Brings the scene-level outputs up to the document's revision. Returns whether anything
-    /// was recomputed.
+    /// Brings the scene-level outputs up to the document's revision, and advances their search
+    /// and runs by one frame's work ([`scene_outputs::WORK_PER_FRAME`]). Returns whether
+    /// anything was computed.
     pub fn update_scene(&mut self, document: &Document) -> bool {
         let revision = document.revision();
-        if self.scene.as_ref().is_some_and(|s| s.revision == revision) {
-            return false;
+        if let Some(outputs) = self.scene.as_mut().filter(|s| s.revision == revision) {
+            if !outputs.has_work() {
+                return false;
+            }
+            outputs.advance(scene_outputs::WORK_PER_FRAME);
+            return true;
         }
         if let Some(previous) = &self.scene {
             let count = previous.report.attractors.len();
@@ -100,6 +105,9 @@ impl Derived {
             }
         }
         self.scene = SceneOutputs::new(document.scene(), revision);
+        if let Some(outputs) = self.scene.as_mut() {
+            outputs.advance(scene_outputs::WORK_PER_FRAME);
+        }
         let count = self.scene.as_ref().map_or(0, |s| s.report.attractors.len());
         if self.last_onsets.len() != count {
             // Attractors were added or removed: the old values no longer match by index.
@@ -203,17 +211,28 @@ impl Derived {
         turn
     }
 
-    /// The names of the jobs with work left, for the status bar.
+    /// Whether the scene-level outputs still have work (a search or a run under way).
+    pub fn scene_has_work(&self) -> bool {
+        self.scene.as_ref().is_some_and(SceneOutputs::has_work)
+    }
+
+    /// The names of the jobs with work left, for the status bar: "analysis" while the scene's
+    /// search or runs are under way, then the incremental jobs.
     pub fn busy(&self) -> Vec<&'static str> {
         let jobs: [Option<&dyn Job>; 3] = [
             self.onset.as_ref().map(|j| j as &dyn Job),
             self.bifurcation.as_ref().map(|j| j as &dyn Job),
             self.sweep.as_ref().map(|j| j as &dyn Job),
         ];
-        jobs.into_iter()
-            .flatten()
-            .filter(|job| job.has_work())
-            .map(|job| job.name())
+        let analysis = self.scene_has_work().then_some("analysis");
+        analysis
+            .into_iter()
+            .chain(
+                jobs.into_iter()
+                    .flatten()
+                    .filter(|job| job.has_work())
+                    .map(|job| job.name()),
+            )
             .collect()
     }
 

@@ -5,6 +5,8 @@
 use apf_core::DVec2;
 use apf_core::analysis::cross_section::{self, AxisProfile};
 
+use apf_core::sim::{Model, Outcome};
+
 use super::SceneOutputs;
 
 /// Samples along each cross-section.
@@ -21,7 +23,7 @@ pub struct PlotData {
     pub axis: Option<AxisProfile>,
     /// The free section line and U_t along it, as (distance from A, U_t).
     pub section: Option<([DVec2; 2], Vec<[f64; 2]>)>,
-    /// U_t at each tick of the unicycle run.
+    /// U_t at each tick of the unicycle run (of the run so far when it was under way).
     pub path_potential: Vec<f64>,
 }
 
@@ -33,7 +35,12 @@ impl PlotData {
         attractor: usize,
         section: Option<[DVec2; 2]>,
     ) -> bool {
+        // A run under way keeps the curve of its start; it is computed once the run is finished.
+        let run = outputs.simulation(Model::Unicycle);
+        let run_current =
+            run.outcome == Outcome::Running || run.ticks.len() == self.path_potential.len();
         self.revision == outputs.revision
+            && run_current
             && self.attractor == attractor
             && self.section.as_ref().map(|(line, _)| *line) == section
     }
@@ -52,7 +59,7 @@ impl PlotData {
                 )
             }),
             path_potential: outputs
-                .unicycle
+                .simulation(Model::Unicycle)
                 .ticks
                 .iter()
                 .map(|k| field.value(k.position))

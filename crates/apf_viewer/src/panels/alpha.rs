@@ -73,7 +73,12 @@ impl Panel for AlphaSection {
                 }
             });
         let spurious = outputs.report.spurious_minima;
-        if spurious == 0 {
+        if outputs.searching() {
+            ui.horizontal(|ui| {
+                ui.spinner();
+                ui.label("Searching U_t for critical points…");
+            });
+        } else if spurious == 0 {
             ui.colored_label(
                 verdict_color(ui, Some(true)),
                 "✔ No spurious minimum in U_t.",

@@ -81,7 +81,7 @@ fn task_line(
         task.is_done(&LessonContext {
             scene: &outputs.scene,
             report: &outputs.report,
-            run: &outputs.unicycle,
+            run: outputs.simulation(apf_core::sim::Model::Unicycle),
         })
     });
     let (mark, color) = if done {

@@ -152,7 +152,7 @@ fn time_plots(
     plots: &PlotData,
     reset: bool,
 ) {
-    let run = &outputs.unicycle;
+    let run = outputs.simulation(apf_core::sim::Model::Unicycle);
     if run.ticks.len() < 2 {
         return;
     }

@@ -52,6 +52,7 @@ fn outcome(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
         Outcome::Stuck => ("STUCK", Color32::from_rgb(210, 140, 30)),
         Outcome::Collision => ("COLLISION", Color32::from_rgb(210, 60, 50)),
         Outcome::Timeout => ("TIMEOUT", Color32::from_rgb(120, 120, 140)),
+        Outcome::Running => ("RUNNING…", Color32::from_rgb(70, 110, 170)),
     };
     // The lesson's step on the path points at this badge too: it gets the same halo.
     let highlighted = ctx.settings.lesson.highlight() == Some(crate::lesson::Highlight::Path);

@@ -60,7 +60,13 @@ impl Panel for StatusBar {
             if !busy.is_empty() {
                 ui.separator();
                 ui.spinner();
-                ui.weak(format!("{}…", busy.join(", ")));
+                let progress = ctx.outputs().map(|o| o.progress()).unwrap_or_default();
+                let names: Vec<String> = busy
+                    .iter()
+                    .filter(|name| **name != "analysis")
+                    .map(|name| (*name).to_owned())
+                    .collect();
+                ui.weak(format!("{}…", [progress, names].concat().join(", ")));
             }
         });
         budget_warnings(ui, ctx);
@@ -87,7 +93,7 @@ fn budget_warnings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
     let Some(outputs) = ctx.outputs() else {
         return;
     };
-    if !outputs.report.critical_points_complete {
+    if !outputs.report.critical_points_complete && !outputs.searching() {
         ui.colored_label(
             WARNING,
             "⚠ the critical-point search ran out of its work budget: points may be missing",

@@ -21,6 +21,8 @@ fn outcome_code(outcome: Outcome) -> f64 {
         Outcome::Stuck => 2.0,
         Outcome::Collision => 1.0,
         Outcome::Timeout => 0.0,
+        // A sweep's rows are finished runs; never plotted.
+        Outcome::Running => -1.0,
     }
 }
 

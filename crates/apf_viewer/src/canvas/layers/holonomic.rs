@@ -8,7 +8,12 @@ use crate::canvas::style;
 
 /// The legend's symbols of the layer: the path, where on screen.
 pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
-    let ticks = view.outputs.point.ticks.iter().map(|k| k.position);
+    let ticks = view
+        .outputs
+        .simulation(apf_core::sim::Model::Point)
+        .ticks
+        .iter()
+        .map(|k| k.position);
     if any_on_screen(view.t, ticks) {
         vec![Symbol::HolonomicPath]
     } else {
@@ -18,6 +23,13 @@ pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
 
 /// Paints the layer.
 pub fn paint(p: &mut Painting<'_>) {
-    let points = polyline(p.t, p.outputs.point.ticks.iter().map(|k| k.position));
+    let points = polyline(
+        p.t,
+        p.outputs
+            .simulation(apf_core::sim::Model::Point)
+            .ticks
+            .iter()
+            .map(|k| k.position),
+    );
     style::line(p.painter, &points, Symbol::HolonomicPath.style(), true);
 }

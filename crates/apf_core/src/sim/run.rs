@@ -1,0 +1,187 @@
+//! A simulation under way, advanced a bounded number of control ticks at a time, so that a long
+//! run can be spread over the frames of an interactive viewer. [`super::simulate`] is a run
+//! advanced to its end; both give the same ticks, bit for bit.
+
+use super::{Model, Outcome, ProgressMonitor, Simulation, Tick, point, speed_law, unicycle};
+use super::{start_heading, wrap_angle};
+use crate::field::Field;
+use crate::scene::Robot;
+
+/// The most control ticks one run may integrate, whatever `max_time × control_rate` says.
+const MAX_TICKS: f64 = 1e7;
+
+/// A simulation of one model on one field, from the start until it reaches the goal, gets stuck,
+/// collides or runs out of time. [`Run::simulation`] is the run so far: while it is under way
+/// its outcome is [`Outcome::Running`] and its time, position and length are those reached.
+#[derive(Clone, Debug)]
+pub struct Run {
+    robot: Robot,
+    dt: f64,
+    max_ticks: usize,
+    heading: f64,
+    monitor: ProgressMonitor,
+    simulation: Simulation,
+}
+
+impl Run {
+    /// A run of `model` on `field` for `robot`, at its start; nothing is integrated yet.
+    pub fn new(field: &Field, robot: &Robot, model: Model) -> Self {
+        let dt = 1.0 / robot.control_rate;
+        let max_ticks = (robot.max_time * robot.control_rate)
+            .ceil()
+            .clamp(0.0, MAX_TICKS) as usize;
+        Self {
+            robot: robot.clone(),
+            dt,
+            max_ticks,
+            heading: wrap_angle(start_heading(field, robot)),
+            monitor: ProgressMonitor::new(field.value(robot.start)),
+            simulation: Simulation {
+                model,
+                outcome: Outcome::Running,
+                time: 0.0,
+                final_position: robot.start,
+                path_length: 0.0,
+                min_clearance: None,
+                steps: 0,
+                ticks: Vec::with_capacity(max_ticks.min(20_000) + 1),
+            },
+        }
+    }
+
+    /// The run so far (all of it once [`Run::is_finished`]).
+    pub fn simulation(&self) -> &Simulation {
+        &self.simulation
+    }
+
+    /// The finished simulation, or the run so far.
+    pub fn into_simulation(self) -> Simulation {
+        self.simulation
+    }
+
+    /// Whether the run has ended.
+    pub fn is_finished(&self) -> bool {
+        self.simulation.outcome != Outcome::Running
+    }
+
+    /// The term evaluations (see [`Field::value_counting`]) one control tick costs on `field`
+    /// (about three evaluations of every term: the gradient, the potential and the clearance).
+    pub fn work_per_tick(field: &Field) -> u64 {
+        3 * (field.gaussians().count() as u64 + 1)
+    }
+
+    /// Integrates at most `ticks` more control ticks on `field` (the field the run was made
+    /// for). Returns whether the run has ended.
+    pub fn advance(&mut self, field: &Field, ticks: usize) -> bool {
+        for _ in 0..ticks {
+            if self.is_finished() {
+                break;
+            }
+            if let Some(outcome) = self.tick(field) {
+                self.simulation.outcome = outcome;
+            }
+        }
+        self.is_finished()
+    }
+
+    /// One control tick; the outcome when the run ends at it.
+    fn tick(&mut self, field: &Field) -> Option<Outcome> {
+        let robot = &self.robot;
+        let run = &mut self.simulation;
+        let position = run.final_position;
+        let heading = self.heading;
+        let t = run.steps as f64 * self.dt;
+        let gap = field
+            .obstacles()
+            .iter()
+            .map(|o| position.distance(o.gaussian.center) - o.radius - robot.radius)
+            .reduce(f64::min);
+        if let Some(gap) = gap {
+            run.min_clearance = Some(run.min_clearance.map_or(gap, |m: f64| m.min(gap)));
+        }
+        let distance = position.distance(field.goal());
+        let stop = if gap.is_some_and(|g| g < 0.0) {
+            Some(Outcome::Collision)
+        } else if distance <= robot.goal_tolerance {
+            Some(Outcome::Reached)
+        } else if run.steps >= self.max_ticks {
+            Some(Outcome::Timeout)
+        } else if self.monitor.is_stuck(t, distance, field.value(position)) {
+            Some(Outcome::Stuck)
+        } else {
+            None
+        };
+        if let Some(outcome) = stop {
+            run.ticks.push(Tick {
+                t,
+                position,
+                heading,
+                v: 0.0,
+                omega: 0.0,
+                heading_error: 0.0,
+            });
+            return Some(outcome);
+        }
+        let v = speed_law(robot, t, distance);
+        let step = match run.model {
+            Model::Unicycle => unicycle::step(field, robot, position, heading, v, self.dt),
+            Model::Point => point::step(field, position, heading, v, self.dt),
+        };
+        run.ticks.push(Tick {
+            t,
+            position,
+            heading,
+            v: step.v,
+            omega: step.omega,
+            heading_error: step.heading_error,
+        });
+        if !(step.position.is_finite() && step.heading.is_finite()) {
+            // Unreachable for a validated field; stop rather than propagate NaN.
+            return Some(Outcome::Stuck);
+        }
+        run.path_length += step.position.distance(position);
+        run.final_position = step.position;
+        self.heading = step.heading;
+        run.steps += 1;
+        run.time = run.steps as f64 * self.dt;
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Scene;
+    use crate::sim::simulate;
+
+    #[test]
+    fn a_run_advanced_in_slices_is_the_simulation_bit_for_bit() {
+        for name in ["paper-test1", "paper-test2", "paper-fig2b-local-minimum"] {
+            let preset = crate::presets::PRESETS
+                .iter()
+                .find(|p| p.name == name)
+                .expect("preset");
+            let scene = Scene::from_json(preset.json).expect("valid");
+            let field = Field::new(&scene).expect("valid");
+            for model in [Model::Unicycle, Model::Point] {
+                let whole = simulate(&field, &scene.robot, model);
+                let mut run = Run::new(&field, &scene.robot, model);
+                let mut slices = 0;
+                while !run.advance(&field, 7) {
+                    slices += 1;
+                    let so_far = run.simulation();
+                    assert_eq!(so_far.outcome, Outcome::Running);
+                    assert_eq!(so_far.steps, 7 * slices);
+                    assert_eq!(so_far.ticks.len(), so_far.steps);
+                    assert_eq!(
+                        so_far.time,
+                        so_far.steps as f64 * (1.0 / scene.robot.control_rate)
+                    );
+                }
+                assert!(slices > 10, "{name}: {slices}");
+                assert_eq!(run.into_simulation(), whole, "{name} {model:?}");
+                assert_ne!(whole.outcome, Outcome::Running);
+            }
+        }
+    }
+}
