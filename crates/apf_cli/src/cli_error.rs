@@ -80,9 +80,28 @@ impl CliError {
             FigureError::UnknownLayer(_) => "--layers",
             FigureError::BadSize(_) => "--size",
             FigureError::TooManyPaths(_) => "--count",
+            FigureError::BadView { field, .. } => return Self::view(field, &error),
+            FigureError::UnknownFigure(_) => return Self::Usage(error.problem()),
             FigureError::Render(_) => return Self::Internal(error.to_string()),
         };
         Self::Usage(format!("{flag}: {}", error.problem()))
+    }
+
+    /// A view option of `apf render --view 3d` out of range, under its flag (`--azimuth`,
+    /// `--elevation`, `--clip`).
+    fn view(field: &str, error: &FigureError) -> Self {
+        Self::Usage(format!("--{field}: {}", error.problem()))
+    }
+
+    /// A figure of the paper that cannot be drawn: a bad `--size` or an unknown ID exit with 2;
+    /// anything else is a bug of the figure's definition (its presets are valid) and exits
+    /// with 1, naming the figure.
+    pub fn paper_figure(id: &str, error: FigureError) -> Self {
+        match &error {
+            FigureError::BadSize(_) => Self::Usage(format!("--size: {}", error.problem())),
+            FigureError::UnknownFigure(_) => Self::Usage(error.problem()),
+            _ => Self::Internal(format!("figure {id}: {error}")),
+        }
     }
 
     /// A sweep that cannot run on the scene in `path`, in the words of the command's flags:
@@ -182,6 +201,38 @@ mod tests {
                 1,
                 "internal error: rendering the PNG failed: empty image".to_owned()
             )
+        );
+    }
+
+    #[test]
+    fn view_and_paper_figure_errors_name_their_flags() {
+        let elevation = apf_figure::Camera::new(0.0, 120.0).expect_err("too high");
+        assert_eq!(
+            figure(elevation),
+            (
+                2,
+                "--elevation: must be between 0 and 90 degrees, got 120".to_owned()
+            )
+        );
+        let unknown = FigureError::UnknownFigure("9".to_owned());
+        let error = CliError::paper_figure("9", unknown);
+        assert_eq!(error.exit_code(), 2);
+        assert!(
+            error
+                .to_string()
+                .starts_with("unknown figure `9`; the figures are 1a, 1b, "),
+            "{error}"
+        );
+        let size = apf_figure::parse_size("10x10").expect_err("too small");
+        assert_eq!(
+            CliError::paper_figure("2a", size).to_string(),
+            "--size: each side must be between 200 and 8000 pixels, got 10x10"
+        );
+        let bug = CliError::paper_figure("2a", FigureError::Render("x".to_owned()));
+        assert_eq!(bug.exit_code(), 1);
+        assert_eq!(
+            bug.to_string(),
+            "internal error: figure 2a: rendering the PNG failed: x"
         );
     }
 

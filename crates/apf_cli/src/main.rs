@@ -4,6 +4,7 @@
 
 mod bench;
 mod cli_error;
+mod figure;
 mod io;
 mod sweep;
 
@@ -71,8 +72,11 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
-    /// Render a publication figure (SVG or PNG): axes in metres, colorbar, legend.
+    /// Render a publication figure (SVG or PNG): axes in metres, colorbar, legend; the plane
+    /// figure, or with `--view 3d` the surface U_t.
     Render(RenderArgs),
+    /// Regenerate a figure of the paper as SVG or PNG (`apf figure list` lists them).
+    Figure(FigureArgs),
     /// List the preset scenes.
     Presets,
     /// Print one preset scene as JSON.
@@ -131,9 +135,52 @@ struct RenderArgs {
     #[arg(long, value_enum, default_value_t = ModelArg::Unicycle)]
     model: ModelArg,
     /// The heatmap's colour scale, fitted to the scene as the viewer's canvas fits it (the
-    /// viewer's default is the same).
+    /// viewer's default is the same); in the 3D view, fitted to the surface drawn.
     #[arg(long, value_enum, default_value_t = HeatScaleArg::Log)]
     heat_scale: HeatScaleArg,
+    /// The view: `2d`, the plane figure, or `3d`, the surface U_t over the region, like
+    /// MATLAB's `surf` (streamlines are not drawn in 3D).
+    #[arg(long, value_enum, default_value_t = ViewArg::Plane)]
+    view: ViewArg,
+    /// The 3D view's azimuth in degrees, as MATLAB's `view` (0 looks along +y from the −y side,
+    /// counter-clockwise seen from above); default 20 (from the front, a little from +x).
+    #[arg(long, allow_negative_numbers = true)]
+    azimuth: Option<f64>,
+    /// The 3D view's elevation in degrees, from 0 to 90; default 35.
+    #[arg(long, allow_negative_numbers = true)]
+    elevation: Option<f64>,
+    /// The 3D view's clip height in units of U_t, or `none`. By default the surface is clipped
+    /// at the highest value of U_t on the region's border (the rim of the goal's bowl), so that
+    /// the obstacles' peaks do not squash the rest.
+    #[arg(long, allow_negative_numbers = true)]
+    clip: Option<String>,
+}
+
+/// The arguments of `apf figure`.
+#[derive(Args)]
+struct FigureArgs {
+    /// The figure's ID, e.g. `2a` or `B1b`; or `list` to list them.
+    id: String,
+    /// The output file; `.svg` or `.png` (required for a figure).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// The size in pixels, WIDTHxHEIGHT; each figure has its own default.
+    #[arg(long)]
+    size: Option<String>,
+    /// With `list`: print the table as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+/// `--view`.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum ViewArg {
+    /// The plane figure.
+    #[value(name = "2d")]
+    Plane,
+    /// The surface U_t.
+    #[value(name = "3d")]
+    Surface,
 }
 
 /// `--heat-scale`: the heatmap's scaling.
@@ -203,6 +250,7 @@ fn run(command: Command) -> Result<(), CliError> {
             out,
         } => run_sweep(&scene, &param, from, to, count, model, out.as_deref()),
         Command::Render(args) => run_render(args),
+        Command::Figure(args) => run_figure(args),
         Command::Presets => run_presets(),
         Command::Preset { name } => run_preset(&name),
         Command::Bench {
@@ -281,8 +329,18 @@ fn run_render(args: RenderArgs) -> Result<(), CliError> {
         count,
         model,
         heat_scale,
+        view,
+        azimuth,
+        elevation,
+        clip,
     } = args;
     check_not_input("--out", &out, &[&path])?;
+    if view == ViewArg::Plane && (azimuth.is_some() || elevation.is_some() || clip.is_some()) {
+        return Err(CliError::Usage(
+            "--azimuth, --elevation and --clip apply to --view 3d only".to_owned(),
+        ));
+    }
+    let clip = clip.as_deref().map(parse_clip).transpose()?;
     if !matches!(
         out.extension().and_then(|e| e.to_str()),
         Some("svg" | "png")
@@ -302,16 +360,37 @@ fn run_render(args: RenderArgs) -> Result<(), CliError> {
         ),
         _ => None,
     };
-    let figure = apf_figure::Figure {
-        width,
-        height,
-        layers,
-        title,
-        family,
-        heat_scale: apf_figure::HeatmapScale::Fitted(heat_scale.into()),
-        ..Default::default()
-    };
-    let svg = apf_figure::figure_svg(&scene, &figure).map_err(|e| CliError::figure(&path, e))?;
+    let heat_scale = apf_figure::HeatmapScale::Fitted(heat_scale.into());
+    let svg = if view == ViewArg::Surface {
+        let camera = apf_figure::Camera {
+            azimuth: azimuth.unwrap_or(apf_figure::camera::DEFAULT_AZIMUTH),
+            elevation: elevation.unwrap_or(apf_figure::camera::DEFAULT_ELEVATION),
+        };
+        let figure = apf_figure::SurfaceFigure {
+            width,
+            height,
+            layers,
+            camera,
+            clip: clip.unwrap_or_default(),
+            title,
+            family,
+            heat_scale,
+            ..Default::default()
+        };
+        apf_figure::surface_svg(&scene, &figure)
+    } else {
+        let figure = apf_figure::Figure {
+            width,
+            height,
+            layers,
+            title,
+            family,
+            heat_scale,
+            ..Default::default()
+        };
+        apf_figure::figure_svg(&scene, &figure)
+    }
+    .map_err(|e| CliError::figure(&path, e))?;
     // The extension was checked before the work.
     let bytes = if out.extension().is_some_and(|e| e == "png") {
         apf_figure::svg_to_png(&svg).map_err(|e| CliError::figure(&path, e))?
@@ -319,6 +398,45 @@ fn run_render(args: RenderArgs) -> Result<(), CliError> {
         svg.into_bytes()
     };
     write_file(&out, &bytes)
+}
+
+/// `--clip`: a height of U_t, or `none`.
+fn parse_clip(text: &str) -> Result<apf_figure::SurfaceClip, CliError> {
+    if text.trim() == "none" {
+        return Ok(apf_figure::SurfaceClip::None);
+    }
+    text.trim()
+        .parse::<f64>()
+        .map(apf_figure::SurfaceClip::At)
+        .map_err(|_| {
+            CliError::Usage(format!(
+                "--clip: `{text}` is not a height of U_t (a number) or `none`"
+            ))
+        })
+}
+
+/// `apf figure`: `list` (`--json`), or the figure `id` written to `--out`.
+fn run_figure(args: FigureArgs) -> Result<(), CliError> {
+    let FigureArgs {
+        id,
+        out,
+        size,
+        json,
+    } = args;
+    if id == "list" {
+        if out.is_some() || size.is_some() {
+            return Err(CliError::Usage(
+                "--out, --size: `apf figure list` writes no file; give a figure's ID".to_owned(),
+            ));
+        }
+        return figure::list(json);
+    }
+    if json {
+        return Err(CliError::Usage(
+            "--json: applies to `apf figure list` only".to_owned(),
+        ));
+    }
+    figure::write(&id, out.as_deref(), size.as_deref())
 }
 
 /// `apf presets`: one line per preset, its name and its description.

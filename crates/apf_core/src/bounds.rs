@@ -93,12 +93,8 @@ impl SaddleBound {
         if !condition_18(x_prime, gamma_a) {
             return None;
         }
-        let cos_argument = (27.0 / (2.0 * gamma_a * x_prime * x_prime) - 1.0).clamp(-1.0, 1.0);
-        let theta = cos_argument.acos();
-        let x_tilde_prime = 2.0 / 3.0 * x_prime * (((theta + 4.0 * PI) / 3.0).cos() + 1.0);
-        let offset = x_tilde_prime - x_prime;
-        let alpha_tilde =
-            -sigma * x_tilde_prime / (gamma_a * offset * (-0.5 * gamma_a * offset * offset).exp());
+        let x_tilde_prime = CubicRoots::new(x_prime, gamma_a)?.third;
+        let alpha_tilde = stationary_alpha(sigma, x_prime, gamma_a, x_tilde_prime);
         let valid = x_tilde_prime.is_finite() && alpha_tilde.is_finite() && alpha_tilde > 0.0;
         valid.then_some(Self {
             x_prime,
@@ -107,6 +103,76 @@ impl SaddleBound {
             epsilon: x_prime - x_tilde_prime,
         })
     }
+}
+
+/// The three real roots of the cubic (17) (in the form B2), by the trigonometric cubic formula
+/// of eq. (B4), for an attractor x'_a metres from the goal with decay γ_a. Each root is an x' at
+/// which U_da(x', 0) has a stationary inflection for the α_a that [`stationary_alpha`] gives
+/// there (eqs. 14 and 16 vanish together); Figure B1 shows all three.
+///
+/// Numeric caveat: (B4) prints the shift as −b₂/3 with b₂ = 2x'_a, but (B2) is
+/// x'³ − b₂x'² + b₁x' + b₀ = 0, whose roots are shifted by +b₂/3 = 2x'_a/3, as (19) writes x'_III.
+/// That shift is used here. Near the limit of condition (18) the roots x'_I and x'_III merge and
+/// the formula loses accuracy like any double root.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CubicRoots {
+    /// x'_I = ⅔x'_a [cos(θ/3) + 1]: the largest root, beyond the attractor (x'_I > x'_a), where
+    /// the α_a of (14) is negative.
+    pub first: f64,
+    /// x'_II = ⅔x'_a [cos((θ + 2π)/3) + 1]: the smallest root, near the goal (0 < x'_II <
+    /// x'_a/3), where α_a is large and positive.
+    pub second: f64,
+    /// x'_III = ⅔x'_a [cos((θ + 4π)/3) + 1] = x̃' of eq. (19), between x'_a/3 and x'_a: the root
+    /// that gives α̃.
+    pub third: f64,
+}
+
+impl CubicRoots {
+    /// The roots for `x_prime` = x'_a and `gamma_a` = γ_a, with θ of eq. (19).
+    ///
+    /// Returns `None` when condition (18) fails (one real root), or when γ_a is not a finite
+    /// positive number.
+    pub fn new(x_prime: f64, gamma_a: f64) -> Option<Self> {
+        if !(gamma_a.is_finite() && gamma_a > 0.0 && condition_18(x_prime, gamma_a)) {
+            return None;
+        }
+        let cos_argument = (27.0 / (2.0 * gamma_a * x_prime * x_prime) - 1.0).clamp(-1.0, 1.0);
+        let theta = cos_argument.acos();
+        let root = |angle: f64| 2.0 / 3.0 * x_prime * (angle.cos() + 1.0);
+        let roots = Self {
+            first: root(theta / 3.0),
+            second: root((theta + 2.0 * PI) / 3.0),
+            third: root((theta + 4.0 * PI) / 3.0),
+        };
+        roots.all().iter().all(|x| x.is_finite()).then_some(roots)
+    }
+
+    /// The roots in the paper's order: x'_I, x'_II, x'_III.
+    pub fn all(&self) -> [f64; 3] {
+        [self.first, self.second, self.third]
+    }
+}
+
+/// The α_a that makes `x` a stationary point of U_da on the x' axis: eq. (14) solved for α_a,
+/// α_a = −σx' / (γ_a (x' − x'_a) e^{−γ_a/2 (x' − x'_a)²}) (eq. B1); at x' = x̃' this is α̃, eq. (20).
+/// Negative for x' beyond x'_a; infinite or NaN at x' = x'_a, where no α_a makes it stationary.
+pub fn stationary_alpha(sigma: f64, x_prime: f64, gamma_a: f64, x: f64) -> f64 {
+    let offset = x - x_prime;
+    -sigma * x / (gamma_a * offset * (-0.5 * gamma_a * offset * offset).exp())
+}
+
+/// Eq. (10) on the x' axis (y' = 0, goal at 0, attractor at `x_prime`):
+/// U_da(x', 0) = σx'²/2 − α_a e^{−γ_a/2 (x' − x'_a)²}.
+pub fn axis_potential(sigma: f64, x_prime: f64, gamma_a: f64, alpha: f64, x: f64) -> f64 {
+    let d = x - x_prime;
+    0.5 * sigma * x * x - alpha * (-0.5 * gamma_a * d * d).exp()
+}
+
+/// B of eq. (15): α_a γ_a (x' − x'_a) e^{−γ_a/2 (x' − x'_a)²}, the attractor's part of eq. (14),
+/// which meets −A = −σx' where U_da is stationary.
+pub fn axis_b(x_prime: f64, gamma_a: f64, alpha: f64, x: f64) -> f64 {
+    let d = x - x_prime;
+    alpha * gamma_a * d * (-0.5 * gamma_a * d * d).exp()
 }
 
 /// Eq. (14): ∂U_da/∂x' on the x' axis (goal at 0, attractor at `x_prime`).
@@ -180,6 +246,92 @@ mod tests {
             slope.abs() < 1e-12 && curvature.abs() < 1e-12,
             "{slope} {curvature}"
         );
+    }
+
+    /// The real roots of γx³ − 2x'_aγx² + x'_a²γx − x'_a (eq. 17) by a dense scan for sign
+    /// changes refined by bisection: no trigonometric formula.
+    fn numeric_cubic_roots(x_prime: f64, gamma_a: f64) -> Vec<f64> {
+        let p = |x: f64| {
+            gamma_a * x * x * x - 2.0 * x_prime * gamma_a * x * x + x_prime * x_prime * gamma_a * x
+                - x_prime
+        };
+        let n = 20_000;
+        let (lo, hi) = (-x_prime, 3.0 * x_prime);
+        let at = |k: usize| lo + (hi - lo) * k as f64 / n as f64;
+        let mut roots = Vec::new();
+        for k in 0..n {
+            let (mut a, mut b) = (at(k), at(k + 1));
+            if p(a) == 0.0 {
+                roots.push(a);
+                continue;
+            }
+            if p(a).signum() == p(b).signum() {
+                continue;
+            }
+            for _ in 0..200 {
+                let m = 0.5 * (a + b);
+                if p(m).signum() == p(a).signum() {
+                    a = m;
+                } else {
+                    b = m;
+                }
+            }
+            roots.push(0.5 * (a + b));
+        }
+        roots
+    }
+
+    #[test]
+    fn the_three_roots_of_the_cubic_match_a_numeric_solution() {
+        for &(x_prime, gamma_a) in &[(0.8, 17.02), (1.915, 17.02), (2.0, 5.0), (0.3, 80.35)] {
+            let roots = CubicRoots::new(x_prime, gamma_a).expect("condition (18) holds");
+            let numeric = numeric_cubic_roots(x_prime, gamma_a);
+            assert_eq!(numeric.len(), 3, "{numeric:?}");
+            // Ascending: x'_II < x'_III < x'_I.
+            let formula = [roots.second, roots.third, roots.first];
+            for (f, n) in formula.iter().zip(&numeric) {
+                assert!((f - n).abs() < 1e-9 * x_prime, "{formula:?} vs {numeric:?}");
+            }
+            assert!(roots.first > x_prime && roots.second < x_prime / 3.0);
+            assert!(roots.third > x_prime / 3.0 && roots.third < x_prime);
+            // Each root with its α makes (14) and (16) vanish together.
+            for x in roots.all() {
+                let alpha = stationary_alpha(0.5, x_prime, gamma_a, x);
+                let scale = 0.5 * x_prime;
+                let slope = axis_slope(0.5, x_prime, gamma_a, alpha, x);
+                let curvature = axis_curvature(0.5, x_prime, gamma_a, alpha, x);
+                assert!(slope.abs() < 1e-9 * scale, "(14) at {x}: {slope}");
+                assert!(
+                    curvature.abs() < 1e-7 * alpha.abs().max(1.0) * gamma_a,
+                    "(16) at {x}: {curvature}"
+                );
+            }
+            assert!(stationary_alpha(0.5, x_prime, gamma_a, roots.first) < 0.0);
+            let bound = SaddleBound::new(0.5, x_prime, gamma_a).expect("bound");
+            assert_eq!(roots.third, bound.x_tilde_prime);
+            assert_eq!(
+                stationary_alpha(0.5, x_prime, gamma_a, roots.third),
+                bound.alpha_tilde
+            );
+        }
+        assert_eq!(CubicRoots::new(0.5, 17.02), None, "condition (18) fails");
+        assert_eq!(CubicRoots::new(1.0, -1.0), None);
+    }
+
+    #[test]
+    fn the_axis_curves_are_eq_10_and_15() {
+        let (sigma, x_prime, gamma_a, alpha) = (0.5, 1.915, 17.02, 0.3);
+        for x in [-0.3, 0.0, 0.7, 1.6, 1.915, 2.4] {
+            // (14) is the derivative of (10), and equals A + B.
+            let h = 1e-6;
+            let slope = (axis_potential(sigma, x_prime, gamma_a, alpha, x + h)
+                - axis_potential(sigma, x_prime, gamma_a, alpha, x - h))
+                / (2.0 * h);
+            let exact = axis_slope(sigma, x_prime, gamma_a, alpha, x);
+            assert!((slope - exact).abs() < 1e-7, "{slope} vs {exact}");
+            let sum = sigma * x + axis_b(x_prime, gamma_a, alpha, x);
+            assert!((sum - exact).abs() < 1e-14, "{sum} vs {exact}");
+        }
     }
 
     #[test]

@@ -37,6 +37,46 @@ impl PathFamily {
             return Err(FigureError::TooManyPaths(count));
         }
         let members = sweep::members(scene, param, from, to, count).map_err(FigureError::Sweep)?;
+        Self::run(scene, param, members, model)
+    }
+
+    /// The family of `scene` over the given `values` of `param` (not evenly spaced: the paper's
+    /// α_a = 0.4, 0.6 and 0.9 α̃ of Figure 12a), with the checks of [`PathFamily::simulate`].
+    pub fn simulate_values(
+        scene: &Scene,
+        param: &str,
+        values: &[f64],
+        model: Model,
+    ) -> Result<Self, FigureError> {
+        if values.len() > MAX_MEMBERS {
+            return Err(FigureError::TooManyPaths(values.len()));
+        }
+        let members = values
+            .iter()
+            .map(|&value| sweep::apply_parameter(scene, param, value).map(|m| (value, m)))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(FigureError::Sweep)?;
+        let total: f64 = members
+            .iter()
+            .map(|(_, m)| m.robot.max_time * m.robot.control_rate)
+            .sum();
+        if total > sweep::MAX_SWEEP_TICKS {
+            return Err(FigureError::Sweep(sweep::SweepError::TooMuchWork {
+                count: values.len(),
+                total,
+            }));
+        }
+        Self::run(scene, param, members, model)
+    }
+
+    /// Runs each member in turn and keeps its path.
+    fn run(
+        scene: &Scene,
+        param: &str,
+        members: Vec<(f64, Scene)>,
+        model: Model,
+    ) -> Result<Self, FigureError> {
+        let count = members.len();
         // Each path is decimated as soon as it is simulated, to a quarter pixel of the largest
         // figure, so that the family holds a bounded number of points however long the runs.
         let tolerance = scene.default_region().size().max_element() / (4.0 * 8000.0);

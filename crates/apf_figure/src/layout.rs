@@ -247,7 +247,7 @@ pub(crate) struct Legend {
 impl Legend {
     /// No entry yet; the scene's own markers: the goal, the start, then the obstacles and the
     /// attractors.
-    fn for_scene(scene: &Scene) -> Self {
+    pub(crate) fn for_scene(scene: &Scene) -> Self {
         Self {
             entries: Vec::new(),
             symbols: Vec::new(),
@@ -272,13 +272,13 @@ impl Legend {
     }
 
     /// An entry that is not a symbol of the table (a member of the family).
-    fn push_other(&mut self, label: String, swatch: String) {
+    pub(crate) fn push_other(&mut self, label: String, swatch: String) {
         self.entries.push((label, swatch));
         self.symbols.push(None);
     }
 
     /// The entries in the style table's order, the family's last in their own order.
-    fn sort(&mut self) {
+    pub(crate) fn sort(&mut self) {
         let mut keyed: Vec<_> = self
             .symbols
             .drain(..)
@@ -496,7 +496,7 @@ fn family_paths(out: &mut String, frame: &Frame, paths: &PathFamily, legend: &mu
 /// `text` as XML character data: `&`, `<` and `>` escaped, and each character that XML 1.0
 /// cannot hold at all (the controls below U+0020 other than tab, newline and carriage return,
 /// U+FFFE and U+FFFF) replaced by U+FFFD, so that no title makes the SVG unreadable.
-fn escape(text: &str) -> String {
+pub(crate) fn escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {
         match c {
@@ -511,7 +511,7 @@ fn escape(text: &str) -> String {
     out
 }
 
-fn encode_png(rgb: &[u8], width: u32, height: u32) -> Result<Vec<u8>, FigureError> {
+pub(crate) fn encode_png(rgb: &[u8], width: u32, height: u32) -> Result<Vec<u8>, FigureError> {
     let mut bytes = Vec::new();
     let mut encoder = png::Encoder::new(&mut bytes, width, height);
     encoder.set_color(png::ColorType::Rgb);
@@ -613,8 +613,19 @@ fn axes(out: &mut String, frame: &Frame) {
 /// The colour bar right of the plot, in a group that records the scale it shows
 /// (`data-scaling`, `data-low`, `data-high`: the values at its ends, exactly).
 fn colorbar(out: &mut String, frame: &Frame, color: &HeatScale) {
-    let x = frame.left + frame.width() + 24.0;
-    let (top, height, width) = (frame.top, frame.height(), 22.0);
+    colorbar_at(
+        out,
+        frame.left + frame.width() + 24.0,
+        frame.top,
+        frame.height(),
+        color,
+    );
+}
+
+/// The colour bar of [`colorbar`] with its left edge at `x` and its top at `top`, `height`
+/// pixels tall: the 2D figure's and the surface figure's.
+pub(crate) fn colorbar_at(out: &mut String, x: f64, top: f64, height: f64, color: &HeatScale) {
+    let width = 22.0;
     let scaling = match color.scaling {
         HeatScaling::Log => "log",
         HeatScaling::Clamped => "clamped",
@@ -679,6 +690,39 @@ fn draw_legend(
     markers: &[DVec2],
     keep_clear: &[DVec2],
 ) {
+    let markers: Vec<(f64, f64)> = markers.iter().map(|&p| frame.px(p)).collect();
+    let keep_clear: Vec<(f64, f64)> = keep_clear.iter().map(|&p| frame.px(p)).collect();
+    let plot = PlotRect {
+        left: frame.left,
+        top: frame.top,
+        width: frame.width(),
+        height: frame.height(),
+    };
+    legend_box(out, plot, entries, &markers, &keep_clear);
+}
+
+/// A plot's rectangle on the page, in pixels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct PlotRect {
+    /// The left edge.
+    pub left: f64,
+    /// The top edge.
+    pub top: f64,
+    /// The width.
+    pub width: f64,
+    /// The height.
+    pub height: f64,
+}
+
+/// The legend box of [`draw_legend`] in `plot`, with the points it must not hide already in
+/// pixels: `markers` first, then `keep_clear`, as there.
+pub(crate) fn legend_box(
+    out: &mut String,
+    plot: PlotRect,
+    entries: &[(String, String)],
+    markers: &[(f64, f64)],
+    keep_clear: &[(f64, f64)],
+) {
     let row = 22.0;
     let width = 16.0
         + 30.0
@@ -689,14 +733,13 @@ fn draw_legend(
             .unwrap_or(0) as f64
             * 7.6;
     let height = 10.0 + row * entries.len() as f64;
-    let (left, top) = (frame.left + 12.0, frame.top + 12.0);
-    let right = frame.left + frame.width() - 12.0 - width;
-    let bottom = frame.top + frame.height() - 12.0 - height;
+    let (left, top) = (plot.left + 12.0, plot.top + 12.0);
+    let right = plot.left + plot.width - 12.0 - width;
+    let bottom = plot.top + plot.height - 12.0 - height;
     let hidden = |(x, y): (f64, f64)| {
         keep_clear
             .iter()
-            .map(|&p| frame.px(p))
-            .filter(|&(px, py)| {
+            .filter(|&&(px, py)| {
                 px >= x - 8.0 && px <= x + width + 8.0 && py >= y - 8.0 && py <= y + height + 8.0
             })
             .count()
@@ -704,8 +747,7 @@ fn draw_legend(
     let hidden_markers = |(x, y): (f64, f64)| {
         markers
             .iter()
-            .map(|&p| frame.px(p))
-            .filter(|&(px, py)| {
+            .filter(|&&(px, py)| {
                 px >= x - 12.0
                     && px <= x + width + 12.0
                     && py >= y - 12.0
@@ -734,6 +776,54 @@ fn draw_legend(
         );
     }
     let _ = writeln!(out, "</g>");
+}
+
+/// The legend's entries in columns, row by row, in a box at `left`, `top` at most `width`
+/// pixels wide (one column at least); its height in pixels.
+pub(crate) fn legend_grid(
+    out: &mut String,
+    left: f64,
+    top: f64,
+    width: f64,
+    entries: &[(String, String)],
+) -> f64 {
+    if entries.is_empty() {
+        return 0.0;
+    }
+    let row = 22.0;
+    let column = 16.0
+        + 30.0
+        + entries
+            .iter()
+            .map(|(label, _)| label.chars().count())
+            .max()
+            .unwrap_or(0) as f64
+            * 7.6;
+    let columns = ((width - 8.0) / column)
+        .floor()
+        .clamp(1.0, entries.len() as f64) as usize;
+    let rows = entries.len().div_ceil(columns);
+    let height = 10.0 + row * rows as f64;
+    let box_width = 8.0 + column * columns as f64;
+    let _ = writeln!(
+        out,
+        r##"<g id="legend"><rect x="{left:.2}" y="{top:.2}" width="{box_width:.2}" height="{height:.2}" fill="white" fill-opacity="0.85" stroke="#444" rx="4"/>"##
+    );
+    for (k, (label, symbol)) in entries.iter().enumerate() {
+        let (r, c) = (k / columns, k % columns);
+        let x = left + column * c as f64;
+        let cy = top + 16.0 + row * r as f64;
+        let _ = writeln!(
+            out,
+            r#"<g transform="translate({:.2} {cy:.2})">{symbol}</g><text x="{:.2}" y="{:.2}" font-size="13">{}</text>"#,
+            x + 8.0,
+            x + 40.0,
+            cy + 5.0,
+            escape(label)
+        );
+    }
+    let _ = writeln!(out, "</g>");
+    height
 }
 
 #[cfg(test)]

@@ -2,27 +2,44 @@
 //! colorbar and a legend; rasterised to PNG with resvg. The CLI (`apf render`) and the viewer's
 //! export share this code, so a scene renders identically in both.
 //!
+//! Besides the 2D scene figure ([`figure_svg`]) it draws the scene's surface U_t seen from a
+//! camera ([`surface_svg`], `apf render --view 3d`), line plots ([`line_plot_svg`]) and every
+//! figure of the paper that is made of data ([`paper`], `apf figure`).
+//!
 //! Every number drawn comes from `apf_core`; this crate only lays it out. It has no GUI, no I/O
 //! and no clock. [`style`] is the one table of how each symbol is drawn and named, which the
 //! viewer's canvas draws from too; the heatmap's colour scale is the caller's choice
 //! ([`HeatmapScale`]), so that an export shows the canvas's colours.
 
+mod axes3d;
+pub mod camera;
 pub mod clip;
 pub mod colormap;
 pub mod decimate;
 mod family;
+mod file;
 mod layout;
+pub mod line_plot;
+mod overlay;
+pub mod paper;
 #[cfg(feature = "png")]
 mod raster;
 mod scene_marks;
 pub mod style;
+pub mod surface;
+mod surface_figure;
 mod symbols;
 pub mod ticks;
 
+pub use camera::Camera;
 pub use family::{MAX_MEMBERS, PathFamily};
+pub use file::{FigureFile, FigureFormat};
 pub use layout::{Figure, HeatmapScale, colorbar_title, figure_svg};
+pub use line_plot::{LinePlot, line_plot_svg};
 #[cfg(feature = "png")]
 pub use raster::svg_to_png;
+pub use surface::SurfaceClip;
+pub use surface_figure::{SurfaceFigure, surface_svg};
 
 use apf_core::SceneError;
 
@@ -134,6 +151,17 @@ pub enum FigureError {
     /// The family asks for more paths than a figure draws.
     #[error("count: {}", too_many_paths(*.0))]
     TooManyPaths(usize),
+    /// A surface figure's view is out of range: `field` is `azimuth`, `elevation` or `clip`.
+    #[error("{field}: {problem}")]
+    BadView {
+        /// The option of the view that is wrong.
+        field: &'static str,
+        /// What is wrong with it.
+        problem: String,
+    },
+    /// No figure of the paper has this ID.
+    #[error("figure: {}", unknown_figure(.0))]
+    UnknownFigure(String),
 }
 
 impl FigureError {
@@ -147,7 +175,9 @@ impl FigureError {
             | Self::UnknownLayer(_)
             | Self::BadSize(_)
             | Self::Sweep(_)
-            | Self::TooManyPaths(_) => true,
+            | Self::TooManyPaths(_)
+            | Self::BadView { .. }
+            | Self::UnknownFigure(_) => true,
             Self::Render(_) => false,
         }
     }
@@ -162,6 +192,8 @@ impl FigureError {
             Self::UnknownLayer(name) => unknown_layer(name),
             Self::BadSize(problem) => problem.clone(),
             Self::TooManyPaths(count) => too_many_paths(*count),
+            Self::BadView { problem, .. } => problem.clone(),
+            Self::UnknownFigure(id) => unknown_figure(id),
             Self::Sweep(error) => error.problem(),
             Self::Scene(_) | Self::Render(_) => self.to_string(),
         }
@@ -172,6 +204,17 @@ fn unknown_layer(name: &str) -> String {
     format!(
         "unknown layer `{name}`; the layers are {}",
         LAYER_NAMES.join(", ")
+    )
+}
+
+fn unknown_figure(id: &str) -> String {
+    format!(
+        "unknown figure `{id}`; the figures are {}",
+        paper::FIGURES
+            .iter()
+            .map(|f| f.id)
+            .collect::<Vec<_>>()
+            .join(", ")
     )
 }
 
