@@ -189,6 +189,34 @@ try {
   s = await state();
   check(Math.abs(s.playback.time - playEnd) < 1e-9 && playEnd > 10, `Play ran to the end at ${s.playback.speed}× (t = ${s.playback.time.toFixed(2)} s of ${playEnd.toFixed(2)} s)`);
 
+  // Screen readers (issue 10): the page mirrors egui's AccessKit tree as ARIA elements, so the
+  // side panel's controls are exposed by role and name, and activating one works like a click.
+  {
+    const mirror = page.locator("#apf_a11y");
+    const buttons = await mirror.getByRole("button").count();
+    const sliders = await mirror.getByRole("slider").count();
+    const spins = await mirror.getByRole("spinbutton").count();
+    check(buttons >= 30 && sliders >= 2 && spins >= 5, `the page exposes the controls to screen readers (${buttons} buttons, ${sliders} sliders, ${spins} number fields)`);
+    const alpha = mirror.getByRole("slider", { name: "α_a" });
+    check((await alpha.count()) === 1, "the α_a slider is exposed by its name");
+    const before = Number(await alpha.getAttribute("aria-valuenow"));
+    check(Math.abs(before - (await state()).analysis.attractors[0].alpha) < 1e-9, `its aria-valuenow is α_a (${before})`);
+    await mirror.getByRole("button", { name: "▶ Play" }).dispatchEvent("click");
+    await frames(4);
+    check((await state()).playback.playing === true, "activating the exposed Play button starts the playback");
+    await mirror.getByRole("button", { name: /Pause/ }).dispatchEvent("click");
+    await frames(4);
+    check((await state()).playback.playing === false, "and the exposed Pause button pauses it");
+    // The keyboard on the exposed slider: focus it, then an arrow key increments α_a.
+    await alpha.focus();
+    await page.keyboard.press("ArrowRight");
+    await frames(6);
+    const after = (await state()).analysis.attractors[0].alpha;
+    check(after > before, `ArrowRight on the exposed α_a slider raises α_a (${before} → ${after})`);
+    await page.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test1"));
+    await frames(3);
+  }
+
   // Presets through load_scene_json.
   for (const [name, outcome] of [["paper-test1", "reached"], ["paper-test2", "reached"], ["paper-fig2b-local-minimum", "stuck"]]) {
     const result = await page.evaluate((t) => window.apf.load_scene_json(t), preset(name));

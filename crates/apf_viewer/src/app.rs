@@ -34,6 +34,10 @@ pub const JOB_BUDGET_MS: f64 = 10.0;
 /// Below this width, in points, the side panel becomes a bottom sheet under the canvas.
 pub const NARROW_WIDTH: f32 = 760.0;
 
+/// Below this width (in points) a window taller than wide puts the side panel under the canvas
+/// (a tablet held upright); wider windows keep it at the side, which leaves the canvas enough.
+pub const UPRIGHT_MAX_WIDTH: f32 = 1100.0;
+
 /// The default fonts, with Hack after Ubuntu-Light in the proportional family: Hack has the
 /// glyphs of the paper's notation that Ubuntu-Light lacks (∇, ‖, the combining tilde of α̃).
 pub fn install_fonts(ctx: &egui::Context) {
@@ -82,6 +86,8 @@ impl App {
             app.load_fragment(&fragment);
         }
         platform::watch_hash(&app.inbox, &cc.egui_ctx);
+        #[cfg(target_arch = "wasm32")]
+        crate::web_accessibility::install(&cc.egui_ctx);
         app.egui_ctx = Some(cc.egui_ctx.clone());
         app.fonts_installed = true;
         app
@@ -573,7 +579,15 @@ impl App {
         egui::Panel::top("toolbar").show(ui, |ui| Toolbar { narrow }.ui(ui, &ctx, queue));
         egui::Panel::bottom("status").show(ui, |ui| StatusBar.ui(ui, &ctx, queue));
         let side = &mut self.panels.side;
-        if !narrow {
+        if !narrow && width < UPRIGHT_MAX_WIDTH && height > width {
+            // A tablet held upright: a side panel would leave the canvas a tall narrow strip in
+            // which the scene fits small, so the panel sits under the canvas, always shown.
+            egui::Panel::bottom("below")
+                .resizable(true)
+                .default_size(0.42 * height)
+                .size_range((0.25 * height)..=(0.6 * height))
+                .show(ui, |ui| side.ui(ui, &ctx, queue));
+        } else if !narrow {
             // The canvas keeps at least 55 % of the width, so wide content cannot squeeze it.
             egui::Panel::right("side")
                 .resizable(true)

@@ -43,6 +43,8 @@ pub mod sweep;
 pub mod test_hook;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
+#[cfg(target_arch = "wasm32")]
+mod web_accessibility;
 
 pub use app::App;
 

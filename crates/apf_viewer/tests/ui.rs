@@ -724,6 +724,25 @@ fn on_a_phone_the_canvas_comes_first_and_the_panel_is_a_sheet() {
         canvas,
         "the canvas does not jump"
     );
+    // Nor when a job starts and the status bar shows it (the numeric onset after a drag did): a
+    // canvas that moved mid-drag put the attractor 10 px off the finger.
+    let sweep = apf_viewer::sweep::SweepSettings {
+        path: "robot.start.1".to_owned(),
+        from: 0.0,
+        to: 0.2,
+        count: 100,
+    };
+    harness
+        .state_mut()
+        .submit(JobCommand::StartSweep(sweep))
+        .expect("valid");
+    harness.step();
+    assert!(!harness.state().derived().busy().is_empty(), "a job runs");
+    assert_eq!(
+        harness.state().canvas_transform().expect("drawn").rect,
+        canvas,
+        "the canvas does not jump while a job runs"
+    );
     assert!(
         harness
             .query_by_label("Local attractor intensity")
@@ -1058,4 +1077,30 @@ fn on_a_phone_the_legend_folds_behind_a_button() {
         .click();
     harness.run_steps(3);
     assert!(legend(&harness).is_empty(), "folded again");
+}
+
+#[test]
+fn on_a_tablet_held_upright_the_panel_sits_under_a_full_width_canvas() {
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(820.0, 1180.0))
+        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), default_app());
+    harness.run_steps(3);
+    let canvas = harness.state().canvas_transform().expect("drawn").rect;
+    assert!(
+        canvas.width() > 800.0,
+        "the canvas spans the width: {canvas:?}"
+    );
+    assert!(
+        canvas.height() > 550.0,
+        "and over half the height: {canvas:?}"
+    );
+    // The panel is shown, under the canvas.
+    let heading = harness.get_by_label("Local attractor intensity").rect();
+    assert!(
+        heading.top() > canvas.bottom(),
+        "{heading:?} under {canvas:?}"
+    );
+    // The status bar is one line.
+    let status = harness.get_by_label_contains("fps").rect();
+    assert!(status.top() > 1180.0 - 36.0, "{status:?}");
 }

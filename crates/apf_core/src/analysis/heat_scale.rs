@@ -58,13 +58,19 @@ impl HeatScale {
     /// whatever part of the scene is shown, at any zoom, on the canvas and in the exported
     /// figures alike.
     pub fn for_scene(field: &Field, region: Region, scaling: HeatScaling) -> Self {
+        Self::for_grid(&Self::scene_grid(field, region), scaling)
+    }
+
+    /// The grid [`HeatScale::for_scene`] fits to: [`SCENE_FIT_NODES`]² nodes over the square
+    /// [`SCENE_FIT_GROWTH`] times the larger side of `region`, about its centre. Sample it once
+    /// to fit both scalings.
+    pub fn scene_grid(field: &Field, region: Region) -> Grid {
         let half = DVec2::splat(0.5 * SCENE_FIT_GROWTH * region.size().max_element());
         let square = Region {
             min: region.center() - half,
             max: region.center() + half,
         };
-        let grid = Grid::sample(field, square, SCENE_FIT_NODES, SCENE_FIT_NODES);
-        Self::for_grid(&grid, scaling)
+        Grid::sample(field, square, SCENE_FIT_NODES, SCENE_FIT_NODES)
     }
 
     /// The scale fitted to the values of `grid`. A flat grid gets a tiny positive span, so every

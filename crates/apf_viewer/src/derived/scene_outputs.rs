@@ -53,11 +53,12 @@ pub struct HeatScales {
 }
 
 impl HeatScales {
-    /// Both scales of `field` over `region`.
+    /// Both scales of `field` over `region`, from one sampling of the grid they fit to.
     pub fn new(field: &Field, region: apf_core::scene::Region) -> Self {
+        let grid = HeatScale::scene_grid(field, region);
         Self {
-            clamped: HeatScale::for_scene(field, region, HeatScaling::Clamped),
-            log: HeatScale::for_scene(field, region, HeatScaling::Log),
+            clamped: HeatScale::for_grid(&grid, HeatScaling::Clamped),
+            log: HeatScale::for_grid(&grid, HeatScaling::Log),
         }
     }
 

@@ -26,48 +26,57 @@ impl Panel for StatusBar {
 
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
         ui.horizontal_wrapped(|ui| {
-            // One template, blank or filled, in monospace: the line keeps its width (and so its
-            // wrapping and the canvas's height) whether or not the pointer is over the canvas.
-            let line = match (ctx.hover_world, ctx.outputs()) {
+            // Templates, blank or filled, in monospace and never wrapped inside: each keeps its
+            // width (and so the line's wrapping and the canvas's height) whether or not the
+            // pointer is over the canvas; on a narrow screen whole pieces move to the next row.
+            let (place, values) = match (ctx.hover_world, ctx.outputs()) {
                 (Some(p), Some(outputs)) => {
                     let sample = outputs.field.sample(p);
-                    format!(
-                        "x = ({:+8.3}, {:+8.3}) m  U_t = {:>11.5}  |∇U_t| = {:>11.5}",
-                        p.x,
-                        p.y,
-                        sample.value,
-                        sample.gradient.length()
+                    (
+                        format!("x = ({:+8.3}, {:+8.3}) m", p.x, p.y),
+                        format!(
+                            "U_t = {:>11.5}  |∇U_t| = {:>11.5}",
+                            sample.value,
+                            sample.gradient.length()
+                        ),
                     )
                 }
-                _ => format!(
-                    "x = ({:>8}, {:>8}) m  U_t = {:>11}  |∇U_t| = {:>11}",
-                    "–", "–", "–", "–"
+                _ => (
+                    format!("x = ({:>8}, {:>8}) m", "-", "-"),
+                    format!("U_t = {:>11}  |∇U_t| = {:>11}", "-", "-"),
                 ),
             };
-            ui.monospace(line)
-                .on_hover_text("Hover the canvas for x, U_t and |∇U_t| there");
-            ui.separator();
+            // A phone has no hover, so no place to read the field at: the room goes to the rest.
+            let narrow = ui.available_width() < crate::app::NARROW_WIDTH;
+            if !narrow {
+                for text in [place, values] {
+                    fixed_text(ui, text)
+                        .on_hover_text("Hover the canvas for x, U_t and |∇U_t| there");
+                }
+                ui.separator();
+            }
+            // Short, so that the line fits a tablet held upright, and of one width whatever the
+            // numbers (so the line wraps the same way each frame and the canvas never jumps);
+            // the details on hover.
             let f = ctx.frame;
-            ui.weak(format!(
-                "compute {:.1} ms (median {:.1})  {:.0} fps  grid {}×{}",
+            let timing = format!(
+                "{:>6.1} ms {:>3.0} fps",
+                f.compute_ms.min(99_999.0),
+                f.fps().min(999.0)
+            );
+            fixed_text(ui, egui::RichText::new(timing).weak()).on_hover_text(format!(
+                "The last frame that recomputed spent {:.1} ms on the field, its analysis \
+                     and the drawing data (median of recent frames {:.1} ms); {:.0} frames per \
+                     second; the heatmap grid is {}×{} nodes.",
                 f.compute_ms,
                 f.median_compute_ms(),
                 f.fps(),
                 f.grid_nodes[0],
                 f.grid_nodes[1]
             ));
-            let busy = ctx.derived.busy();
-            if !busy.is_empty() {
-                ui.separator();
-                ui.spinner();
-                let progress = ctx.outputs().map(|o| o.progress()).unwrap_or_default();
-                let names: Vec<String> = busy
-                    .iter()
-                    .filter(|name| **name != "analysis")
-                    .map(|name| (*name).to_owned())
-                    .collect();
-                ui.weak(format!("{}…", [progress, names].concat().join(", ")));
-            }
+            // What is left of the row, within bounds: the items before are of fixed widths.
+            let room = ui.available_size_before_wrap().x.clamp(100.0, 260.0);
+            busy_slot(ui, ctx, room);
         });
         budget_warnings(ui, ctx);
         if let Some(error) = &ctx.session.error {
@@ -87,6 +96,38 @@ impl Panel for StatusBar {
             });
         }
     }
+}
+
+/// A monospace text that never wraps inside (a narrow line moves it to the next row whole).
+fn fixed_text(ui: &mut egui::Ui, text: impl Into<egui::RichText>) -> egui::Response {
+    ui.add(egui::Label::new(text.into().monospace()).wrap_mode(egui::TextWrapMode::Extend))
+}
+
+/// A spinner and what is under way (cut to `width` points, in full on hover), or the same room
+/// left blank: the room is kept whether or not a job runs, because a line that wrapped
+/// differently when a job starts would move the canvas under a finger mid-drag.
+fn busy_slot(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, width: f32) {
+    let busy = ctx.derived.busy();
+    let progress = ctx.outputs().map(|o| o.progress()).unwrap_or_default();
+    let names: Vec<String> = busy
+        .iter()
+        .filter(|name| **name != "analysis")
+        .map(|name| (*name).to_owned())
+        .collect();
+    let text = [progress, names].concat().join(", ");
+    let height = ui.spacing().interact_size.y;
+    ui.allocate_ui_with_layout(
+        egui::vec2(width, height),
+        egui::Layout::left_to_right(egui::Align::Center),
+        |ui| {
+            ui.set_min_size(egui::vec2(width, height));
+            if !busy.is_empty() {
+                ui.spinner();
+                ui.add(egui::Label::new(egui::RichText::new(format!("{text}…")).weak()).truncate())
+                    .on_hover_text(text);
+            }
+        },
+    );
 }
 
 fn budget_warnings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
