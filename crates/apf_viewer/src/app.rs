@@ -81,6 +81,9 @@ impl App {
             .wgpu_render_state
             .as_ref()
             .map(|render| crate::graphics::describe(&render.adapter.get_info()));
+        if let Some(render_state) = &cc.wgpu_render_state {
+            app.install_gpu_field(render_state);
+        }
         if let Some(fragment) = fragment.filter(|f| share::has_scene(f)) {
             app.run(Command::Ui(UiCommand::DismissError));
             app.load_fragment(&fragment);
@@ -121,6 +124,13 @@ impl App {
         };
         app.derived.update_scene(&app.document);
         app
+    }
+
+    /// Makes the GPU field pass for `render_state` (the wgpu device the frames are drawn with)
+    /// and draws the heatmap and the isolines with it while the settings ask for the GPU.
+    pub fn install_gpu_field(&mut self, render_state: &eframe::egui_wgpu::RenderState) {
+        canvas::gpu_field::install(render_state);
+        self.session.gpu_field = true;
     }
 
     /// The same app with native exports written into `dir` instead of the working directory.
@@ -506,6 +516,7 @@ impl App {
             detail,
             isoline_count: self.settings.isoline_count,
             spacing: self.settings.level_spacing,
+            trace_isolines: !self.context().gpu_field(),
         });
         if changed {
             self.frame

@@ -36,6 +36,12 @@ impl<'a> ViewerContext<'a> {
         self.document.scene()
     }
 
+    /// Whether the GPU field pass draws the heatmap and the isolines: it is installed and the
+    /// settings ask for it.
+    pub fn gpu_field(&self) -> bool {
+        self.session.gpu_field && self.settings.renderer == crate::settings::Renderer::Gpu
+    }
+
     /// The scene-level outputs of this frame (`None` only if the scene could not be analysed).
     pub fn outputs(&self) -> Option<&'a SceneOutputs> {
         self.derived.outputs()

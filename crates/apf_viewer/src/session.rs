@@ -72,6 +72,9 @@ pub struct Session {
     pub help_open: bool,
     /// The graphics backend in words ("wgpu on WebGL2 (…)"), once the renderer is known.
     pub graphics: Option<String>,
+    /// Whether the GPU field pass is installed on the wgpu device the frames are drawn with
+    /// (see [`crate::canvas::gpu_field::install`]).
+    pub gpu_field: bool,
     /// Whether the user is dragging something (a canvas marker, a pan or a widget).
     pub interacting: bool,
 }

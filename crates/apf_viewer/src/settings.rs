@@ -37,6 +37,27 @@ impl View {
     }
 }
 
+/// Who draws the heatmap and the isolines of the canvas.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Renderer {
+    /// The GPU, per pixel, where a wgpu device runs the field pass; else the CPU.
+    #[default]
+    Gpu,
+    /// The CPU: a sampled grid as a texture and the isolines as shapes (the export's path).
+    Cpu,
+}
+
+impl Renderer {
+    /// The name in the test hook and the menus.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Gpu => "gpu",
+            Self::Cpu => "cpu",
+        }
+    }
+}
+
 /// The most isolines drawn.
 pub const MAX_ISOLINES: usize = 80;
 /// The playback speeds offered, in simulated seconds per real second.
@@ -96,6 +117,9 @@ pub struct Settings {
     /// The free cross-section line drawn on the canvas, from and to, in metres.
     #[serde(deserialize_with = "or_default")]
     pub section: Option<[DVec2; 2]>,
+    /// Who draws the heatmap and the isolines.
+    #[serde(deserialize_with = "or_default")]
+    pub renderer: Renderer,
 }
 
 /// Reads a stored setting, or its default when the stored value does not fit.
@@ -127,6 +151,7 @@ impl Default for Settings {
             lesson: LessonState::default(),
             intro_seen: false,
             section: None,
+            renderer: Renderer::default(),
         }
     }
 }

@@ -51,6 +51,7 @@ pub fn state_json(app: &App) -> String {
             "notice": session.notice,
             "help_open": session.help_open,
             "graphics": session.graphics,
+            "renderer": if ctx.gpu_field() { "gpu" } else { "cpu" },
             "view": ctx.settings.view,
             "last_export": session.last_export.as_ref().map(|(name, bytes)| {
                 serde_json::json!({ "name": name, "bytes": bytes })

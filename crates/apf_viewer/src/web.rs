@@ -94,6 +94,29 @@ impl WebHandle {
         }
     }
 
+    /// Chooses who draws the heatmap and the isolines: `"gpu"` or `"cpu"` (as the Heatmap
+    /// menu does). Returns `null`, or the error for another name. `state_json().frame.renderer`
+    /// says which one draws (the CPU where no wgpu device runs the field pass).
+    pub fn set_renderer(&self, name: &str) -> JsValue {
+        let renderer = match name {
+            "gpu" => crate::settings::Renderer::Gpu,
+            "cpu" => crate::settings::Renderer::Cpu,
+            _ => return JsValue::from_str("renderer: expected \"gpu\" or \"cpu\""),
+        };
+        let Some(mut app) = self.runner.app_mut::<App>() else {
+            return JsValue::from_str("the app is not running");
+        };
+        let mut settings = app.settings().clone();
+        settings.renderer = renderer;
+        let result = app.submit(settings);
+        drop(app);
+        self.request_repaint();
+        match result {
+            Ok(()) => JsValue::NULL,
+            Err(error) => JsValue::from_str(&error.to_string()),
+        }
+    }
+
     /// Starts a sweep of the current scene, as the sweep panel's "Run sweep" button does.
     /// Returns `null` or the one-line error; the runs then go a few per frame.
     pub fn start_sweep(&self, path: &str, from: f64, to: f64, count: usize) -> JsValue {

@@ -4,6 +4,7 @@
 //! drag under way, the heatmap texture).
 
 mod colormap;
+pub mod gpu_field;
 pub mod interaction;
 pub mod layers;
 mod overlays;

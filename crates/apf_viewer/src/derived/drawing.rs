@@ -45,6 +45,9 @@ pub struct GridKey {
     pub isoline_count: usize,
     /// Their spacing.
     pub spacing: LevelSpacing,
+    /// Whether the isolines are traced as polylines (the CPU path; the GPU draws them from
+    /// the levels alone).
+    pub traced: bool,
 }
 
 impl GridKey {
@@ -55,6 +58,7 @@ impl GridKey {
         detail: Detail,
         isoline_count: usize,
         spacing: LevelSpacing,
+        traced: bool,
     ) -> Self {
         let size = region.size();
         let cell = size.max_element() / detail.grid_cells.max(8) as f64;
@@ -68,6 +72,7 @@ impl GridKey {
             nodes,
             isoline_count,
             spacing,
+            traced,
         }
     }
 }
@@ -81,7 +86,9 @@ pub struct GridOutputs {
     pub generation: u64,
     /// U_t on the grid.
     pub grid: Grid,
-    /// The isolines at [`analysis::isoline_levels`].
+    /// The isoline levels the core chose for this grid ([`analysis::isoline_levels`]).
+    pub levels: Vec<f64>,
+    /// The isolines at those levels, when [`GridKey::traced`] (else empty).
     pub isolines: Vec<Isoline>,
 }
 
@@ -90,11 +97,16 @@ impl GridOutputs {
     pub fn new(outputs: &SceneOutputs, key: GridKey, generation: u64) -> Self {
         let grid = Grid::sample(&outputs.field, key.region, key.nodes[0], key.nodes[1]);
         let levels = analysis::isoline_levels(&grid, key.isoline_count, key.spacing);
-        let isolines = analysis::isolines(&grid, &levels);
+        let isolines = if key.traced {
+            analysis::isolines(&grid, &levels)
+        } else {
+            Vec::new()
+        };
         Self {
             key,
             generation,
             grid,
+            levels,
             isolines,
         }
     }

@@ -75,6 +75,8 @@ pub struct DrawingRequest {
     pub isoline_count: usize,
     /// Their spacing.
     pub spacing: LevelSpacing,
+    /// Whether the isolines are traced on the CPU (else the GPU draws them from the levels).
+    pub trace_isolines: bool,
 }
 
 impl Derived {
@@ -136,6 +138,7 @@ impl Derived {
                 request.detail,
                 request.isoline_count,
                 request.spacing,
+                request.trace_isolines,
             );
             if self.grid.as_ref().is_none_or(|g| g.key != key) {
                 self.generation += 1;

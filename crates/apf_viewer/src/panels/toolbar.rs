@@ -9,7 +9,7 @@ use crate::canvas::layers::LAYERS;
 use crate::command::{CommandQueue, DocumentCommand, UiCommand, ViewCommand};
 use crate::context::ViewerContext;
 use crate::document::DocumentEdit;
-use crate::settings::MAX_ISOLINES;
+use crate::settings::{MAX_ISOLINES, Renderer};
 use crate::shortcuts;
 
 /// The toolbar.
@@ -201,6 +201,21 @@ fn display_settings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut C
             &mut settings.heat_scale,
             HeatScaling::Clamped,
             "Clamped (85th percentile)",
+        );
+        ui.separator();
+        ui.label("Drawn by");
+        ui.add_enabled_ui(ctx.session.gpu_field, |ui| {
+            ui.radio_value(
+                &mut settings.renderer,
+                Renderer::Gpu,
+                "the GPU, per pixel (with the isolines)",
+            )
+            .on_disabled_hover_text("No wgpu device runs the field pass here");
+        });
+        ui.radio_value(
+            &mut settings.renderer,
+            Renderer::Cpu,
+            "the CPU, from a sampled grid (as the export)",
         );
     });
     ui.menu_button(format!("Isolines: {}", settings.isoline_count), |ui| {

@@ -8,6 +8,7 @@ use apf_figure::style::Symbol;
 use egui::{Color32, pos2};
 
 use super::{LayerView, Painting};
+use crate::canvas::gpu_field::{self, FieldPicture};
 use crate::canvas::viridis;
 
 /// The heatmap texture and what it shows (the grid's generation and the scale).
@@ -31,8 +32,13 @@ pub fn symbols(_view: &LayerView<'_>) -> Vec<Symbol> {
     Vec::new()
 }
 
-/// Paints the layer.
+/// Paints the layer: the GPU field pass (with the isolines, when shown), or the CPU texture.
 pub fn paint(p: &mut Painting<'_>) {
+    if p.ctx.gpu_field() {
+        let isolines = p.ctx.settings.layers.is_shown("isolines");
+        gpu_pass(p, true, isolines);
+        return;
+    }
     let Some(grid) = &p.ctx.derived.grid else {
         return;
     };
@@ -64,4 +70,24 @@ pub fn paint(p: &mut Painting<'_>) {
             Color32::WHITE,
         );
     }
+}
+
+/// The GPU field pass over the canvas, at the scene's heat scale and the levels the core chose
+/// for the visible grid.
+pub fn gpu_pass(p: &mut Painting<'_>, heatmap: bool, isolines: bool) {
+    let levels = p
+        .ctx
+        .derived
+        .grid
+        .as_ref()
+        .map_or(&[][..], |grid| &grid.levels[..]);
+    let heat = p.outputs.heat_scale(p.ctx.settings.heat_scale);
+    let mut picture = FieldPicture::new(&p.outputs.field, p.t, heat, levels);
+    picture.heatmap = heatmap;
+    picture.isolines = isolines;
+    if !heatmap {
+        let isoline = Symbol::Isoline.style();
+        picture.line_color = crate::canvas::style::color(isoline.stroke_over(false));
+    }
+    gpu_field::paint(p.painter, p.t.rect, picture);
 }

@@ -9,9 +9,13 @@ use crate::canvas::style;
 /// The legend's symbols of the layer: the isolines, when the visible grid has any.
 pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
     let drawn = view.ctx.derived.grid.as_ref().is_some_and(|grid| {
-        grid.isolines
-            .iter()
-            .any(|isoline| isoline.polylines.iter().any(|line| line.points.len() >= 2))
+        if view.ctx.gpu_field() {
+            !grid.levels.is_empty()
+        } else {
+            grid.isolines
+                .iter()
+                .any(|isoline| isoline.polylines.iter().any(|line| line.points.len() >= 2))
+        }
     });
     if drawn {
         vec![Symbol::Isoline]
@@ -20,12 +24,19 @@ pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
     }
 }
 
-/// Paints the layer.
+/// Paints the layer: on the GPU path the heatmap's pass draws them (or a pass of its own when
+/// the heatmap is hidden), else as shapes.
 pub fn paint(p: &mut Painting<'_>) {
+    let heatmap = p.heatmap_shown();
+    if p.ctx.gpu_field() {
+        if !heatmap {
+            super::heatmap::gpu_pass(p, false, true);
+        }
+        return;
+    }
     let Some(grid) = &p.ctx.derived.grid else {
         return;
     };
-    let heatmap = p.heatmap_shown();
     let isoline = Symbol::Isoline.style();
     for isoline_at_level in &grid.isolines {
         for line in &isoline_at_level.polylines {

@@ -1,0 +1,141 @@
+//! The GPU field pass against the CPU path, pixel by pixel, rendered on the same wgpu device
+//! (lavapipe in CI). Both draw the same scene, view, heat scale and isoline levels; they differ
+//! in how: the CPU path samples U_t on a grid of about 260 cells across and lets the texture
+//! interpolate colours between nodes, the GPU evaluates U_t at every pixel; the CPU draws the
+//! isolines as feathered polylines through the grid's crossings, the GPU from the distance to
+//! the nearest level over |∇U_t| in pixels. So the heatmaps agree to within a few 1/255 except
+//! next to the obstacle's peak (where the grid cannot follow U_t), and the isolines lie within
+//! a pixel or two of each other.
+
+use apf_viewer::App;
+use apf_viewer::persistence::Stored;
+use apf_viewer::settings::{Renderer, Settings};
+use eframe::egui_wgpu;
+use egui_kittest::Harness;
+use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_setup};
+
+const SIZE: egui::Vec2 = egui::vec2(900.0, 600.0);
+
+/// The default scene with only the layers named shown, drawn by `renderer`: the pixels of its
+/// canvas, row by row, and the canvas's size in pixels.
+fn canvas_pixels(renderer: Renderer, layers: &[&str]) -> (Vec<[u8; 4]>, [usize; 2]) {
+    let stored = Stored {
+        scene: None,
+        settings: Some(r#"{"intro_seen": true}"#.to_owned()),
+    };
+    let mut app = App::from_stored(&stored);
+    let mut settings: Settings = app.settings().clone();
+    for layer in apf_viewer::canvas::layers::LAYERS {
+        settings.layers = settings.layers.with(layer.id, layers.contains(&layer.id));
+    }
+    settings.renderer = renderer;
+    app = App::with_scene(app.document().scene().clone(), settings);
+    let render_state = create_render_state(
+        default_wgpu_setup(),
+        egui_wgpu::RendererOptions::PREDICTABLE,
+    );
+    app.install_gpu_field(&render_state);
+    let mut harness = Harness::builder()
+        .with_size(SIZE)
+        .renderer(WgpuTestRenderer::from_render_state(render_state))
+        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), app);
+    harness.run_steps(4);
+    let rect = harness.state().canvas_transform().expect("drawn").rect;
+    let image = harness.render().expect("rendered");
+    let ppp = f64::from(harness.ctx.pixels_per_point());
+    // The canvas without its border pixel, where the two paths may round the edge differently.
+    let x0 = (f64::from(rect.left()) * ppp).ceil() as u32 + 1;
+    let y0 = (f64::from(rect.top()) * ppp).ceil() as u32 + 1;
+    let x1 = (f64::from(rect.right()) * ppp).floor() as u32 - 1;
+    let y1 = (f64::from(rect.bottom()) * ppp).floor() as u32 - 1;
+    let mut pixels = Vec::new();
+    for y in y0..y1 {
+        for x in x0..x1 {
+            pixels.push(image.get_pixel(x, y).0);
+        }
+    }
+    (pixels, [(x1 - x0) as usize, (y1 - y0) as usize])
+}
+
+fn channel_difference(a: [u8; 4], b: [u8; 4]) -> u8 {
+    (0..3).map(|k| a[k].abs_diff(b[k])).max().unwrap_or(0)
+}
+
+#[test]
+fn the_gpu_heatmap_matches_the_cpu_heatmap() {
+    let (cpu, size) = canvas_pixels(Renderer::Cpu, &["heatmap"]);
+    let (gpu, gpu_size) = canvas_pixels(Renderer::Gpu, &["heatmap"]);
+    assert_eq!(size, gpu_size);
+    let differences: Vec<u8> = cpu
+        .iter()
+        .zip(&gpu)
+        .map(|(a, b)| channel_difference(*a, *b))
+        .collect();
+    let far = differences.iter().filter(|d| **d > 6).count();
+    let mean = differences.iter().map(|d| f64::from(*d)).sum::<f64>() / differences.len() as f64;
+    eprintln!(
+        "heatmap: mean difference {mean:.3}/255, {far} of {} pixels differ by more than 6/255",
+        differences.len()
+    );
+    // Tolerance: 6/255 a channel, the step of the 8-bit colour map over the grid's cell plus
+    // rounding; at most 1 % of the pixels further off (the obstacle's peak, where the grid's
+    // bilinear interpolation cannot follow U_t).
+    assert!(mean < 1.5, "{mean}");
+    assert!(
+        far * 100 < differences.len(),
+        "{far} of {}",
+        differences.len()
+    );
+    // And it is a picture: the colour map's ends are both on screen.
+    let distinct: std::collections::BTreeSet<[u8; 4]> = gpu.iter().copied().collect();
+    assert!(distinct.len() > 200, "{}", distinct.len());
+}
+
+/// The pixels an isoline changes: those that differ from the heatmap alone.
+fn line_mask(with_lines: &[[u8; 4]], without: &[[u8; 4]]) -> Vec<bool> {
+    with_lines
+        .iter()
+        .zip(without)
+        .map(|(a, b)| channel_difference(*a, *b) > 24)
+        .collect()
+}
+
+/// Whether some pixel within `radius` of pixel `k` is set in `mask`.
+fn near(mask: &[bool], [w, h]: [usize; 2], k: usize, radius: usize) -> bool {
+    let (x, y) = (k % w, k / w);
+    (y.saturating_sub(radius)..=(y + radius).min(h - 1))
+        .any(|yy| (x.saturating_sub(radius)..=(x + radius).min(w - 1)).any(|xx| mask[yy * w + xx]))
+}
+
+#[test]
+fn the_gpu_isolines_lie_on_the_cpu_isolines() {
+    let (cpu_heat, size) = canvas_pixels(Renderer::Cpu, &["heatmap"]);
+    let (cpu_lines, _) = canvas_pixels(Renderer::Cpu, &["heatmap", "isolines"]);
+    let (gpu_heat, _) = canvas_pixels(Renderer::Gpu, &["heatmap"]);
+    let (gpu_lines, _) = canvas_pixels(Renderer::Gpu, &["heatmap", "isolines"]);
+    let cpu = line_mask(&cpu_lines, &cpu_heat);
+    let gpu = line_mask(&gpu_lines, &gpu_heat);
+    let (cpu_count, gpu_count) = (
+        cpu.iter().filter(|b| **b).count(),
+        gpu.iter().filter(|b| **b).count(),
+    );
+    let on_cpu = (0..gpu.len())
+        .filter(|&k| gpu[k] && near(&cpu, size, k, 2))
+        .count();
+    let on_gpu = (0..cpu.len())
+        .filter(|&k| cpu[k] && near(&gpu, size, k, 2))
+        .count();
+    eprintln!(
+        "isolines: {cpu_count} CPU and {gpu_count} GPU line pixels; {on_cpu} GPU ones within \
+         2 px of a CPU one, {on_gpu} CPU ones within 2 px of a GPU one"
+    );
+    assert!(
+        cpu_count > 2000 && gpu_count > 2000,
+        "{cpu_count} {gpu_count}"
+    );
+    // Tolerance: the same lines, so nine in ten line pixels of each lie within 2 px of the
+    // other's; the rest are where the lines crowd near the obstacle's peak, which the grid
+    // resolves coarsely.
+    assert!(on_cpu * 10 >= gpu_count * 9, "{on_cpu} of {gpu_count}");
+    assert!(on_gpu * 10 >= cpu_count * 9, "{on_gpu} of {cpu_count}");
+}
