@@ -495,17 +495,17 @@ try {
       check(Math.hypot(mx - ax, my - (ay + 60)) < 6, `phone: a finger drags the attractor (to ${mx.toFixed(0)}, ${my.toFixed(0)}; aimed at ${ax.toFixed(0)}, ${(ay + 60).toFixed(0)})`);
       // A pinch in empty space zooms in; the scene does not change.
       const scene = JSON.stringify(p.scene);
-      const view = p.frame.view;
+      const view = p.frame.camera;
       const [cx, cy] = [195, 250];
       await gesture([[cx - 30, cy], [cx + 30, cy]], [[cx - 110, cy], [cx + 110, cy]]);
       p = await phoneState();
-      check(p.frame.view.scale > 2 * view.scale && JSON.stringify(p.scene) === scene, `phone: a pinch zooms in (scale ${view.scale.toFixed(0)} -> ${p.frame.view.scale.toFixed(0)} px/m) and moves nothing`);
+      check(p.frame.camera.scale > 2 * view.scale && JSON.stringify(p.scene) === scene, `phone: a pinch zooms in (scale ${view.scale.toFixed(0)} -> ${p.frame.camera.scale.toFixed(0)} px/m) and moves nothing`);
       // Two fingers pan.
-      const zoomed = p.frame.view;
+      const zoomed = p.frame.camera;
       await gesture([[cx - 40, cy], [cx + 40, cy]], [[cx - 40 + 80, cy], [cx + 40 + 80, cy]]);
       p = await phoneState();
-      const panned = (zoomed.center[0] - p.frame.view.center[0]) * p.frame.view.scale;
-      check(Math.abs(panned - 80) < 16 && Math.abs(p.frame.view.scale / zoomed.scale - 1) < 0.05 && JSON.stringify(p.scene) === scene, `phone: two fingers pan the view 80 px (${panned.toFixed(0)} px) and move nothing`);
+      const panned = (zoomed.center[0] - p.frame.camera.center[0]) * p.frame.camera.scale;
+      check(Math.abs(panned - 80) < 16 && Math.abs(p.frame.camera.scale / zoomed.scale - 1) < 0.05 && JSON.stringify(p.scene) === scene, `phone: two fingers pan the view 80 px (${panned.toFixed(0)} px) and move nothing`);
       // The paper's scene again (loading fits the view), then the sheet opens with a tap; the
       // α slider's section is in it; the README's phone screenshot.
       await phone.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test1"));

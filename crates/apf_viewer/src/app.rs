@@ -334,6 +334,8 @@ impl App {
                     self.settings.view = view;
                 }
             }
+            ViewCommand::SetOrbit(orbit) => self.settings.orbit = orbit.clamped(),
+            ViewCommand::SetViewMode(mode) => self.settings.view_mode = mode,
             ViewCommand::Select(selection) => {
                 self.session.selection = selection;
                 if let Some(Selection::Attractor(i)) = selection {

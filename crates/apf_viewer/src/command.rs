@@ -49,6 +49,10 @@ pub enum ViewCommand {
     SetTool(Tool),
     /// Set or clear the free cross-section line.
     SetSection(Option<[DVec2; 2]>),
+    /// Set the 3D view's camera (clamped to its ranges).
+    SetOrbit(crate::settings::Orbit),
+    /// Show the plane, the surface or both.
+    SetViewMode(crate::settings::ViewMode),
 }
 
 /// Playback of the simulated run.

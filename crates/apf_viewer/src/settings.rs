@@ -58,6 +58,95 @@ impl Renderer {
     }
 }
 
+/// What the canvas shows: the plane, the surface of U_t, or both side by side.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ViewMode {
+    /// The 2D canvas.
+    #[default]
+    Plane,
+    /// The 3D surface of U_t.
+    Surface,
+    /// The plane on the left, the surface on the right.
+    Split,
+}
+
+impl ViewMode {
+    /// The name in the test hook and the toolbar: `2d`, `3d` or `split`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Plane => "2d",
+            Self::Surface => "3d",
+            Self::Split => "split",
+        }
+    }
+
+    /// The mode of `name` (see [`ViewMode::name`]).
+    pub fn from_name(name: &str) -> Option<Self> {
+        [Self::Plane, Self::Surface, Self::Split]
+            .into_iter()
+            .find(|mode| mode.name() == name)
+    }
+
+    /// Whether the 2D canvas is shown.
+    pub fn shows_plane(self) -> bool {
+        self != Self::Surface
+    }
+
+    /// Whether the surface is shown.
+    pub fn shows_surface(self) -> bool {
+        self != Self::Plane
+    }
+}
+
+/// The 3D view's camera: it orbits the scene's region.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Orbit {
+    /// The camera's direction about the vertical, in degrees counter-clockwise from +x.
+    pub azimuth: f64,
+    /// Its height above the floor's plane, in degrees (5 to 89).
+    pub elevation: f64,
+    /// 1 frames the region; larger is closer (0.3 to 8).
+    pub zoom: f64,
+    /// Where it looks, relative to the region's centre, in metres.
+    pub target: DVec2,
+    /// Where the surface is clipped, as a multiple of the clamped heat scale's top (0.1 to 20):
+    /// the repulsive peaks dominate the picture otherwise.
+    pub clip: f64,
+}
+
+impl Default for Orbit {
+    fn default() -> Self {
+        Self {
+            azimuth: 300.0,
+            elevation: 35.0,
+            zoom: 1.0,
+            target: DVec2::ZERO,
+            clip: 1.0,
+        }
+    }
+}
+
+impl Orbit {
+    /// The camera with every value inside its range (a stored or dragged value may not be).
+    pub fn clamped(self) -> Self {
+        let finite = |v: f64, default: f64| if v.is_finite() { v } else { default };
+        let defaults = Self::default();
+        Self {
+            azimuth: finite(self.azimuth, defaults.azimuth).rem_euclid(360.0),
+            elevation: finite(self.elevation, defaults.elevation).clamp(5.0, 89.0),
+            zoom: finite(self.zoom, 1.0).clamp(0.3, 8.0),
+            target: if self.target.is_finite() {
+                self.target
+            } else {
+                DVec2::ZERO
+            },
+            clip: finite(self.clip, 1.0).clamp(0.1, 20.0),
+        }
+    }
+}
+
 /// The most isolines drawn.
 pub const MAX_ISOLINES: usize = 80;
 /// The playback speeds offered, in simulated seconds per real second.
@@ -120,6 +209,12 @@ pub struct Settings {
     /// Who draws the heatmap and the isolines.
     #[serde(deserialize_with = "or_default")]
     pub renderer: Renderer,
+    /// The plane, the surface or both.
+    #[serde(deserialize_with = "or_default")]
+    pub view_mode: ViewMode,
+    /// The 3D view's camera.
+    #[serde(deserialize_with = "or_default")]
+    pub orbit: Orbit,
 }
 
 /// Reads a stored setting, or its default when the stored value does not fit.
@@ -152,6 +247,8 @@ impl Default for Settings {
             intro_seen: false,
             section: None,
             renderer: Renderer::default(),
+            view_mode: ViewMode::default(),
+            orbit: Orbit::default(),
         }
     }
 }
@@ -165,6 +262,7 @@ impl Settings {
             self.view = View::default();
         }
         self.isoline_count = self.isoline_count.min(MAX_ISOLINES);
+        self.orbit = self.orbit.clamped();
         if !SPEEDS.contains(&self.speed) {
             self.speed = defaults.speed;
         }

@@ -52,7 +52,9 @@ pub fn state_json(app: &App) -> String {
             "help_open": session.help_open,
             "graphics": session.graphics,
             "renderer": if ctx.gpu_field() { "gpu" } else { "cpu" },
-            "view": ctx.settings.view,
+            "camera": ctx.settings.view,
+            "view": ctx.settings.view_mode.name(),
+            "orbit": ctx.settings.orbit,
             "last_export": session.last_export.as_ref().map(|(name, bytes)| {
                 serde_json::json!({ "name": name, "bytes": bytes })
             }),

@@ -117,6 +117,24 @@ impl WebHandle {
         }
     }
 
+    /// Shows the plane, the surface or both: `"2d"`, `"3d"` or `"split"` (as the toolbar does).
+    /// Returns `null`, or the error for another name; `state_json().frame.view` says which.
+    pub fn set_view(&self, name: &str) -> JsValue {
+        let Some(mode) = crate::settings::ViewMode::from_name(name) else {
+            return JsValue::from_str("view: expected \"2d\", \"3d\" or \"split\"");
+        };
+        let Some(mut app) = self.runner.app_mut::<App>() else {
+            return JsValue::from_str("the app is not running");
+        };
+        let result = app.submit(crate::command::ViewCommand::SetViewMode(mode));
+        drop(app);
+        self.request_repaint();
+        match result {
+            Ok(()) => JsValue::NULL,
+            Err(error) => JsValue::from_str(&error.to_string()),
+        }
+    }
+
     /// Starts a sweep of the current scene, as the sweep panel's "Run sweep" button does.
     /// Returns `null` or the one-line error; the runs then go a few per frame.
     pub fn start_sweep(&self, path: &str, from: f64, to: f64, count: usize) -> JsValue {

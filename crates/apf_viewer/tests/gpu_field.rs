@@ -9,27 +9,24 @@
 
 use apf_viewer::App;
 use apf_viewer::persistence::Stored;
-use apf_viewer::settings::{Renderer, Settings};
+use apf_viewer::settings::{Orbit, Renderer, Settings, ViewMode};
 use eframe::egui_wgpu;
 use egui_kittest::Harness;
 use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_setup};
 
 const SIZE: egui::Vec2 = egui::vec2(900.0, 600.0);
 
-/// The default scene with only the layers named shown, drawn by `renderer`: the pixels of its
-/// canvas, row by row, and the canvas's size in pixels.
-fn canvas_pixels(renderer: Renderer, layers: &[&str]) -> (Vec<[u8; 4]>, [usize; 2]) {
+/// The default scene's app with `settings` changed by `change`, on a wgpu device with the GPU
+/// field pass, after its first frames.
+fn harness(change: impl FnOnce(&mut Settings)) -> Harness<'static, App> {
     let stored = Stored {
         scene: None,
         settings: Some(r#"{"intro_seen": true}"#.to_owned()),
     };
-    let mut app = App::from_stored(&stored);
+    let app = App::from_stored(&stored);
     let mut settings: Settings = app.settings().clone();
-    for layer in apf_viewer::canvas::layers::LAYERS {
-        settings.layers = settings.layers.with(layer.id, layers.contains(&layer.id));
-    }
-    settings.renderer = renderer;
-    app = App::with_scene(app.document().scene().clone(), settings);
+    change(&mut settings);
+    let mut app = App::with_scene(app.document().scene().clone(), settings);
     let render_state = create_render_state(
         default_wgpu_setup(),
         egui_wgpu::RendererOptions::PREDICTABLE,
@@ -40,6 +37,26 @@ fn canvas_pixels(renderer: Renderer, layers: &[&str]) -> (Vec<[u8; 4]>, [usize; 
         .renderer(WgpuTestRenderer::from_render_state(render_state))
         .build_ui_state(|ui, app: &mut App| app.ui_root(ui), app);
     harness.run_steps(4);
+    harness
+}
+
+/// The default scene with only the layers named shown, drawn by `renderer`: the pixels of its
+/// canvas, row by row, and the canvas's size in pixels.
+fn canvas_pixels(renderer: Renderer, layers: &[&str]) -> (Vec<[u8; 4]>, [usize; 2]) {
+    let mut harness = harness(|settings| {
+        for layer in apf_viewer::canvas::layers::LAYERS {
+            settings.layers = settings
+                .layers
+                .clone()
+                .with(layer.id, layers.contains(&layer.id));
+        }
+        settings.renderer = renderer;
+    });
+    pixels_of_canvas(&mut harness)
+}
+
+/// The pixels of the canvas the app drew last, row by row, and its size in pixels.
+fn pixels_of_canvas(harness: &mut Harness<'static, App>) -> (Vec<[u8; 4]>, [usize; 2]) {
     let rect = harness.state().canvas_transform().expect("drawn").rect;
     let image = harness.render().expect("rendered");
     let ppp = f64::from(harness.ctx.pixels_per_point());
@@ -138,4 +155,50 @@ fn the_gpu_isolines_lie_on_the_cpu_isolines() {
     // resolves coarsely.
     assert!(on_cpu * 10 >= gpu_count * 9, "{on_cpu} of {gpu_count}");
     assert!(on_gpu * 10 >= cpu_count * 9, "{on_gpu} of {cpu_count}");
+}
+
+#[test]
+fn the_surface_of_u_t_is_drawn_and_orbits() {
+    let mut harness = harness(|settings| settings.view_mode = ViewMode::Surface);
+    let (before, _) = pixels_of_canvas(&mut harness);
+    let distinct: std::collections::BTreeSet<[u8; 4]> = before.iter().copied().collect();
+    assert!(
+        distinct.len() > 300,
+        "a lit, colour-mapped surface: {}",
+        distinct.len()
+    );
+    // The status bar shows measured timings, which differ from run to run.
+    let canvas = harness.state().canvas_transform().expect("drawn").rect;
+    harness.mask(egui::Rect::from_min_max(
+        egui::pos2(0.0, canvas.bottom()),
+        egui::pos2(SIZE.x, SIZE.y),
+    ));
+    harness.snapshot("surface_view");
+    // A drag orbits the camera and changes the picture; the scene stays.
+    let scene = harness.state().document().scene().clone();
+    let rect = harness.state().canvas_transform().expect("drawn").rect;
+    harness.drag_at(rect.center());
+    for k in 1..=6 {
+        harness.hover_at(rect.center() + egui::vec2(12.0 * k as f32, 0.0));
+        harness.step();
+    }
+    harness.drop_at(rect.center() + egui::vec2(72.0, 0.0));
+    harness.run_steps(2);
+    let orbit = harness.state().settings().orbit;
+    assert!(
+        (orbit.azimuth - Orbit::default().azimuth).abs() > 10.0,
+        "{orbit:?}"
+    );
+    assert_eq!(harness.state().document().scene(), &scene);
+    let (after, _) = pixels_of_canvas(&mut harness);
+    let changed = before
+        .iter()
+        .zip(&after)
+        .filter(|(a, b)| channel_difference(**a, **b) > 24)
+        .count();
+    assert!(
+        changed * 10 > before.len(),
+        "{changed} of {} pixels",
+        before.len()
+    );
 }

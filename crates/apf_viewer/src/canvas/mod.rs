@@ -9,6 +9,7 @@ pub mod interaction;
 pub mod layers;
 mod overlays;
 pub mod style;
+mod surface_view;
 mod transform;
 
 pub use colormap::{family as family_color, viridis};
@@ -16,11 +17,11 @@ pub use overlays::HALO as LESSON_HALO;
 pub use transform::ViewTransform;
 
 use apf_core::DVec2;
-use egui::{Color32, Sense};
+use egui::{Color32, Sense, vec2};
 
 use crate::command::{CommandQueue, ViewCommand};
 use crate::context::ViewerContext;
-use crate::settings::View;
+use crate::settings::{View, ViewMode};
 use interaction::Drag;
 use layers::{HeatTexture, Painting};
 
@@ -84,7 +85,8 @@ fn transform_for(
     fit
 }
 
-/// Draws the canvas in the whole of `ui` and turns its input into commands.
+/// Draws the canvas in the whole of `ui`, as the view mode says (the plane, the surface, or the
+/// plane on the left and the surface on the right), and turns its input into commands.
 pub fn ui(
     ui: &mut egui::Ui,
     ctx: &ViewerContext<'_>,
@@ -92,6 +94,34 @@ pub fn ui(
     commands: &mut CommandQueue,
 ) -> CanvasOutput {
     let rect = ui.max_rect();
+    match ctx.settings.view_mode {
+        ViewMode::Plane => plane(ui, rect, ctx, memory, commands),
+        ViewMode::Surface => {
+            surface_view::ui(ui, rect, ctx, commands);
+            // The plane's transform still sets the visible region (the isoline levels).
+            CanvasOutput {
+                transform: transform_for(ctx, rect, commands),
+                hover_world: None,
+                dragging: false,
+            }
+        }
+        ViewMode::Split => {
+            let (left, right) = rect.split_left_right_at_fraction(0.5);
+            let output = plane(ui, left.shrink2(vec2(1.0, 0.0)), ctx, memory, commands);
+            surface_view::ui(ui, right.shrink2(vec2(1.0, 0.0)), ctx, commands);
+            output
+        }
+    }
+}
+
+/// The 2D canvas in `rect`.
+fn plane(
+    ui: &mut egui::Ui,
+    rect: egui::Rect,
+    ctx: &ViewerContext<'_>,
+    memory: &mut CanvasMemory,
+    commands: &mut CommandQueue,
+) -> CanvasOutput {
     let response = ui.allocate_rect(rect, Sense::click_and_drag());
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "field canvas"));
     let t = transform_for(ctx, rect, commands);
@@ -150,7 +180,7 @@ fn legend_button(
     egui::Area::new(egui::Id::NULL.with("legend_button"))
         .order(egui::Order::Foreground)
         .pivot(egui::Align2::RIGHT_TOP)
-        .fixed_pos(rect.right_top() + egui::vec2(-6.0, 6.0))
+        .fixed_pos(rect.right_top() + vec2(-6.0, 6.0))
         .show(ui.ctx(), |ui| {
             let button = ui
                 .button(label)

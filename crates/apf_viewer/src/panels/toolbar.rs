@@ -9,7 +9,7 @@ use crate::canvas::layers::LAYERS;
 use crate::command::{CommandQueue, DocumentCommand, UiCommand, ViewCommand};
 use crate::context::ViewerContext;
 use crate::document::DocumentEdit;
-use crate::settings::{MAX_ISOLINES, Renderer};
+use crate::settings::{MAX_ISOLINES, Renderer, ViewMode};
 use crate::shortcuts;
 
 /// The toolbar.
@@ -175,9 +175,39 @@ fn scene_buttons(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut Comm
     }
 }
 
+/// The plane, the surface of U_t, or both side by side.
+fn view_mode(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+    for (mode, label, hint) in [
+        (
+            ViewMode::Plane,
+            "2D",
+            "The plane: heatmap, isolines, streamlines, the run",
+        ),
+        (
+            ViewMode::Surface,
+            "3D",
+            "The surface of U_t (drag to orbit, wheel to zoom)",
+        ),
+        (
+            ViewMode::Split,
+            "2D | 3D",
+            "The plane and the surface side by side",
+        ),
+    ] {
+        if ui
+            .selectable_label(ctx.settings.view_mode == mode, label)
+            .on_hover_text(hint)
+            .clicked()
+        {
+            commands.push(ViewCommand::SetViewMode(mode));
+        }
+    }
+}
+
 /// The layers, the heatmap's scaling and the isolines, each a menu (so that they also fit in
 /// the phone's "More" menu).
 fn display_settings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+    view_mode(ui, ctx, commands);
     let mut settings = ctx.settings.clone();
     ui.menu_button("Layers", |ui| {
         for layer in LAYERS {

@@ -1,164 +1,173 @@
-//! The heatmap and the isolines of U_t drawn on the GPU: a wgpu pipeline behind an `egui_wgpu`
-//! paint callback whose fragment shader (`field.wgsl`) evaluates every term of the field per
-//! pixel from a uniform buffer, maps U_t through the scene's heat scale and the colour map of
-//! the CPU path, and draws the isolines at the core's levels with a constant width in pixels.
-//! Nothing is sampled on the CPU per pixel, and the picture is crisp at any zoom.
+//! U_t drawn on the GPU, from the same uniforms in two passes:
+//! - [`plane`]: the 2D canvas's heatmap and isolines, behind an `egui_wgpu` paint callback whose
+//!   fragment shader evaluates every term of the field per pixel, maps U_t through the scene's
+//!   heat scale and the colour map of the CPU path, and draws the isolines at the core's levels
+//!   with a constant width in pixels (crisp at any zoom, no CPU per pixel);
+//! - [`surface`]: the 3D surface of U_t, a mesh whose heights the vertex shader evaluates,
+//!   rendered into an offscreen target with its own depth buffer and drawn into the canvas.
 //!
-//! The resources are made once per wgpu device ([`install`]); where there is none (or the
-//! user chose so) the canvas draws the CPU heatmap texture and isoline shapes instead, which
-//! also remain the export's path.
+//! The shaders share `common.wgsl` (the uniforms, U_t, ∇U_t, the heat scale, the isolines). The
+//! resources are made once per wgpu device ([`install`]); where there is none (or the user chose
+//! so) the canvas draws the CPU heatmap texture and isoline shapes instead, which also remain the
+//! export's path, and the 3D view says it needs the GPU.
+
+pub mod plane;
+pub mod surface;
 
 use apf_core::analysis::{HeatScale, HeatScaling};
-use eframe::egui_wgpu::{self, CallbackResources, CallbackTrait, RenderState, ScreenDescriptor};
+use apf_core::{DVec2, Field};
+use eframe::egui_wgpu::RenderState;
 use eframe::wgpu;
 
-use crate::canvas::ViewTransform;
-
-/// The most Gaussian terms the shader evaluates: every obstacle and attractor a valid scene
+/// The most Gaussian terms the shaders evaluate: every obstacle and attractor a valid scene
 /// may have.
 pub const MAX_TERMS: usize = apf_core::scene::MAX_OBSTACLES + apf_core::scene::MAX_ATTRACTORS;
-/// The most isoline levels the shader draws.
+/// The most isoline levels the shaders draw.
 pub const MAX_LEVELS: usize = 64;
 
-/// The uniform buffer's size: six vectors, the terms and the levels (see `field.wgsl`).
+/// The field uniform buffer's size in floats: six vectors, the terms and the levels (see
+/// `common.wgsl`).
 const UNIFORM_FLOATS: usize = 4 * (6 + MAX_TERMS + MAX_LEVELS / 4);
 
-/// The wgpu objects of the field pass, stored in egui_wgpu's callback resources.
-struct FieldPipeline {
-    pipeline: wgpu::RenderPipeline,
-    uniforms: wgpu::Buffer,
-    bind_group: wgpu::BindGroup,
+/// The source of a shader that uses the common part.
+fn shader_source(own: &'static str) -> String {
+    format!("{}\n{own}", include_str!("common.wgsl"))
+}
+
+/// Makes both passes' pipelines for the render state's device and target format, and stores
+/// them where the paint callbacks find them. Call once per render state (eframe's at start-up,
+/// a test's own).
+pub fn install(render_state: &RenderState) {
+    let shared = Shared::new(render_state);
+    let plane = plane::PlanePipeline::new(render_state, &shared);
+    let surface = surface::SurfacePipeline::new(render_state, &shared);
+    let mut renderer = render_state.renderer.write();
+    renderer.callback_resources.insert(plane);
+    renderer.callback_resources.insert(surface);
+}
+
+/// What both passes are made with: the field's bind group layout and the colour map.
+struct Shared {
+    layout: wgpu::BindGroupLayout,
+    colormap: wgpu::TextureView,
+    sampler: wgpu::Sampler,
     srgb_target: bool,
 }
 
-/// Makes the field pipeline for the render state's device and target format, and stores it
-/// where the paint callbacks find it. Call once per render state (eframe's at start-up, a
-/// test's own).
-pub fn install(render_state: &RenderState) {
-    let device = &render_state.device;
-    let format = render_state.target_format;
-    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("apf field"),
-        source: wgpu::ShaderSource::Wgsl(include_str!("field.wgsl").into()),
-    });
-    let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-        label: Some("apf field"),
-        entries: &[
-            wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
+impl Shared {
+    fn new(render_state: &RenderState) -> Self {
+        let layout =
+            render_state
+                .device
+                .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                    label: Some("apf field"),
+                    entries: &[
+                        wgpu::BindGroupLayoutEntry {
+                            binding: 0,
+                            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                            ty: wgpu::BindingType::Buffer {
+                                ty: wgpu::BufferBindingType::Uniform,
+                                has_dynamic_offset: false,
+                                min_binding_size: None,
+                            },
+                            count: None,
+                        },
+                        texture_entry(1),
+                        sampler_entry(2),
+                    ],
+                });
+        Self {
+            layout,
+            colormap: colormap_texture(render_state)
+                .create_view(&wgpu::TextureViewDescriptor::default()),
+            sampler: linear_sampler(&render_state.device),
+            srgb_target: render_state.target_format.is_srgb(),
+        }
+    }
+
+    /// A field uniform buffer and its bind group (each pass has its own, so that both can be
+    /// drawn in one frame with different centres).
+    fn field_binding(&self, device: &wgpu::Device) -> (wgpu::Buffer, wgpu::BindGroup) {
+        let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("apf field"),
+            size: (UNIFORM_FLOATS * 4) as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("apf field"),
+            layout: &self.layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: uniforms.as_entire_binding(),
                 },
-                count: None,
-            },
-            wgpu::BindGroupLayoutEntry {
-                binding: 1,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                    view_dimension: wgpu::TextureViewDimension::D2,
-                    multisampled: false,
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(&self.colormap),
                 },
-                count: None,
-            },
-            wgpu::BindGroupLayoutEntry {
-                binding: 2,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                count: None,
-            },
-        ],
-    });
-    let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-        label: Some("apf field"),
-        bind_group_layouts: &[Some(&layout)],
-        immediate_size: 0,
-    });
-    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("apf field"),
-        layout: Some(&pipeline_layout),
-        vertex: wgpu::VertexState {
-            module: &shader,
-            entry_point: Some("vs_main"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            buffers: &[],
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: wgpu::BindingResource::Sampler(&self.sampler),
+                },
+            ],
+        });
+        (uniforms, bind_group)
+    }
+}
+
+/// A fragment-visible 2D float texture at `binding`.
+fn texture_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Float { filterable: true },
+            view_dimension: wgpu::TextureViewDimension::D2,
+            multisampled: false,
         },
-        primitive: wgpu::PrimitiveState::default(),
-        depth_stencil: None,
-        multisample: wgpu::MultisampleState::default(),
-        fragment: Some(wgpu::FragmentState {
-            module: &shader,
-            entry_point: Some("fs_main"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            targets: &[Some(wgpu::ColorTargetState {
-                format,
-                blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
-                write_mask: wgpu::ColorWrites::ALL,
-            })],
-        }),
-        multiview_mask: None,
-        cache: None,
-    });
-    let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
+        count: None,
+    }
+}
+
+/// A fragment-visible filtering sampler at `binding`.
+fn sampler_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+        count: None,
+    }
+}
+
+fn linear_sampler(device: &wgpu::Device) -> wgpu::Sampler {
+    device.create_sampler(&wgpu::SamplerDescriptor {
         label: Some("apf field"),
-        size: (UNIFORM_FLOATS * 4) as u64,
-        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    let colormap = colormap_texture(render_state);
-    let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
-        label: Some("apf field colour map"),
         mag_filter: wgpu::FilterMode::Linear,
         min_filter: wgpu::FilterMode::Linear,
         ..Default::default()
-    });
-    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("apf field"),
-        layout: &layout,
-        entries: &[
-            wgpu::BindGroupEntry {
-                binding: 0,
-                resource: uniforms.as_entire_binding(),
-            },
-            wgpu::BindGroupEntry {
-                binding: 1,
-                resource: wgpu::BindingResource::TextureView(
-                    &colormap.create_view(&wgpu::TextureViewDescriptor::default()),
-                ),
-            },
-            wgpu::BindGroupEntry {
-                binding: 2,
-                resource: wgpu::BindingResource::Sampler(&sampler),
-            },
-        ],
-    });
-    render_state
-        .renderer
-        .write()
-        .callback_resources
-        .insert(FieldPipeline {
-            pipeline,
-            uniforms,
-            bind_group,
-            srgb_target: format.is_srgb(),
-        });
+    })
+}
+
+/// Writes `floats` into `buffer`, little-endian as the GPU reads them.
+fn write_floats(queue: &wgpu::Queue, buffer: &wgpu::Buffer, floats: &[f32]) {
+    let bytes: Vec<u8> = floats.iter().flat_map(|f| f.to_le_bytes()).collect();
+    queue.write_buffer(buffer, 0, &bytes);
 }
 
 /// The colour map as a 256 × 1 sRGB texture: the CPU path's viridis at the texel centres.
 fn colormap_texture(render_state: &RenderState) -> wgpu::Texture {
     const TEXELS: u32 = 256;
+    let size = wgpu::Extent3d {
+        width: TEXELS,
+        height: 1,
+        depth_or_array_layers: 1,
+    };
     let texture = render_state
         .device
         .create_texture(&wgpu::TextureDescriptor {
             label: Some("apf field colour map"),
-            size: wgpu::Extent3d {
-                width: TEXELS,
-                height: 1,
-                depth_or_array_layers: 1,
-            },
+            size,
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
@@ -185,25 +194,22 @@ fn colormap_texture(render_state: &RenderState) -> wgpu::Texture {
             bytes_per_row: Some(4 * TEXELS),
             rows_per_image: Some(1),
         },
-        wgpu::Extent3d {
-            width: TEXELS,
-            height: 1,
-            depth_or_array_layers: 1,
-        },
+        size,
     );
     texture
 }
 
-/// What one frame's field pass draws, in world units relative to the view's centre.
+/// What a pass draws of the field, in metres relative to a centre of its choice (the 2D view's
+/// centre, the region's for the surface), so that f32 keeps its precision at any zoom.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FieldPicture {
-    /// The canvas's centre, in points.
+    /// The canvas's centre, in points (the 2D pass maps pixels to metres about it).
     pub center_points: egui::Pos2,
-    /// Points per metre (the callback scales by the pixels per point).
+    /// Points per metre (the 2D pass scales by the pixels per point).
     pub points_per_metre: f32,
-    /// The goal relative to the view's centre, and σ.
+    /// The goal relative to the centre, and σ.
     pub goal: [f32; 3],
-    /// Each Gaussian term: its centre relative to the view's centre, its amplitude, its γ.
+    /// Each Gaussian term: its centre relative to the centre, its amplitude, its γ.
     pub terms: Vec<[f32; 4]>,
     /// The heat scale.
     pub heat: HeatScale,
@@ -220,15 +226,10 @@ pub struct FieldPicture {
 }
 
 impl FieldPicture {
-    /// The picture of `field` in the view `t`, with the heat scale and levels given.
-    pub fn new(
-        field: &apf_core::Field,
-        t: &ViewTransform,
-        heat: HeatScale,
-        levels: &[f64],
-    ) -> Self {
-        let center = t.center;
-        let relative = |p: apf_core::DVec2| {
+    /// The picture of `field` about the world point `center`, with the heat scale and levels
+    /// given; `center_points` and `points_per_metre` place it on a 2D canvas.
+    pub fn new(field: &Field, center: DVec2, heat: HeatScale, levels: &[f64]) -> Self {
+        let relative = |p: DVec2| {
             let d = p - center;
             [d.x as f32, d.y as f32]
         };
@@ -246,8 +247,8 @@ impl FieldPicture {
         levels.truncate(MAX_LEVELS);
         let isoline = apf_figure::style::Symbol::Isoline.style();
         Self {
-            center_points: t.rect.center(),
-            points_per_metre: t.scale as f32,
+            center_points: egui::Pos2::ZERO,
+            points_per_metre: 1.0,
             goal: [gx, gy, field.sigma() as f32],
             terms,
             heat,
@@ -259,7 +260,8 @@ impl FieldPicture {
         }
     }
 
-    /// The uniform buffer's contents for a framebuffer of `pixels_per_point` (see `field.wgsl`).
+    /// The uniform buffer's contents for a framebuffer of `pixels_per_point` (see
+    /// `common.wgsl`).
     fn uniforms(&self, pixels_per_point: f32, srgb_target: bool) -> Vec<f32> {
         let mut out = Vec::with_capacity(UNIFORM_FLOATS);
         out.extend([
@@ -315,51 +317,4 @@ fn framebuffer_color(color: egui::Color32, srgb_target: bool) -> [f32; 4] {
         }
     };
     [channel(r), channel(g), channel(b), f32::from(a) / 255.0]
-}
-
-/// The paint callback of one frame's field pass.
-struct FieldCallback {
-    picture: FieldPicture,
-}
-
-impl CallbackTrait for FieldCallback {
-    fn prepare(
-        &self,
-        _device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        screen: &ScreenDescriptor,
-        _encoder: &mut wgpu::CommandEncoder,
-        resources: &mut CallbackResources,
-    ) -> Vec<wgpu::CommandBuffer> {
-        if let Some(field) = resources.get::<FieldPipeline>() {
-            let floats = self
-                .picture
-                .uniforms(screen.pixels_per_point, field.srgb_target);
-            let bytes: Vec<u8> = floats.iter().flat_map(|f| f.to_le_bytes()).collect();
-            queue.write_buffer(&field.uniforms, 0, &bytes);
-        }
-        Vec::new()
-    }
-
-    fn paint(
-        &self,
-        _info: egui::PaintCallbackInfo,
-        pass: &mut wgpu::RenderPass<'static>,
-        resources: &CallbackResources,
-    ) {
-        if let Some(field) = resources.get::<FieldPipeline>() {
-            pass.set_pipeline(&field.pipeline);
-            pass.set_bind_group(0, &field.bind_group, &[]);
-            pass.draw(0..3, 0..1);
-        }
-    }
-}
-
-/// Adds the field pass for `picture` over `rect` to the painter. Only one field pass is drawn
-/// per frame (they share one uniform buffer).
-pub fn paint(painter: &egui::Painter, rect: egui::Rect, picture: FieldPicture) {
-    painter.add(egui_wgpu::Callback::new_paint_callback(
-        rect,
-        FieldCallback { picture },
-    ));
 }

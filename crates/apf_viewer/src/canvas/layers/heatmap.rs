@@ -82,12 +82,12 @@ pub fn gpu_pass(p: &mut Painting<'_>, heatmap: bool, isolines: bool) {
         .as_ref()
         .map_or(&[][..], |grid| &grid.levels[..]);
     let heat = p.outputs.heat_scale(p.ctx.settings.heat_scale);
-    let mut picture = FieldPicture::new(&p.outputs.field, p.t, heat, levels);
+    let mut picture = FieldPicture::new(&p.outputs.field, p.t.center, heat, levels);
     picture.heatmap = heatmap;
     picture.isolines = isolines;
     if !heatmap {
         let isoline = Symbol::Isoline.style();
         picture.line_color = crate::canvas::style::color(isoline.stroke_over(false));
     }
-    gpu_field::paint(p.painter, p.t.rect, picture);
+    gpu_field::plane::paint(p.painter, p.t, picture);
 }

@@ -1,0 +1,123 @@
+// What the 2D field pass and the 3D surface share: the field's uniforms and colour map, U_t and
+// ∇U_t (eqs. 1, 2, 5), the heat scale of the CPU path, and the isolines' distance in pixels.
+//
+// Coordinates are metres relative to the view's centre, so that f32 keeps its precision at any
+// zoom: the CPU subtracts the centre from every position in f64 before uploading.
+
+const MAX_TERMS: u32 = 128u;
+const MAX_LEVEL_VEC4: u32 = 16u;
+
+struct Field {
+    // Canvas rect's centre in framebuffer pixels (x, y), pixels per metre, pixels per point.
+    view: vec4<f32>,
+    // The goal x_d (relative to the centre), σ, the number of Gaussian terms.
+    goal: vec4<f32>,
+    // The heat scale: low, high, knee, scaling (0 clamped, 1 log).
+    heat: vec4<f32>,
+    // Isolines: the number of levels, the width in pixels, 1 to draw the heatmap, 1 to draw the isolines.
+    lines: vec4<f32>,
+    // The isolines' colour, straight (not premultiplied) alpha, in the framebuffer's space.
+    line_color: vec4<f32>,
+    // 1 when the framebuffer is sRGB (the shader outputs linear colour), else 0.
+    output: vec4<f32>,
+    // Each Gaussian term: its centre (relative), its amplitude (β or −α), its γ.
+    terms: array<vec4<f32>, MAX_TERMS>,
+    // The isoline levels, sorted ascending, four per vector.
+    levels: array<vec4<f32>, MAX_LEVEL_VEC4>,
+};
+
+@group(0) @binding(0) var<uniform> field: Field;
+@group(0) @binding(1) var colormap: texture_2d<f32>;
+@group(0) @binding(2) var colormap_sampler: sampler;
+
+fn potential(p: vec2<f32>) -> f32 {
+    let to_goal = p - field.goal.xy;
+    var u = 0.5 * field.goal.z * dot(to_goal, to_goal);
+    let count = min(u32(field.goal.w), MAX_TERMS);
+    for (var k = 0u; k < count; k = k + 1u) {
+        let term = field.terms[k];
+        let d = p - term.xy;
+        let q = 0.5 * term.w * dot(d, d);
+        // exp(−q) is below f32's resolution of any term past q = 104.
+        if (q < 104.0) {
+            u = u + term.z * exp(-q);
+        }
+    }
+    return u;
+}
+
+// ∇U_t at p: σ(p − x_d) − Σ A γ (p − c) exp(−γ|p − c|²/2).
+fn gradient(p: vec2<f32>) -> vec2<f32> {
+    var g = field.goal.z * (p - field.goal.xy);
+    let count = min(u32(field.goal.w), MAX_TERMS);
+    for (var k = 0u; k < count; k = k + 1u) {
+        let term = field.terms[k];
+        let d = p - term.xy;
+        let q = 0.5 * term.w * dot(d, d);
+        if (q < 104.0) {
+            g = g - term.z * term.w * exp(-q) * d;
+        }
+    }
+    return g;
+}
+
+fn level(k: u32) -> f32 {
+    return field.levels[k / 4u][k % 4u];
+}
+
+// The heat scale's position of a value in [0, 1] (apf_core::analysis::HeatScale::position).
+fn heat_position(u: f32) -> f32 {
+    let low = field.heat.x;
+    let high = field.heat.y;
+    let knee = field.heat.z;
+    var t: f32;
+    if (field.heat.w > 0.5) {
+        t = log(1.0 + max(u - low, 0.0) / knee) / log(1.0 + (high - low) / knee);
+    } else {
+        t = (u - low) / (high - low);
+    }
+    return clamp(t, 0.0, 1.0);
+}
+
+// The distance in pixels from this pixel to the nearest isoline, from U_t's distance to the
+// nearest level over |∇U_t| in pixels (fwidth).
+fn isoline_distance(u: f32, pixel_change: f32) -> f32 {
+    let count = u32(field.lines.x);
+    if (count == 0u) {
+        return 1e9;
+    }
+    // The first level above u, by bisection over the sorted levels.
+    var lo = 0u;
+    var hi = count;
+    loop {
+        if (lo >= hi) {
+            break;
+        }
+        let mid = (lo + hi) / 2u;
+        if (level(mid) < u) {
+            lo = mid + 1u;
+        } else {
+            hi = mid;
+        }
+    }
+    var nearest = 1e30;
+    if (lo < count) {
+        nearest = min(nearest, abs(level(lo) - u));
+    }
+    if (lo > 0u) {
+        nearest = min(nearest, abs(u - level(lo - 1u)));
+    }
+    return nearest / max(pixel_change, 1e-30);
+}
+
+fn to_output(linear: vec3<f32>) -> vec3<f32> {
+    if (field.output.x > 0.5) {
+        return linear;
+    }
+    // A non-sRGB framebuffer holds gamma-encoded values, as egui writes them.
+    let cutoff = linear < vec3<f32>(0.0031308);
+    let low = linear * 12.92;
+    let high = 1.055 * pow(linear, vec3<f32>(1.0 / 2.4)) - 0.055;
+    return select(high, low, cutoff);
+}
+

@@ -1,0 +1,449 @@
+//! The 3D pass: the surface of U_t as a mesh whose heights the vertex shader evaluates
+//! (`surface.wgsl`), with the isolines on it and on the floor, rendered in the callback's
+//! prepare step into an offscreen target with its own depth buffer at the canvas's size in
+//! pixels, then drawn into egui's pass (`blit.wgsl`).
+
+use eframe::egui_wgpu::{self, CallbackResources, CallbackTrait, RenderState, ScreenDescriptor};
+use eframe::wgpu;
+use glam::{Mat4, Vec3};
+
+use super::{
+    FieldPicture, Shared, framebuffer_color, linear_sampler, sampler_entry, shader_source,
+    texture_entry, write_floats,
+};
+
+/// The mesh's nodes per side.
+pub const MESH_NODES: u32 = 256;
+/// The depth buffer's format.
+const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// Where the camera is and how the surface's heights are scaled: what the overlays need to put
+/// a marker where the surface shows it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SurfaceCamera {
+    /// World (relative to the region's centre, metres, height up) to clip space.
+    pub view_projection: Mat4,
+    /// The region's corner relative to its centre, and its size, in metres.
+    pub grid: [f32; 4],
+    /// U_t at height 0, U_t where the surface is clipped, metres of height per unit of U_t,
+    /// the floor's height.
+    pub height: [f32; 4],
+}
+
+impl SurfaceCamera {
+    /// The height of the surface where U_t is `u`.
+    pub fn height_of(&self, u: f64) -> f32 {
+        let [low, top, scale, _] = self.height;
+        ((u as f32).min(top) - low) * scale
+    }
+
+    /// Where the world point (relative to the region's centre) appears in `rect`, or `None`
+    /// behind the camera.
+    pub fn project(&self, rect: egui::Rect, point: Vec3) -> Option<egui::Pos2> {
+        let clip = self.view_projection * point.extend(1.0);
+        if clip.w <= 1e-6 {
+            return None;
+        }
+        let ndc = clip.truncate() / clip.w;
+        Some(egui::pos2(
+            rect.left() + 0.5 * (ndc.x + 1.0) * rect.width(),
+            rect.top() + 0.5 * (1.0 - ndc.y) * rect.height(),
+        ))
+    }
+
+    fn uniforms(&self) -> Vec<f32> {
+        let light = Vec3::new(-0.4, -0.5, 1.0).normalize();
+        let mut out: Vec<f32> = self.view_projection.to_cols_array().to_vec();
+        out.extend(self.grid);
+        out.extend(self.height);
+        out.extend([light.x, light.y, light.z, MESH_NODES as f32]);
+        out
+    }
+}
+
+/// The camera looking at a region of `size` metres from `azimuth` and `elevation` (degrees),
+/// `zoom` times closer than the framing distance, at `target` (relative to the region's centre),
+/// for a canvas of `aspect` (width over height); heights from `low` to `top` of U_t span about
+/// half the region.
+pub fn camera(
+    size: [f64; 2],
+    (azimuth, elevation, zoom): (f64, f64, f64),
+    target: [f64; 2],
+    aspect: f32,
+    (low, top): (f64, f64),
+) -> SurfaceCamera {
+    let extent = size[0].max(size[1]) as f32;
+    let scale = 0.45 * extent / ((top - low) as f32).max(1e-12);
+    let look_at = Vec3::new(target[0] as f32, target[1] as f32, 0.15 * extent);
+    let (az, el) = (
+        (azimuth as f32).to_radians(),
+        (elevation as f32).to_radians(),
+    );
+    let distance = 2.4 * extent / zoom as f32;
+    let eye = look_at + distance * Vec3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin());
+    let view = Mat4::look_at_rh(eye, look_at, Vec3::Z);
+    let projection = Mat4::perspective_rh(
+        30f32.to_radians(),
+        aspect.max(0.1),
+        0.02 * distance,
+        10.0 * distance,
+    );
+    let (w, h) = (size[0] as f32, size[1] as f32);
+    SurfaceCamera {
+        view_projection: projection * view,
+        grid: [-0.5 * w, -0.5 * h, w, h],
+        height: [low as f32, top as f32, scale, -0.25 * extent],
+    }
+}
+
+/// The offscreen target at one size.
+struct Target {
+    size: [u32; 2],
+    color: wgpu::TextureView,
+    depth: wgpu::TextureView,
+    blit: wgpu::BindGroup,
+}
+
+/// The 3D pass's wgpu objects, in egui_wgpu's callback resources.
+pub(super) struct SurfacePipeline {
+    surface: wgpu::RenderPipeline,
+    blit: wgpu::RenderPipeline,
+    blit_layout: wgpu::BindGroupLayout,
+    sampler: wgpu::Sampler,
+    field_uniforms: wgpu::Buffer,
+    field_bind_group: wgpu::BindGroup,
+    camera_uniforms: wgpu::Buffer,
+    camera_bind_group: wgpu::BindGroup,
+    indices: wgpu::Buffer,
+    index_count: u32,
+    format: wgpu::TextureFormat,
+    srgb_target: bool,
+    target: Option<Target>,
+}
+
+impl SurfacePipeline {
+    pub(super) fn new(render_state: &RenderState, shared: &Shared) -> Self {
+        let device = &render_state.device;
+        let format = render_state.target_format;
+        let camera_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("apf surface camera"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let camera_uniforms = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("apf surface camera"),
+            size: 4 * (16 + 12),
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let camera_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("apf surface camera"),
+            layout: &camera_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: camera_uniforms.as_entire_binding(),
+            }],
+        });
+        let surface = surface_pipeline(device, format, &[&shared.layout, &camera_layout]);
+        let blit_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("apf surface picture"),
+            entries: &[texture_entry(0), sampler_entry(1)],
+        });
+        let blit = blit_pipeline(device, format, &blit_layout);
+        let (field_uniforms, field_bind_group) = shared.field_binding(device);
+        let indices = mesh_indices();
+        let index_buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("apf surface mesh"),
+            size: (indices.len() * 4) as u64,
+            usage: wgpu::BufferUsages::INDEX | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bytes: Vec<u8> = indices.iter().flat_map(|i| i.to_le_bytes()).collect();
+        render_state.queue.write_buffer(&index_buffer, 0, &bytes);
+        Self {
+            surface,
+            blit,
+            blit_layout,
+            sampler: linear_sampler(device),
+            field_uniforms,
+            field_bind_group,
+            camera_uniforms,
+            camera_bind_group,
+            indices: index_buffer,
+            index_count: indices.len() as u32,
+            format,
+            srgb_target: shared.srgb_target,
+            target: None,
+        }
+    }
+
+    /// The offscreen target of `size` pixels, made anew when the size changed.
+    fn target(&mut self, device: &wgpu::Device, size: [u32; 2]) -> &Target {
+        if self.target.as_ref().is_none_or(|t| t.size != size) {
+            let extent = wgpu::Extent3d {
+                width: size[0],
+                height: size[1],
+                depth_or_array_layers: 1,
+            };
+            let texture = |format, usage, label| {
+                device
+                    .create_texture(&wgpu::TextureDescriptor {
+                        label: Some(label),
+                        size: extent,
+                        mip_level_count: 1,
+                        sample_count: 1,
+                        dimension: wgpu::TextureDimension::D2,
+                        format,
+                        usage,
+                        view_formats: &[],
+                    })
+                    .create_view(&wgpu::TextureViewDescriptor::default())
+            };
+            let color = texture(
+                self.format,
+                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+                "apf surface picture",
+            );
+            let depth = texture(
+                DEPTH_FORMAT,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+                "apf surface depth",
+            );
+            let blit = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("apf surface picture"),
+                layout: &self.blit_layout,
+                entries: &[
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: wgpu::BindingResource::TextureView(&color),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: wgpu::BindingResource::Sampler(&self.sampler),
+                    },
+                ],
+            });
+            self.target = Some(Target {
+                size,
+                color,
+                depth,
+                blit,
+            });
+        }
+        self.target.as_ref().expect("made above")
+    }
+}
+
+/// The indices of the mesh's triangles, two per cell, row by row.
+fn mesh_indices() -> Vec<u32> {
+    let n = MESH_NODES;
+    let mut indices = Vec::with_capacity(((n - 1) * (n - 1) * 6) as usize);
+    for j in 0..n - 1 {
+        for i in 0..n - 1 {
+            let a = j * n + i;
+            let (b, c, d) = (a + 1, a + n, a + n + 1);
+            indices.extend([a, b, d, a, d, c]);
+        }
+    }
+    indices
+}
+
+fn surface_pipeline(
+    device: &wgpu::Device,
+    format: wgpu::TextureFormat,
+    layouts: &[&wgpu::BindGroupLayout],
+) -> wgpu::RenderPipeline {
+    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("apf surface"),
+        source: wgpu::ShaderSource::Wgsl(shader_source(include_str!("surface.wgsl")).into()),
+    });
+    let layouts: Vec<Option<&wgpu::BindGroupLayout>> = layouts.iter().copied().map(Some).collect();
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("apf surface"),
+        bind_group_layouts: &layouts,
+        immediate_size: 0,
+    });
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("apf surface"),
+        layout: Some(&layout),
+        vertex: wgpu::VertexState {
+            module: &shader,
+            entry_point: Some("vs_surface"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            buffers: &[],
+        },
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(true),
+            depth_compare: Some(wgpu::CompareFunction::Less),
+            stencil: wgpu::StencilState::default(),
+            bias: wgpu::DepthBiasState::default(),
+        }),
+        multisample: wgpu::MultisampleState::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: &shader,
+            entry_point: Some("fs_surface"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+fn blit_pipeline(
+    device: &wgpu::Device,
+    format: wgpu::TextureFormat,
+    layout: &wgpu::BindGroupLayout,
+) -> wgpu::RenderPipeline {
+    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("apf surface blit"),
+        source: wgpu::ShaderSource::Wgsl(include_str!("blit.wgsl").into()),
+    });
+    let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("apf surface blit"),
+        bind_group_layouts: &[Some(layout)],
+        immediate_size: 0,
+    });
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("apf surface blit"),
+        layout: Some(&pipeline_layout),
+        vertex: wgpu::VertexState {
+            module: &shader,
+            entry_point: Some("vs_blit"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            buffers: &[],
+        },
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: None,
+        multisample: wgpu::MultisampleState::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: &shader,
+            entry_point: Some("fs_blit"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+/// The paint callback of one frame's 3D pass.
+struct SurfaceCallback {
+    picture: FieldPicture,
+    camera: SurfaceCamera,
+    rect: egui::Rect,
+    background: egui::Color32,
+}
+
+impl CallbackTrait for SurfaceCallback {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        screen: &ScreenDescriptor,
+        encoder: &mut wgpu::CommandEncoder,
+        resources: &mut CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        let Some(surface) = resources.get_mut::<SurfacePipeline>() else {
+            return Vec::new();
+        };
+        let ppp = screen.pixels_per_point;
+        let size = [
+            ((self.rect.width() * ppp).round() as u32).max(1),
+            ((self.rect.height() * ppp).round() as u32).max(1),
+        ];
+        let floats = self.picture.uniforms(ppp, surface.srgb_target);
+        write_floats(queue, &surface.field_uniforms, &floats);
+        write_floats(queue, &surface.camera_uniforms, &self.camera.uniforms());
+        let [r, g, b, _] = framebuffer_color(self.background, surface.srgb_target);
+        let target = surface.target(device, size);
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("apf surface"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &target.color,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color {
+                        r: f64::from(r),
+                        g: f64::from(g),
+                        b: f64::from(b),
+                        a: 1.0,
+                    }),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &target.depth,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&surface.surface);
+        pass.set_bind_group(0, &surface.field_bind_group, &[]);
+        pass.set_bind_group(1, &surface.camera_bind_group, &[]);
+        pass.set_index_buffer(surface.indices.slice(..), wgpu::IndexFormat::Uint32);
+        // Instance 0 is the surface, instance 1 the floor under it.
+        pass.draw_indexed(0..surface.index_count, 0, 0..2);
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &CallbackResources,
+    ) {
+        if let Some(surface) = resources.get::<SurfacePipeline>()
+            && let Some(target) = &surface.target
+        {
+            pass.set_pipeline(&surface.blit);
+            pass.set_bind_group(0, &target.blit, &[]);
+            pass.draw(0..3, 0..1);
+        }
+    }
+}
+
+/// Adds the 3D pass of `picture` (made about the region's centre) seen by `camera` over `rect`.
+/// One 3D pass is drawn per frame (it has one offscreen target).
+pub fn paint(
+    painter: &egui::Painter,
+    rect: egui::Rect,
+    picture: FieldPicture,
+    camera: SurfaceCamera,
+    background: egui::Color32,
+) {
+    painter.add(egui_wgpu::Callback::new_paint_callback(
+        rect,
+        SurfaceCallback {
+            picture,
+            camera,
+            rect,
+            background,
+        },
+    ));
+}

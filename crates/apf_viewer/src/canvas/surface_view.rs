@@ -1,0 +1,233 @@
+//! The 3D view: the surface of U_t over the scene's region (the paper's Figures 2, 3 and 7),
+//! drawn on the GPU by [`gpu_field::surface`], with the goal, the obstacles, the attractors and
+//! the critical points at their heights, and the run draped on the surface with the robot at
+//! the playback time (drawn over the picture, from the same camera). Dragging orbits, the wheel
+//! or a pinch zooms, a right or Shift drag pans, a double click resets the camera.
+
+use apf_core::DVec2;
+use apf_core::analysis::HeatScaling;
+use apf_figure::style::Symbol;
+use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, vec2};
+use glam::Vec3;
+
+use super::gpu_field::FieldPicture;
+use super::gpu_field::surface::{self, SurfaceCamera};
+use super::style;
+use crate::command::{CommandQueue, ViewCommand};
+use crate::context::ViewerContext;
+use crate::settings::Orbit;
+
+/// Degrees of azimuth per point dragged sideways.
+const ORBIT_PER_POINT: f64 = 0.4;
+/// The most path points drawn (the path is thinned to this many, evenly by tick).
+const PATH_POINTS: usize = 1500;
+
+/// The 3D view in `rect`: its picture, its markers and its camera's gestures.
+pub fn ui(ui: &mut egui::Ui, rect: Rect, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+    let response = ui.allocate_rect(rect, Sense::click_and_drag());
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "surface of U_t"));
+    let painter = ui.painter_at(rect);
+    let background = Color32::from_gray(28);
+    painter.rect_filled(rect, 0.0, background);
+    if !ctx.session.gpu_field {
+        painter.text(
+            rect.center(),
+            Align2::CENTER_CENTER,
+            "The 3D view is drawn by the GPU,\nand no wgpu device runs here.",
+            FontId::proportional(15.0),
+            Color32::from_gray(220),
+        );
+        return;
+    }
+    let Some(outputs) = ctx.outputs() else {
+        return;
+    };
+    let orbit = gestures(ui, &response, ctx.settings.orbit);
+    if orbit != ctx.settings.orbit {
+        commands.push(ViewCommand::SetOrbit(orbit));
+    }
+    let region = outputs.report.region;
+    let size = region.size();
+    let clamped = outputs.heat_scale(HeatScaling::Clamped);
+    let top = clamped.low + (clamped.high - clamped.low) * orbit.clip;
+    let camera = surface::camera(
+        [size.x, size.y],
+        (orbit.azimuth, orbit.elevation, orbit.zoom),
+        [orbit.target.x, orbit.target.y],
+        rect.width() / rect.height().max(1.0),
+        (clamped.low, top),
+    );
+    let levels = ctx
+        .derived
+        .grid
+        .as_ref()
+        .map_or(&[][..], |grid| &grid.levels[..]);
+    let heat = outputs.heat_scale(ctx.settings.heat_scale);
+    let mut picture = FieldPicture::new(&outputs.field, region.center(), heat, levels);
+    picture.isolines = ctx.settings.layers.is_shown("isolines");
+    surface::paint(&painter, rect, picture, camera, background);
+    let marks = Marks {
+        painter: &painter,
+        rect,
+        camera: &camera,
+        center: region.center(),
+        field: &outputs.field,
+    };
+    marks.path(ctx, outputs);
+    marks.scene(ctx, outputs);
+    camera_controls(ui, rect, orbit, commands);
+}
+
+/// The camera after this frame's gestures on the view.
+fn gestures(ui: &egui::Ui, response: &egui::Response, orbit: Orbit) -> Orbit {
+    let mut next = orbit;
+    if response.dragged() {
+        let d = response.drag_delta();
+        let pan =
+            response.dragged_by(egui::PointerButton::Secondary) || ui.input(|i| i.modifiers.shift);
+        if pan {
+            // Move the target along the ground, in the camera's frame.
+            let (sin, cos) = orbit.azimuth.to_radians().sin_cos();
+            let metres = 0.004 / orbit.zoom;
+            let right = DVec2::new(-sin, cos);
+            let back = DVec2::new(cos, sin);
+            next.target -= (f64::from(d.x) * right - f64::from(d.y) * back) * metres;
+        } else {
+            next.azimuth -= f64::from(d.x) * ORBIT_PER_POINT;
+            next.elevation += f64::from(d.y) * 0.3;
+        }
+    }
+    if response.hovered() {
+        let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+        next.zoom *= (f64::from(scroll) * 0.002).exp() * f64::from(pinch);
+    }
+    if response.double_clicked() {
+        next = Orbit {
+            clip: orbit.clip,
+            ..Orbit::default()
+        };
+    }
+    next.clamped()
+}
+
+/// The reset button and the clip height, in the view's top-left corner.
+fn camera_controls(ui: &mut egui::Ui, rect: Rect, orbit: Orbit, commands: &mut CommandQueue) {
+    let area = Rect::from_min_size(rect.min + vec2(8.0, 8.0), vec2(260.0, 24.0));
+    let mut child = ui.new_child(egui::UiBuilder::new().max_rect(area));
+    child.horizontal(|ui| {
+        if ui
+            .button("⟲ Camera")
+            .on_hover_text("Back to the first view (or double-click the view)")
+            .clicked()
+        {
+            commands.push(ViewCommand::SetOrbit(Orbit {
+                clip: orbit.clip,
+                ..Orbit::default()
+            }));
+        }
+        let mut clip = orbit.clip;
+        let label = ui.label("clip at");
+        let changed = ui
+            .add(
+                egui::DragValue::new(&mut clip)
+                    .range(0.1..=20.0)
+                    .speed(0.02)
+                    .suffix(" ×"),
+            )
+            .labelled_by(label.id)
+            .on_hover_text(
+                "Where the surface is cut, as a multiple of the clamped heat scale's top \
+                 (the 85th percentile of U_t): the obstacles' peaks would dwarf the rest",
+            )
+            .changed();
+        if changed {
+            commands.push(ViewCommand::SetOrbit(Orbit { clip, ..orbit }));
+        }
+    });
+}
+
+/// What the markers are drawn with.
+struct Marks<'a> {
+    painter: &'a egui::Painter,
+    rect: Rect,
+    camera: &'a SurfaceCamera,
+    center: DVec2,
+    field: &'a apf_core::Field,
+}
+
+impl Marks<'_> {
+    /// Where the surface shows the world point `p`, lifted by `lift` metres.
+    fn on_surface(&self, p: DVec2, lift: f32) -> Option<egui::Pos2> {
+        let d = p - self.center;
+        let z = self.camera.height_of(self.field.value(p)) + lift;
+        self.camera
+            .project(self.rect, Vec3::new(d.x as f32, d.y as f32, z))
+    }
+
+    /// The run draped on the surface, and the robot at the playback time.
+    fn path(&self, ctx: &ViewerContext<'_>, outputs: &crate::derived::SceneOutputs) {
+        if !ctx.settings.layers.is_shown("robot") {
+            return;
+        }
+        let run = outputs.simulation(ctx.settings.model);
+        let step = (run.ticks.len() / PATH_POINTS).max(1);
+        let lift = 0.004 * self.camera.grid[2].max(self.camera.grid[3]);
+        let points: Vec<egui::Pos2> = run
+            .ticks
+            .iter()
+            .step_by(step)
+            .chain(run.ticks.last())
+            .filter_map(|tick| self.on_surface(tick.position, lift))
+            .collect();
+        style::line(self.painter, &points, Symbol::UnicyclePath.style(), true);
+        if let Some(tick) = run.tick_at(ctx.session.playback.time)
+            && let Some(at) = self.on_surface(tick.position, lift)
+        {
+            let robot = Symbol::Robot.style();
+            self.painter.circle(
+                at,
+                6.0,
+                style::color(robot.fill.unwrap_or(robot.stroke)),
+                Stroke::NONE,
+            );
+        }
+    }
+
+    /// The goal, the obstacles, the attractors and the critical points at their heights.
+    fn scene(&self, ctx: &ViewerContext<'_>, outputs: &crate::derived::SceneOutputs) {
+        let scene = ctx.scene();
+        let along = vec2(1.0, 0.0);
+        let mark = |p: DVec2, symbol: Symbol, label: Option<String>| {
+            if let Some(at) = self.on_surface(p, 0.0) {
+                style::marker(self.painter, at, symbol.style(), along);
+                if let Some(label) = label {
+                    super::layers::shapes::label(
+                        self.painter,
+                        at + vec2(8.0, -8.0),
+                        Align2::LEFT_BOTTOM,
+                        &label,
+                    );
+                }
+            }
+        };
+        mark(scene.goal.position, Symbol::Goal, Some("x_d".to_owned()));
+        mark(scene.robot.start, Symbol::Start, Some("x_s".to_owned()));
+        for (k, obstacle) in scene.obstacles.iter().enumerate() {
+            mark(obstacle.position, Symbol::Maximum, Some(format!("o{k}")));
+        }
+        for (k, attractor) in scene.attractors.iter().enumerate() {
+            mark(attractor.position, Symbol::Attractor, Some(format!("a{k}")));
+        }
+        if ctx.settings.layers.is_shown("critical_points") {
+            let report = &outputs.report;
+            for point in &report.critical_points {
+                let global = report.global_minimum == Some(point.position);
+                mark(
+                    point.position,
+                    Symbol::critical_point(point.kind, global),
+                    None,
+                );
+            }
+        }
+    }
+}
