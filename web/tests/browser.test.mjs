@@ -217,6 +217,73 @@ try {
     await frames(3);
   }
 
+  // The field on the GPU and the 3D view (issue 11). Frame intervals are measured and
+  // reported, not asserted: with SwiftShader (software GL) they depend on the machine.
+  {
+    await page.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test1"));
+    await frames(3);
+    s = await state();
+    check(s.frame.renderer === "gpu", `the heatmap and isolines are drawn by the GPU field pass (${s.frame.renderer})`);
+    const dragIntervals = async () => {
+      const at = await toScreen(...(await state()).scene.attractors[0].position);
+      await page.mouse.move(at[0], at[1]);
+      await page.mouse.down();
+      const times = [];
+      const computes = [];
+      let last = await page.evaluate(() => performance.now());
+      for (let k = 1; k <= 16; k++) {
+        await page.mouse.move(at[0] + 2 * k, at[1] + k);
+        await frames(1);
+        const now = await page.evaluate(() => performance.now());
+        times.push(now - last);
+        last = now;
+        computes.push((await state()).frame.compute_ms);
+      }
+      await page.mouse.up();
+      await frames(3);
+      await page.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test1"));
+      await frames(3);
+      return [median(times), median(computes)];
+    };
+    const [gpuFrame, gpuCompute] = await dragIntervals();
+    check((await page.evaluate(() => window.apf.set_renderer("cpu"))) === null && (await state()).frame.renderer === "cpu", "set_renderer('cpu') switches to the CPU path");
+    const [cpuFrame, cpuCompute] = await dragIntervals();
+    await page.evaluate(() => window.apf.set_renderer("gpu"));
+    await frames(2);
+    info(`dragging the attractor, GPU path: frames ${gpuFrame.toFixed(0)} ms apart (median), compute ${gpuCompute.toFixed(2)} ms; CPU path: ${cpuFrame.toFixed(0)} ms, compute ${cpuCompute.toFixed(2)} ms; ratio ${(cpuFrame / gpuFrame).toFixed(2)}`);
+    // The 3D view: switch to it, orbit with a drag, and see the canvas change.
+    const canvasShot = async () => (await page.screenshot({ clip: { x: 0, y: 60, width: 880, height: 700 } })).toString("base64");
+    check((await page.evaluate(() => window.apf.set_view("3d"))) === null, "set_view('3d') is accepted");
+    await frames(4);
+    s = await state();
+    check(s.frame.view === "3d" && !(await page.evaluate(() => window.apf.has_panicked())), `the 3D view is shown (${s.frame.view})`);
+    const before3d = await canvasShot();
+    const orbitBefore = s.frame.orbit.azimuth;
+    await page.mouse.move(450, 420);
+    await page.mouse.down();
+    const orbitTimes = [];
+    let last = await page.evaluate(() => performance.now());
+    for (let k = 1; k <= 10; k++) {
+      await page.mouse.move(450 + 12 * k, 420);
+      await frames(1);
+      const now = await page.evaluate(() => performance.now());
+      orbitTimes.push(now - last);
+      last = now;
+    }
+    await page.mouse.up();
+    await frames(3);
+    s = await state();
+    const after3d = await canvasShot();
+    check(Math.abs(s.frame.orbit.azimuth - orbitBefore) > 10 && after3d !== before3d, `a drag orbits the camera (azimuth ${orbitBefore.toFixed(0)}° → ${s.frame.orbit.azimuth.toFixed(0)}°) and the picture changes`);
+    info(`orbiting the 3D view (256×256 mesh): frames ${median(orbitTimes).toFixed(0)} ms apart (median), against ${gpuFrame.toFixed(0)} ms dragging in 2D`);
+    await page.evaluate(() => window.apf.set_view("split"));
+    await frames(3);
+    check((await state()).frame.view === "split" && !(await page.evaluate(() => window.apf.has_panicked())), "the split view shows both without a panic");
+    await page.evaluate(() => window.apf.set_view("2d"));
+    await frames(3);
+    check(typeof (await page.evaluate(() => window.apf.set_view("4d"))) === "string", "set_view refuses an unknown view with a message");
+  }
+
   // Presets through load_scene_json.
   for (const [name, outcome] of [["paper-test1", "reached"], ["paper-test2", "reached"], ["paper-fig2b-local-minimum", "stuck"]]) {
     const result = await page.evaluate((t) => window.apf.load_scene_json(t), preset(name));
