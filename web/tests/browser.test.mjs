@@ -189,6 +189,101 @@ try {
   s = await state();
   check(Math.abs(s.playback.time - playEnd) < 1e-9 && playEnd > 10, `Play ran to the end at ${s.playback.speed}× (t = ${s.playback.time.toFixed(2)} s of ${playEnd.toFixed(2)} s)`);
 
+  // Screen readers (issue 10): the page mirrors egui's AccessKit tree as ARIA elements, so the
+  // side panel's controls are exposed by role and name, and activating one works like a click.
+  {
+    const mirror = page.locator("#apf_a11y");
+    const buttons = await mirror.getByRole("button").count();
+    const sliders = await mirror.getByRole("slider").count();
+    const spins = await mirror.getByRole("spinbutton").count();
+    check(buttons >= 30 && sliders >= 2 && spins >= 5, `the page exposes the controls to screen readers (${buttons} buttons, ${sliders} sliders, ${spins} number fields)`);
+    const alpha = mirror.getByRole("slider", { name: "α_a" });
+    check((await alpha.count()) === 1, "the α_a slider is exposed by its name");
+    const before = Number(await alpha.getAttribute("aria-valuenow"));
+    check(Math.abs(before - (await state()).analysis.attractors[0].alpha) < 1e-9, `its aria-valuenow is α_a (${before})`);
+    await mirror.getByRole("button", { name: "▶ Play" }).dispatchEvent("click");
+    await frames(4);
+    check((await state()).playback.playing === true, "activating the exposed Play button starts the playback");
+    await mirror.getByRole("button", { name: /Pause/ }).dispatchEvent("click");
+    await frames(4);
+    check((await state()).playback.playing === false, "and the exposed Pause button pauses it");
+    // The keyboard on the exposed slider: focus it, then an arrow key increments α_a.
+    await alpha.focus();
+    await page.keyboard.press("ArrowRight");
+    await frames(6);
+    const after = (await state()).analysis.attractors[0].alpha;
+    check(after > before, `ArrowRight on the exposed α_a slider raises α_a (${before} → ${after})`);
+    await page.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test1"));
+    await frames(3);
+  }
+
+  // The field on the GPU and the 3D view (issue 11). Frame intervals are measured and
+  // reported, not asserted: with SwiftShader (software GL) they depend on the machine.
+  {
+    await page.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test1"));
+    await frames(3);
+    s = await state();
+    check(s.frame.renderer === "gpu", `the heatmap and isolines are drawn by the GPU field pass (${s.frame.renderer})`);
+    const dragIntervals = async () => {
+      const at = await toScreen(...(await state()).scene.attractors[0].position);
+      await page.mouse.move(at[0], at[1]);
+      await page.mouse.down();
+      const times = [];
+      const computes = [];
+      let last = await page.evaluate(() => performance.now());
+      for (let k = 1; k <= 16; k++) {
+        await page.mouse.move(at[0] + 2 * k, at[1] + k);
+        await frames(1);
+        const now = await page.evaluate(() => performance.now());
+        times.push(now - last);
+        last = now;
+        computes.push((await state()).frame.compute_ms);
+      }
+      await page.mouse.up();
+      await frames(3);
+      await page.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test1"));
+      await frames(3);
+      return [median(times), median(computes)];
+    };
+    const [gpuFrame, gpuCompute] = await dragIntervals();
+    check((await page.evaluate(() => window.apf.set_renderer("cpu"))) === null && (await state()).frame.renderer === "cpu", "set_renderer('cpu') switches to the CPU path");
+    const [cpuFrame, cpuCompute] = await dragIntervals();
+    await page.evaluate(() => window.apf.set_renderer("gpu"));
+    await frames(2);
+    info(`dragging the attractor, GPU path: frames ${gpuFrame.toFixed(0)} ms apart (median), compute ${gpuCompute.toFixed(2)} ms; CPU path: ${cpuFrame.toFixed(0)} ms, compute ${cpuCompute.toFixed(2)} ms; ratio ${(cpuFrame / gpuFrame).toFixed(2)}`);
+    // The 3D view: switch to it, orbit with a drag, and see the canvas change.
+    const canvasShot = async () => (await page.screenshot({ clip: { x: 0, y: 60, width: 880, height: 700 } })).toString("base64");
+    check((await page.evaluate(() => window.apf.set_view("3d"))) === null, "set_view('3d') is accepted");
+    await frames(4);
+    s = await state();
+    check(s.frame.view === "3d" && !(await page.evaluate(() => window.apf.has_panicked())), `the 3D view is shown (${s.frame.view})`);
+    const before3d = await canvasShot();
+    const orbitBefore = s.frame.orbit.azimuth;
+    await page.mouse.move(450, 420);
+    await page.mouse.down();
+    const orbitTimes = [];
+    let last = await page.evaluate(() => performance.now());
+    for (let k = 1; k <= 10; k++) {
+      await page.mouse.move(450 + 12 * k, 420);
+      await frames(1);
+      const now = await page.evaluate(() => performance.now());
+      orbitTimes.push(now - last);
+      last = now;
+    }
+    await page.mouse.up();
+    await frames(3);
+    s = await state();
+    const after3d = await canvasShot();
+    check(Math.abs(s.frame.orbit.azimuth - orbitBefore) > 10 && after3d !== before3d, `a drag orbits the camera (azimuth ${orbitBefore.toFixed(0)}° → ${s.frame.orbit.azimuth.toFixed(0)}°) and the picture changes`);
+    info(`orbiting the 3D view (256×256 mesh): frames ${median(orbitTimes).toFixed(0)} ms apart (median), against ${gpuFrame.toFixed(0)} ms dragging in 2D`);
+    await page.evaluate(() => window.apf.set_view("split"));
+    await frames(3);
+    check((await state()).frame.view === "split" && !(await page.evaluate(() => window.apf.has_panicked())), "the split view shows both without a panic");
+    await page.evaluate(() => window.apf.set_view("2d"));
+    await frames(3);
+    check(typeof (await page.evaluate(() => window.apf.set_view("4d"))) === "string", "set_view refuses an unknown view with a message");
+  }
+
   // Presets through load_scene_json.
   for (const [name, outcome] of [["paper-test1", "reached"], ["paper-test2", "reached"], ["paper-fig2b-local-minimum", "stuck"]]) {
     const result = await page.evaluate((t) => window.apf.load_scene_json(t), preset(name));
@@ -467,17 +562,17 @@ try {
       check(Math.hypot(mx - ax, my - (ay + 60)) < 6, `phone: a finger drags the attractor (to ${mx.toFixed(0)}, ${my.toFixed(0)}; aimed at ${ax.toFixed(0)}, ${(ay + 60).toFixed(0)})`);
       // A pinch in empty space zooms in; the scene does not change.
       const scene = JSON.stringify(p.scene);
-      const view = p.frame.view;
+      const view = p.frame.camera;
       const [cx, cy] = [195, 250];
       await gesture([[cx - 30, cy], [cx + 30, cy]], [[cx - 110, cy], [cx + 110, cy]]);
       p = await phoneState();
-      check(p.frame.view.scale > 2 * view.scale && JSON.stringify(p.scene) === scene, `phone: a pinch zooms in (scale ${view.scale.toFixed(0)} -> ${p.frame.view.scale.toFixed(0)} px/m) and moves nothing`);
+      check(p.frame.camera.scale > 2 * view.scale && JSON.stringify(p.scene) === scene, `phone: a pinch zooms in (scale ${view.scale.toFixed(0)} -> ${p.frame.camera.scale.toFixed(0)} px/m) and moves nothing`);
       // Two fingers pan.
-      const zoomed = p.frame.view;
+      const zoomed = p.frame.camera;
       await gesture([[cx - 40, cy], [cx + 40, cy]], [[cx - 40 + 80, cy], [cx + 40 + 80, cy]]);
       p = await phoneState();
-      const panned = (zoomed.center[0] - p.frame.view.center[0]) * p.frame.view.scale;
-      check(Math.abs(panned - 80) < 16 && Math.abs(p.frame.view.scale / zoomed.scale - 1) < 0.05 && JSON.stringify(p.scene) === scene, `phone: two fingers pan the view 80 px (${panned.toFixed(0)} px) and move nothing`);
+      const panned = (zoomed.center[0] - p.frame.camera.center[0]) * p.frame.camera.scale;
+      check(Math.abs(panned - 80) < 16 && Math.abs(p.frame.camera.scale / zoomed.scale - 1) < 0.05 && JSON.stringify(p.scene) === scene, `phone: two fingers pan the view 80 px (${panned.toFixed(0)} px) and move nothing`);
       // The paper's scene again (loading fits the view), then the sheet opens with a tap; the
       // α slider's section is in it; the README's phone screenshot.
       await phone.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test1"));

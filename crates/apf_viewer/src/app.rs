@@ -34,6 +34,10 @@ pub const JOB_BUDGET_MS: f64 = 10.0;
 /// Below this width, in points, the side panel becomes a bottom sheet under the canvas.
 pub const NARROW_WIDTH: f32 = 760.0;
 
+/// Below this width (in points) a window taller than wide puts the side panel under the canvas
+/// (a tablet held upright); wider windows keep it at the side, which leaves the canvas enough.
+pub const UPRIGHT_MAX_WIDTH: f32 = 1100.0;
+
 /// The default fonts, with Hack after Ubuntu-Light in the proportional family: Hack has the
 /// glyphs of the paper's notation that Ubuntu-Light lacks (∇, ‖, the combining tilde of α̃).
 pub fn install_fonts(ctx: &egui::Context) {
@@ -77,11 +81,16 @@ impl App {
             .wgpu_render_state
             .as_ref()
             .map(|render| crate::graphics::describe(&render.adapter.get_info()));
+        if let Some(render_state) = &cc.wgpu_render_state {
+            app.install_gpu_field(render_state);
+        }
         if let Some(fragment) = fragment.filter(|f| share::has_scene(f)) {
             app.run(Command::Ui(UiCommand::DismissError));
             app.load_fragment(&fragment);
         }
         platform::watch_hash(&app.inbox, &cc.egui_ctx);
+        #[cfg(target_arch = "wasm32")]
+        crate::web_accessibility::install(&cc.egui_ctx);
         app.egui_ctx = Some(cc.egui_ctx.clone());
         app.fonts_installed = true;
         app
@@ -115,6 +124,13 @@ impl App {
         };
         app.derived.update_scene(&app.document);
         app
+    }
+
+    /// Makes the GPU field pass for `render_state` (the wgpu device the frames are drawn with)
+    /// and draws the heatmap and the isolines with it while the settings ask for the GPU.
+    pub fn install_gpu_field(&mut self, render_state: &eframe::egui_wgpu::RenderState) {
+        canvas::gpu_field::install(render_state);
+        self.session.gpu_field = true;
     }
 
     /// The same app with native exports written into `dir` instead of the working directory.
@@ -318,6 +334,8 @@ impl App {
                     self.settings.view = view;
                 }
             }
+            ViewCommand::SetOrbit(orbit) => self.settings.orbit = orbit.clamped(),
+            ViewCommand::SetViewMode(mode) => self.settings.view_mode = mode,
             ViewCommand::Select(selection) => {
                 self.session.selection = selection;
                 if let Some(Selection::Attractor(i)) = selection {
@@ -500,6 +518,7 @@ impl App {
             detail,
             isoline_count: self.settings.isoline_count,
             spacing: self.settings.level_spacing,
+            trace_isolines: !self.context().gpu_field(),
         });
         if changed {
             self.frame
@@ -573,7 +592,15 @@ impl App {
         egui::Panel::top("toolbar").show(ui, |ui| Toolbar { narrow }.ui(ui, &ctx, queue));
         egui::Panel::bottom("status").show(ui, |ui| StatusBar.ui(ui, &ctx, queue));
         let side = &mut self.panels.side;
-        if !narrow {
+        if !narrow && width < UPRIGHT_MAX_WIDTH && height > width {
+            // A tablet held upright: a side panel would leave the canvas a tall narrow strip in
+            // which the scene fits small, so the panel sits under the canvas, always shown.
+            egui::Panel::bottom("below")
+                .resizable(true)
+                .default_size(0.42 * height)
+                .size_range((0.25 * height)..=(0.6 * height))
+                .show(ui, |ui| side.ui(ui, &ctx, queue));
+        } else if !narrow {
             // The canvas keeps at least 55 % of the width, so wide content cannot squeeze it.
             egui::Panel::right("side")
                 .resizable(true)

@@ -51,7 +51,10 @@ pub fn state_json(app: &App) -> String {
             "notice": session.notice,
             "help_open": session.help_open,
             "graphics": session.graphics,
-            "view": ctx.settings.view,
+            "renderer": if ctx.gpu_field() { "gpu" } else { "cpu" },
+            "camera": ctx.settings.view,
+            "view": ctx.settings.view_mode.name(),
+            "orbit": ctx.settings.orbit,
             "last_export": session.last_export.as_ref().map(|(name, bytes)| {
                 serde_json::json!({ "name": name, "bytes": bytes })
             }),

@@ -9,7 +9,7 @@ use crate::canvas::layers::LAYERS;
 use crate::command::{CommandQueue, DocumentCommand, UiCommand, ViewCommand};
 use crate::context::ViewerContext;
 use crate::document::DocumentEdit;
-use crate::settings::MAX_ISOLINES;
+use crate::settings::{MAX_ISOLINES, Renderer, ViewMode};
 use crate::shortcuts;
 
 /// The toolbar.
@@ -175,9 +175,39 @@ fn scene_buttons(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut Comm
     }
 }
 
+/// The plane, the surface of U_t, or both side by side.
+fn view_mode(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+    for (mode, label, hint) in [
+        (
+            ViewMode::Plane,
+            "2D",
+            "The plane: heatmap, isolines, streamlines, the run",
+        ),
+        (
+            ViewMode::Surface,
+            "3D",
+            "The surface of U_t (drag to orbit, wheel to zoom)",
+        ),
+        (
+            ViewMode::Split,
+            "2D | 3D",
+            "The plane and the surface side by side",
+        ),
+    ] {
+        if ui
+            .selectable_label(ctx.settings.view_mode == mode, label)
+            .on_hover_text(hint)
+            .clicked()
+        {
+            commands.push(ViewCommand::SetViewMode(mode));
+        }
+    }
+}
+
 /// The layers, the heatmap's scaling and the isolines, each a menu (so that they also fit in
 /// the phone's "More" menu).
 fn display_settings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+    view_mode(ui, ctx, commands);
     let mut settings = ctx.settings.clone();
     ui.menu_button("Layers", |ui| {
         for layer in LAYERS {
@@ -201,6 +231,21 @@ fn display_settings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut C
             &mut settings.heat_scale,
             HeatScaling::Clamped,
             "Clamped (85th percentile)",
+        );
+        ui.separator();
+        ui.label("Drawn by");
+        ui.add_enabled_ui(ctx.session.gpu_field, |ui| {
+            ui.radio_value(
+                &mut settings.renderer,
+                Renderer::Gpu,
+                "the GPU, per pixel (with the isolines)",
+            )
+            .on_disabled_hover_text("No wgpu device runs the field pass here");
+        });
+        ui.radio_value(
+            &mut settings.renderer,
+            Renderer::Cpu,
+            "the CPU, from a sampled grid (as the export)",
         );
     });
     ui.menu_button(format!("Isolines: {}", settings.isoline_count), |ui| {

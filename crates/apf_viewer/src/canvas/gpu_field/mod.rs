@@ -1,0 +1,320 @@
+//! U_t drawn on the GPU, from the same uniforms in two passes:
+//! - [`plane`]: the 2D canvas's heatmap and isolines, behind an `egui_wgpu` paint callback whose
+//!   fragment shader evaluates every term of the field per pixel, maps U_t through the scene's
+//!   heat scale and the colour map of the CPU path, and draws the isolines at the core's levels
+//!   with a constant width in pixels (crisp at any zoom, no CPU per pixel);
+//! - [`surface`]: the 3D surface of U_t, a mesh whose heights the vertex shader evaluates,
+//!   rendered into an offscreen target with its own depth buffer and drawn into the canvas.
+//!
+//! The shaders share `common.wgsl` (the uniforms, U_t, ∇U_t, the heat scale, the isolines). The
+//! resources are made once per wgpu device ([`install`]); where there is none (or the user chose
+//! so) the canvas draws the CPU heatmap texture and isoline shapes instead, which also remain the
+//! export's path, and the 3D view says it needs the GPU.
+
+pub mod plane;
+pub mod surface;
+
+use apf_core::analysis::{HeatScale, HeatScaling};
+use apf_core::{DVec2, Field};
+use eframe::egui_wgpu::RenderState;
+use eframe::wgpu;
+
+/// The most Gaussian terms the shaders evaluate: every obstacle and attractor a valid scene
+/// may have.
+pub const MAX_TERMS: usize = apf_core::scene::MAX_OBSTACLES + apf_core::scene::MAX_ATTRACTORS;
+/// The most isoline levels the shaders draw.
+pub const MAX_LEVELS: usize = 64;
+
+/// The field uniform buffer's size in floats: six vectors, the terms and the levels (see
+/// `common.wgsl`).
+const UNIFORM_FLOATS: usize = 4 * (6 + MAX_TERMS + MAX_LEVELS / 4);
+
+/// The source of a shader that uses the common part.
+fn shader_source(own: &'static str) -> String {
+    format!("{}\n{own}", include_str!("common.wgsl"))
+}
+
+/// Makes both passes' pipelines for the render state's device and target format, and stores
+/// them where the paint callbacks find them. Call once per render state (eframe's at start-up,
+/// a test's own).
+pub fn install(render_state: &RenderState) {
+    let shared = Shared::new(render_state);
+    let plane = plane::PlanePipeline::new(render_state, &shared);
+    let surface = surface::SurfacePipeline::new(render_state, &shared);
+    let mut renderer = render_state.renderer.write();
+    renderer.callback_resources.insert(plane);
+    renderer.callback_resources.insert(surface);
+}
+
+/// What both passes are made with: the field's bind group layout and the colour map.
+struct Shared {
+    layout: wgpu::BindGroupLayout,
+    colormap: wgpu::TextureView,
+    sampler: wgpu::Sampler,
+    srgb_target: bool,
+}
+
+impl Shared {
+    fn new(render_state: &RenderState) -> Self {
+        let layout =
+            render_state
+                .device
+                .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                    label: Some("apf field"),
+                    entries: &[
+                        wgpu::BindGroupLayoutEntry {
+                            binding: 0,
+                            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                            ty: wgpu::BindingType::Buffer {
+                                ty: wgpu::BufferBindingType::Uniform,
+                                has_dynamic_offset: false,
+                                min_binding_size: None,
+                            },
+                            count: None,
+                        },
+                        texture_entry(1),
+                        sampler_entry(2),
+                    ],
+                });
+        Self {
+            layout,
+            colormap: colormap_texture(render_state)
+                .create_view(&wgpu::TextureViewDescriptor::default()),
+            sampler: linear_sampler(&render_state.device),
+            srgb_target: render_state.target_format.is_srgb(),
+        }
+    }
+
+    /// A field uniform buffer and its bind group (each pass has its own, so that both can be
+    /// drawn in one frame with different centres).
+    fn field_binding(&self, device: &wgpu::Device) -> (wgpu::Buffer, wgpu::BindGroup) {
+        let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("apf field"),
+            size: (UNIFORM_FLOATS * 4) as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("apf field"),
+            layout: &self.layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: uniforms.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(&self.colormap),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: wgpu::BindingResource::Sampler(&self.sampler),
+                },
+            ],
+        });
+        (uniforms, bind_group)
+    }
+}
+
+/// A fragment-visible 2D float texture at `binding`.
+fn texture_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Float { filterable: true },
+            view_dimension: wgpu::TextureViewDimension::D2,
+            multisampled: false,
+        },
+        count: None,
+    }
+}
+
+/// A fragment-visible filtering sampler at `binding`.
+fn sampler_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+        count: None,
+    }
+}
+
+fn linear_sampler(device: &wgpu::Device) -> wgpu::Sampler {
+    device.create_sampler(&wgpu::SamplerDescriptor {
+        label: Some("apf field"),
+        mag_filter: wgpu::FilterMode::Linear,
+        min_filter: wgpu::FilterMode::Linear,
+        ..Default::default()
+    })
+}
+
+/// Writes `floats` into `buffer`, little-endian as the GPU reads them.
+fn write_floats(queue: &wgpu::Queue, buffer: &wgpu::Buffer, floats: &[f32]) {
+    let bytes: Vec<u8> = floats.iter().flat_map(|f| f.to_le_bytes()).collect();
+    queue.write_buffer(buffer, 0, &bytes);
+}
+
+/// The colour map as a 256 × 1 sRGB texture: the CPU path's viridis at the texel centres.
+fn colormap_texture(render_state: &RenderState) -> wgpu::Texture {
+    const TEXELS: u32 = 256;
+    let size = wgpu::Extent3d {
+        width: TEXELS,
+        height: 1,
+        depth_or_array_layers: 1,
+    };
+    let texture = render_state
+        .device
+        .create_texture(&wgpu::TextureDescriptor {
+            label: Some("apf field colour map"),
+            size,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: wgpu::TextureFormat::Rgba8UnormSrgb,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        });
+    let texels: Vec<u8> = (0..TEXELS)
+        .flat_map(|k| {
+            let c = crate::canvas::viridis((f64::from(k) + 0.5) / f64::from(TEXELS));
+            [c.r(), c.g(), c.b(), 255]
+        })
+        .collect();
+    render_state.queue.write_texture(
+        wgpu::TexelCopyTextureInfo {
+            texture: &texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
+        &texels,
+        wgpu::TexelCopyBufferLayout {
+            offset: 0,
+            bytes_per_row: Some(4 * TEXELS),
+            rows_per_image: Some(1),
+        },
+        size,
+    );
+    texture
+}
+
+/// What a pass draws of the field, in metres relative to a centre of its choice (the 2D view's
+/// centre, the region's for the surface), so that f32 keeps its precision at any zoom.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FieldPicture {
+    /// The canvas's centre, in points (the 2D pass maps pixels to metres about it).
+    pub center_points: egui::Pos2,
+    /// Points per metre (the 2D pass scales by the pixels per point).
+    pub points_per_metre: f32,
+    /// The goal relative to the centre, and σ.
+    pub goal: [f32; 3],
+    /// Each Gaussian term: its centre relative to the centre, its amplitude, its γ.
+    pub terms: Vec<[f32; 4]>,
+    /// The heat scale.
+    pub heat: HeatScale,
+    /// The isoline levels, sorted (at most [`MAX_LEVELS`]).
+    pub levels: Vec<f32>,
+    /// The isolines' width, in points.
+    pub line_width: f32,
+    /// The isolines' colour.
+    pub line_color: egui::Color32,
+    /// Whether to draw the heatmap.
+    pub heatmap: bool,
+    /// Whether to draw the isolines.
+    pub isolines: bool,
+}
+
+impl FieldPicture {
+    /// The picture of `field` about the world point `center`, with the heat scale and levels
+    /// given; `center_points` and `points_per_metre` place it on a 2D canvas.
+    pub fn new(field: &Field, center: DVec2, heat: HeatScale, levels: &[f64]) -> Self {
+        let relative = |p: DVec2| {
+            let d = p - center;
+            [d.x as f32, d.y as f32]
+        };
+        let terms = field
+            .gaussians()
+            .take(MAX_TERMS)
+            .map(|g| {
+                let [x, y] = relative(g.center);
+                [x, y, g.amplitude as f32, g.gamma as f32]
+            })
+            .collect();
+        let [gx, gy] = relative(field.goal());
+        let mut levels: Vec<f32> = levels.iter().map(|&l| l as f32).collect();
+        levels.sort_by(f32::total_cmp);
+        levels.truncate(MAX_LEVELS);
+        let isoline = apf_figure::style::Symbol::Isoline.style();
+        Self {
+            center_points: egui::Pos2::ZERO,
+            points_per_metre: 1.0,
+            goal: [gx, gy, field.sigma() as f32],
+            terms,
+            heat,
+            levels,
+            line_width: isoline.width,
+            line_color: crate::canvas::style::color(isoline.stroke_over(true)),
+            heatmap: true,
+            isolines: true,
+        }
+    }
+
+    /// The uniform buffer's contents for a framebuffer of `pixels_per_point` (see
+    /// `common.wgsl`).
+    fn uniforms(&self, pixels_per_point: f32, srgb_target: bool) -> Vec<f32> {
+        let mut out = Vec::with_capacity(UNIFORM_FLOATS);
+        out.extend([
+            self.center_points.x * pixels_per_point,
+            self.center_points.y * pixels_per_point,
+            self.points_per_metre * pixels_per_point,
+            pixels_per_point,
+        ]);
+        out.extend([
+            self.goal[0],
+            self.goal[1],
+            self.goal[2],
+            self.terms.len() as f32,
+        ]);
+        let scaling = match self.heat.scaling {
+            HeatScaling::Clamped => 0.0,
+            HeatScaling::Log => 1.0,
+        };
+        out.extend([
+            self.heat.low as f32,
+            self.heat.high as f32,
+            self.heat.knee as f32,
+            scaling,
+        ]);
+        out.extend([
+            self.levels.len() as f32,
+            self.line_width * pixels_per_point,
+            f32::from(u8::from(self.heatmap)),
+            f32::from(u8::from(self.isolines)),
+        ]);
+        out.extend(framebuffer_color(self.line_color, srgb_target));
+        out.extend([f32::from(u8::from(srgb_target)), 0.0, 0.0, 0.0]);
+        for k in 0..MAX_TERMS {
+            out.extend(self.terms.get(k).copied().unwrap_or([0.0; 4]));
+        }
+        for k in 0..MAX_LEVELS {
+            out.push(self.levels.get(k).copied().unwrap_or(0.0));
+        }
+        debug_assert_eq!(out.len(), UNIFORM_FLOATS);
+        out
+    }
+}
+
+/// A straight-alpha colour in the framebuffer's space: linear for an sRGB framebuffer (the
+/// hardware encodes it), gamma-encoded otherwise, as egui's own shader writes its colours.
+fn framebuffer_color(color: egui::Color32, srgb_target: bool) -> [f32; 4] {
+    let [r, g, b, a] = color.to_srgba_unmultiplied();
+    let channel = |c: u8| {
+        if srgb_target {
+            egui::ecolor::linear_f32_from_gamma_u8(c)
+        } else {
+            f32::from(c) / 255.0
+        }
+    };
+    [channel(r), channel(g), channel(b), f32::from(a) / 255.0]
+}
