@@ -353,7 +353,7 @@ impl App {
         let scene = self.document.scene();
         let file = match command {
             IoCommand::ExportScene => ExportFile {
-                name: "apf-scene.json",
+                name: "apf-scene.json".to_owned(),
                 mime: "application/json",
                 bytes: scene.to_json_pretty().into_bytes(),
             },
@@ -387,6 +387,7 @@ impl App {
                 }
                 return Ok(());
             }
+            IoCommand::ExportPaperFigure(id, format) => export::paper_figure(id, format)?,
             IoCommand::ExportPathCsv => {
                 let outputs = self.derived.outputs().ok_or_else(|| {
                     ViewerError::Export("the scene is invalid; there is no path".to_owned())
@@ -434,7 +435,7 @@ impl App {
     fn deliver(&mut self, file: ExportFile) -> Result<(), ViewerError> {
         platform::download(
             self.session.export_dir.as_deref(),
-            file.name,
+            &file.name,
             file.mime,
             &file.bytes,
         )
@@ -442,7 +443,7 @@ impl App {
         if cfg!(not(target_arch = "wasm32")) {
             self.session.notice = Some(format!("Exported {}.", file.name));
         }
-        self.session.last_export = Some((file.name.to_owned(), file.bytes.len()));
+        self.session.last_export = Some((file.name.clone(), file.bytes.len()));
         self.session.error = None;
         Ok(())
     }

@@ -75,6 +75,8 @@ pub enum IoCommand {
     ExportScene,
     /// Export the figure of the scene (the `apf render` figure of the visible layers).
     ExportFigure(FigureFormat),
+    /// Export figure `id` of the paper (as `apf figure ID --out FILE`).
+    ExportPaperFigure(&'static str, FigureFormat),
     /// Export the path of the shown run as CSV.
     ExportPathCsv,
     /// Export the rows of the sweep as CSV.

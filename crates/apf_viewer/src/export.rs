@@ -7,26 +7,17 @@ use apf_core::Scene;
 
 use crate::error::ViewerError;
 
-/// The file format of a figure.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum FigureFormat {
-    /// A self-contained SVG document.
-    Svg,
-    /// A PNG rasterised by resvg with the bundled font.
-    Png,
-}
+pub use apf_figure::FigureFormat;
 
-impl FigureFormat {
-    /// Parses `svg` or `png` (the test hook's argument).
-    pub fn parse(name: &str) -> Result<Self, ViewerError> {
-        match name {
-            "svg" => Ok(Self::Svg),
-            "png" => Ok(Self::Png),
-            other => Err(ViewerError::Export(format!(
-                "format `{}` is not svg or png",
-                apf_core::text::sanitize(other, 40)
-            ))),
-        }
+/// Parses `svg` or `png` (the test hook's argument).
+pub fn parse_format(name: &str) -> Result<FigureFormat, ViewerError> {
+    match name {
+        "svg" => Ok(FigureFormat::Svg),
+        "png" => Ok(FigureFormat::Png),
+        other => Err(ViewerError::Export(format!(
+            "format `{}` is not svg or png",
+            apf_core::text::sanitize(other, 40)
+        ))),
     }
 }
 
@@ -34,7 +25,7 @@ impl FigureFormat {
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ExportFile {
     /// The suggested file name.
-    pub name: &'static str,
+    pub name: String,
     /// Its MIME type.
     pub mime: &'static str,
     /// Its content.
@@ -84,24 +75,27 @@ pub fn figure(
 ) -> Result<ExportFile, ViewerError> {
     let options = figure_options(layers, size, family, heat_scale);
     let svg = apf_figure::figure_svg(scene, &options)?;
-    Ok(match format {
-        FigureFormat::Svg => ExportFile {
-            name: "apf-figure.svg",
-            mime: "image/svg+xml",
-            bytes: svg.into_bytes(),
-        },
-        FigureFormat::Png => ExportFile {
-            name: "apf-figure.png",
-            mime: "image/png",
-            bytes: apf_figure::svg_to_png(&svg)?,
-        },
+    Ok(ExportFile {
+        name: format!("apf-figure.{}", format.extension()),
+        mime: format.mime(),
+        bytes: format.encode(svg)?,
+    })
+}
+
+/// Figure `id` of the paper, regenerated as `apf figure ID` does (the same bytes).
+pub fn paper_figure(id: &str, format: FigureFormat) -> Result<ExportFile, ViewerError> {
+    let file = apf_figure::paper::render(id, None, format)?;
+    Ok(ExportFile {
+        name: file.name,
+        mime: file.mime,
+        bytes: file.bytes,
     })
 }
 
 /// The path of a run as CSV (`t,x,y,theta,v,omega`, the format of `apf simulate --csv`).
 pub fn path_csv(run: &apf_core::sim::Simulation) -> ExportFile {
     ExportFile {
-        name: "apf-path.csv",
+        name: "apf-path.csv".to_owned(),
         mime: "text/csv",
         bytes: run.to_csv().into_bytes(),
     }
@@ -110,7 +104,7 @@ pub fn path_csv(run: &apf_core::sim::Simulation) -> ExportFile {
 /// The rows of a sweep as CSV (the format of `apf sweep --out FILE.csv`).
 pub fn sweep_csv(param: &str, rows: &[apf_core::sweep::SweepRow]) -> ExportFile {
     ExportFile {
-        name: "apf-sweep.csv",
+        name: "apf-sweep.csv".to_owned(),
         mime: "text/csv",
         bytes: apf_core::sweep::rows_to_csv(param, rows).into_bytes(),
     }
@@ -162,7 +156,7 @@ mod tests {
         assert_eq!(&png.bytes[..8], b"\x89PNG\r\n\x1a\n");
         // The IHDR chunk holds the width and height, big-endian, at bytes 16..24.
         assert_eq!(&png.bytes[16..24], &[0, 0, 1, 144, 0, 0, 1, 44]);
-        assert!(FigureFormat::parse("gif").is_err());
+        assert!(parse_format("gif").is_err());
         // With the canvas's clamped scale: `apf render --heat-scale clamped`.
         let outputs = crate::derived::SceneOutputs::new(&scene, 0).expect("valid");
         let canvas = apf_figure::HeatmapScale::Fixed(

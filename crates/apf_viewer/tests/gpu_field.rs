@@ -167,12 +167,16 @@ fn the_surface_of_u_t_is_drawn_and_orbits() {
         "a lit, colour-mapped surface: {}",
         distinct.len()
     );
-    // The status bar shows measured timings, which differ from run to run.
+    // Only the canvas is compared: the status bar shows measured timings, and the panels
+    // have snapshot tests of their own.
     let canvas = harness.state().canvas_transform().expect("drawn").rect;
-    harness.mask(egui::Rect::from_min_max(
-        egui::pos2(0.0, canvas.bottom()),
-        egui::pos2(SIZE.x, SIZE.y),
-    ));
+    for outside in [
+        egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(SIZE.x, canvas.top())),
+        egui::Rect::from_min_max(egui::pos2(0.0, canvas.bottom()), egui::pos2(SIZE.x, SIZE.y)),
+        egui::Rect::from_min_max(egui::pos2(canvas.right(), 0.0), egui::pos2(SIZE.x, SIZE.y)),
+    ] {
+        harness.mask(outside);
+    }
     harness.snapshot("surface_view");
     // A drag orbits the camera and changes the picture; the scene stays.
     let scene = harness.state().document().scene().clone();

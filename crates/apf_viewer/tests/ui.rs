@@ -1104,3 +1104,39 @@ fn on_a_tablet_held_upright_the_panel_sits_under_a_full_width_canvas() {
     let status = harness.get_by_label_contains("fps").rect();
     assert!(status.top() > 1180.0 - 36.0, "{status:?}");
 }
+
+#[test]
+fn the_figures_of_the_paper_download_what_apf_figure_writes() {
+    let dir = export_dir("paper_figures");
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1280.0, 2600.0))
+        .build_ui_state(
+            |ui, app: &mut App| app.ui_root(ui),
+            default_app().with_export_dir(dir.clone()),
+        );
+    harness.run_steps(3);
+    harness.get_by_label("Figures of the paper").click();
+    harness.run_steps(3);
+    for figure in apf_figure::paper::FIGURES {
+        harness.get_by_label(&format!("Figure {}", figure.id));
+    }
+    // One click on figure 2a's SVG button writes the file `apf figure 2a --out F.svg` writes.
+    let index = apf_figure::paper::FIGURES
+        .iter()
+        .position(|f| f.id == "2a")
+        .expect("2a");
+    harness
+        .get_all_by_label("⬇ SVG")
+        .nth(index)
+        .expect("a button per figure")
+        .click();
+    harness.run_steps(2);
+    let written = std::fs::read(dir.join("figure-2a.svg")).expect("written natively");
+    let cli =
+        apf_figure::paper::render("2a", None, apf_figure::FigureFormat::Svg).expect("renders");
+    assert_eq!(written, cli.bytes);
+    assert_eq!(
+        harness.state().session().last_export,
+        Some(("figure-2a.svg".to_owned(), cli.bytes.len()))
+    );
+}

@@ -6,6 +6,7 @@ pub mod alpha;
 pub mod alpha_slider;
 mod help;
 mod lesson;
+mod paper_figures;
 mod parameters;
 mod paste;
 mod plots;
@@ -73,6 +74,7 @@ impl Default for SidePanel {
                 Box::new(plots::PlotsPanel),
                 Box::new(sweep::SweepPanel),
                 Box::new(presets::PresetsPanel),
+                Box::new(paper_figures::PaperFiguresPanel),
                 Box::new(simulation::SimulationPanel),
                 Box::new(table1::Table1Panel),
                 Box::new(parameters::ParametersPanel),
