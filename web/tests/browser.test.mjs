@@ -250,7 +250,7 @@ try {
     const [cpuFrame, cpuCompute] = await dragIntervals();
     await page.evaluate(() => window.apf.set_renderer("gpu"));
     await frames(2);
-    info(`dragging the attractor, GPU path: frames ${gpuFrame.toFixed(0)} ms apart (median), compute ${gpuCompute.toFixed(2)} ms; CPU path: ${cpuFrame.toFixed(0)} ms, compute ${cpuCompute.toFixed(2)} ms; ratio ${(cpuFrame / gpuFrame).toFixed(2)}`);
+    info(`dragging the attractor, GPU path (at ${s.frame.field_resolution}× resolution, ${s.frame.graphics}): frames ${gpuFrame.toFixed(0)} ms apart (median), compute ${gpuCompute.toFixed(2)} ms; CPU path: ${cpuFrame.toFixed(0)} ms, compute ${cpuCompute.toFixed(2)} ms; ratio ${(cpuFrame / gpuFrame).toFixed(2)}`);
     // The 3D view: switch to it, orbit with a drag, and see the canvas change.
     const canvasShot = async () => (await page.screenshot({ clip: { x: 0, y: 60, width: 880, height: 700 } })).toString("base64");
     check((await page.evaluate(() => window.apf.set_view("3d"))) === null, "set_view('3d') is accepted");

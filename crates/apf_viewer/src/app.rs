@@ -83,6 +83,8 @@ impl App {
             .map(|render| crate::graphics::describe(&render.adapter.get_info()));
         if let Some(render_state) = &cc.wgpu_render_state {
             app.install_gpu_field(render_state);
+            app.session.software_renderer =
+                crate::graphics::is_software(&render_state.adapter.get_info());
         }
         if let Some(fragment) = fragment.filter(|f| share::has_scene(f)) {
             app.run(Command::Ui(UiCommand::DismissError));
@@ -131,6 +133,13 @@ impl App {
     pub fn install_gpu_field(&mut self, render_state: &eframe::egui_wgpu::RenderState) {
         canvas::gpu_field::install(render_state);
         self.session.gpu_field = true;
+    }
+
+    /// Renders the GPU passes at [`crate::graphics::SOFTWARE_RESOLUTION`], as on a software
+    /// rasteriser (which [`App::new`] detects from the adapter).
+    pub fn with_software_resolution(mut self, software: bool) -> Self {
+        self.session.software_renderer = software;
+        self
     }
 
     /// The same app with native exports written into `dir` instead of the working directory.

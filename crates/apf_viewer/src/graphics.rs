@@ -18,3 +18,22 @@ pub fn describe(info: &eframe::wgpu::AdapterInfo) -> String {
         format!("wgpu on {backend} ({})", info.name)
     }
 }
+
+/// Whether the adapter is a software rasteriser (SwiftShader, llvmpipe, lavapipe, WARP): its
+/// cost follows the pixels filled, so the canvas's GPU passes render at a lower resolution there.
+pub fn is_software(info: &eframe::wgpu::AdapterInfo) -> bool {
+    let name = info.name.to_lowercase();
+    info.device_type == eframe::wgpu::DeviceType::Cpu
+        || [
+            "swiftshader",
+            "llvmpipe",
+            "lavapipe",
+            "softpipe",
+            "basic render",
+        ]
+        .iter()
+        .any(|soft| name.contains(soft))
+}
+
+/// The fraction of the canvas's resolution the GPU passes render at on a software rasteriser.
+pub const SOFTWARE_RESOLUTION: f32 = 0.5;

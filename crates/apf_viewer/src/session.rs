@@ -75,6 +75,20 @@ pub struct Session {
     /// Whether the GPU field pass is installed on the wgpu device the frames are drawn with
     /// (see [`crate::canvas::gpu_field::install`]).
     pub gpu_field: bool,
+    /// Whether the wgpu adapter is a software rasteriser ([`crate::graphics::is_software`]).
+    pub software_renderer: bool,
     /// Whether the user is dragging something (a canvas marker, a pan or a widget).
     pub interacting: bool,
+}
+
+impl Session {
+    /// The fraction of the canvas's resolution the GPU passes render at: 1, or
+    /// [`crate::graphics::SOFTWARE_RESOLUTION`] on a software rasteriser.
+    pub fn field_resolution(&self) -> f32 {
+        if self.software_renderer {
+            crate::graphics::SOFTWARE_RESOLUTION
+        } else {
+            1.0
+        }
+    }
 }

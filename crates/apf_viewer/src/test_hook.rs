@@ -52,6 +52,7 @@ pub fn state_json(app: &App) -> String {
             "help_open": session.help_open,
             "graphics": session.graphics,
             "renderer": if ctx.gpu_field() { "gpu" } else { "cpu" },
+            "field_resolution": ctx.session.field_resolution(),
             "camera": ctx.settings.view,
             "view": ctx.settings.view_mode.name(),
             "orbit": ctx.settings.orbit,

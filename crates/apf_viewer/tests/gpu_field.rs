@@ -19,6 +19,11 @@ const SIZE: egui::Vec2 = egui::vec2(900.0, 600.0);
 /// The default scene's app with `settings` changed by `change`, on a wgpu device with the GPU
 /// field pass, after its first frames.
 fn harness(change: impl FnOnce(&mut Settings)) -> Harness<'static, App> {
+    harness_at(false, change)
+}
+
+/// [`harness`], at the software rasteriser's resolution if `software`.
+fn harness_at(software: bool, change: impl FnOnce(&mut Settings)) -> Harness<'static, App> {
     let stored = Stored {
         scene: None,
         settings: Some(r#"{"intro_seen": true}"#.to_owned()),
@@ -26,7 +31,8 @@ fn harness(change: impl FnOnce(&mut Settings)) -> Harness<'static, App> {
     let app = App::from_stored(&stored);
     let mut settings: Settings = app.settings().clone();
     change(&mut settings);
-    let mut app = App::with_scene(app.document().scene().clone(), settings);
+    let mut app = App::with_scene(app.document().scene().clone(), settings)
+        .with_software_resolution(software);
     let render_state = create_render_state(
         default_wgpu_setup(),
         egui_wgpu::RendererOptions::PREDICTABLE,
@@ -205,4 +211,33 @@ fn the_surface_of_u_t_is_drawn_and_orbits() {
         "{changed} of {} pixels",
         before.len()
     );
+}
+
+#[test]
+fn at_half_resolution_the_heatmap_is_the_same_picture() {
+    let only_heatmap = |settings: &mut Settings| {
+        for layer in apf_viewer::canvas::layers::LAYERS {
+            settings.layers = settings
+                .layers
+                .clone()
+                .with(layer.id, layer.id == "heatmap");
+        }
+    };
+    let (full, size) = pixels_of_canvas(&mut harness_at(false, only_heatmap));
+    let mut half_harness = harness_at(true, only_heatmap);
+    assert_eq!(half_harness.state().session().field_resolution(), 0.5);
+    let (half, half_size) = pixels_of_canvas(&mut half_harness);
+    assert_eq!(size, half_size);
+    let differences: Vec<u8> = full
+        .iter()
+        .zip(&half)
+        .map(|(a, b)| channel_difference(*a, *b))
+        .collect();
+    let mean = differences.iter().map(|d| f64::from(*d)).sum::<f64>() / differences.len() as f64;
+    let far = differences.iter().filter(|d| **d > 12).count();
+    eprintln!("half resolution: mean difference {mean:.3}/255, {far} pixels over 12/255");
+    // Tolerance: the colour varies slowly but for the obstacle's peak, which half the pixels
+    // resolve less sharply.
+    assert!(mean < 1.5, "{mean}");
+    assert!(far * 200 < differences.len(), "{far}");
 }

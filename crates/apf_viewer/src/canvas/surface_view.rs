@@ -65,6 +65,7 @@ pub fn ui(ui: &mut egui::Ui, rect: Rect, ctx: &ViewerContext<'_>, commands: &mut
     let heat = outputs.heat_scale(ctx.settings.heat_scale);
     let mut picture = FieldPicture::new(&outputs.field, region.center(), heat, levels);
     picture.isolines = ctx.settings.layers.is_shown("isolines");
+    picture.resolution = ctx.session.field_resolution();
     surface::paint(&painter, rect, picture, camera, background);
     let marks = Marks {
         painter: &painter,

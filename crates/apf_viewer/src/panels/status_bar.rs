@@ -74,6 +74,14 @@ impl Panel for StatusBar {
                 f.grid_nodes[0],
                 f.grid_nodes[1]
             ));
+            if ctx.gpu_field() && ctx.session.software_renderer {
+                // Constant for the session, so the line keeps its wrapping.
+                fixed_text(ui, egui::RichText::new("½ res").weak()).on_hover_text(
+                    "A software rasteriser draws this page (no GPU): the heatmap, the \
+                     isolines and the 3D view render at half resolution, which it fills four \
+                     times faster",
+                );
+            }
             // What is left of the row, within bounds: the items before are of fixed widths.
             let room = ui.available_size_before_wrap().x.clamp(100.0, 260.0);
             busy_slot(ui, ctx, room);

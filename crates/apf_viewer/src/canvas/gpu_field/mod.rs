@@ -11,6 +11,7 @@
 //! so) the canvas draws the CPU heatmap texture and isoline shapes instead, which also remain the
 //! export's path, and the 3D view says it needs the GPU.
 
+mod offscreen;
 pub mod plane;
 pub mod surface;
 
@@ -223,6 +224,9 @@ pub struct FieldPicture {
     pub heatmap: bool,
     /// Whether to draw the isolines.
     pub isolines: bool,
+    /// The fraction of the framebuffer's resolution the 2D pass renders at (1, or less on a
+    /// software rasteriser, whose cost follows the pixels).
+    pub resolution: f32,
 }
 
 impl FieldPicture {
@@ -257,6 +261,7 @@ impl FieldPicture {
             line_color: crate::canvas::style::color(isoline.stroke_over(true)),
             heatmap: true,
             isolines: true,
+            resolution: 1.0,
         }
     }
 
@@ -288,7 +293,8 @@ impl FieldPicture {
         ]);
         out.extend([
             self.levels.len() as f32,
-            self.line_width * pixels_per_point,
+            // At least one pixel of the target, so that a lower resolution keeps its lines.
+            (self.line_width * pixels_per_point).max(1.0),
             f32::from(u8::from(self.heatmap)),
             f32::from(u8::from(self.isolines)),
         ]);

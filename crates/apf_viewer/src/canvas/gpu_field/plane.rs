@@ -1,9 +1,11 @@
 //! The 2D pass: U_t per pixel over the canvas (`field.wgsl`), drawn straight into egui's render
-//! pass by a paint callback.
+//! pass by a paint callback, or, at a lower resolution (on a software rasteriser), into an
+//! [`Offscreen`] target that is then drawn over the canvas.
 
 use eframe::egui_wgpu::{self, CallbackResources, CallbackTrait, RenderState, ScreenDescriptor};
 use eframe::wgpu;
 
+use super::offscreen::Offscreen;
 use super::{FieldPicture, Shared, shader_source, write_floats};
 use crate::canvas::ViewTransform;
 
@@ -13,6 +15,7 @@ pub(super) struct PlanePipeline {
     uniforms: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
     srgb_target: bool,
+    offscreen: Offscreen,
 }
 
 impl PlanePipeline {
@@ -58,6 +61,7 @@ impl PlanePipeline {
             uniforms,
             bind_group,
             srgb_target: shared.srgb_target,
+            offscreen: Offscreen::new(device, render_state.target_format, false),
         }
     }
 }
@@ -65,23 +69,54 @@ impl PlanePipeline {
 /// The paint callback of one frame's 2D pass.
 struct PlaneCallback {
     picture: FieldPicture,
+    rect: egui::Rect,
+}
+
+impl PlaneCallback {
+    fn offscreen(&self) -> bool {
+        self.picture.resolution < 1.0
+    }
 }
 
 impl CallbackTrait for PlaneCallback {
     fn prepare(
         &self,
-        _device: &wgpu::Device,
+        device: &wgpu::Device,
         queue: &wgpu::Queue,
         screen: &ScreenDescriptor,
-        _encoder: &mut wgpu::CommandEncoder,
+        encoder: &mut wgpu::CommandEncoder,
         resources: &mut CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
-        if let Some(plane) = resources.get::<PlanePipeline>() {
+        let Some(plane) = resources.get_mut::<PlanePipeline>() else {
+            return Vec::new();
+        };
+        if !self.offscreen() {
             let floats = self
                 .picture
                 .uniforms(screen.pixels_per_point, plane.srgb_target);
             write_floats(queue, &plane.uniforms, &floats);
+            return Vec::new();
         }
+        // The target's pixels are the canvas's at this resolution, its centre the canvas's.
+        let scale = screen.pixels_per_point * self.picture.resolution;
+        let size = [
+            ((self.rect.width() * scale).round() as u32).max(1),
+            ((self.rect.height() * scale).round() as u32).max(1),
+        ];
+        let picture = FieldPicture {
+            center_points: egui::pos2(0.5 * size[0] as f32, 0.5 * size[1] as f32) / scale,
+            ..self.picture.clone()
+        };
+        write_floats(
+            queue,
+            &plane.uniforms,
+            &picture.uniforms(scale, plane.srgb_target),
+        );
+        let target = plane.offscreen.target(device, size);
+        let mut pass = Offscreen::begin(target, encoder, wgpu::Color::TRANSPARENT);
+        pass.set_pipeline(&plane.pipeline);
+        pass.set_bind_group(0, &plane.bind_group, &[]);
+        pass.draw(0..3, 0..1);
         Vec::new()
     }
 
@@ -91,7 +126,12 @@ impl CallbackTrait for PlaneCallback {
         pass: &mut wgpu::RenderPass<'static>,
         resources: &CallbackResources,
     ) {
-        if let Some(plane) = resources.get::<PlanePipeline>() {
+        let Some(plane) = resources.get::<PlanePipeline>() else {
+            return;
+        };
+        if self.offscreen() {
+            plane.offscreen.paint(pass);
+        } else {
             pass.set_pipeline(&plane.pipeline);
             pass.set_bind_group(0, &plane.bind_group, &[]);
             pass.draw(0..3, 0..1);
@@ -106,6 +146,9 @@ pub fn paint(painter: &egui::Painter, t: &ViewTransform, mut picture: FieldPictu
     picture.points_per_metre = t.scale as f32;
     painter.add(egui_wgpu::Callback::new_paint_callback(
         t.rect,
-        PlaneCallback { picture },
+        PlaneCallback {
+            picture,
+            rect: t.rect,
+        },
     ));
 }

@@ -1,21 +1,17 @@
 //! The 3D pass: the surface of U_t as a mesh whose heights the vertex shader evaluates
 //! (`surface.wgsl`), with the isolines on it and on the floor, rendered in the callback's
-//! prepare step into an offscreen target with its own depth buffer at the canvas's size in
-//! pixels, then drawn into egui's pass (`blit.wgsl`).
+//! prepare step into an [`Offscreen`] target with its own depth buffer at the canvas's size in
+//! pixels, then drawn into egui's pass.
 
 use eframe::egui_wgpu::{self, CallbackResources, CallbackTrait, RenderState, ScreenDescriptor};
 use eframe::wgpu;
 use glam::{Mat4, Vec3};
 
-use super::{
-    FieldPicture, Shared, framebuffer_color, linear_sampler, sampler_entry, shader_source,
-    texture_entry, write_floats,
-};
+use super::offscreen::{DEPTH_FORMAT, Offscreen};
+use super::{FieldPicture, Shared, framebuffer_color, shader_source, write_floats};
 
 /// The mesh's nodes per side.
 pub const MESH_NODES: u32 = 256;
-/// The depth buffer's format.
-const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
 /// Where the camera is and how the surface's heights are scaled: what the overlays need to put
 /// a marker where the surface shows it.
@@ -96,29 +92,17 @@ pub fn camera(
     }
 }
 
-/// The offscreen target at one size.
-struct Target {
-    size: [u32; 2],
-    color: wgpu::TextureView,
-    depth: wgpu::TextureView,
-    blit: wgpu::BindGroup,
-}
-
 /// The 3D pass's wgpu objects, in egui_wgpu's callback resources.
 pub(super) struct SurfacePipeline {
     surface: wgpu::RenderPipeline,
-    blit: wgpu::RenderPipeline,
-    blit_layout: wgpu::BindGroupLayout,
-    sampler: wgpu::Sampler,
+    offscreen: Offscreen,
     field_uniforms: wgpu::Buffer,
     field_bind_group: wgpu::BindGroup,
     camera_uniforms: wgpu::Buffer,
     camera_bind_group: wgpu::BindGroup,
     indices: wgpu::Buffer,
     index_count: u32,
-    format: wgpu::TextureFormat,
     srgb_target: bool,
-    target: Option<Target>,
 }
 
 impl SurfacePipeline {
@@ -153,11 +137,6 @@ impl SurfacePipeline {
             }],
         });
         let surface = surface_pipeline(device, format, &[&shared.layout, &camera_layout]);
-        let blit_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("apf surface picture"),
-            entries: &[texture_entry(0), sampler_entry(1)],
-        });
-        let blit = blit_pipeline(device, format, &blit_layout);
         let (field_uniforms, field_bind_group) = shared.field_binding(device);
         let indices = mesh_indices();
         let index_buffer = device.create_buffer(&wgpu::BufferDescriptor {
@@ -170,75 +149,15 @@ impl SurfacePipeline {
         render_state.queue.write_buffer(&index_buffer, 0, &bytes);
         Self {
             surface,
-            blit,
-            blit_layout,
-            sampler: linear_sampler(device),
+            offscreen: Offscreen::new(device, format, true),
             field_uniforms,
             field_bind_group,
             camera_uniforms,
             camera_bind_group,
             indices: index_buffer,
             index_count: indices.len() as u32,
-            format,
             srgb_target: shared.srgb_target,
-            target: None,
         }
-    }
-
-    /// The offscreen target of `size` pixels, made anew when the size changed.
-    fn target(&mut self, device: &wgpu::Device, size: [u32; 2]) -> &Target {
-        if self.target.as_ref().is_none_or(|t| t.size != size) {
-            let extent = wgpu::Extent3d {
-                width: size[0],
-                height: size[1],
-                depth_or_array_layers: 1,
-            };
-            let texture = |format, usage, label| {
-                device
-                    .create_texture(&wgpu::TextureDescriptor {
-                        label: Some(label),
-                        size: extent,
-                        mip_level_count: 1,
-                        sample_count: 1,
-                        dimension: wgpu::TextureDimension::D2,
-                        format,
-                        usage,
-                        view_formats: &[],
-                    })
-                    .create_view(&wgpu::TextureViewDescriptor::default())
-            };
-            let color = texture(
-                self.format,
-                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
-                "apf surface picture",
-            );
-            let depth = texture(
-                DEPTH_FORMAT,
-                wgpu::TextureUsages::RENDER_ATTACHMENT,
-                "apf surface depth",
-            );
-            let blit = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("apf surface picture"),
-                layout: &self.blit_layout,
-                entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: 0,
-                        resource: wgpu::BindingResource::TextureView(&color),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: wgpu::BindingResource::Sampler(&self.sampler),
-                    },
-                ],
-            });
-            self.target = Some(Target {
-                size,
-                color,
-                depth,
-                blit,
-            });
-        }
-        self.target.as_ref().expect("made above")
     }
 }
 
@@ -304,47 +223,6 @@ fn surface_pipeline(
     })
 }
 
-fn blit_pipeline(
-    device: &wgpu::Device,
-    format: wgpu::TextureFormat,
-    layout: &wgpu::BindGroupLayout,
-) -> wgpu::RenderPipeline {
-    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("apf surface blit"),
-        source: wgpu::ShaderSource::Wgsl(include_str!("blit.wgsl").into()),
-    });
-    let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-        label: Some("apf surface blit"),
-        bind_group_layouts: &[Some(layout)],
-        immediate_size: 0,
-    });
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("apf surface blit"),
-        layout: Some(&pipeline_layout),
-        vertex: wgpu::VertexState {
-            module: &shader,
-            entry_point: Some("vs_blit"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            buffers: &[],
-        },
-        primitive: wgpu::PrimitiveState::default(),
-        depth_stencil: None,
-        multisample: wgpu::MultisampleState::default(),
-        fragment: Some(wgpu::FragmentState {
-            module: &shader,
-            entry_point: Some("fs_blit"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            targets: &[Some(wgpu::ColorTargetState {
-                format,
-                blend: None,
-                write_mask: wgpu::ColorWrites::ALL,
-            })],
-        }),
-        multiview_mask: None,
-        cache: None,
-    })
-}
-
 /// The paint callback of one frame's 3D pass.
 struct SurfaceCallback {
     picture: FieldPicture,
@@ -365,7 +243,7 @@ impl CallbackTrait for SurfaceCallback {
         let Some(surface) = resources.get_mut::<SurfacePipeline>() else {
             return Vec::new();
         };
-        let ppp = screen.pixels_per_point;
+        let ppp = screen.pixels_per_point * self.picture.resolution;
         let size = [
             ((self.rect.width() * ppp).round() as u32).max(1),
             ((self.rect.height() * ppp).round() as u32).max(1),
@@ -374,35 +252,14 @@ impl CallbackTrait for SurfaceCallback {
         write_floats(queue, &surface.field_uniforms, &floats);
         write_floats(queue, &surface.camera_uniforms, &self.camera.uniforms());
         let [r, g, b, _] = framebuffer_color(self.background, surface.srgb_target);
-        let target = surface.target(device, size);
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("apf surface"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &target.color,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color {
-                        r: f64::from(r),
-                        g: f64::from(g),
-                        b: f64::from(b),
-                        a: 1.0,
-                    }),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &target.depth,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(1.0),
-                    store: wgpu::StoreOp::Discard,
-                }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let target = surface.offscreen.target(device, size);
+        let clear = wgpu::Color {
+            r: f64::from(r),
+            g: f64::from(g),
+            b: f64::from(b),
+            a: 1.0,
+        };
+        let mut pass = Offscreen::begin(target, encoder, clear);
         pass.set_pipeline(&surface.surface);
         pass.set_bind_group(0, &surface.field_bind_group, &[]);
         pass.set_bind_group(1, &surface.camera_bind_group, &[]);
@@ -418,12 +275,8 @@ impl CallbackTrait for SurfaceCallback {
         pass: &mut wgpu::RenderPass<'static>,
         resources: &CallbackResources,
     ) {
-        if let Some(surface) = resources.get::<SurfacePipeline>()
-            && let Some(target) = &surface.target
-        {
-            pass.set_pipeline(&surface.blit);
-            pass.set_bind_group(0, &target.blit, &[]);
-            pass.draw(0..3, 0..1);
+        if let Some(surface) = resources.get::<SurfacePipeline>() {
+            surface.offscreen.paint(pass);
         }
     }
 }

@@ -85,6 +85,7 @@ pub fn gpu_pass(p: &mut Painting<'_>, heatmap: bool, isolines: bool) {
     let mut picture = FieldPicture::new(&p.outputs.field, p.t.center, heat, levels);
     picture.heatmap = heatmap;
     picture.isolines = isolines;
+    picture.resolution = p.ctx.session.field_resolution();
     if !heatmap {
         let isoline = Symbol::Isoline.style();
         picture.line_color = crate::canvas::style::color(isoline.stroke_over(false));

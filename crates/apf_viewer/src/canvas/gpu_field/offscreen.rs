@@ -1,0 +1,188 @@
+//! An offscreen colour target (with a depth buffer when asked) that a pass renders into during
+//! the callback's prepare step, and the blit that draws it into egui's render pass over the
+//! callback's rect (`blit.wgsl`, linear filtering, premultiplied alpha). The 3D view needs it for
+//! its depth buffer; the 2D pass uses it on a software rasteriser to render at a lower
+//! resolution.
+
+use eframe::wgpu;
+
+use super::{linear_sampler, sampler_entry, texture_entry};
+
+/// The depth buffer's format.
+pub(super) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// The target at one size.
+pub(super) struct Target {
+    size: [u32; 2],
+    /// The colour attachment.
+    pub(super) color: wgpu::TextureView,
+    /// The depth attachment, when the offscreen was made with one.
+    pub(super) depth: Option<wgpu::TextureView>,
+    blit: wgpu::BindGroup,
+}
+
+/// The blit pipeline and the target, remade when the size changes.
+pub(super) struct Offscreen {
+    blit: wgpu::RenderPipeline,
+    layout: wgpu::BindGroupLayout,
+    sampler: wgpu::Sampler,
+    format: wgpu::TextureFormat,
+    with_depth: bool,
+    target: Option<Target>,
+}
+
+impl Offscreen {
+    /// An offscreen of `format` (egui's target format), with a depth buffer if `with_depth`.
+    pub(super) fn new(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        with_depth: bool,
+    ) -> Self {
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("apf offscreen picture"),
+            entries: &[texture_entry(0), sampler_entry(1)],
+        });
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("apf offscreen blit"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("blit.wgsl").into()),
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("apf offscreen blit"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let blit = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("apf offscreen blit"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &shader,
+                entry_point: Some("vs_blit"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &shader,
+                entry_point: Some("fs_blit"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format,
+                    blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        Self {
+            blit,
+            layout,
+            sampler: linear_sampler(device),
+            format,
+            with_depth,
+            target: None,
+        }
+    }
+
+    /// The target of `size` pixels, made anew when the size changed.
+    pub(super) fn target(&mut self, device: &wgpu::Device, size: [u32; 2]) -> &Target {
+        if self.target.as_ref().is_none_or(|t| t.size != size) {
+            let extent = wgpu::Extent3d {
+                width: size[0],
+                height: size[1],
+                depth_or_array_layers: 1,
+            };
+            let texture = |format, usage, label| {
+                device
+                    .create_texture(&wgpu::TextureDescriptor {
+                        label: Some(label),
+                        size: extent,
+                        mip_level_count: 1,
+                        sample_count: 1,
+                        dimension: wgpu::TextureDimension::D2,
+                        format,
+                        usage,
+                        view_formats: &[],
+                    })
+                    .create_view(&wgpu::TextureViewDescriptor::default())
+            };
+            let color = texture(
+                self.format,
+                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+                "apf offscreen picture",
+            );
+            let depth = self.with_depth.then(|| {
+                texture(
+                    DEPTH_FORMAT,
+                    wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    "apf offscreen depth",
+                )
+            });
+            let blit = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("apf offscreen picture"),
+                layout: &self.layout,
+                entries: &[
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: wgpu::BindingResource::TextureView(&color),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: wgpu::BindingResource::Sampler(&self.sampler),
+                    },
+                ],
+            });
+            self.target = Some(Target {
+                size,
+                color,
+                depth,
+                blit,
+            });
+        }
+        self.target.as_ref().expect("made above")
+    }
+
+    /// A render pass into the target, cleared to `clear` (and the depth to 1).
+    pub(super) fn begin<'e>(
+        target: &'e Target,
+        encoder: &'e mut wgpu::CommandEncoder,
+        clear: wgpu::Color,
+    ) -> wgpu::RenderPass<'e> {
+        encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("apf offscreen"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &target.color,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(clear),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: target.depth.as_ref().map(|view| {
+                wgpu::RenderPassDepthStencilAttachment {
+                    view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                }
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        })
+    }
+
+    /// Draws the target, if one was rendered, over the callback's rect.
+    pub(super) fn paint(&self, pass: &mut wgpu::RenderPass<'static>) {
+        if let Some(target) = &self.target {
+            pass.set_pipeline(&self.blit);
+            pass.set_bind_group(0, &target.blit, &[]);
+            pass.draw(0..3, 0..1);
+        }
+    }
+}
