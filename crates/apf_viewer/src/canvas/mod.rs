@@ -135,7 +135,12 @@ fn plane(
     } else {
         Color32::WHITE
     };
-    painter.rect_filled(rect, 0.0, background);
+    // The GPU heatmap covers the canvas: a fill under it would cost a full canvas of pixels
+    // through egui's shader for nothing (a software rasteriser pays each one).
+    let covered = ctx.gpu_field() && layers::heatmap_shown(ctx);
+    if !covered {
+        painter.rect_filled(rect, 0.0, background);
+    }
     let hovered = response
         .hover_pos()
         .filter(|_| memory.drag.is_none())
