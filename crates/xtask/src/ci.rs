@@ -65,7 +65,14 @@ fn check_core_is_ui_free() -> Result<(), String> {
 /// Builds `dist/` and runs the browser test in real Chromium (web/tests, playwright-core).
 fn browser_test() -> Result<(), String> {
     println!("\n==> cargo xtask web");
-    crate::web::build()?;
+    let (_, gzipped) = crate::web::build()?;
+    if gzipped > crate::web::MAX_GZIPPED_BYTES {
+        return Err(format!(
+            "the web build is {:.2} MB gzipped, over the {:.2} MB allowed (web::MAX_GZIPPED_BYTES)",
+            gzipped as f64 / 1e6,
+            crate::web::MAX_GZIPPED_BYTES as f64 / 1e6
+        ));
+    }
     let tests = crate::web::workspace_root().join("web").join("tests");
     crate::prerequisites::ensure_npm_packages(&tests)?;
     // The browser test compares the viewer's SVG export with `apf render` of the same scene.

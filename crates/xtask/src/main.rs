@@ -15,7 +15,7 @@ Commands:
   ci      the whole gate: fmt, clippy -D warnings, tests, the wasm32 build of apf_core,
           the check that apf_core's dependency tree holds no UI crate, then `web` and the
           browser test in Chromium [--no-browser skips it]
-  web     the release wasm build of apf_viewer, bindgen, and a self-contained dist/
+  web     the wasm build of apf_viewer (profile web), bindgen, and a self-contained dist/
   serve   `web`, then serve dist/ on 127.0.0.1 [--port 8080] [--no-build]
   help    this text
 ";

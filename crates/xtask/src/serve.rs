@@ -113,7 +113,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
         }
     }
     let dist = if build {
-        crate::web::build()?
+        crate::web::build()?.0
     } else {
         crate::web::dist_dir()
     };

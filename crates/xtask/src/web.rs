@@ -1,4 +1,5 @@
-//! `cargo xtask web`: the release wasm build of `apf_viewer`, bindgen through the
+//! `cargo xtask web`: the wasm build of `apf_viewer` (the `web` profile: fat LTO, one codegen
+//! unit, optimised for size), bindgen through the
 //! `wasm-bindgen-cli-support` library (no CLI to install), and a self-contained `dist/`.
 
 use std::path::{Path, PathBuf};
@@ -44,13 +45,21 @@ pub fn target_dir(root: &Path) -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from)
 }
 
-/// Builds the wasm, runs bindgen and writes `dist/`. Returns the `dist/` path.
-pub fn build() -> Result<PathBuf, String> {
+/// The most gzipped bytes the web build may have before CI fails: a guard against growth, at
+/// the size measured when it was set (4.37 MB with the `web` profile) plus a margin. The 2.5 MB
+/// aimed at needs the PNG export moved to the browser's canvas (resvg and its font are 2.5 MB of
+/// the wasm) and the icon fonts subset.
+pub const MAX_GZIPPED_BYTES: usize = 4_600_000;
+
+/// Builds the wasm, runs bindgen and writes `dist/`. Returns the `dist/` path and the gzipped
+/// size of the wasm.
+pub fn build() -> Result<(PathBuf, usize), String> {
     crate::prerequisites::ensure_wasm_target()?;
     let root = workspace_root();
     let args = [
         "build",
-        "--release",
+        "--profile",
+        "web",
         "--target",
         "wasm32-unknown-unknown",
         "-p",
@@ -67,7 +76,7 @@ pub fn build() -> Result<PathBuf, String> {
         return Err(format!("the wasm build failed ({status})"));
     }
     let wasm = target_dir(&root)
-        .join("wasm32-unknown-unknown/release")
+        .join("wasm32-unknown-unknown/web")
         .join(format!("{CRATE}.wasm"));
     let dist = dist_dir();
     if dist.exists() {
@@ -84,6 +93,8 @@ pub fn build() -> Result<PathBuf, String> {
         .map_err(|e| format!("bindgen: {e}"))?
         .typescript(false)
         .omit_default_module_path(false)
+        // The function names (1.4 MB) only serve debuggers; panics still say where they happened.
+        .remove_name_section(true)
         .generate(&dist)
         .map_err(|e| format!("bindgen: {e}"))?;
     println!("    bindgen took {:.1} s", started.elapsed().as_secs_f64());
@@ -91,9 +102,24 @@ pub fn build() -> Result<PathBuf, String> {
     for file in STATIC_FILES {
         copy(&root.join("web").join(file), &dist.join(file))?;
     }
-    let size = std::fs::metadata(dist.join(format!("{CRATE}_bg.wasm"))).map_or(0, |m| m.len());
-    println!("==> dist/ ready ({:.1} MB of wasm)", size as f64 / 1e6);
-    Ok(dist)
+    let wasm = std::fs::read(dist.join(format!("{CRATE}_bg.wasm")))
+        .map_err(|e| format!("cannot read the built wasm: {e}"))?;
+    let gzipped = gzipped_len(&wasm);
+    println!(
+        "==> dist/ ready: {:.2} MB of wasm, {:.2} MB gzipped (what a server sends)",
+        wasm.len() as f64 / 1e6,
+        gzipped as f64 / 1e6
+    );
+    Ok((dist, gzipped))
+}
+
+/// The length of `bytes` gzipped at the best compression.
+pub fn gzipped_len(bytes: &[u8]) -> usize {
+    use std::io::Write as _;
+    let mut encoder = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+    // Writing into a Vec cannot fail.
+    let _ = encoder.write_all(bytes);
+    encoder.finish().map_or(usize::MAX, |gz| gz.len())
 }
 
 fn copy(from: &Path, to: &Path) -> Result<(), String> {
