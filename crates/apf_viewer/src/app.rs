@@ -173,6 +173,11 @@ impl App {
         &self.frame
     }
 
+    /// The canvas's memory between frames (its caches).
+    pub fn canvas_memory(&self) -> &CanvasMemory {
+        &self.canvas
+    }
+
     /// The canvas's transform as last drawn.
     pub fn canvas_transform(&self) -> Option<ViewTransform> {
         self.canvas_output.map(|out| out.transform)

@@ -406,3 +406,38 @@ fn the_markers_have_tooltips_with_their_names_and_numbers() {
         "{attractor}"
     );
 }
+
+#[test]
+fn the_streamlines_are_tessellated_once_per_change_not_per_frame() {
+    let mut harness = harness();
+    let first = harness.state().canvas_memory().streamline_tessellations();
+    assert!(first >= 1, "drawn");
+    // Frames with nothing changed draw the cached mesh.
+    for _ in 0..5 {
+        harness.step();
+    }
+    assert_eq!(
+        harness.state().canvas_memory().streamline_tessellations(),
+        first
+    );
+    // A zoom changes the view: they are tessellated again, once.
+    let view = harness.state().settings().view;
+    let zoomed = View {
+        scale: 1.25 * view.scale,
+        ..view
+    };
+    harness
+        .state_mut()
+        .submit(apf_viewer::command::ViewCommand::SetView(zoomed))
+        .expect("a valid view");
+    harness.run_steps(3);
+    let after = harness.state().canvas_memory().streamline_tessellations();
+    assert!(after > first, "{first} -> {after}");
+    for _ in 0..5 {
+        harness.step();
+    }
+    assert_eq!(
+        harness.state().canvas_memory().streamline_tessellations(),
+        after
+    );
+}

@@ -46,6 +46,16 @@ pub struct CanvasMemory {
     /// Where the context menu was opened, in world metres.
     pub menu_at: Option<DVec2>,
     heat: Option<HeatTexture>,
+    streamlines: Option<layers::StreamlineMesh>,
+    streamline_tessellations: u64,
+}
+
+impl CanvasMemory {
+    /// How many times the streamlines were tessellated: once per change of the streamlines, the
+    /// view or the background, not once per frame.
+    pub fn streamline_tessellations(&self) -> u64 {
+        self.streamline_tessellations
+    }
 }
 
 /// What the canvas reports back to the app after a frame.
@@ -153,6 +163,8 @@ fn plane(
             outputs,
             response: &response,
             heat: &mut memory.heat,
+            streamlines: &mut memory.streamlines,
+            streamline_tessellations: &mut memory.streamline_tessellations,
             hovered,
             tooltips: &mut Vec::new(),
         });

@@ -27,17 +27,22 @@ fn strokes(style: &Style, heatmap: bool) -> Vec<Stroke> {
 
 /// A polyline of `style` through screen `points`: casing first, dashed when the style is.
 pub fn line(painter: &Painter, points: &[Pos2], style: &Style, heatmap: bool) {
+    painter.extend(line_shapes(points, style, heatmap));
+}
+
+/// The shapes [`line`] paints.
+pub fn line_shapes(points: &[Pos2], style: &Style, heatmap: bool) -> Vec<Shape> {
     if points.len() < 2 {
-        return;
+        return Vec::new();
     }
+    let mut shapes = Vec::new();
     for stroke in strokes(style, heatmap) {
         match style.dash {
-            Some(dash) => painter.extend(Shape::dashed_line(points, stroke, dash.on, dash.off)),
-            None => {
-                painter.add(Shape::line(points.to_vec(), stroke));
-            }
+            Some(dash) => shapes.extend(Shape::dashed_line(points, stroke, dash.on, dash.off)),
+            None => shapes.push(Shape::line(points.to_vec(), stroke)),
         }
     }
+    shapes
 }
 
 /// A disc of `radius` screen points about `center`, filled and outlined as `style` says.

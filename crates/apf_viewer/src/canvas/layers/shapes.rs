@@ -78,9 +78,14 @@ pub const MAX_POLYLINE_POINTS: usize = 20_000;
 
 /// A filled triangular arrow head at `tip`, pointing along `dir`.
 pub fn arrow_head(painter: &Painter, tip: Pos2, dir: egui::Vec2, size: f32, color: Color32) {
+    painter.add(arrow_head_shape(tip, dir, size, color));
+}
+
+/// The triangle [`arrow_head`] paints.
+pub fn arrow_head_shape(tip: Pos2, dir: egui::Vec2, size: f32, color: Color32) -> Shape {
     let d = dir.normalized();
     let n = d.rot90();
-    painter.add(Shape::convex_polygon(
+    Shape::convex_polygon(
         vec![
             tip,
             tip - d * size + n * size * 0.5,
@@ -88,7 +93,7 @@ pub fn arrow_head(painter: &Painter, tip: Pos2, dir: egui::Vec2, size: f32, colo
         ],
         color,
         Stroke::NONE,
-    ));
+    )
 }
 
 /// How far outside the canvas a marker's centre may lie and still show, in screen points.
