@@ -4,6 +4,7 @@
 
 mod bench;
 mod cli_error;
+mod field;
 mod figure;
 mod io;
 mod sweep;
@@ -77,6 +78,17 @@ enum Command {
     Render(RenderArgs),
     /// Regenerate a figure of the paper as SVG or PNG (`apf figure list` lists them).
     Figure(FigureArgs),
+    /// Print U_t, ∇U_t and the Hessian at points, as JSON: `apf field SCENE X Y [X Y …]`.
+    Field {
+        /// The scene file (JSON), or `-` for standard input.
+        scene: PathBuf,
+        /// The points, as X Y pairs in metres.
+        #[arg(allow_negative_numbers = true)]
+        coordinates: Vec<f64>,
+        /// Also the points of this CSV file, one `x,y` per line (a header line is allowed).
+        #[arg(long)]
+        points: Option<PathBuf>,
+    },
     /// List the preset scenes.
     Presets,
     /// Print one preset scene as JSON.
@@ -251,6 +263,11 @@ fn run(command: Command) -> Result<(), CliError> {
         } => run_sweep(&scene, &param, from, to, count, model, out.as_deref()),
         Command::Render(args) => run_render(args),
         Command::Figure(args) => run_figure(args),
+        Command::Field {
+            scene,
+            coordinates,
+            points,
+        } => field::run(&scene, &coordinates, points.as_deref()),
         Command::Presets => run_presets(),
         Command::Preset { name } => run_preset(&name),
         Command::Bench {
