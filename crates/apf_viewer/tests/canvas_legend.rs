@@ -407,19 +407,25 @@ fn the_markers_have_tooltips_with_their_names_and_numbers() {
     );
 }
 
+/// The tessellations so far of the streamlines and of the path.
+fn tessellations(harness: &Harness<'static, App>) -> [u64; 2] {
+    let meshes = harness.state().canvas_memory().meshes();
+    [
+        meshes.streamlines.tessellations(),
+        meshes.path.tessellations(),
+    ]
+}
+
 #[test]
-fn the_streamlines_are_tessellated_once_per_change_not_per_frame() {
+fn the_streamlines_and_the_path_are_tessellated_once_per_change_not_per_frame() {
     let mut harness = harness();
-    let first = harness.state().canvas_memory().streamline_tessellations();
-    assert!(first >= 1, "drawn");
+    let first = tessellations(&harness);
+    assert!(first.iter().all(|&n| n >= 1), "drawn: {first:?}");
     // Frames with nothing changed draw the cached mesh.
     for _ in 0..5 {
         harness.step();
     }
-    assert_eq!(
-        harness.state().canvas_memory().streamline_tessellations(),
-        first
-    );
+    assert_eq!(tessellations(&harness), first);
     // A zoom changes the view: they are tessellated again, once.
     let view = harness.state().settings().view;
     let zoomed = View {
@@ -431,13 +437,13 @@ fn the_streamlines_are_tessellated_once_per_change_not_per_frame() {
         .submit(apf_viewer::command::ViewCommand::SetView(zoomed))
         .expect("a valid view");
     harness.run_steps(3);
-    let after = harness.state().canvas_memory().streamline_tessellations();
-    assert!(after > first, "{first} -> {after}");
+    let after = tessellations(&harness);
+    assert!(
+        after.iter().zip(&first).all(|(a, f)| a > f),
+        "{first:?} -> {after:?}"
+    );
     for _ in 0..5 {
         harness.step();
     }
-    assert_eq!(
-        harness.state().canvas_memory().streamline_tessellations(),
-        after
-    );
+    assert_eq!(tessellations(&harness), after);
 }

@@ -46,15 +46,14 @@ pub struct CanvasMemory {
     /// Where the context menu was opened, in world metres.
     pub menu_at: Option<DVec2>,
     heat: Option<HeatTexture>,
-    streamlines: Option<layers::StreamlineMesh>,
-    streamline_tessellations: u64,
+    meshes: layers::MeshCaches,
 }
 
 impl CanvasMemory {
-    /// How many times the streamlines were tessellated: once per change of the streamlines, the
-    /// view or the background, not once per frame.
-    pub fn streamline_tessellations(&self) -> u64 {
-        self.streamline_tessellations
+    /// The cached meshes of the streamlines and the paths (tessellated once per change of their
+    /// data, the view or the background, not once per frame).
+    pub fn meshes(&self) -> &layers::MeshCaches {
+        &self.meshes
     }
 }
 
@@ -163,8 +162,7 @@ fn plane(
             outputs,
             response: &response,
             heat: &mut memory.heat,
-            streamlines: &mut memory.streamlines,
-            streamline_tessellations: &mut memory.streamline_tessellations,
+            meshes: &mut memory.meshes,
             hovered,
             tooltips: &mut Vec::new(),
         });

@@ -2,6 +2,7 @@
 
 use apf_figure::style::Symbol;
 
+use super::mesh_cache::MeshKey;
 use super::shapes::{any_on_screen, polyline};
 use super::{LayerView, Painting};
 use crate::canvas::style;
@@ -23,13 +24,13 @@ pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
 
 /// Paints the layer.
 pub fn paint(p: &mut Painting<'_>) {
-    let points = polyline(
-        p.t,
-        p.outputs
-            .simulation(apf_core::sim::Model::Point)
-            .ticks
-            .iter()
-            .map(|k| k.position),
-    );
-    style::line(p.painter, &points, Symbol::HolonomicPath.style(), true);
+    let run = p.outputs.simulation(apf_core::sim::Model::Point);
+    let key = MeshKey::new(p.t, p.painter.ctx().pixels_per_point())
+        .with(p.outputs.revision)
+        .with(run.ticks.len() as u64);
+    let t = p.t;
+    p.meshes.holonomic.paint(p.painter, key, || {
+        let points = polyline(t, run.ticks.iter().map(|k| k.position));
+        style::line_shapes(&points, Symbol::HolonomicPath.style(), true)
+    });
 }

@@ -15,6 +15,7 @@ mod heatmap;
 mod holonomic;
 mod isolines;
 pub mod legend;
+mod mesh_cache;
 mod obstacles;
 mod robot;
 mod scale_bar;
@@ -35,7 +36,7 @@ use crate::derived::SceneOutputs;
 
 pub(crate) use heatmap::HeatTexture;
 pub use legend::{COMPACT_WIDTH, KeyRects, key_rects};
-pub(crate) use streamlines::StreamlineMesh;
+pub use mesh_cache::{MeshCache, MeshCaches, MeshKey};
 
 /// What a layer reads to know what it shows: the frame's context, the outputs drawn and the
 /// transform. Enough to list a layer's symbols without painting it (the legend, the test hook).
@@ -75,10 +76,8 @@ pub struct Painting<'a> {
     pub response: &'a egui::Response,
     /// The heatmap's texture cache.
     pub(crate) heat: &'a mut Option<HeatTexture>,
-    /// The streamlines' tessellation cache.
-    pub(crate) streamlines: &'a mut Option<StreamlineMesh>,
-    /// Counts the tessellations of the streamlines (see [`crate::canvas::CanvasMemory`]).
-    pub(crate) streamline_tessellations: &'a mut u64,
+    /// The tessellated meshes of the streamlines and the paths.
+    pub meshes: &'a mut MeshCaches,
     /// The marker under the pointer, when no drag is under way (for the tooltips).
     pub hovered: Option<Handle>,
     /// The tooltips the layers ask for this frame, shown together at the pointer after them.

@@ -5,6 +5,7 @@ use apf_core::sim::Model;
 use apf_figure::style::Symbol;
 use egui::vec2;
 
+use super::mesh_cache::MeshKey;
 use super::shapes::{any_on_screen, on_screen, polyline};
 use super::{LayerView, Painting};
 use crate::canvas::style;
@@ -38,8 +39,16 @@ pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
 pub fn paint(p: &mut Painting<'_>) {
     let model = p.ctx.settings.model;
     let run = p.outputs.simulation(model);
-    let points = polyline(p.t, run.ticks.iter().map(|k| k.position));
-    style::line(p.painter, &points, path_symbol(model).style(), true);
+    // A run under way grows: its length is in the key.
+    let key = MeshKey::new(p.t, p.painter.ctx().pixels_per_point())
+        .with(p.outputs.revision)
+        .with(model as u64)
+        .with(run.ticks.len() as u64);
+    let t = p.t;
+    p.meshes.path.paint(p.painter, key, || {
+        let points = polyline(t, run.ticks.iter().map(|k| k.position));
+        style::line_shapes(&points, path_symbol(model).style(), true)
+    });
     let Some(tick) = run.tick_at(p.ctx.session.playback.time) else {
         return;
     };

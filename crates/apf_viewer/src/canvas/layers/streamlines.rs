@@ -3,10 +3,7 @@
 
 use apf_figure::style::Symbol;
 
-use std::sync::Arc;
-
-use egui::epaint::Tessellator;
-
+use super::mesh_cache::MeshKey;
 use super::shapes::{any_on_screen, arrow_head_shape, polyline};
 use super::{LayerView, Painting};
 use crate::canvas::style;
@@ -25,63 +22,26 @@ pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
     }
 }
 
-/// The streamlines tessellated once, with what they were drawn for: the streamlines'
-/// revision and seeds, the transform, the background and the pixels per point. A frame with the
-/// same key draws the mesh as it is (egui would re-tessellate thousands of feathered polylines
-/// every frame otherwise).
-pub(crate) struct StreamlineMesh {
-    key: (u64, usize, [u64; 6], bool, u32),
-    mesh: Arc<egui::Mesh>,
-}
-
-/// Paints the layer.
+/// Paints the layer, from the cached mesh while the streamlines, the view and the background
+/// stay the same.
 pub fn paint(p: &mut Painting<'_>) {
     let Some(streams) = &p.ctx.derived.streams else {
         return;
     };
     let heatmap = p.heatmap_shown();
-    let pixels_per_point = p.painter.ctx().pixels_per_point();
-    let r = p.t.rect;
-    let key = (
-        streams.revision,
-        streams.seeds,
-        [
-            f64::from(r.min.x).to_bits(),
-            f64::from(r.min.y).to_bits(),
-            f64::from(r.max.x).to_bits(),
-            p.t.center.x.to_bits(),
-            p.t.center.y.to_bits(),
-            p.t.scale.to_bits(),
-        ],
-        heatmap,
-        pixels_per_point.to_bits(),
-    );
-    if p.streamlines
-        .as_ref()
-        .is_none_or(|cached| cached.key != key)
-    {
-        let shapes = shapes(p, streams, heatmap);
-        let options = p.painter.ctx().tessellation_options(|o| *o);
-        // Lines and filled triangles only: no text, no discs from the font atlas.
-        let mut tessellator = Tessellator::new(pixels_per_point, options, [1, 1], Vec::new());
-        let mut mesh = egui::Mesh::default();
-        for shape in shapes {
-            tessellator.tessellate_shape(shape, &mut mesh);
-        }
-        *p.streamline_tessellations += 1;
-        *p.streamlines = Some(StreamlineMesh {
-            key,
-            mesh: Arc::new(mesh),
-        });
-    }
-    if let Some(cached) = p.streamlines.as_ref() {
-        p.painter.add(egui::Shape::Mesh(cached.mesh.clone()));
-    }
+    let key = MeshKey::new(p.t, p.painter.ctx().pixels_per_point())
+        .with(streams.revision)
+        .with(streams.seeds as u64)
+        .with(u64::from(heatmap));
+    let t = p.t;
+    p.meshes
+        .streamlines
+        .paint(p.painter, key, || shapes(t, streams, heatmap));
 }
 
 /// Every streamline with its arrow heads (one every 70 points of screen length), as shapes.
 fn shapes(
-    p: &Painting<'_>,
+    t: &crate::canvas::ViewTransform,
     streams: &crate::derived::StreamOutputs,
     heatmap: bool,
 ) -> Vec<egui::Shape> {
@@ -89,7 +49,7 @@ fn shapes(
     let head = style::color(streamline.stroke_over(heatmap));
     let mut shapes = Vec::new();
     for line in &streams.lines {
-        let points = polyline(p.t, line.points.iter().copied());
+        let points = polyline(t, line.points.iter().copied());
         if points.len() < 2 {
             continue;
         }
