@@ -268,7 +268,15 @@ impl Widget for MathLabel {
         });
         if ui.is_rect_visible(rect) {
             for &(index, accent) in &self.text.accents {
-                paint_accent(ui, &galley, rect.min, index, accent, font.size, color);
+                paint_accent(
+                    ui.painter(),
+                    &galley,
+                    rect.min,
+                    index,
+                    accent,
+                    font.size,
+                    color,
+                );
             }
             ui.painter().galley(rect.min, galley, color);
         }
@@ -276,9 +284,29 @@ impl Widget for MathLabel {
     }
 }
 
+/// Paints `text` as math text anchored at `pos` by `align`, as [`egui::Painter::text`] paints
+/// plain text (for labels drawn over a widget, such as the α slider's α̃ mark).
+pub fn paint(
+    painter: &egui::Painter,
+    pos: Pos2,
+    align: egui::Align2,
+    text: &str,
+    font: FontId,
+    color: Color32,
+) {
+    let math = MathText::parse(text);
+    let job = math.layout_job(&font, color, f32::INFINITY);
+    let galley = painter.layout_job(job);
+    let origin = align.anchor_size(pos, galley.size()).min;
+    for &(index, accent) in &math.accents {
+        paint_accent(painter, &galley, origin, index, accent, font.size, color);
+    }
+    painter.galley(origin, galley, color);
+}
+
 /// Draws `accent` over character `index` of `galley`, laid out at `origin`.
 fn paint_accent(
-    ui: &Ui,
+    painter: &egui::Painter,
     galley: &Arc<Galley>,
     origin: Pos2,
     index: usize,
@@ -300,7 +328,6 @@ fn paint_accent(
     let y = origin.y + left.min.y + 0.27 * size;
     let half = 0.36 * width;
     let stroke = Stroke::new((size / 14.0).max(1.0), color);
-    let painter = ui.painter();
     match accent {
         Accent::Tilde => {
             let amplitude = 0.07 * size;

@@ -199,10 +199,11 @@ fn paint(
             [pos2(x, track.top() - 4.0), pos2(x, track.bottom() + 4.0)],
             Stroke::new(2.0, Color32::from_rgb(230, 60, 40)),
         );
-        painter.text(
+        crate::math_text::paint(
+            &painter,
             pos2(x, track.bottom() + 5.0),
             Align2::CENTER_TOP,
-            format!("α˜ = {alpha_tilde:.4}"),
+            &format!("α̃ = {alpha_tilde:.4}"),
             font.clone(),
             Color32::from_rgb(240, 100, 80),
         );
