@@ -6,10 +6,18 @@
 
 use eframe::wgpu;
 
-use super::{linear_sampler, sampler_entry, texture_entry};
+use super::{linear_sampler, pipeline, sampler_entry, texture_entry};
 
 /// The depth buffer's format.
 pub(super) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// The pixels of a target covering `rect` (in points) at `pixels_per_point`, at least one each way.
+pub(super) fn pixel_size(rect: egui::Rect, pixels_per_point: f32) -> [u32; 2] {
+    [
+        ((rect.width() * pixels_per_point).round() as u32).max(1),
+        ((rect.height() * pixels_per_point).round() as u32).max(1),
+    ]
+}
 
 /// The target at one size.
 pub(super) struct Target {
@@ -42,40 +50,15 @@ impl Offscreen {
             label: Some("apf offscreen picture"),
             entries: &[texture_entry(0), sampler_entry(1)],
         });
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("apf offscreen blit"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("blit.wgsl").into()),
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("apf offscreen blit"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let blit = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("apf offscreen blit"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_blit"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                buffers: &[],
-            },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("fs_blit"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        let blit = pipeline(
+            device,
+            "apf offscreen blit",
+            include_str!("blit.wgsl").to_owned(),
+            &[&layout],
+            ("vs_blit", "fs_blit"),
+            (format, Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING)),
+            None,
+        );
         Self {
             blit,
             layout,

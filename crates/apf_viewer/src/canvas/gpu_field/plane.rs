@@ -5,8 +5,8 @@
 use eframe::egui_wgpu::{self, CallbackResources, CallbackTrait, RenderState, ScreenDescriptor};
 use eframe::wgpu;
 
-use super::offscreen::Offscreen;
-use super::{FieldPicture, Shared, shader_source, write_floats};
+use super::offscreen::{Offscreen, pixel_size};
+use super::{FieldPicture, Shared, pipeline, shader_source, write_floats};
 use crate::canvas::ViewTransform;
 
 /// The 2D pass's wgpu objects, in egui_wgpu's callback resources.
@@ -21,40 +21,18 @@ pub(super) struct PlanePipeline {
 impl PlanePipeline {
     pub(super) fn new(render_state: &RenderState, shared: &Shared) -> Self {
         let device = &render_state.device;
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("apf field plane"),
-            source: wgpu::ShaderSource::Wgsl(shader_source(include_str!("field.wgsl")).into()),
-        });
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("apf field plane"),
-            bind_group_layouts: &[Some(&shared.layout)],
-            immediate_size: 0,
-        });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("apf field plane"),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_main"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                buffers: &[],
-            },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("fs_main"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: render_state.target_format,
-                    blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        let pipeline = pipeline(
+            device,
+            "apf field plane",
+            shader_source(include_str!("field.wgsl")),
+            &[&shared.layout],
+            ("vs_main", "fs_main"),
+            (
+                render_state.target_format,
+                Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+            ),
+            None,
+        );
         let (uniforms, bind_group) = shared.field_binding(device);
         Self {
             pipeline,
@@ -99,10 +77,7 @@ impl CallbackTrait for PlaneCallback {
         }
         // The target's pixels are the canvas's at this resolution, its centre the canvas's.
         let scale = screen.pixels_per_point * self.picture.resolution;
-        let size = [
-            ((self.rect.width() * scale).round() as u32).max(1),
-            ((self.rect.height() * scale).round() as u32).max(1),
-        ];
+        let size = pixel_size(self.rect, scale);
         let picture = FieldPicture {
             center_points: egui::pos2(0.5 * size[0] as f32, 0.5 * size[1] as f32) / scale,
             ..self.picture.clone()

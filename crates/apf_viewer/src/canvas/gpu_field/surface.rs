@@ -7,8 +7,8 @@ use eframe::egui_wgpu::{self, CallbackResources, CallbackTrait, RenderState, Scr
 use eframe::wgpu;
 use glam::{Mat4, Vec3};
 
-use super::offscreen::{DEPTH_FORMAT, Offscreen};
-use super::{FieldPicture, Shared, framebuffer_color, shader_source, write_floats};
+use super::offscreen::{DEPTH_FORMAT, Offscreen, pixel_size};
+use super::{FieldPicture, Shared, framebuffer_color, pipeline, shader_source, write_floats};
 
 /// The mesh's nodes per side.
 pub const MESH_NODES: u32 = 256;
@@ -180,47 +180,15 @@ fn surface_pipeline(
     format: wgpu::TextureFormat,
     layouts: &[&wgpu::BindGroupLayout],
 ) -> wgpu::RenderPipeline {
-    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("apf surface"),
-        source: wgpu::ShaderSource::Wgsl(shader_source(include_str!("surface.wgsl")).into()),
-    });
-    let layouts: Vec<Option<&wgpu::BindGroupLayout>> = layouts.iter().copied().map(Some).collect();
-    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-        label: Some("apf surface"),
-        bind_group_layouts: &layouts,
-        immediate_size: 0,
-    });
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("apf surface"),
-        layout: Some(&layout),
-        vertex: wgpu::VertexState {
-            module: &shader,
-            entry_point: Some("vs_surface"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            buffers: &[],
-        },
-        primitive: wgpu::PrimitiveState::default(),
-        depth_stencil: Some(wgpu::DepthStencilState {
-            format: DEPTH_FORMAT,
-            depth_write_enabled: Some(true),
-            depth_compare: Some(wgpu::CompareFunction::Less),
-            stencil: wgpu::StencilState::default(),
-            bias: wgpu::DepthBiasState::default(),
-        }),
-        multisample: wgpu::MultisampleState::default(),
-        fragment: Some(wgpu::FragmentState {
-            module: &shader,
-            entry_point: Some("fs_surface"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            targets: &[Some(wgpu::ColorTargetState {
-                format,
-                blend: None,
-                write_mask: wgpu::ColorWrites::ALL,
-            })],
-        }),
-        multiview_mask: None,
-        cache: None,
-    })
+    pipeline(
+        device,
+        "apf surface",
+        shader_source(include_str!("surface.wgsl")),
+        layouts,
+        ("vs_surface", "fs_surface"),
+        (format, None),
+        Some(DEPTH_FORMAT),
+    )
 }
 
 /// The paint callback of one frame's 3D pass.
@@ -244,10 +212,7 @@ impl CallbackTrait for SurfaceCallback {
             return Vec::new();
         };
         let ppp = screen.pixels_per_point * self.picture.resolution;
-        let size = [
-            ((self.rect.width() * ppp).round() as u32).max(1),
-            ((self.rect.height() * ppp).round() as u32).max(1),
-        ];
+        let size = pixel_size(self.rect, ppp);
         let floats = self.picture.uniforms(ppp, surface.srgb_target);
         write_floats(queue, &surface.field_uniforms, &floats);
         write_floats(queue, &surface.camera_uniforms, &self.camera.uniforms());
