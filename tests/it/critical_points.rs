@@ -91,7 +91,7 @@ fn random_scene(rng: &mut Lcg) -> Scene {
     let point = |rng: &mut Lcg| DVec2::new(rng.range(-1.5, 1.5), rng.range(-1.5, 1.5));
     let obstacles = (0..1 + (rng.next() * 3.0) as usize)
         .map(|_| Obstacle {
-            position: point(rng),
+            shape: apf_core::Shape::Disc(point(rng)),
             radius: 0.1,
             beta: rng.range(0.2, 2.0),
             gamma: rng.range(5.0, 80.0),

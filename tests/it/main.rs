@@ -5,4 +5,5 @@ mod hardening;
 mod onset;
 mod paper;
 mod scene_contract;
+mod shapes;
 mod simulation;

@@ -46,7 +46,7 @@ fn an_obstacle_near_the_axis_moves_the_onset() {
     // Move the obstacle next to the saddle point x̃: the assumption U_o ≈ 0 breaks and the onset
     // moves measurably away from α̃.
     let mut scene = Scene::paper_default();
-    scene.obstacles[0].position = apf_core::DVec2::new(1.05, -0.25);
+    scene.obstacles[0].shape = apf_core::Shape::Disc(apf_core::DVec2::new(1.05, -0.25));
     let near = onset_ratio(&scene);
     assert!(
         (near - 1.0).abs() > 0.02,

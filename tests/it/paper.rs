@@ -41,7 +41,7 @@ fn paper_alpha_is_08_alpha_tilde() {
 fn attractor_side(scene: &Scene) -> Side {
     side_of(
         scene.attractors[0].position,
-        scene.obstacles[0].position,
+        scene.obstacles[0].position(),
         scene.robot.start,
         scene.goal.position,
     )
@@ -52,7 +52,7 @@ fn path_side(scene: &Scene, model: Model) -> (Outcome, Option<Side>, Option<f64>
     let sim = run(scene, model);
     let side = passing_side(
         sim.ticks.iter().map(|t| t.position),
-        scene.obstacles[0].position,
+        &scene.obstacles[0].shape,
         scene.robot.start,
         scene.goal.position,
     );
@@ -190,7 +190,7 @@ fn two_attractors_choose_the_corridor() {
             .map(|o| {
                 passing_side(
                     sim.ticks.iter().map(|t| t.position),
-                    o.position,
+                    &o.shape,
                     scene.robot.start,
                     scene.goal.position,
                 )

@@ -80,7 +80,7 @@ fn the_paper_test1_preset_is_paper_default_but_for_the_heading() {
     .expect("valid");
     assert_eq!(minimal, default);
     assert_eq!(
-        (default.goal.position, default.obstacles[0].position),
+        (default.goal.position, default.obstacles[0].position()),
         (paper::GOAL, paper::OBSTACLE_POSITION)
     );
     assert_eq!(

@@ -21,10 +21,12 @@ pub enum Element {
     Start,
     /// The goal x_d.
     Goal,
-    /// `obstacles[i]`.
+    /// `obstacles[i]`, moved whole by its anchor ([`crate::Shape::anchor`]).
     Obstacle(usize),
     /// `attractors[i]`.
     Attractor(usize),
+    /// Point `k` of `obstacles[i]`'s core: a wall's end or a polygon's vertex.
+    ObstaclePoint(usize, usize),
 }
 
 /// Why an edit was refused; the scene is unchanged.
@@ -70,6 +72,7 @@ impl Element {
             Self::Goal => "goal.position".to_owned(),
             Self::Obstacle(i) => format!("obstacles[{i}]"),
             Self::Attractor(i) => format!("attractors[{i}]"),
+            Self::ObstaclePoint(i, k) => format!("obstacles[{i}] point {k}"),
         }
     }
 
@@ -78,8 +81,13 @@ impl Element {
         match self {
             Self::Start => Some(scene.robot.start),
             Self::Goal => Some(scene.goal.position),
-            Self::Obstacle(i) => scene.obstacles.get(i).map(|o| o.position),
+            Self::Obstacle(i) => scene.obstacles.get(i).map(Obstacle::position),
             Self::Attractor(i) => scene.attractors.get(i).map(|a| a.position),
+            Self::ObstaclePoint(i, k) => scene
+                .obstacles
+                .get(i)
+                .filter(|o| !o.shape.is_disc())
+                .and_then(|o| o.shape.points().get(k).copied()),
         }
     }
 }
@@ -113,13 +121,31 @@ pub fn settle(before: &Scene, mut edited: Scene) -> Result<Scene, SceneError> {
 /// The scene with `element` moved to `to`.
 pub fn moved(scene: &Scene, element: Element, to: DVec2) -> Result<Scene, EditError> {
     let mut edited = scene.clone();
+    let missing = || EditError::NoSuchElement(element.field_name());
     let slot = match element {
         Element::Start => Some(&mut edited.robot.start),
         Element::Goal => Some(&mut edited.goal.position),
-        Element::Obstacle(i) => edited.obstacles.get_mut(i).map(|o| &mut o.position),
+        Element::Obstacle(i) => {
+            let obstacle = edited.obstacles.get_mut(i).ok_or_else(missing)?;
+            obstacle.shape = obstacle.shape.translated(to - obstacle.position());
+            if let crate::Shape::Disc(center) = &mut obstacle.shape {
+                // Exactly `to`, not the rounding of a translation.
+                *center = to;
+            }
+            None
+        }
         Element::Attractor(i) => edited.attractors.get_mut(i).map(|a| &mut a.position),
+        Element::ObstaclePoint(i, k) => edited
+            .obstacles
+            .get_mut(i)
+            .filter(|o| !o.shape.is_disc())
+            .and_then(|o| o.shape.points_mut().get_mut(k)),
     };
-    *slot.ok_or_else(|| EditError::NoSuchElement(element.field_name()))? = to;
+    match (element, slot) {
+        (Element::Obstacle(_), _) => {}
+        (_, Some(slot)) => *slot = to,
+        (_, None) => return Err(missing()),
+    }
     Ok(settle(scene, edited)?)
 }
 
@@ -182,7 +208,8 @@ pub fn holding(scene: &Scene, index: usize, hold: AlphaHold) -> Result<Scene, Ed
     Ok(settle(scene, edited)?)
 }
 
-/// The scene with an obstacle added at `at`: a copy of the last obstacle, or the paper's.
+/// The scene with an obstacle added at `at`: a copy of the last obstacle (its shape moved to
+/// `at`), or the paper's.
 pub fn add_obstacle(scene: &Scene, at: DVec2) -> Result<Scene, EditError> {
     let mut edited = scene.clone();
     let mut obstacle: Obstacle = scene
@@ -190,7 +217,10 @@ pub fn add_obstacle(scene: &Scene, at: DVec2) -> Result<Scene, EditError> {
         .last()
         .cloned()
         .unwrap_or_else(|| Scene::paper_default().obstacles[0].clone());
-    obstacle.position = at;
+    obstacle.shape = match obstacle.shape {
+        crate::Shape::Disc(_) => crate::Shape::Disc(at),
+        shape => shape.translated(at - shape.anchor()),
+    };
     edited.obstacles.push(obstacle);
     Ok(settle(scene, edited)?)
 }

@@ -43,6 +43,14 @@ pub const PRESETS: &[Preset] = &[
     preset!("paper-test3", "Test 3: α_a = 0.9 α̃."),
     preset!("paper-test3-alpha040", "Test 3: α_a = 0.4 α̃."),
     preset!("paper-test3-alpha060", "Test 3: α_a = 0.6 α̃."),
+    preset!(
+        "polygon-l-shape",
+        "An L-shaped polygon whose concave corner traps the robot; the attractor below it leads the robot round (beyond the paper)."
+    ),
+    preset!(
+        "room-with-a-door",
+        "A room of five walls with a door; the attractor at the door brings the robot through, without it the robot is stuck against the wall (beyond the paper)."
+    ),
 ];
 
 /// The preset called `name`.

@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::bounds;
 use crate::paper;
+use crate::shape::{MAX_POLYGON_VERTICES, Shape, ShapeProblem};
 use crate::text::{Num, sanitize, sanitize_message};
 
 /// The most obstacles a scene may hold; larger scenes are rejected as too large.
@@ -76,22 +77,113 @@ pub struct Goal {
     pub sigma: f64,
 }
 
-/// A disc obstacle with its Gaussian repulsive potential, eq. (2).
+/// An obstacle with its Gaussian repulsive potential: the paper's disc, eq. (2), or a wall or a
+/// polygon, whose Gaussian is of the distance to that core ([`Shape`]).
+///
+/// In the scene file an obstacle has exactly one of `position` (a disc), `wall: [[x1, y1], [x2,
+/// y2]]` and `polygon: [[x, y], …]`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(try_from = "ObstacleFile", into = "ObstacleFile")]
 pub struct Obstacle {
-    /// x_o, in metres.
-    pub position: DVec2,
-    /// The physical radius R_c of the disc, in metres.
-    #[serde(default = "default_obstacle_radius")]
+    /// The core: x_o of a disc, a wall's ends or a polygon's vertices, in metres.
+    pub shape: Shape,
+    /// The physical radius around the core, in metres: the disc's R_c, a wall's half-thickness,
+    /// a polygon's margin. The body is the core grown by it.
     pub radius: f64,
     /// β_o > 0, the peak of the Gaussian.
-    #[serde(default = "default_beta")]
     pub beta: f64,
     /// γ_o > 0, the decay of the Gaussian, in 1/m².
-    #[serde(default = "default_obstacle_gamma")]
     pub gamma: f64,
 }
+
+impl Obstacle {
+    /// The paper's disc obstacle at `position`, with the paper's radius, β_o and γ_o.
+    pub fn disc(position: DVec2) -> Self {
+        Self {
+            shape: Shape::Disc(position),
+            radius: paper::OBSTACLE_RADIUS,
+            beta: paper::OBSTACLE_BETA,
+            gamma: paper::OBSTACLE_GAMMA,
+        }
+    }
+
+    /// The point that stands for the obstacle ([`Shape::anchor`]): a disc's centre.
+    pub fn position(&self) -> DVec2 {
+        self.shape.anchor()
+    }
+
+    /// The gap between the body (the core grown by the radius) and `p`: negative inside.
+    pub fn gap(&self, p: DVec2) -> f64 {
+        self.shape.distance(p) - self.radius
+    }
+}
+
+/// An obstacle as the scene file writes it: one of `position`, `wall` and `polygon`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ObstacleFile {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    position: Option<DVec2>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    wall: Option<[DVec2; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    polygon: Option<Vec<DVec2>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    radius: Option<f64>,
+    #[serde(default = "default_beta")]
+    beta: f64,
+    #[serde(default = "default_obstacle_gamma")]
+    gamma: f64,
+}
+
+impl TryFrom<ObstacleFile> for Obstacle {
+    type Error = String;
+
+    fn try_from(file: ObstacleFile) -> Result<Self, String> {
+        let (shape, default_radius) = match (file.position, file.wall, file.polygon) {
+            (Some(position), None, None) => (Shape::Disc(position), paper::OBSTACLE_RADIUS),
+            (None, Some(ends), None) => (Shape::Wall(ends), DEFAULT_WALL_HALF_THICKNESS),
+            (None, None, Some(vertices)) => (Shape::Polygon(vertices), 0.0),
+            (None, None, None) => {
+                return Err(
+                    "give one of `position` (a disc), `wall` (two ends) and `polygon` (vertices)"
+                        .to_owned(),
+                );
+            }
+            _ => {
+                return Err("give only one of `position`, `wall` and `polygon`".to_owned());
+            }
+        };
+        Ok(Self {
+            shape,
+            radius: file.radius.unwrap_or(default_radius),
+            beta: file.beta,
+            gamma: file.gamma,
+        })
+    }
+}
+
+impl From<Obstacle> for ObstacleFile {
+    fn from(obstacle: Obstacle) -> Self {
+        let (mut position, mut wall, mut polygon) = (None, None, None);
+        match obstacle.shape {
+            Shape::Disc(p) => position = Some(p),
+            Shape::Wall(ends) => wall = Some(ends),
+            Shape::Polygon(vertices) => polygon = Some(vertices),
+        }
+        Self {
+            position,
+            wall,
+            polygon,
+            radius: Some(obstacle.radius),
+            beta: obstacle.beta,
+            gamma: obstacle.gamma,
+        }
+    }
+}
+
+/// A wall's half-thickness when the file leaves `radius` out, in metres.
+pub const DEFAULT_WALL_HALF_THICKNESS: f64 = 0.05;
 
 /// A local attractor with its negative Gaussian potential, eq. (5).
 ///
@@ -196,9 +288,6 @@ fn default_zero_threshold() -> f64 {
 }
 fn default_sigma() -> f64 {
     paper::SIGMA
-}
-fn default_obstacle_radius() -> f64 {
-    paper::OBSTACLE_RADIUS
 }
 fn default_beta() -> f64 {
     paper::OBSTACLE_BETA
@@ -327,6 +416,14 @@ pub enum SceneError {
         /// Why the range stops there.
         reason: &'static str,
     },
+    /// A wall or polygon that is not a valid core (see [`Shape::check`]).
+    #[error("{field}: {problem}")]
+    BadShape {
+        /// The shape's path, e.g. `obstacles[2].polygon`.
+        field: String,
+        /// What is wrong with it.
+        problem: ShapeProblem,
+    },
     /// The scene text is longer than [`MAX_SCENE_BYTES`].
     #[error(
         "scene: too large ({bytes} bytes or more; at most {MAX_SCENE_BYTES} bytes are accepted)"
@@ -350,7 +447,8 @@ impl SceneError {
             | Self::NoAlphaTilde { field, .. }
             | Self::TooMany { field, .. }
             | Self::OutOfRange { field, .. }
-            | Self::AboveMaximum { field, .. } => field,
+            | Self::AboveMaximum { field, .. }
+            | Self::BadShape { field, .. } => field,
             Self::TooLarge { .. } => "scene",
             Self::EmptyRegion => "region",
             Self::TooManyTicks { .. } => "robot.max_time",
@@ -502,12 +600,7 @@ impl Scene {
                 position: paper::GOAL,
                 sigma: paper::SIGMA,
             },
-            obstacles: vec![Obstacle {
-                position: paper::OBSTACLE_POSITION,
-                radius: paper::OBSTACLE_RADIUS,
-                beta: paper::OBSTACLE_BETA,
-                gamma: paper::OBSTACLE_GAMMA,
-            }],
+            obstacles: vec![Obstacle::disc(paper::OBSTACLE_POSITION)],
             attractors: vec![Attractor {
                 position: paper::ATTRACTOR_POSITION,
                 gamma: paper::ATTRACTOR_GAMMA,
@@ -651,12 +744,41 @@ impl Scene {
     /// Each obstacle's position, radius, β_o and γ_o.
     fn validate_obstacles(&self) -> Result<(), SceneError> {
         for (i, obstacle) in self.obstacles.iter().enumerate() {
-            coordinate(|| format!("obstacles[{i}].position"), obstacle.position)?;
+            let key = match obstacle.shape {
+                Shape::Disc(_) => "position",
+                Shape::Wall(_) => "wall",
+                Shape::Polygon(_) => "polygon",
+            };
+            if let Shape::Polygon(vertices) = &obstacle.shape
+                && vertices.len() > MAX_POLYGON_VERTICES
+            {
+                return Err(SceneError::TooMany {
+                    field: format!("obstacles[{i}].polygon"),
+                    count: vertices.len(),
+                    max: MAX_POLYGON_VERTICES,
+                });
+            }
+            for (k, point) in obstacle.shape.points().iter().enumerate() {
+                coordinate(
+                    || match obstacle.shape {
+                        Shape::Disc(_) => format!("obstacles[{i}].position"),
+                        _ => format!("obstacles[{i}].{key}[{k}]"),
+                    },
+                    *point,
+                )?;
+            }
+            obstacle
+                .shape
+                .check()
+                .map_err(|problem| SceneError::BadShape {
+                    field: format!("obstacles[{i}].{key}"),
+                    problem,
+                })?;
             non_negative_to(
                 || format!("obstacles[{i}].radius"),
                 obstacle.radius,
                 MAX_COORDINATE,
-                "a larger disc does not fit in the world",
+                "a larger body does not fit in the world",
             )?;
             positive_in(
                 || format!("obstacles[{i}].beta"),
@@ -819,8 +941,9 @@ impl Scene {
         let mut min = self.goal.position.min(self.robot.start);
         let mut max = self.goal.position.max(self.robot.start);
         for obstacle in &self.obstacles {
-            min = min.min(obstacle.position - DVec2::splat(obstacle.radius));
-            max = max.max(obstacle.position + DVec2::splat(obstacle.radius));
+            let (lo, hi) = obstacle.shape.bounds();
+            min = min.min(lo - DVec2::splat(obstacle.radius));
+            max = max.max(hi + DVec2::splat(obstacle.radius));
         }
         for attractor in &self.attractors {
             min = min.min(attractor.position);

@@ -291,7 +291,7 @@ pub fn run_member(
     let side = scene.obstacles.first().and_then(|o| {
         sim::passing_side(
             run.ticks.iter().map(|t| t.position),
-            o.position,
+            &o.shape,
             scene.robot.start,
             scene.goal.position,
         )

@@ -253,7 +253,7 @@ impl Legend {
             symbols: Vec::new(),
             markers: [scene.goal.position, scene.robot.start]
                 .into_iter()
-                .chain(scene.obstacles.iter().map(|o| o.position))
+                .chain(scene.obstacles.iter().map(apf_core::Obstacle::position))
                 .chain(scene.attractors.iter().map(|a| a.position))
                 .collect(),
             keep_clear: Vec::new(),

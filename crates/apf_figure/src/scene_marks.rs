@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use apf_core::analysis;
 use apf_core::bounds::{self, SaddleBound};
 use apf_core::sim::{self, Model};
-use apf_core::{DVec2, Field, Scene};
+use apf_core::{DVec2, Field, Scene, Shape};
 
 use crate::decimate::{MAX_FIGURE_PATH_POINTS, simplify_to};
 use crate::layout::{Frame, Legend, circle, polyline};
@@ -87,25 +87,53 @@ pub fn draw_attractor_axes(out: &mut String, frame: &Frame, scene: &Scene, legen
     }
 }
 
-/// Each obstacle's disc R_c and, where it exists, its active region R_o*.
+/// The set within `r` of `shape`, in `style`: a circle for a disc, the outline for a wall or a
+/// polygon (filled where the style fills).
+fn styled_region(
+    out: &mut String,
+    frame: &Frame,
+    shape: &Shape,
+    r: f64,
+    style: &Style,
+    filled: bool,
+) {
+    match shape {
+        Shape::Disc(center) => {
+            for attrs in stroke_layers(style, true, filled) {
+                circle(out, frame, *center, r, &attrs);
+            }
+        }
+        _ => {
+            let outline = shape.outline(r, 96);
+            for attrs in stroke_layers(style, true, filled) {
+                polyline(out, frame, &outline, true, &attrs);
+            }
+        }
+    }
+}
+
+/// Each obstacle's body (a disc R_c, or a wall's or polygon's core grown by its radius) and, where
+/// it exists, its active region, the set within R_o* of the core.
 pub fn draw_obstacles(out: &mut String, frame: &Frame, scene: &Scene, legend: &mut Legend) {
     let mut active = false;
     for obstacle in &scene.obstacles {
-        styled_circle(
+        styled_region(
             out,
             frame,
-            obstacle.position,
+            &obstacle.shape,
             obstacle.radius,
             Symbol::Obstacle.style(),
+            true,
         );
         if let Some(r) = bounds::active_radius(obstacle.beta, obstacle.gamma, scene.zero_threshold)
         {
-            styled_circle(
+            styled_region(
                 out,
                 frame,
-                obstacle.position,
+                &obstacle.shape,
                 r,
                 Symbol::ObstacleActiveRegion.style(),
+                true,
             );
             active = true;
         }

@@ -392,9 +392,20 @@ fn floor_marks(out: &mut String, overlay: &Overlay, scene: &Scene, field: &Field
             })
             .collect()
     };
-    let ring = |out: &mut String, center: DVec2, radius: f64, style: &Style, filled: bool| {
+    // The set within `radius` of an obstacle's core: a circle for a disc, else its outline.
+    let region = |shape: &apf_core::Shape, radius: f64| -> Vec<DVec3> {
+        match shape {
+            apf_core::Shape::Disc(center) => circle(*center, radius),
+            _ => shape
+                .outline(radius, 96)
+                .into_iter()
+                .map(|p| p.extend(floor))
+                .collect(),
+        }
+    };
+    let ring = |out: &mut String, points: Vec<DVec3>, style: &Style, filled: bool| {
         let mut d = String::new();
-        overlay.path_data(&circle(center, radius), true, &mut d);
+        overlay.path_data(&points, true, &mut d);
         for attrs in stroke_layers(style, false, filled) {
             let _ = writeln!(out, r#"<path d="{d}" {attrs}/>"#);
         }
@@ -402,8 +413,7 @@ fn floor_marks(out: &mut String, overlay: &Overlay, scene: &Scene, field: &Field
     for obstacle in &scene.obstacles {
         ring(
             out,
-            obstacle.position,
-            obstacle.radius,
+            region(&obstacle.shape, obstacle.radius),
             Symbol::Obstacle.style(),
             true,
         );
@@ -411,8 +421,7 @@ fn floor_marks(out: &mut String, overlay: &Overlay, scene: &Scene, field: &Field
         {
             ring(
                 out,
-                obstacle.position,
-                r,
+                region(&obstacle.shape, r),
                 Symbol::ObstacleActiveRegion.style(),
                 false,
             );
@@ -425,8 +434,7 @@ fn floor_marks(out: &mut String, overlay: &Overlay, scene: &Scene, field: &Field
         {
             ring(
                 out,
-                attractor.position,
-                r,
+                circle(attractor.position, r),
                 Symbol::AttractorActiveRegion.style(),
                 false,
             );
@@ -484,12 +492,19 @@ fn draped_obstacles(out: &mut String, overlay: &Overlay, scene: &Scene) {
     };
     let mut d = String::new();
     for obstacle in &scene.obstacles {
-        let circle: Vec<DVec2> = (0..=96)
-            .map(|k| {
-                let angle = std::f64::consts::TAU * f64::from(k) / 96.0;
-                obstacle.position + obstacle.radius * DVec2::new(angle.cos(), angle.sin())
-            })
-            .collect();
+        let circle: Vec<DVec2> = match &obstacle.shape {
+            apf_core::Shape::Disc(center) => (0..=96)
+                .map(|k| {
+                    let angle = std::f64::consts::TAU * f64::from(k) / 96.0;
+                    *center + obstacle.radius * DVec2::new(angle.cos(), angle.sin())
+                })
+                .collect(),
+            shape => {
+                let mut outline = shape.outline(obstacle.radius, 96);
+                outline.extend(outline.first().copied());
+                outline
+            }
+        };
         overlay.visible_path_data(&overlay.draped(&circle), &mut d);
     }
     stroke_path(out, &d, &style, true);

@@ -223,7 +223,7 @@ fn passing_side(context: &LessonContext<'_>) -> Option<Side> {
     let obstacle = scene.obstacles.first()?;
     sim::passing_side(
         context.run.ticks.iter().map(|t| t.position),
-        obstacle.position,
+        &obstacle.shape,
         scene.robot.start,
         scene.goal.position,
     )
@@ -256,7 +256,7 @@ impl Task {
                 };
                 let attractor_side = sim::side_of(
                     attractor.position,
-                    obstacle.position,
+                    obstacle.position(),
                     scene.robot.start,
                     scene.goal.position,
                 );

@@ -28,7 +28,7 @@ impl Selection {
     /// The selection of `element`, when it is selectable.
     pub fn of(element: Element) -> Option<Self> {
         match element {
-            Element::Obstacle(i) => Some(Self::Obstacle(i)),
+            Element::Obstacle(i) | Element::ObstaclePoint(i, _) => Some(Self::Obstacle(i)),
             Element::Attractor(i) => Some(Self::Attractor(i)),
             Element::Start | Element::Goal => None,
         }

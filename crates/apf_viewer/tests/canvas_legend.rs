@@ -332,7 +332,7 @@ fn check_key(size: egui::Vec2) -> (egui::Rect, [egui::Rect; 3]) {
         scene.attractors[0].position,
     ]
     .into_iter()
-    .chain(scene.obstacles.iter().map(|o| o.position))
+    .chain(scene.obstacles.iter().map(apf_core::Obstacle::position))
     .chain(report.critical_points.iter().map(|p| p.position));
     for p in markers {
         let [x, y] = test_hook::world_to_screen(app, p.x, p.y).expect("drawn");
@@ -391,7 +391,11 @@ fn the_markers_have_tooltips_with_their_names_and_numbers() {
     assert!(goal.contains("x = (2.500, 0.000) m"), "{goal}");
     let start = tooltip_at(&mut harness, scene.robot.start, "start x_s");
     assert!(start.contains("heading"), "{start}");
-    let obstacle = tooltip_at(&mut harness, scene.obstacles[0].position, "obstacle x_o[0]");
+    let obstacle = tooltip_at(
+        &mut harness,
+        scene.obstacles[0].position(),
+        "obstacle x_o[0]",
+    );
     assert!(
         obstacle.contains("β = 1") && obstacle.contains("γ = 80.35"),
         "{obstacle}"

@@ -112,6 +112,11 @@ impl Grid {
             .iter()
             .map(|y| half_sigma * (y - goal.y).powi(2))
             .collect();
+        if field.has_shaped_obstacles() {
+            add_shaped_obstacles(field, &xs, &ys, &mut values);
+            return Self::from_values(region, nx, ny, values)
+                .expect("nx, ny ≥ 2 and one value per node");
+        }
         let blocks = separable_bounds(nx, ny, &gx, &gy, &columns, &factors);
         let blocks_x = (nx - 1).div_ceil(Self::BLOCK);
         let range = exact_range(&values, nx, ny, blocks_x, &blocks);
@@ -218,6 +223,26 @@ enum Sign {
     Negative,
     /// Some of each, or NaN.
     Mixed,
+}
+
+/// Adds every wall and polygon of `field` to the grid `values` over the nodes `xs × ys` that it
+/// reaches (its truncation window), node by node, in field order after the separable terms.
+fn add_shaped_obstacles(field: &Field, xs: &[f64], ys: &[f64], values: &mut [f64]) {
+    let nx = xs.len();
+    // The nodes of a sorted axis within [lo, hi].
+    let within = |axis: &[f64], lo: f64, hi: f64| {
+        axis.partition_point(|&v| v < lo)..axis.partition_point(|&v| v <= hi)
+    };
+    for (obstacle, reach) in field.shaped_obstacles() {
+        let c = obstacle.gaussian.center;
+        let columns = within(xs, c.x - reach, c.x + reach);
+        for j in within(ys, c.y - reach, c.y + reach) {
+            let row = &mut values[j * nx..(j + 1) * nx];
+            for i in columns.clone() {
+                row[i] += obstacle.value(DVec2::new(xs[i], ys[j]));
+            }
+        }
+    }
 }
 
 /// Per block, an interval holding every value of a sampled grid over its nodes, from the ranges of
@@ -455,13 +480,23 @@ mod tests {
 
     #[test]
     fn separable_sampling_equals_direct_evaluation() {
-        let scene = Scene::paper_default();
-        let field = Field::new(&scene).expect("valid");
-        let grid = Grid::sample(&field, scene.default_region(), 37, 23);
-        for j in 0..grid.ny {
-            for i in 0..grid.nx {
-                let direct = field.value(grid.node(i, j));
-                assert!((grid.value(i, j) - direct).abs() < 1e-12, "node ({i}, {j})");
+        // The paper's scene, and walls and polygons (added node by node).
+        for scene in [
+            Scene::paper_default(),
+            crate::presets::preset("room-with-a-door")
+                .and_then(|p| p.scene().ok())
+                .expect("preset"),
+            crate::presets::preset("polygon-l-shape")
+                .and_then(|p| p.scene().ok())
+                .expect("preset"),
+        ] {
+            let field = Field::new(&scene).expect("valid");
+            let grid = Grid::sample(&field, scene.default_region(), 37, 23);
+            for j in 0..grid.ny {
+                for i in 0..grid.nx {
+                    let direct = field.value(grid.node(i, j));
+                    assert!((grid.value(i, j) - direct).abs() < 1e-12, "node ({i}, {j})");
+                }
             }
         }
     }
@@ -490,6 +525,10 @@ mod tests {
     fn one_pass_sampling_equals_a_pass_per_term() {
         // The former sampler: the quadratic, then one pass over the grid per Gaussian.
         for (what, field, grid) in sampled_grids() {
+            if field.has_shaped_obstacles() {
+                // Walls and polygons are added node by node, not by the separable pass.
+                continue;
+            }
             let xs = axis(grid.region.min.x, grid.region.max.x, grid.nx);
             let ys = axis(grid.region.min.y, grid.region.max.y, grid.ny);
             let (goal, half_sigma) = (field.goal(), 0.5 * field.sigma());

@@ -230,7 +230,7 @@ impl OnsetSearch {
 
     /// The number of Gaussian terms the search evaluates (the local field's, when localised).
     pub fn terms(&self) -> usize {
-        self.field.gaussians().count()
+        self.field.term_count()
     }
 
     /// The attractor this search is for.
@@ -308,7 +308,7 @@ mod tests {
         // The obstacle next to the saddle x̃: the onset moves away from α̃ (tests/it/onset.rs),
         // so agreeing there is not agreeing with the closed form.
         let mut near = paper.clone();
-        near.obstacles[0].position = glam::DVec2::new(1.05, -0.25);
+        near.obstacles[0].shape = crate::Shape::Disc(glam::DVec2::new(1.05, -0.25));
         for (name, scene) in [("paper", paper), ("obstacle near x̃", near)] {
             let field = Field::new(&scene).expect("valid");
             let region = scene.default_region();

@@ -7,6 +7,7 @@ use serde::Serialize;
 use crate::bounds::{self, SaddleBound};
 use crate::field::Field;
 use crate::scene::{Region, Scene, SceneError};
+use crate::shape::Shape;
 
 use super::critical_points::{CriticalPoint, CriticalPoints, SearchOptions, find_critical_points};
 use super::onset::OnsetOptions;
@@ -16,8 +17,14 @@ use super::table1::{Table1Step, table1};
 /// What the analysis says about one obstacle.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ObstacleReport {
-    /// x_o.
+    /// x_o of a disc; the anchor ([`Shape::anchor`]) of a wall or a polygon.
     pub position: DVec2,
+    /// `wall` or `polygon` for those shapes; left out for the paper's disc.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kind: Option<&'static str>,
+    /// The core that distances are measured to (not serialised: it is the scene's).
+    #[serde(skip)]
+    pub shape: Shape,
     /// R_o*, eq. (3); `None` when |∇U_o| never reaches s_ε.
     pub active_radius: Option<f64>,
     /// max |∇U_o| = β_o √γ_o e^{−1/2}.
@@ -73,7 +80,13 @@ pub fn obstacle_reports(field: &Field) -> Vec<ObstacleReport> {
         .obstacles()
         .iter()
         .map(|o| ObstacleReport {
-            position: o.gaussian.center,
+            position: o.shape.anchor(),
+            kind: match o.shape {
+                Shape::Disc(_) => None,
+                Shape::Wall(_) => Some("wall"),
+                Shape::Polygon(_) => Some("polygon"),
+            },
+            shape: o.shape.clone(),
             active_radius: bounds::active_radius(
                 o.gaussian.amplitude,
                 o.gaussian.gamma,
@@ -97,7 +110,7 @@ pub fn attractor_reports(field: &Field) -> Vec<AttractorReport> {
             let bound = SaddleBound::new(field.sigma(), x_prime, a.gamma);
             let crosses = obstacles.iter().any(|o| {
                 o.active_radius
-                    .is_some_and(|r| distance_to_segment(o.position, a.center, goal) <= r)
+                    .is_some_and(|r| o.shape.distance_to_segment(a.center, goal) <= r)
             });
             let epsilon_tilde = if crosses {
                 bound.map(|b| b.epsilon)
@@ -107,7 +120,7 @@ pub fn attractor_reports(field: &Field) -> Vec<AttractorReport> {
             let condition_8 = epsilon_tilde.map(|eps| {
                 obstacles
                     .iter()
-                    .all(|o| a.center.distance(o.position) > o.active_radius.unwrap_or(0.0) + eps)
+                    .all(|o| o.shape.distance(a.center) > o.active_radius.unwrap_or(0.0) + eps)
             });
             let active_radius = bounds::active_radius(alpha, a.gamma, field.zero_threshold());
             AttractorReport {
@@ -136,17 +149,6 @@ pub fn attractor_reports(field: &Field) -> Vec<AttractorReport> {
             }
         })
         .collect()
-}
-
-/// The distance from `p` to the segment `a`–`b`.
-pub fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> f64 {
-    let ab = b - a;
-    let length_squared = ab.length_squared();
-    if length_squared == 0.0 {
-        return p.distance(a);
-    }
-    let t = ((p - a).dot(ab) / length_squared).clamp(0.0, 1.0);
-    p.distance(a + t * ab)
 }
 
 /// What [`analyze`] computes beyond the closed forms.

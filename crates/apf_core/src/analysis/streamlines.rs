@@ -70,12 +70,7 @@ pub fn streamline(
         let length = g.length();
         (length > options.min_gradient && length.is_finite()).then(|| -g / length)
     };
-    let inside_obstacle = |p: DVec2| {
-        field
-            .obstacles()
-            .iter()
-            .any(|o| p.distance_squared(o.gaussian.center) < o.radius * o.radius)
-    };
+    let inside_obstacle = |p: DVec2| field.obstacles().iter().any(|o| o.gap(p) < 0.0);
     let mut points = vec![seed];
     let step = options.step.max(1e-9);
     let max_steps = (options.max_length / step).ceil().min(1e6) as usize;

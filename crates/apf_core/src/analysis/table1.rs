@@ -191,16 +191,24 @@ fn step3_obstacles(scene: &Scene) -> Table1Step {
             .enumerate()
             .flat_map(|(i, o)| {
                 [
-                    value(format!("x_o.x[{i}]"), o.position.x),
-                    value(format!("x_o.y[{i}]"), o.position.y),
+                    value(format!("x_o.x[{i}]"), o.position().x),
+                    value(format!("x_o.y[{i}]"), o.position().y),
                     value(format!("R_c[{i}]"), o.radius),
                 ]
             })
             .collect(),
         note: if no_obstacle {
             "The scene has no obstacle.".to_owned()
-        } else {
+        } else if scene.obstacles.iter().all(|o| o.shape.is_disc()) {
             format!("{} obstacle(s).", scene.obstacles.len())
+        } else {
+            format!(
+                "{} obstacle(s), some of them walls or polygons: our extension of the paper, \
+                 whose obstacles are discs. For those, x_o is the shape's anchor, U_o is the \
+                 Gaussian of the distance to the shape, and steps 5, 6 and 9 measure distances \
+                 to the shape instead of to x_o.",
+                scene.obstacles.len()
+            )
         },
     }
 }
@@ -314,7 +322,7 @@ fn step6_attractors_outside(
             .enumerate()
             .filter(|(_, o)| {
                 o.active_radius
-                    .is_some_and(|r| a.position.distance(o.position) <= r)
+                    .is_some_and(|r| o.shape.distance(a.position) <= r)
             })
             .map(|(k, _)| k.to_string())
             .collect();

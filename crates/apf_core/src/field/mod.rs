@@ -12,6 +12,7 @@ pub use hessian::Hessian;
 use glam::DVec2;
 
 use crate::scene::{Region, Scene, SceneError};
+use crate::shape::Shape;
 
 /// U_t, ∇U_t and the Hessian of U_t at one point.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -24,13 +25,73 @@ pub struct FieldSample {
     pub hessian: Hessian,
 }
 
-/// A validated obstacle: its Gaussian, eq. (2), and its physical disc.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// A validated obstacle: its Gaussian, eq. (2), its core and its physical radius.
+#[derive(Clone, Debug, PartialEq)]
 pub struct ObstacleTerm {
-    /// β_o e^{−γ_o/2 ‖x − x_o‖²}.
+    /// β_o e^{−γ_o/2 ‖x − x_o‖²} for a disc. For a wall or a polygon the amplitude β_o and decay
+    /// γ_o of its Gaussian of the distance to the core, centred on the core's bounding circle.
     pub gaussian: Gaussian,
-    /// The physical radius R_c, in metres.
+    /// The core the Gaussian measures distance to.
+    pub shape: Shape,
+    /// The physical radius around the core (R_c of a disc), in metres.
     pub radius: f64,
+}
+
+impl ObstacleTerm {
+    /// β_o e^{−γ_o d(x)²/2}, its gradient and Hessian at `p`, where d is the distance to the core
+    /// (exactly eq. (2) for a disc). With q = d²/2, ∇q the offset from the nearest point and ∇²q
+    /// its curvature ([`crate::shape::Nearest`]): ∇U = −γ U ∇q and ∇²U = γ U (γ ∇q ∇qᵀ − ∇²q).
+    pub fn sample(&self, p: DVec2) -> FieldSample {
+        if self.shape.is_disc() {
+            return self.gaussian.sample(p);
+        }
+        let nearest = self.shape.nearest(p);
+        let (r, c) = (nearest.offset, nearest.curvature);
+        let gamma = self.gaussian.gamma;
+        let value = self.gaussian.amplitude * (-0.5 * gamma * r.length_squared()).exp();
+        let k = gamma * value;
+        FieldSample {
+            value,
+            gradient: -k * r,
+            hessian: Hessian {
+                xx: k * (gamma * r.x * r.x - c.xx),
+                xy: k * (gamma * r.x * r.y - c.xy),
+                yy: k * (gamma * r.y * r.y - c.yy),
+            },
+        }
+    }
+
+    /// U_o at `p`.
+    pub fn value(&self, p: DVec2) -> f64 {
+        if self.shape.is_disc() {
+            return self.gaussian.value(p);
+        }
+        let d = self.shape.distance(p);
+        self.gaussian.amplitude * (-0.5 * self.gaussian.gamma * d * d).exp()
+    }
+
+    /// ∇U_o at `p`.
+    pub fn gradient(&self, p: DVec2) -> DVec2 {
+        if self.shape.is_disc() {
+            return self.gaussian.gradient(p);
+        }
+        let r = self.shape.nearest(p).offset;
+        let gamma = self.gaussian.gamma;
+        -gamma * self.gaussian.amplitude * (-0.5 * gamma * r.length_squared()).exp() * r
+    }
+
+    /// How far beyond the core's bounding circle centre the core reaches (0 for a disc).
+    fn extent(&self) -> f64 {
+        match self.shape {
+            Shape::Disc(_) => 0.0,
+            _ => self.shape.bounding_circle().1,
+        }
+    }
+
+    /// The gap between the body (the core grown by the radius) and `p`: negative inside.
+    pub fn gap(&self, p: DVec2) -> f64 {
+        self.shape.distance(p) - self.radius
+    }
 }
 
 /// The total potential field U_t = U_d + ΣU_o + ΣU_a of a validated scene, eq. (7).
@@ -66,7 +127,15 @@ impl Field {
                 .obstacles
                 .iter()
                 .map(|o| ObstacleTerm {
-                    gaussian: Gaussian::new(o.position, o.beta, o.gamma),
+                    gaussian: Gaussian::new(
+                        match &o.shape {
+                            Shape::Disc(center) => *center,
+                            shape => shape.bounding_circle().0,
+                        },
+                        o.beta,
+                        o.gamma,
+                    ),
+                    shape: o.shape.clone(),
                     radius: o.radius,
                 })
                 .collect(),
@@ -84,24 +153,51 @@ impl Field {
     /// `field` with its truncation radii computed.
     fn with_cutoffs(mut field: Self) -> Self {
         let floor = TRUNCATION * field.sigma;
+        let reach = |g: &Gaussian| {
+            let curvature = Self::influence_radius(g, floor);
+            let value = if g.amplitude.abs() > floor {
+                (2.0 * (g.amplitude.abs() / floor).ln() / g.gamma).sqrt()
+            } else {
+                0.0
+            };
+            curvature.max(value)
+        };
         field.cutoffs_sq = field
-            .gaussians()
-            .map(|g| {
-                let curvature = Self::influence_radius(g, floor);
-                let value = if g.amplitude.abs() > floor {
-                    (2.0 * (g.amplitude.abs() / floor).ln() / g.gamma).sqrt()
-                } else {
-                    0.0
-                };
-                curvature.max(value).powi(2)
-            })
+            .obstacles
+            .iter()
+            .map(|o| (reach(&o.gaussian) + o.extent()).powi(2))
+            .chain(field.attractors.iter().map(|g| reach(g).powi(2)))
             .collect();
         field
     }
 
-    /// Each term with its squared truncation radius.
-    fn terms(&self) -> impl Iterator<Item = (&Gaussian, f64)> {
-        self.gaussians().zip(self.cutoffs_sq.iter().copied())
+    /// Each term with its squared truncation radius about its Gaussian's centre.
+    fn terms(&self) -> impl Iterator<Item = (Term<'_>, f64)> {
+        self.obstacles
+            .iter()
+            .map(Term::Obstacle)
+            .chain(self.attractors.iter().map(Term::Attractor))
+            .zip(self.cutoffs_sq.iter().copied())
+    }
+
+    /// How many terms the field sums besides the goal: the obstacles and the attractors.
+    pub fn term_count(&self) -> usize {
+        self.obstacles.len() + self.attractors.len()
+    }
+
+    /// Whether some obstacle is a wall or a polygon rather than the paper's disc.
+    pub fn has_shaped_obstacles(&self) -> bool {
+        self.shaped_obstacles().next().is_some()
+    }
+
+    /// The obstacles that are walls or polygons, in scene order, each with the distance from its
+    /// Gaussian's centre beyond which it is left out of an evaluation (see [`TRUNCATION`]).
+    pub fn shaped_obstacles(&self) -> impl Iterator<Item = (&ObstacleTerm, f64)> {
+        self.obstacles
+            .iter()
+            .zip(&self.cutoffs_sq)
+            .filter(|(o, _)| !o.shape.is_disc())
+            .map(|(o, cutoff_sq)| (o, cutoff_sq.sqrt()))
     }
 
     /// x_d.
@@ -153,12 +249,22 @@ impl Field {
         Self::with_cutoffs(field)
     }
 
-    /// Every Gaussian term: the obstacles, then the attractors.
+    /// Every Gaussian of the distance to a point: the disc obstacles, then the attractors. Walls
+    /// and polygons are left out ([`Field::shaped_obstacles`]).
     pub fn gaussians(&self) -> impl Iterator<Item = &Gaussian> {
         self.obstacles
             .iter()
+            .filter(|o| o.shape.is_disc())
             .map(|o| &o.gaussian)
             .chain(self.attractors.iter())
+    }
+
+    /// The decay γ of every term, obstacles then attractors.
+    pub fn gammas(&self) -> impl Iterator<Item = f64> + '_ {
+        self.obstacles
+            .iter()
+            .map(|o| o.gaussian.gamma)
+            .chain(self.attractors.iter().map(|a| a.gamma))
     }
 
     /// U_t at `p`, eq. (7).
@@ -173,9 +279,9 @@ impl Field {
     pub fn value_counting(&self, p: DVec2, terms: &mut usize) -> f64 {
         let mut value = 0.5 * self.sigma * p.distance_squared(self.goal);
         let mut evaluated = 0;
-        for (g, cutoff) in self.terms() {
-            if p.distance_squared(g.center) <= cutoff {
-                value += g.value(p);
+        for (term, cutoff) in self.terms() {
+            if p.distance_squared(term.center()) <= cutoff {
+                value += term.value(p);
                 evaluated += 1;
             }
         }
@@ -192,9 +298,9 @@ impl Field {
     pub fn gradient_counting(&self, p: DVec2, terms: &mut usize) -> DVec2 {
         let mut gradient = self.sigma * (p - self.goal);
         let mut evaluated = 0;
-        for (g, cutoff) in self.terms() {
-            if p.distance_squared(g.center) <= cutoff {
-                gradient += g.gradient(p);
+        for (term, cutoff) in self.terms() {
+            if p.distance_squared(term.center()) <= cutoff {
+                gradient += term.gradient(p);
                 evaluated += 1;
             }
         }
@@ -216,12 +322,12 @@ impl Field {
             hessian: Hessian::scaled_identity(self.sigma),
         };
         let mut evaluated = 0;
-        for (g, cutoff) in self.terms() {
-            if p.distance_squared(g.center) > cutoff {
+        for (term, cutoff) in self.terms() {
+            if p.distance_squared(term.center()) > cutoff {
                 continue;
             }
             evaluated += 1;
-            let s = g.sample(p);
+            let s = term.sample(p);
             sample.value += s.value;
             sample.gradient += s.gradient;
             sample.hessian = sample.hessian + s.hessian;
@@ -269,8 +375,11 @@ impl Field {
         let obstacles = self
             .obstacles
             .iter()
-            .filter(|o| reaches(&o.gaussian))
-            .copied()
+            .filter(|o| {
+                o.shape.distance_to_box_at_least(window.min, window.max)
+                    <= Self::influence_radius(&o.gaussian, floor)
+            })
+            .cloned()
             .collect();
         let mut index = 0;
         let mut attractors = Vec::new();
@@ -299,9 +408,54 @@ impl Field {
     pub fn curvature_scale(&self) -> f64 {
         self.sigma
             + self
-                .gaussians()
+                .obstacles
+                .iter()
+                .map(|o| &o.gaussian)
+                .chain(&self.attractors)
                 .map(|g| g.amplitude.abs() * g.gamma)
                 .sum::<f64>()
+    }
+}
+
+/// One term of the sum, for evaluation.
+#[derive(Clone, Copy)]
+enum Term<'a> {
+    Obstacle(&'a ObstacleTerm),
+    Attractor(&'a Gaussian),
+}
+
+impl Term<'_> {
+    /// The centre its truncation radius is measured from.
+    #[inline]
+    fn center(self) -> DVec2 {
+        match self {
+            Self::Obstacle(o) => o.gaussian.center,
+            Self::Attractor(g) => g.center,
+        }
+    }
+
+    #[inline]
+    fn value(self, p: DVec2) -> f64 {
+        match self {
+            Self::Obstacle(o) => o.value(p),
+            Self::Attractor(g) => g.value(p),
+        }
+    }
+
+    #[inline]
+    fn gradient(self, p: DVec2) -> DVec2 {
+        match self {
+            Self::Obstacle(o) => o.gradient(p),
+            Self::Attractor(g) => g.gradient(p),
+        }
+    }
+
+    #[inline]
+    fn sample(self, p: DVec2) -> FieldSample {
+        match self {
+            Self::Obstacle(o) => o.sample(p),
+            Self::Attractor(g) => g.sample(p),
+        }
     }
 }
 
@@ -312,7 +466,7 @@ mod tests {
     fn scene_with_two_of_each() -> Scene {
         let mut scene = Scene::paper_default();
         scene.obstacles.push(crate::Obstacle {
-            position: DVec2::new(1.8, 0.4),
+            shape: Shape::Disc(DVec2::new(1.8, 0.4)),
             radius: 0.1,
             beta: 0.7,
             gamma: 40.0,

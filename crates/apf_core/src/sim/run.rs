@@ -67,7 +67,7 @@ impl Run {
     /// The term evaluations (see [`Field::value_counting`]) one control tick costs on `field`
     /// (about three evaluations of every term: the gradient, the potential and the clearance).
     pub fn work_per_tick(field: &Field) -> u64 {
-        3 * (field.gaussians().count() as u64 + 1)
+        3 * (field.term_count() as u64 + 1)
     }
 
     /// Integrates at most `ticks` more control ticks on `field` (the field the run was made
@@ -94,7 +94,7 @@ impl Run {
         let gap = field
             .obstacles()
             .iter()
-            .map(|o| position.distance(o.gaussian.center) - o.radius - robot.radius)
+            .map(|o| o.gap(position) - robot.radius)
             .reduce(f64::min);
         if let Some(gap) = gap {
             run.min_clearance = Some(run.min_clearance.map_or(gap, |m: f64| m.min(gap)));

@@ -3,6 +3,8 @@
 use glam::DVec2;
 use serde::Serialize;
 
+use crate::shape::Shape;
+
 /// A side relative to the direction of travel from the start to the goal.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -26,17 +28,18 @@ pub fn side_of(point: DVec2, center: DVec2, start: DVec2, goal: DVec2) -> Option
     }
 }
 
-/// The side on which `path` passes `center`: the side of the path's point closest to it.
-/// `None` for an empty path or an exactly central pass.
+/// The side on which `path` passes the core `shape`: the side of the path's point nearest the
+/// core, relative to the core's point nearest it (a disc's centre). `None` for an empty path, an
+/// exactly central pass, or a path that enters a polygon's core.
 pub fn passing_side(
     path: impl IntoIterator<Item = DVec2>,
-    center: DVec2,
+    shape: &Shape,
     start: DVec2,
     goal: DVec2,
 ) -> Option<Side> {
-    let closest = path.into_iter().min_by(|a, b| {
-        a.distance_squared(center)
-            .total_cmp(&b.distance_squared(center))
-    })?;
-    side_of(closest, center, start, goal)
+    let (closest, offset) = path
+        .into_iter()
+        .map(|p| (p, shape.nearest(p).offset))
+        .min_by(|a, b| a.1.length_squared().total_cmp(&b.1.length_squared()))?;
+    side_of(closest, closest - offset, start, goal)
 }

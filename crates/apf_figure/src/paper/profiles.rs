@@ -209,7 +209,7 @@ pub(super) fn figure_7b(
     figure.series.push(curve(
         format!("U_o, β_o = {}, γ_o = {}", obstacle.beta, obstacle.gamma),
         &rs,
-        |r| term.gaussian.value(obstacle.position + DVec2::new(r, 0.0)),
+        |r| term.value(obstacle.position() + DVec2::new(r, 0.0)),
         BLACK,
         LineDash::Solid,
     ));

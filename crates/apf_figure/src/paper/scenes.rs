@@ -166,7 +166,7 @@ pub(super) fn obstacle_alone(scene: &Scene) -> Result<Scene, FigureError> {
         .obstacles
         .first()
         .ok_or_else(|| FigureError::Render("the preset has no obstacle".to_owned()))?
-        .position;
+        .position();
     scene.goal.sigma = apf_core::scene::SIGMA_RANGE.0;
     scene.region = Some(Region {
         min: obstacle - DVec2::splat(0.6),

@@ -53,7 +53,8 @@ fn heading_tip(ctx: &ViewerContext<'_>, t: &ViewTransform) -> Pos2 {
 }
 
 /// The marker under screen point `p`, if any: the heading tip, the start, the goal, an
-/// attractor, then an obstacle (whose disc counts when it is larger than the grab radius).
+/// attractor, a wall's end or a polygon's vertex, then an obstacle (whose body counts when it is
+/// larger than the grab radius).
 pub fn hit(ctx: &ViewerContext<'_>, t: &ViewTransform, p: Pos2) -> Option<Handle> {
     let scene = ctx.scene();
     let near = |w: DVec2, r: f32| t.to_screen(w).distance(p) <= r;
@@ -69,10 +70,24 @@ pub fn hit(ctx: &ViewerContext<'_>, t: &ViewTransform, p: Pos2) -> Option<Handle
     if let Some(i) = scene.attractors.iter().position(|a| near(a.position, GRAB)) {
         return Some(Handle::Element(Element::Attractor(i)));
     }
+    // A wall's end or a polygon's vertex before any body, so that a vertex on a body can be
+    // grabbed.
+    for (i, o) in scene.obstacles.iter().enumerate() {
+        if o.shape.is_disc() {
+            continue;
+        }
+        if let Some(k) = o.shape.points().iter().position(|q| near(*q, GRAB)) {
+            return Some(Handle::Element(Element::ObstaclePoint(i, k)));
+        }
+    }
+    let world = t.to_world(p);
     scene
         .obstacles
         .iter()
-        .position(|o| near(o.position, t.length(o.radius).max(GRAB)))
+        .position(|o| match &o.shape {
+            apf_core::Shape::Disc(center) => near(*center, t.length(o.radius).max(GRAB)),
+            shape => t.length(shape.distance(world)) <= t.length(o.radius).max(GRAB),
+        })
         .map(|i| Handle::Element(Element::Obstacle(i)))
 }
 

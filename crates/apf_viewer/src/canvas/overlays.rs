@@ -103,6 +103,16 @@ fn ring(painter: &Painter, center: Pos2, radius: f32) {
     painter.circle_stroke(center, radius, Stroke::new(5.0, HALO));
 }
 
+/// The halo along the set within `r` metres of a wall's or polygon's core.
+fn outline(painter: &Painter, t: &ViewTransform, shape: &apf_core::Shape, r: f64) {
+    let points = shape
+        .outline(r, 64)
+        .into_iter()
+        .map(|p| t.to_screen(p))
+        .collect();
+    painter.add(Shape::closed_line(points, Stroke::new(5.0, HALO)));
+}
+
 /// The halo on what the lesson's current step points at (nothing when the lesson is closed).
 pub fn lesson_halo(painter: &Painter, ctx: &ViewerContext<'_>, t: &ViewTransform) {
     let Some(highlight) = ctx.settings.lesson.highlight() else {
@@ -118,13 +128,23 @@ pub fn lesson_halo(painter: &Painter, ctx: &ViewerContext<'_>, t: &ViewTransform
         Highlight::Goal => ring(painter, t.to_screen(goal), 16.0),
         Highlight::Obstacles => {
             for o in &scene.obstacles {
-                ring(painter, t.to_screen(o.position), t.length(o.radius) + 6.0);
+                match &o.shape {
+                    apf_core::Shape::Disc(center) => {
+                        ring(painter, t.to_screen(*center), t.length(o.radius) + 6.0);
+                    }
+                    shape => outline(painter, t, shape, o.radius + 6.0 / t.scale),
+                }
             }
         }
         Highlight::ObstacleActiveRegion => {
             for (o, r) in scene.obstacles.iter().zip(&report.obstacles) {
                 if let Some(active) = r.active_radius {
-                    ring(painter, t.to_screen(o.position), t.length(active));
+                    match &o.shape {
+                        apf_core::Shape::Disc(center) => {
+                            ring(painter, t.to_screen(*center), t.length(active));
+                        }
+                        shape => outline(painter, t, shape, active),
+                    }
                 }
             }
         }

@@ -51,6 +51,32 @@ pub fn disc(painter: &Painter, center: Pos2, radius: f32, style: &Style) {
     painter.circle(center, radius, fill, stroke(style, true));
 }
 
+/// A region bounded by the closed screen polyline `outline` (a wall's or polygon's body), filled
+/// and outlined as `style` says. The fill comes from the core's ear clipping; an outline that
+/// crosses itself (see [`apf_core::Shape::outline`]) is drawn unfilled.
+pub fn region(painter: &Painter, outline: &[Pos2], style: &Style) {
+    if outline.len() < 3 {
+        return;
+    }
+    if let Some(fill) = style.fill.map(color) {
+        let points: Vec<apf_core::DVec2> = outline
+            .iter()
+            .map(|p| apf_core::DVec2::new(f64::from(p.x), f64::from(p.y)))
+            .collect();
+        if let Some(triangles) = apf_core::shape::triangulate(&points) {
+            let mut mesh = egui::Mesh::default();
+            for p in outline {
+                mesh.colored_vertex(*p, fill);
+            }
+            for [a, b, c] in triangles {
+                mesh.add_triangle(a as u32, b as u32, c as u32);
+            }
+            painter.add(Shape::mesh(mesh));
+        }
+    }
+    painter.add(Shape::closed_line(outline.to_vec(), stroke(style, true)));
+}
+
 /// The vertices of a marker's polygon about `center`.
 fn polygon(style: &Style, center: Pos2) -> Vec<Pos2> {
     style

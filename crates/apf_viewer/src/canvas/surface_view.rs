@@ -29,11 +29,23 @@ pub fn ui(ui: &mut egui::Ui, rect: Rect, ctx: &ViewerContext<'_>, commands: &mut
     let painter = ui.painter_at(rect);
     let background = Color32::from_gray(28);
     painter.rect_filled(rect, 0.0, background);
-    if !ctx.session.gpu_field {
+    let refusal = ctx.gpu_field_refusal();
+    if !ctx.session.gpu_field || refusal.is_some() {
+        let why = refusal.map_or_else(
+            || "The 3D view is drawn by the GPU,\nand no wgpu device runs here.".to_owned(),
+            |r| {
+                format!(
+                    "The 3D view is drawn by the GPU, which holds {} wall and\npolygon edges; \
+                     this scene has {}.",
+                    super::gpu_field::MAX_SEGMENTS,
+                    r.segments
+                )
+            },
+        );
         painter.text(
             rect.center(),
             Align2::CENTER_CENTER,
-            "The 3D view is drawn by the GPU,\nand no wgpu device runs here.",
+            why,
             FontId::proportional(15.0),
             Color32::from_gray(220),
         );
@@ -214,7 +226,7 @@ impl Marks<'_> {
         mark(scene.goal.position, Symbol::Goal, Some("x_d".to_owned()));
         mark(scene.robot.start, Symbol::Start, Some("x_s".to_owned()));
         for (k, obstacle) in scene.obstacles.iter().enumerate() {
-            mark(obstacle.position, Symbol::Maximum, Some(format!("o{k}")));
+            mark(obstacle.position(), Symbol::Maximum, Some(format!("o{k}")));
         }
         for (k, attractor) in scene.attractors.iter().enumerate() {
             mark(attractor.position, Symbol::Attractor, Some(format!("a{k}")));

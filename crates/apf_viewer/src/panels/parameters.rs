@@ -2,6 +2,7 @@
 //! design rule for γ_o) and each attractor (position, α_a, γ_a). Each control shows its symbol,
 //! its equation number and a one-line tooltip; values can be dragged or typed exactly.
 
+use apf_core::Shape;
 use apf_core::field::gamma_for_gradient_fraction;
 
 use std::ops::RangeInclusive;
@@ -15,13 +16,7 @@ use crate::history::EditGroup;
 use crate::session::Selection;
 
 /// One numeric control: its label, its tooltip, the value, the drag step and the range.
-type Row<'a> = (
-    &'static str,
-    &'static str,
-    &'a mut f64,
-    f64,
-    RangeInclusive<f64>,
-);
+type Row<'a> = (&'static str, &'a str, &'a mut f64, f64, RangeInclusive<f64>);
 
 /// The range of any coordinate, in metres.
 const COORDINATE: RangeInclusive<f64> = -1e4..=1e4;
@@ -131,39 +126,58 @@ fn goal_rows(ui: &mut egui::Ui, group: &mut Option<EditGroup>, scene: &mut apf_c
     );
 }
 
-/// Obstacle `i`: x_o, R_c, β_o, γ_o. Returns whether its delete button was clicked.
+/// Obstacle `i`: x_o (a wall's or polygon's anchor, which moves it whole), R_c (the half-thickness
+/// or margin), β_o, γ_o. Returns whether its delete button was clicked.
 fn obstacle_rows(
     ui: &mut egui::Ui,
     group: &mut Option<EditGroup>,
     i: usize,
     o: &mut apf_core::Obstacle,
 ) -> bool {
-    let delete = element_header(ui, format!("Obstacle o{i}"));
+    let (title, what, radius_label, radius_tip) = match o.shape {
+        Shape::Disc(_) => (
+            format!("Obstacle o{i}"),
+            "The obstacle's centre x_o",
+            "R_c",
+            "The physical radius of the obstacle's disc, in metres",
+        ),
+        Shape::Wall(_) => (
+            format!("Wall o{i}"),
+            "The wall's midpoint (moves the whole wall; drag its ends on the canvas)",
+            "half-thickness",
+            "The wall's half-thickness: its body is the segment grown by it, in metres",
+        ),
+        Shape::Polygon(_) => (
+            format!("Polygon o{i}"),
+            "The mean of the polygon's vertices (moves it whole; drag its vertices on the canvas)",
+            "margin",
+            "The polygon's margin: its body is the polygon grown by it, in metres",
+        ),
+    };
+    let delete = element_header(ui, title);
+    let before = o.position();
+    let mut anchor = before;
+    let x_tip = format!("{what}, x in metres");
+    let y_tip = format!("{what}, y in metres");
     rows(
         ui,
         group,
         vec![
-            (
-                "x_o.x",
-                "The obstacle's centre x_o, x in metres",
-                &mut o.position.x,
-                0.01,
-                COORDINATE,
-            ),
-            (
-                "x_o.y",
-                "The obstacle's centre x_o, y in metres",
-                &mut o.position.y,
-                0.01,
-                COORDINATE,
-            ),
-            (
-                "R_c",
-                "The physical radius of the obstacle's disc, in metres",
-                &mut o.radius,
-                0.005,
-                0.0..=1e3,
-            ),
+            ("x_o.x", &x_tip, &mut anchor.x, 0.01, COORDINATE),
+            ("x_o.y", &y_tip, &mut anchor.y, 0.01, COORDINATE),
+        ],
+    );
+    if anchor != before {
+        o.shape = match o.shape {
+            Shape::Disc(_) => Shape::Disc(anchor),
+            ref shape => shape.translated(anchor - before),
+        };
+    }
+    rows(
+        ui,
+        group,
+        vec![
+            (radius_label, radius_tip, &mut o.radius, 0.005, 0.0..=1e3),
             (
                 "β_o  (2)",
                 "The peak of the obstacle's Gaussian U_o = β_o e^{−γ_o/2 ‖x − x_o‖²}, eq. (2)",

@@ -70,8 +70,8 @@ impl CriticalPointSearch {
     pub fn new(field: &Field, region: Region, options: SearchOptions) -> Self {
         let extent = region.size().max_element();
         let narrowest = field
-            .gaussians()
-            .map(|g| 1.0 / g.gamma.sqrt())
+            .gammas()
+            .map(|gamma| 1.0 / gamma.sqrt())
             .fold(f64::INFINITY, f64::min);
         let spacing =
             (extent / options.base_cells.max(4) as f64).min(options.width_fraction * narrowest);

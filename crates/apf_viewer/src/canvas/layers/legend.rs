@@ -184,7 +184,7 @@ fn marker_points(view: &LayerView<'_>) -> Vec<Pos2> {
     let scene = view.ctx.scene();
     [scene.goal.position, scene.robot.start]
         .into_iter()
-        .chain(scene.obstacles.iter().map(|o| o.position))
+        .chain(scene.obstacles.iter().map(apf_core::Obstacle::position))
         .chain(scene.attractors.iter().map(|a| a.position))
         .chain(
             view.outputs
