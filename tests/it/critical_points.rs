@@ -95,6 +95,7 @@ fn random_scene(rng: &mut Lcg) -> Scene {
             radius: 0.1,
             beta: rng.range(0.2, 2.0),
             gamma: rng.range(5.0, 80.0),
+            motion: None,
         })
         .collect();
     let attractors = (0..(rng.next() * 3.0) as usize)
@@ -103,6 +104,7 @@ fn random_scene(rng: &mut Lcg) -> Scene {
             gamma: rng.range(5.0, 40.0),
             alpha: Some(rng.range(0.05, 1.0)),
             alpha_ratio: None,
+            attached_to: None,
         })
         .collect();
     let mut scene = Scene {

@@ -2,6 +2,7 @@
 
 mod critical_points;
 mod hardening;
+mod motion;
 mod onset;
 mod paper;
 mod scene_contract;

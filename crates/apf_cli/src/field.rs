@@ -35,12 +35,13 @@ struct FieldReport {
     points: Vec<PointSample>,
 }
 
-/// Prints the field of `scene` at the points of `coordinates` (`X Y` pairs), then at those of
-/// `points_file`.
+/// Prints the field of `scene` at time `at` at the points of `coordinates` (`X Y` pairs), then
+/// at those of `points_file`.
 pub fn run(
     scene_path: &Path,
     coordinates: &[f64],
     points_file: Option<&Path>,
+    at: f64,
 ) -> Result<(), CliError> {
     let mut points = pairs(coordinates)?;
     if let Some(file) = points_file {
@@ -57,7 +58,7 @@ pub fn run(
             points.len()
         )));
     }
-    let scene = load_scene(scene_path)?;
+    let scene = crate::io::frozen_at(&load_scene(scene_path)?, at, scene_path)?;
     let field = Field::new(&scene).map_err(|e| CliError::scene(scene_path, e))?;
     let report = FieldReport {
         points: points.into_iter().map(|p| sample(&field, p)).collect(),

@@ -22,6 +22,22 @@ pub fn load_scene(path: &Path) -> Result<Scene, CliError> {
     Scene::from_json_bytes(&bytes).map_err(|e| CliError::scene(path, e))
 }
 
+/// The largest time `--at` accepts, in seconds (about 3 000 years).
+pub const MAX_AT: f64 = 1e11;
+
+/// `scene` frozen at time `at` (`--at`, in seconds): moving obstacles where they are then.
+/// Refuses a negative, non-finite or absurd time with one line.
+pub fn frozen_at(scene: &Scene, at: f64, path: &Path) -> Result<Scene, CliError> {
+    if !(at.is_finite() && (0.0..=MAX_AT).contains(&at)) {
+        return Err(CliError::Usage(format!(
+            "--at: must be a time from 0 to {} s, got {}",
+            apf_core::text::Num(MAX_AT),
+            apf_core::text::Num(at)
+        )));
+    }
+    scene.frozen_at(at).map_err(|e| CliError::scene(path, e))
+}
+
 /// Reads up to one byte more than [`MAX_SCENE_BYTES`], so that a too-large input is detected
 /// without reading it all.
 fn read_bounded(reader: impl Read) -> std::io::Result<Vec<u8>> {

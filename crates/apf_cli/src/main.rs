@@ -37,6 +37,10 @@ enum Command {
         /// Skip the numeric onset (the slowest part).
         #[arg(long)]
         no_onset: bool,
+        /// Analyse the field frozen at this time, in seconds, with moving obstacles where they
+        /// are then.
+        #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+        at: f64,
     },
     /// Simulate the robot and print the outcome as JSON.
     Simulate {
@@ -88,6 +92,9 @@ enum Command {
         /// Also the points of this CSV file, one `x,y` per line (a header line is allowed).
         #[arg(long)]
         points: Option<PathBuf>,
+        /// The time, in seconds, for moving obstacles.
+        #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+        at: f64,
     },
     /// List the preset scenes.
     Presets,
@@ -250,7 +257,11 @@ fn main() -> ExitCode {
 
 fn run(command: Command) -> Result<(), CliError> {
     match command {
-        Command::Analyze { scene, no_onset } => run_analyze(&scene, no_onset),
+        Command::Analyze {
+            scene,
+            no_onset,
+            at,
+        } => run_analyze(&scene, no_onset, at),
         Command::Simulate { scene, model, csv } => run_simulate(&scene, model, csv.as_deref()),
         Command::Sweep {
             scene,
@@ -267,7 +278,8 @@ fn run(command: Command) -> Result<(), CliError> {
             scene,
             coordinates,
             points,
-        } => field::run(&scene, &coordinates, points.as_deref()),
+            at,
+        } => field::run(&scene, &coordinates, points.as_deref(), at),
         Command::Presets => run_presets(),
         Command::Preset { name } => run_preset(&name),
         Command::Bench {
@@ -281,8 +293,8 @@ fn run(command: Command) -> Result<(), CliError> {
 
 /// `apf analyze`: the analysis of the scene at `path` as JSON, the numeric onset unless
 /// `no_onset`.
-fn run_analyze(path: &Path, no_onset: bool) -> Result<(), CliError> {
-    let scene = load_scene(path)?;
+fn run_analyze(path: &Path, no_onset: bool, at: f64) -> Result<(), CliError> {
+    let scene = io::frozen_at(&load_scene(path)?, at, path)?;
     let options = AnalysisOptions {
         onset: (!no_onset).then(Default::default),
         ..AnalysisOptions::default()
@@ -300,7 +312,7 @@ fn run_simulate(path: &Path, model: ModelArg, csv: Option<&Path>) -> Result<(), 
     let field = Field::new(&scene).map_err(|e| CliError::scene(path, e))?;
     let run = sim::simulate(&field, &scene.robot, model.into());
     if let Some(csv) = csv {
-        write_file(csv, run.to_csv().as_bytes())?;
+        write_file(csv, run.to_csv(&field).as_bytes())?;
     }
     print(&serde_json::to_string_pretty(&run).map_err(CliError::internal)?)
 }

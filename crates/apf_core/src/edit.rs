@@ -13,6 +13,7 @@ use glam::DVec2;
 
 use crate::bounds::{self, SaddleBound};
 use crate::scene::{Attractor, Obstacle, Scene, SceneError};
+use crate::shape::Shape;
 
 /// A movable element of a scene.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -38,6 +39,12 @@ pub enum EditError {
     /// α/α̃ cannot be held where α̃ does not exist.
     #[error("{0}: α̃ does not exist here (condition 18 fails), so α/α̃ cannot be held; α_a is held")]
     NoBound(String),
+    /// Vertices can only be added to a polygon.
+    #[error("{0}: not a polygon, so it has no vertices to add")]
+    NotAPolygon(String),
+    /// A polygon keeps at least three vertices.
+    #[error("{0}: a polygon keeps at least 3 vertices")]
+    TooFewVertices(String),
     /// The edited scene is invalid.
     #[error(transparent)]
     Scene(#[from] SceneError),
@@ -128,7 +135,7 @@ pub fn moved(scene: &Scene, element: Element, to: DVec2) -> Result<Scene, EditEr
         Element::Obstacle(i) => {
             let obstacle = edited.obstacles.get_mut(i).ok_or_else(missing)?;
             obstacle.shape = obstacle.shape.translated(to - obstacle.position());
-            if let crate::Shape::Disc(center) = &mut obstacle.shape {
+            if let Shape::Disc(center) = &mut obstacle.shape {
                 // Exactly `to`, not the rounding of a translation.
                 *center = to;
             }
@@ -208,20 +215,83 @@ pub fn holding(scene: &Scene, index: usize, hold: AlphaHold) -> Result<Scene, Ed
     Ok(settle(scene, edited)?)
 }
 
-/// The scene with an obstacle added at `at`: a copy of the last obstacle (its shape moved to
-/// `at`), or the paper's.
-pub fn add_obstacle(scene: &Scene, at: DVec2) -> Result<Scene, EditError> {
+/// The kinds of obstacle an editor adds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ObstacleKind {
+    /// A disc: a copy of the last disc in the scene, or the paper's.
+    Disc,
+    /// A wall 1 m long, upright, [`crate::scene::DEFAULT_WALL_HALF_THICKNESS`] thick each side,
+    /// with the β and γ of [`NEW_SHAPE_BETA`] and [`NEW_SHAPE_GAMMA`].
+    Wall,
+    /// A square 0.4 m a side, with no margin and the same β and γ; drag its vertices to shape
+    /// it, add vertices with [`insert_vertex`].
+    Polygon,
+}
+
+/// β_o of a new wall or polygon.
+pub const NEW_SHAPE_BETA: f64 = 1.0;
+/// γ_o of a new wall or polygon, in 1/m²: the active region reaches about 0.5 m.
+pub const NEW_SHAPE_GAMMA: f64 = 60.0;
+
+/// The scene with an obstacle of `kind` added, centred at `at`.
+pub fn add_obstacle(scene: &Scene, at: DVec2, kind: ObstacleKind) -> Result<Scene, EditError> {
     let mut edited = scene.clone();
-    let mut obstacle: Obstacle = scene
-        .obstacles
-        .last()
-        .cloned()
-        .unwrap_or_else(|| Scene::paper_default().obstacles[0].clone());
-    obstacle.shape = match obstacle.shape {
-        crate::Shape::Disc(_) => crate::Shape::Disc(at),
-        shape => shape.translated(at - shape.anchor()),
+    let shaped = |shape: Shape, radius: f64| Obstacle {
+        shape,
+        radius,
+        beta: NEW_SHAPE_BETA,
+        gamma: NEW_SHAPE_GAMMA,
+        motion: None,
+    };
+    let obstacle = match kind {
+        ObstacleKind::Disc => Obstacle {
+            shape: Shape::Disc(at),
+            ..scene
+                .obstacles
+                .iter()
+                .rev()
+                .find(|o| o.shape.is_disc())
+                .cloned()
+                .unwrap_or_else(|| Obstacle::disc(at))
+        },
+        ObstacleKind::Wall => shaped(
+            Shape::Wall([at - DVec2::new(0.0, 0.5), at + DVec2::new(0.0, 0.5)]),
+            crate::scene::DEFAULT_WALL_HALF_THICKNESS,
+        ),
+        ObstacleKind::Polygon => shaped(
+            Shape::Polygon(
+                [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
+                    .iter()
+                    .map(|&(x, y)| at + 0.2 * DVec2::new(x, y))
+                    .collect(),
+            ),
+            0.0,
+        ),
     };
     edited.obstacles.push(obstacle);
+    Ok(settle(scene, edited)?)
+}
+
+/// The scene with a vertex added to polygon `obstacle` at `at`, in the edge nearest `at` (so a
+/// vertex added on an edge splits it). Refused when the obstacle is not a polygon, when it has
+/// [`crate::shape::MAX_POLYGON_VERTICES`] already, or when the polygon would cross itself.
+pub fn insert_vertex(scene: &Scene, obstacle: usize, at: DVec2) -> Result<Scene, EditError> {
+    let mut edited = scene.clone();
+    let element = Element::Obstacle(obstacle);
+    let Some(Shape::Polygon(vertices)) = edited.obstacles.get_mut(obstacle).map(|o| &mut o.shape)
+    else {
+        return Err(EditError::NotAPolygon(element.field_name()));
+    };
+    let n = vertices.len();
+    let nearest = (0..n)
+        .min_by(|&a, &b| {
+            let d = |k: usize| {
+                crate::shape::point_segment_distance(at, vertices[k], vertices[(k + 1) % n])
+            };
+            d(a).total_cmp(&d(b))
+        })
+        .unwrap_or(0);
+    vertices.insert(nearest + 1, at);
     Ok(settle(scene, edited)?)
 }
 
@@ -235,8 +305,8 @@ pub fn add_attractor(scene: &Scene, at: DVec2) -> Result<Scene, EditError> {
     Ok(settle(scene, edited)?)
 }
 
-/// The scene without `element` (an obstacle or an attractor; the start and the goal cannot be
-/// removed).
+/// The scene without `element`: an obstacle, an attractor, or a polygon's vertex (while the
+/// polygon keeps at least 3); the start and the goal cannot be removed.
 pub fn removed(scene: &Scene, element: Element) -> Result<Scene, EditError> {
     let mut edited = scene.clone();
     let missing = || EditError::NoSuchElement(element.field_name());
@@ -247,6 +317,15 @@ pub fn removed(scene: &Scene, element: Element) -> Result<Scene, EditError> {
         Element::Attractor(i) if i < edited.attractors.len() => {
             edited.attractors.remove(i);
         }
+        Element::ObstaclePoint(i, k) => match edited.obstacles.get_mut(i).map(|o| &mut o.shape) {
+            Some(Shape::Polygon(vertices)) if k < vertices.len() => {
+                if vertices.len() <= 3 {
+                    return Err(EditError::TooFewVertices(element.field_name()));
+                }
+                vertices.remove(k);
+            }
+            _ => return Err(missing()),
+        },
         _ => return Err(missing()),
     }
     // Removing attractor i shifts the later ones: settle them against the same shift.
@@ -340,7 +419,45 @@ mod tests {
         assert_eq!(scene, Scene::paper_default());
         let fewer = removed(&scene, Element::Obstacle(0)).expect("valid");
         assert!(fewer.obstacles.is_empty());
-        let added = add_obstacle(&fewer, DVec2::new(1.0, 1.0)).expect("valid");
+        let added = add_obstacle(&fewer, DVec2::new(1.0, 1.0), ObstacleKind::Disc).expect("valid");
         assert_eq!(added.obstacles[0].gamma, scene.obstacles[0].gamma);
+    }
+
+    #[test]
+    fn shapes_are_added_moved_whole_reshaped_by_their_points_and_lose_vertices_to_three() {
+        let scene = Scene::paper_default();
+        let at = DVec2::new(1.0, 1.0);
+        let walled = add_obstacle(&scene, at, ObstacleKind::Wall).expect("valid");
+        assert_eq!(walled.obstacles[1].position(), at);
+        let moved_whole = moved(&walled, Element::Obstacle(1), DVec2::new(2.0, 1.0)).expect("ok");
+        assert_eq!(
+            moved_whole.obstacles[1].shape,
+            Shape::Wall([DVec2::new(2.0, 0.5), DVec2::new(2.0, 1.5)])
+        );
+        let bent = moved(&walled, Element::ObstaclePoint(1, 1), DVec2::new(1.5, 1.5)).expect("ok");
+        assert_eq!(bent.obstacles[1].shape.points()[1], DVec2::new(1.5, 1.5));
+        // A wall cannot be made of zero length, and a disc has no points to drag.
+        let error = moved(&walled, Element::ObstaclePoint(1, 1), DVec2::new(1.0, 0.5));
+        assert!(matches!(error, Err(EditError::Scene(_))), "{error:?}");
+        assert!(moved(&walled, Element::ObstaclePoint(0, 0), at).is_err());
+
+        let square = add_obstacle(&scene, at, ObstacleKind::Polygon).expect("valid");
+        let five = insert_vertex(&square, 1, DVec2::new(1.0, 0.75)).expect("valid");
+        assert_eq!(five.obstacles[1].shape.points().len(), 5);
+        // Split the bottom edge: the new vertex comes right after the first.
+        assert_eq!(five.obstacles[1].shape.points()[1], DVec2::new(1.0, 0.75));
+        let crossing = moved(&five, Element::ObstaclePoint(1, 1), DVec2::new(1.0, 1.5));
+        assert!(crossing.is_err(), "a self-intersecting polygon is refused");
+        let four = removed(&five, Element::ObstaclePoint(1, 1)).expect("valid");
+        assert_eq!(four.obstacles[1], square.obstacles[1]);
+        let three = removed(&four, Element::ObstaclePoint(1, 0)).expect("valid");
+        assert_eq!(
+            removed(&three, Element::ObstaclePoint(1, 0)),
+            Err(EditError::TooFewVertices("obstacles[1] point 0".to_owned()))
+        );
+        assert_eq!(
+            insert_vertex(&scene, 0, at),
+            Err(EditError::NotAPolygon("obstacles[0]".to_owned()))
+        );
     }
 }

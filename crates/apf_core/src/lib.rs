@@ -17,6 +17,7 @@ pub mod analysis;
 pub mod bounds;
 pub mod edit;
 pub mod field;
+pub mod motion;
 pub mod paper;
 pub mod presets;
 pub mod scene;

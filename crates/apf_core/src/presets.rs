@@ -30,12 +30,24 @@ pub const PRESETS: &[Preset] = &[
         "Two obstacles in a row and two attractors that route the robot below both (beyond the paper)."
     ),
     preset!(
+        "crossing-obstacle",
+        "An obstacle crosses the straight path and hits the robot; the attractor attached beside it leads the robot round behind it (beyond the paper)."
+    ),
+    preset!(
         "paper-fig2b-local-minimum",
         "Figure 2b: α_a = 1.5 α̃, above the bound, so a local minimum traps the robot."
     ),
     preset!(
         "paper-test1",
         "Test 1: x_s = (0, 0.05), attractor at (0.64, −0.46) with α_a = 0.8 α̃."
+    ),
+    preset!(
+        "paper-test1-short-sight",
+        "Test 1 with the attractor attached to the obstacle and a sensing range of 0.4 m: both act only once the obstacle is near, and the clearance halves (beyond the paper)."
+    ),
+    preset!(
+        "paper-test1-short-sight-noisy",
+        "The short-sighted test 1 with 5 cm of sensor noise (seed 1); sweep robot.seed for the spread (beyond the paper)."
     ),
     preset!("paper-test1-ys010", "Test 1 with y_s = 0.10 m."),
     preset!("paper-test1-ys015", "Test 1 with y_s = 0.15 m."),

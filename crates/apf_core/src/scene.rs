@@ -5,6 +5,7 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 use crate::bounds;
+use crate::motion::{MAX_WAYPOINTS, Motion};
 use crate::paper;
 use crate::shape::{MAX_POLYGON_VERTICES, Shape, ShapeProblem};
 use crate::text::{Num, sanitize, sanitize_message};
@@ -94,6 +95,8 @@ pub struct Obstacle {
     pub beta: f64,
     /// γ_o > 0, the decay of the Gaussian, in 1/m².
     pub gamma: f64,
+    /// How the obstacle moves; `None` (left out) for the paper's still obstacle.
+    pub motion: Option<Motion>,
 }
 
 impl Obstacle {
@@ -104,7 +107,15 @@ impl Obstacle {
             radius: paper::OBSTACLE_RADIUS,
             beta: paper::OBSTACLE_BETA,
             gamma: paper::OBSTACLE_GAMMA,
+            motion: None,
         }
+    }
+
+    /// How far the obstacle has moved at time `t` from where the scene places it.
+    pub fn displacement(&self, t: f64) -> DVec2 {
+        self.motion
+            .as_ref()
+            .map_or(DVec2::ZERO, |m| m.displacement(self.position(), t))
     }
 
     /// The point that stands for the obstacle ([`Shape::anchor`]): a disc's centre.
@@ -134,6 +145,8 @@ struct ObstacleFile {
     beta: f64,
     #[serde(default = "default_obstacle_gamma")]
     gamma: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    motion: Option<Motion>,
 }
 
 impl TryFrom<ObstacleFile> for Obstacle {
@@ -159,6 +172,7 @@ impl TryFrom<ObstacleFile> for Obstacle {
             radius: file.radius.unwrap_or(default_radius),
             beta: file.beta,
             gamma: file.gamma,
+            motion: file.motion,
         })
     }
 }
@@ -178,6 +192,7 @@ impl From<Obstacle> for ObstacleFile {
             radius: Some(obstacle.radius),
             beta: obstacle.beta,
             gamma: obstacle.gamma,
+            motion: obstacle.motion,
         }
     }
 }
@@ -203,6 +218,10 @@ pub struct Attractor {
     /// α_a / α̃_a ≥ 0.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub alpha_ratio: Option<f64>,
+    /// The index of the obstacle this attractor moves with, keeping its offset; `None` (left
+    /// out) for an attractor that stays put.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub attached_to: Option<usize>,
 }
 
 /// The robot: its start, its size and the gradient-tracking controller of eqs. (22)–(24).
@@ -228,7 +247,30 @@ pub struct Robot {
     pub goal_tolerance: f64,
     /// The simulated time after which the run is a timeout, in seconds.
     pub max_time: f64,
+    /// How far the robot senses, in metres: an obstacle (and the attractors attached to it) acts
+    /// on the robot only while its body is within this distance. `None` (left out): the robot
+    /// knows every obstacle, as in the paper.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sensing_range: Option<f64>,
+    /// The standard deviation, in metres, of the error on each sensed obstacle position, drawn
+    /// afresh at each control tick (0, left out: exact sensing).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub sensor_noise: f64,
+    /// The seed of the sensor noise's generator, so that a noisy run is reproducible.
+    #[serde(skip_serializing_if = "is_zero_seed")]
+    pub seed: u64,
 }
+
+fn is_zero(value: &f64) -> bool {
+    *value == 0.0
+}
+
+fn is_zero_seed(value: &u64) -> bool {
+    *value == 0
+}
+
+/// The largest sensor noise accepted, in metres.
+pub const MAX_SENSOR_NOISE: f64 = 10.0;
 
 /// An axis-aligned rectangle in the world frame, for analysis and plots.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -278,6 +320,9 @@ impl Default for Robot {
             control_rate: paper::CONTROL_RATE,
             goal_tolerance: paper::GOAL_TOLERANCE,
             max_time: paper::MAX_TIME,
+            sensing_range: None,
+            sensor_noise: 0.0,
+            seed: 0,
         }
     }
 }
@@ -416,6 +461,16 @@ pub enum SceneError {
         /// Why the range stops there.
         reason: &'static str,
     },
+    /// An attractor is attached to an obstacle that does not exist.
+    #[error("{field}: there is no obstacle {index} (the scene has {count})")]
+    NoSuchObstacle {
+        /// The field's path.
+        field: String,
+        /// The index given.
+        index: usize,
+        /// How many obstacles the scene has.
+        count: usize,
+    },
     /// A wall or polygon that is not a valid core (see [`Shape::check`]).
     #[error("{field}: {problem}")]
     BadShape {
@@ -448,7 +503,8 @@ impl SceneError {
             | Self::TooMany { field, .. }
             | Self::OutOfRange { field, .. }
             | Self::AboveMaximum { field, .. }
-            | Self::BadShape { field, .. } => field,
+            | Self::BadShape { field, .. }
+            | Self::NoSuchObstacle { field, .. } => field,
             Self::TooLarge { .. } => "scene",
             Self::EmptyRegion => "region",
             Self::TooManyTicks { .. } => "robot.max_time",
@@ -542,6 +598,45 @@ fn coordinate(field: impl Fn() -> String, p: DVec2) -> Result<(), SceneError> {
     Ok(())
 }
 
+/// An obstacle's motion: a finite velocity of at most [`MAX_ROBOT_RATE`], or 1 to
+/// [`MAX_WAYPOINTS`] waypoints in the world and a speed in (0, [`MAX_ROBOT_RATE`]].
+fn validate_motion(i: usize, motion: &Motion) -> Result<(), SceneError> {
+    let reason = "faster than anything a control tick can follow";
+    match motion {
+        Motion::Velocity(velocity) => {
+            for (axis, value) in [(0, velocity.x), (1, velocity.y)] {
+                in_range(
+                    || format!("obstacles[{i}].motion.velocity[{axis}]"),
+                    value,
+                    (-MAX_ROBOT_RATE, MAX_ROBOT_RATE),
+                    reason,
+                )?;
+            }
+        }
+        Motion::Waypoints { points, speed, .. } => {
+            if points.is_empty() || points.len() > MAX_WAYPOINTS {
+                return Err(SceneError::OutOfRange {
+                    field: format!("obstacles[{i}].motion.waypoints"),
+                    value: points.len() as f64,
+                    min: 1.0,
+                    max: MAX_WAYPOINTS as f64,
+                    reason: "the number of waypoints",
+                });
+            }
+            for (k, point) in points.iter().enumerate() {
+                coordinate(|| format!("obstacles[{i}].motion.waypoints[{k}]"), *point)?;
+            }
+            positive_in(
+                || format!("obstacles[{i}].motion.speed"),
+                *speed,
+                (f64::MIN_POSITIVE, MAX_ROBOT_RATE),
+                reason,
+            )?;
+        }
+    }
+    Ok(())
+}
+
 /// Refuses a scene, or a part of one, written as a JSON array: serde would read a struct from
 /// one, so `[[[1, 2]]]` would otherwise be a scene.
 fn check_objects(value: &serde_json::Value) -> Result<(), SceneError> {
@@ -606,6 +701,7 @@ impl Scene {
                 gamma: paper::ATTRACTOR_GAMMA,
                 alpha: None,
                 alpha_ratio: Some(paper::ALPHA_RATIO),
+                attached_to: None,
             }],
             zero_threshold: paper::ZERO_THRESHOLD,
             robot: Robot::default(),
@@ -780,6 +876,9 @@ impl Scene {
                 MAX_COORDINATE,
                 "a larger body does not fit in the world",
             )?;
+            if let Some(motion) = &obstacle.motion {
+                validate_motion(i, motion)?;
+            }
             positive_in(
                 || format!("obstacles[{i}].beta"),
                 obstacle.beta,
@@ -813,6 +912,15 @@ impl Scene {
     /// `alpha_ratio` must be given.
     fn resolved_alpha(&self, i: usize, attractor: &Attractor) -> Result<f64, SceneError> {
         coordinate(|| format!("attractors[{i}].position"), attractor.position)?;
+        if let Some(obstacle) = attractor.attached_to
+            && obstacle >= self.obstacles.len()
+        {
+            return Err(SceneError::NoSuchObstacle {
+                field: format!("attractors[{i}].attached_to"),
+                index: obstacle,
+                count: self.obstacles.len(),
+            });
+        }
         positive_in(
             || format!("attractors[{i}].gamma"),
             attractor.gamma,
@@ -923,12 +1031,57 @@ impl Scene {
             (f64::MIN_POSITIVE, MAX_COORDINATE),
             "a larger tolerance does not fit in the world",
         )?;
+        if let Some(range) = robot.sensing_range {
+            positive_in(
+                || "robot.sensing_range".to_owned(),
+                range,
+                (f64::MIN_POSITIVE, MAX_COORDINATE),
+                "a larger range sees the whole world",
+            )?;
+        }
+        non_negative_to(
+            || "robot.sensor_noise".to_owned(),
+            robot.sensor_noise,
+            MAX_SENSOR_NOISE,
+            "a larger error says nothing of where the obstacle is",
+        )?;
         positive(|| "robot.max_time".to_owned(), robot.max_time)?;
         let ticks = robot.max_time * robot.control_rate;
         if ticks > MAX_CONTROL_TICKS {
             return Err(SceneError::TooManyTicks { ticks });
         }
         Ok(())
+    }
+
+    /// Whether some obstacle moves (and with it the field, U_t(x, t)).
+    pub fn is_dynamic(&self) -> bool {
+        self.obstacles.iter().any(|o| o.motion.is_some())
+    }
+
+    /// The scene frozen at time `t`: every moving obstacle where it is then, and every attractor
+    /// attached to one moved with it, all of them still; an attached attractor given by
+    /// `alpha_ratio` keeps the α_a it has at time 0 (as an absolute `alpha`), so that the field
+    /// at `t` is the one a run meets. A still scene is returned as it is. `self` must be valid.
+    pub fn frozen_at(&self, t: f64) -> Result<Self, SceneError> {
+        if !self.is_dynamic() {
+            return Ok(self.clone());
+        }
+        let alphas = self.resolved_alphas()?;
+        let displacements: Vec<DVec2> = self.obstacles.iter().map(|o| o.displacement(t)).collect();
+        let mut frozen = self.clone();
+        for (obstacle, d) in frozen.obstacles.iter_mut().zip(&displacements) {
+            if obstacle.motion.take().is_some() {
+                obstacle.shape = obstacle.shape.translated(*d);
+            }
+        }
+        for (attractor, alpha) in frozen.attractors.iter_mut().zip(alphas) {
+            if let Some(k) = attractor.attached_to.take() {
+                attractor.position += displacements[k];
+                attractor.alpha = Some(alpha);
+                attractor.alpha_ratio = None;
+            }
+        }
+        Ok(frozen)
     }
 
     /// The region for analysis and plots: `region` when given, otherwise the bounding box of the

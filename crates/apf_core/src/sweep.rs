@@ -101,10 +101,15 @@ pub fn sweep_values(from: f64, to: f64, count: usize) -> Result<Vec<f64>, SweepE
             if count == 1 {
                 from
             } else {
-                // Interpolated so that no intermediate overflows (`to - from` can).
+                // From `from` by whole steps where `to − from` is finite (so that whole bounds
+                // over whole steps give whole values, as `robot.seed` needs), else interpolated
+                // so that no intermediate overflows.
                 let t = k as f64 / (count - 1) as f64;
+                let span = to - from;
                 if k + 1 == count {
                     to
+                } else if span.is_finite() {
+                    from + span * k as f64 / (count - 1) as f64
                 } else {
                     from * (1.0 - t) + to * t
                 }
@@ -173,8 +178,13 @@ pub fn apply_parameter(scene: &Scene, path: &str, value: f64) -> Result<Scene, S
             format!("{walked}.{key}")
         };
     }
-    let number = serde_json::Number::from_f64(value)
-        .ok_or_else(|| bad(format!("{value} is not a finite number")))?;
+    // A whole value goes in as an integer, so that integer fields (`robot.seed`) take it.
+    let number = if value.fract() == 0.0 && value.abs() < 9.0e15 {
+        Some(serde_json::Number::from(value as i64))
+    } else {
+        serde_json::Number::from_f64(value)
+    }
+    .ok_or_else(|| bad(format!("{value} is not a finite number")))?;
     match node {
         serde_json::Value::Object(map) => {
             if let Some(existing) = map.get(*last)

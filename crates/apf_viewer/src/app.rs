@@ -265,7 +265,7 @@ impl App {
             DocumentCommand::Edit { edit, group } => {
                 let scene = self.document.scene();
                 let added = match edit {
-                    DocumentEdit::AddObstacle(_) => {
+                    DocumentEdit::AddObstacle(..) => {
                         Some(Selection::Obstacle(scene.obstacles.len()))
                     }
                     DocumentEdit::AddAttractor(_) => {
@@ -406,7 +406,7 @@ impl App {
                 let outputs = self.derived.outputs().ok_or_else(|| {
                     ViewerError::Export("the scene is invalid; there is no path".to_owned())
                 })?;
-                export::path_csv(outputs.simulation(self.settings.model))
+                export::path_csv(outputs.simulation(self.settings.model), &outputs.field)
             }
             IoCommand::ExportSweepCsv => {
                 let job = self
@@ -714,7 +714,10 @@ mod tests {
     fn commands_edit_select_and_undo() {
         let mut app = app();
         let before = app.document().scene().clone();
-        let add = DocumentCommand::edit(DocumentEdit::AddObstacle(DVec2::new(0.5, 0.8)));
+        let add = DocumentCommand::edit(DocumentEdit::AddObstacle(
+            DVec2::new(0.5, 0.8),
+            apf_core::edit::ObstacleKind::Disc,
+        ));
         app.submit(add).expect("valid");
         assert_eq!(app.document().scene().obstacles.len(), 2);
         assert_eq!(app.session().selection, Some(Selection::Obstacle(1)));

@@ -21,8 +21,10 @@ pub enum DocumentEdit {
     SetAlpha(usize, f64),
     /// Make attractor `index` hold its α_a or its α/α̃ through later moves.
     Hold(usize, edit::AlphaHold),
-    /// Add an obstacle at a world point.
-    AddObstacle(DVec2),
+    /// Add an obstacle of a kind (a disc, a wall, a polygon) centred at a world point.
+    AddObstacle(DVec2, edit::ObstacleKind),
+    /// Add a vertex to polygon `obstacles[index]` at a world point, in its nearest edge.
+    InsertVertex(usize, DVec2),
     /// Add an attractor at a world point.
     AddAttractor(DVec2),
     /// Remove an obstacle or an attractor.
@@ -77,7 +79,8 @@ impl Document {
             DocumentEdit::HeadingTowards(to) => edit::heading_towards(scene, *to)?,
             DocumentEdit::SetAlpha(index, alpha) => edit::with_alpha(scene, *index, *alpha)?,
             DocumentEdit::Hold(index, hold) => edit::holding(scene, *index, *hold)?,
-            DocumentEdit::AddObstacle(at) => edit::add_obstacle(scene, *at)?,
+            DocumentEdit::AddObstacle(at, kind) => edit::add_obstacle(scene, *at, *kind)?,
+            DocumentEdit::InsertVertex(index, at) => edit::insert_vertex(scene, *index, *at)?,
             DocumentEdit::AddAttractor(at) => edit::add_attractor(scene, *at)?,
             DocumentEdit::Remove(element) => edit::removed(scene, *element)?,
         };

@@ -92,12 +92,13 @@ pub fn paper_figure(id: &str, format: FigureFormat) -> Result<ExportFile, Viewer
     })
 }
 
-/// The path of a run as CSV (`t,x,y,theta,v,omega`, the format of `apf simulate --csv`).
-pub fn path_csv(run: &apf_core::sim::Simulation) -> ExportFile {
+/// The path of a run on `field` as CSV (`t,x,y,theta,v,omega`, then each moving obstacle's
+/// position: the format of `apf simulate --csv`).
+pub fn path_csv(run: &apf_core::sim::Simulation, field: &apf_core::Field) -> ExportFile {
     ExportFile {
         name: "apf-path.csv".to_owned(),
         mime: "text/csv",
-        bytes: run.to_csv().into_bytes(),
+        bytes: run.to_csv(field).into_bytes(),
     }
 }
 

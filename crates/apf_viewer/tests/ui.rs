@@ -918,6 +918,7 @@ fn a_global_minimum_pulled_off_the_goal_is_explained() {
         gamma: 17.02,
         alpha: Some(0.2),
         alpha_ratio: None,
+        attached_to: None,
     });
     harness
         .state_mut()

@@ -11,6 +11,7 @@ pub use hessian::Hessian;
 
 use glam::DVec2;
 
+use crate::motion::Motion;
 use crate::scene::{Region, Scene, SceneError};
 use crate::shape::Shape;
 
@@ -106,9 +107,14 @@ pub struct Field {
     obstacles: Vec<ObstacleTerm>,
     attractors: Vec<Gaussian>,
     zero_threshold: f64,
-    /// For each term of [`Field::gaussians`], the squared distance beyond which its value,
-    /// gradient and curvature are all below [`TRUNCATION`] σ and it is not evaluated.
+    /// For each term (the obstacles, then the attractors), the squared distance from its
+    /// Gaussian's centre beyond which its value, gradient and curvature are all below
+    /// [`TRUNCATION`] σ and it is not evaluated.
     cutoffs_sq: Vec<f64>,
+    /// Each obstacle's motion and the anchor it starts from (`None` for a still one).
+    motions: Vec<Option<(Motion, DVec2)>>,
+    /// Each attractor's obstacle, for an attractor that moves with one.
+    attachments: Vec<Option<usize>>,
 }
 
 /// The relative size (to σ) below which a Gaussian term's value, gradient and curvature are
@@ -147,7 +153,131 @@ impl Field {
                 .collect(),
             zero_threshold: scene.zero_threshold,
             cutoffs_sq: Vec::new(),
+            motions: scene
+                .obstacles
+                .iter()
+                .map(|o| o.motion.clone().map(|m| (m, o.position())))
+                .collect(),
+            attachments: scene.attractors.iter().map(|a| a.attached_to).collect(),
         }))
+    }
+
+    /// Whether some obstacle moves, so that the field depends on time.
+    pub fn is_dynamic(&self) -> bool {
+        self.motions.iter().any(Option::is_some)
+    }
+
+    /// The field at time `t`, U_t(·, t): each moving obstacle (and each attractor attached to
+    /// it) moved by its displacement then, every term still; the truncation radii carry over, as
+    /// a translation leaves them unchanged. It equals [`Field::new`] of
+    /// [`Scene::frozen_at`] to rounding (which also drops the attachments, kept here for
+    /// [`Field::sensed`]). A still field is returned as a copy.
+    pub fn frozen_at(&self, t: f64) -> Self {
+        let mut frozen = self.clone();
+        if !self.is_dynamic() {
+            return frozen;
+        }
+        let displacements: Vec<Option<DVec2>> = self
+            .motions
+            .iter()
+            .map(|m| {
+                m.as_ref()
+                    .map(|(motion, anchor)| motion.displacement(*anchor, t))
+            })
+            .collect();
+        for (term, d) in frozen.obstacles.iter_mut().zip(&displacements) {
+            if let Some(d) = d {
+                term.shape = term.shape.translated(*d);
+                term.gaussian.center = match &term.shape {
+                    Shape::Disc(center) => *center,
+                    shape => shape.bounding_circle().0,
+                };
+            }
+        }
+        for (gaussian, attached) in frozen.attractors.iter_mut().zip(&self.attachments) {
+            if let Some(d) = attached.and_then(|k| displacements[k]) {
+                gaussian.center += d;
+            }
+        }
+        // Still now; the attachments stay, for what a robot senses ([`Field::sensed`]).
+        frozen.motions = vec![None; frozen.obstacles.len()];
+        frozen
+    }
+
+    /// The field as a robot with limited sensing sees it: obstacle `i` is kept, moved by
+    /// `sensed[i]` (its sensing error), where that is `Some`, and left out where it is `None`;
+    /// an attractor attached to an obstacle goes with it, the others stay. `sensed` has one entry
+    /// per obstacle (missing ones count as `None`). The truncation radii carry over. Meant for a
+    /// still field (a frozen one, [`Field::frozen_at`]): the result has no motion.
+    pub fn sensed(&self, sensed: &[Option<DVec2>]) -> Self {
+        let shift = |i: usize| sensed.get(i).copied().flatten();
+        let (mut obstacles, mut attractors, mut cutoffs_sq) = (Vec::new(), Vec::new(), Vec::new());
+        for (i, (term, cutoff)) in self.obstacles.iter().zip(&self.cutoffs_sq).enumerate() {
+            if let Some(d) = shift(i) {
+                let mut term = term.clone();
+                term.shape = term.shape.translated(d);
+                term.gaussian.center += d;
+                obstacles.push(term);
+                cutoffs_sq.push(*cutoff);
+            }
+        }
+        let attractor_cutoffs = &self.cutoffs_sq[self.obstacles.len()..];
+        for ((gaussian, attached), cutoff) in self
+            .attractors
+            .iter()
+            .zip(&self.attachments)
+            .zip(attractor_cutoffs)
+        {
+            let d = match attached {
+                Some(k) => match shift(*k) {
+                    Some(d) => d,
+                    None => continue,
+                },
+                None => DVec2::ZERO,
+            };
+            attractors.push(Gaussian {
+                center: gaussian.center + d,
+                ..*gaussian
+            });
+            cutoffs_sq.push(*cutoff);
+        }
+        Self {
+            goal: self.goal,
+            sigma: self.sigma,
+            motions: vec![None; obstacles.len()],
+            attachments: vec![None; attractors.len()],
+            obstacles,
+            attractors,
+            zero_threshold: self.zero_threshold,
+            cutoffs_sq,
+        }
+    }
+
+    /// The displacement at time `t` of obstacle `index` from where the scene places it (zero for
+    /// a still one).
+    pub fn obstacle_displacement(&self, index: usize, t: f64) -> DVec2 {
+        self.motions
+            .get(index)
+            .and_then(Option::as_ref)
+            .map_or(DVec2::ZERO, |(motion, anchor)| {
+                motion.displacement(*anchor, t)
+            })
+    }
+
+    /// Where obstacle `index`'s anchor ([`Shape::anchor`], a disc's centre) is at time `t`.
+    pub fn obstacle_position(&self, index: usize, t: f64) -> DVec2 {
+        match self.motions.get(index).and_then(Option::as_ref) {
+            Some((motion, anchor)) => *anchor + motion.displacement(*anchor, t),
+            None => self
+                .obstacles
+                .get(index)
+                .map_or(DVec2::ZERO, |o| o.shape.anchor()),
+        }
+    }
+
+    /// Whether obstacle `index` moves.
+    pub fn obstacle_moves(&self, index: usize) -> bool {
+        self.motions.get(index).is_some_and(Option::is_some)
     }
 
     /// `field` with its truncation radii computed.
@@ -372,7 +502,7 @@ impl Field {
             let nearest = g.center.clamp(window.min, window.max);
             nearest.distance(g.center) <= Self::influence_radius(g, floor)
         };
-        let obstacles = self
+        let obstacles: Vec<ObstacleTerm> = self
             .obstacles
             .iter()
             .filter(|o| {
@@ -391,6 +521,7 @@ impl Field {
                 attractors.push(*g);
             }
         }
+        let (obstacles_len, attractors_len) = (obstacles.len(), attractors.len());
         Some((
             Self::with_cutoffs(Self {
                 goal: self.goal,
@@ -399,6 +530,8 @@ impl Field {
                 attractors,
                 zero_threshold: self.zero_threshold,
                 cutoffs_sq: Vec::new(),
+                motions: vec![None; obstacles_len],
+                attachments: vec![None; attractors_len],
             }),
             index,
         ))
@@ -470,12 +603,14 @@ mod tests {
             radius: 0.1,
             beta: 0.7,
             gamma: 40.0,
+            motion: None,
         });
         scene.attractors.push(crate::Attractor {
             position: DVec2::new(1.9, 0.9),
             gamma: 9.0,
             alpha: Some(0.2),
             alpha_ratio: None,
+            attached_to: None,
         });
         scene
     }

@@ -8,12 +8,14 @@ mod metrics;
 mod outcome;
 mod point;
 mod run;
+mod sensing;
 mod side;
 mod unicycle;
 
 pub use metrics::max_curvature;
 pub use outcome::{Outcome, ProgressMonitor, STUCK_WINDOW};
 pub use run::Run;
+pub use sensing::{Sensors, is_limited, sensed_obstacles};
 pub use side::{Side, passing_side, side_of};
 
 use glam::DVec2;
@@ -87,9 +89,28 @@ pub struct Simulation {
     pub min_clearance: Option<f64>,
     /// The number of control intervals integrated.
     pub steps: usize,
+    /// For each moving obstacle, in scene order, when and where the robot came closest to its
+    /// body; left out of the JSON for a still scene.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub closest_approaches: Vec<ClosestApproach>,
     /// One entry per control tick, from the start.
     #[serde(skip)]
     pub ticks: Vec<Tick>,
+}
+
+/// The closest the robot came to one moving obstacle.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ClosestApproach {
+    /// The obstacle's index in the scene.
+    pub obstacle: usize,
+    /// The time of the tick, in seconds.
+    pub time: f64,
+    /// Where the robot was.
+    pub robot: DVec2,
+    /// Where the obstacle's anchor was ([`crate::Shape::anchor`]: a disc's centre).
+    pub obstacle_position: DVec2,
+    /// The gap between the robot's disc and the obstacle's body then (negative on collision).
+    pub gap: f64,
 }
 
 impl Simulation {
@@ -99,14 +120,28 @@ impl Simulation {
         self.ticks.get(index.saturating_sub(1))
     }
 
-    /// The path as a CSV with header `t,x,y,theta,v,omega`, one row per control tick.
-    pub fn to_csv(&self) -> String {
-        let mut csv = String::from("t,x,y,theta,v,omega\n");
+    /// The path as a CSV with header `t,x,y,theta,v,omega`, one row per control tick, then for
+    /// each moving obstacle `i` of `field` (the field simulated) the columns `o{i}_x,o{i}_y`: where
+    /// its anchor (a disc's centre) is at the tick.
+    pub fn to_csv(&self, field: &Field) -> String {
+        let moving: Vec<usize> = (0..field.obstacles().len())
+            .filter(|&i| field.obstacle_moves(i))
+            .collect();
+        let mut csv = String::from("t,x,y,theta,v,omega");
+        for i in &moving {
+            csv.push_str(&format!(",o{i}_x,o{i}_y"));
+        }
+        csv.push('\n');
         for tick in &self.ticks {
             csv.push_str(&format!(
-                "{:.6},{:.9},{:.9},{:.9},{:.9},{:.9}\n",
+                "{:.6},{:.9},{:.9},{:.9},{:.9},{:.9}",
                 tick.t, tick.position.x, tick.position.y, tick.heading, tick.v, tick.omega
             ));
+            for &i in &moving {
+                let p = field.obstacle_position(i, tick.t);
+                csv.push_str(&format!(",{:.9},{:.9}", p.x, p.y));
+            }
+            csv.push('\n');
         }
         csv
     }

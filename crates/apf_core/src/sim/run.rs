@@ -3,7 +3,7 @@
 //! advanced to its end; both give the same ticks, bit for bit.
 
 use super::{Model, Outcome, ProgressMonitor, Simulation, Tick, point, speed_law, unicycle};
-use super::{start_heading, wrap_angle};
+use super::{Sensors, is_limited, start_heading, wrap_angle};
 use crate::field::Field;
 use crate::scene::Robot;
 
@@ -20,6 +20,7 @@ pub struct Run {
     max_ticks: usize,
     heading: f64,
     monitor: ProgressMonitor,
+    sensors: Sensors,
     simulation: Simulation,
 }
 
@@ -36,6 +37,7 @@ impl Run {
             max_ticks,
             heading: wrap_angle(start_heading(field, robot)),
             monitor: ProgressMonitor::new(field.value(robot.start)),
+            sensors: Sensors::new(robot.seed),
             simulation: Simulation {
                 model,
                 outcome: Outcome::Running,
@@ -44,6 +46,7 @@ impl Run {
                 path_length: 0.0,
                 min_clearance: None,
                 steps: 0,
+                closest_approaches: Vec::new(),
                 ticks: Vec::with_capacity(max_ticks.min(20_000) + 1),
             },
         }
@@ -84,13 +87,57 @@ impl Run {
         self.is_finished()
     }
 
-    /// One control tick; the outcome when the run ends at it.
+    /// One control tick on `field` (frozen at the tick's time when obstacles move, and as the
+    /// robot senses it when its sensing is limited); the outcome when the run ends at it.
     fn tick(&mut self, field: &Field) -> Option<Outcome> {
+        let t = self.simulation.steps as f64 * self.dt;
+        let frozen;
+        let truth = if field.is_dynamic() {
+            frozen = field.frozen_at(t);
+            self.record_approaches(field, &frozen, t);
+            &frozen
+        } else {
+            field
+        };
+        if is_limited(&self.robot) {
+            let position = self.simulation.final_position;
+            let sensed = self.sensors.sense(truth, &self.robot, position);
+            self.tick_on(truth, &sensed, t)
+        } else {
+            self.tick_on(truth, truth, t)
+        }
+    }
+
+    /// Keeps, for each moving obstacle of `field`, the tick where the robot is nearest its body
+    /// in `frozen` (the field at time `t`).
+    fn record_approaches(&mut self, field: &Field, frozen: &Field, t: f64) {
+        let position = self.simulation.final_position;
+        let approaches = &mut self.simulation.closest_approaches;
+        let moving = (0..field.obstacles().len()).filter(|&i| field.obstacle_moves(i));
+        for (slot, i) in moving.enumerate() {
+            let gap = frozen.obstacles()[i].gap(position) - self.robot.radius;
+            let approach = super::ClosestApproach {
+                obstacle: i,
+                time: t,
+                robot: position,
+                obstacle_position: field.obstacle_position(i, t),
+                gap,
+            };
+            match approaches.get_mut(slot) {
+                Some(best) if best.gap <= gap => {}
+                Some(best) => *best = approach,
+                None => approaches.push(approach),
+            }
+        }
+    }
+
+    /// One control tick at time `t`: collisions, arrival and progress on the still field `field`,
+    /// the command from the field the robot senses, `control`.
+    fn tick_on(&mut self, field: &Field, control: &Field, t: f64) -> Option<Outcome> {
         let robot = &self.robot;
         let run = &mut self.simulation;
         let position = run.final_position;
         let heading = self.heading;
-        let t = run.steps as f64 * self.dt;
         let gap = field
             .obstacles()
             .iter()
@@ -124,8 +171,8 @@ impl Run {
         }
         let v = speed_law(robot, t, distance);
         let step = match run.model {
-            Model::Unicycle => unicycle::step(field, robot, position, heading, v, self.dt),
-            Model::Point => point::step(field, position, heading, v, self.dt),
+            Model::Unicycle => unicycle::step(control, robot, position, heading, v, self.dt),
+            Model::Point => point::step(control, position, heading, v, self.dt),
         };
         run.ticks.push(Tick {
             t,

@@ -3,7 +3,7 @@
 //! (or draws the cross-section with the Section tool or Shift); the wheel zooms about the cursor.
 
 use apf_core::DVec2;
-use apf_core::edit::Element;
+use apf_core::edit::{Element, ObstacleKind};
 use egui::{Pos2, Response};
 
 use super::{CanvasMemory, HEADING_ARROW, Tool, ViewTransform, overlays};
@@ -190,6 +190,10 @@ pub fn handle(
         && let Some(p) = response.interact_pointer_pos()
     {
         memory.menu_at = Some(t.to_world(p));
+        memory.menu_on = match hit(ctx, &t, p) {
+            Some(Handle::Element(element)) => Some(element),
+            _ => None,
+        };
         if let Some(selection) = selection_of(hit(ctx, &t, p)) {
             commands.push(ViewCommand::Select(Some(selection)));
         }
@@ -212,8 +216,8 @@ pub fn handle(
     t
 }
 
-/// The canvas's context menu: add an obstacle or an attractor where it was opened, delete the
-/// selection, fit the view.
+/// The canvas's context menu: add an obstacle (a disc, a wall or a polygon) or an attractor where
+/// it was opened, add or delete a polygon's vertex there, delete the selection, fit the view.
 pub fn context_menu(
     response: &Response,
     ctx: &ViewerContext<'_>,
@@ -225,10 +229,38 @@ pub fn context_menu(
         .menu_at
         .unwrap_or_else(|| t.to_world(t.rect.center()));
     let selection = ctx.session.selection;
+    let on = memory.menu_on;
     response.context_menu(|ui| {
-        if ui.button("Add obstacle here").clicked() {
-            commands.push(DocumentCommand::edit(DocumentEdit::AddObstacle(at)));
-            ui.close();
+        for (label, kind) in [
+            ("Add obstacle here", ObstacleKind::Disc),
+            ("Add wall here", ObstacleKind::Wall),
+            ("Add polygon here", ObstacleKind::Polygon),
+        ] {
+            if ui.button(label).clicked() {
+                commands.push(DocumentCommand::edit(DocumentEdit::AddObstacle(at, kind)));
+                ui.close();
+            }
+        }
+        let polygon = |i: usize| {
+            ctx.scene()
+                .obstacles
+                .get(i)
+                .is_some_and(|o| matches!(o.shape, apf_core::Shape::Polygon(_)))
+        };
+        match on {
+            Some(Element::Obstacle(i)) if polygon(i) => {
+                if ui.button("Add a vertex here").clicked() {
+                    commands.push(DocumentCommand::edit(DocumentEdit::InsertVertex(i, at)));
+                    ui.close();
+                }
+            }
+            Some(element @ Element::ObstaclePoint(i, k)) if polygon(i) => {
+                if ui.button(format!("Delete vertex {k}")).clicked() {
+                    commands.push(DocumentCommand::edit(DocumentEdit::Remove(element)));
+                    ui.close();
+                }
+            }
+            _ => {}
         }
         if ui.button("Add attractor here").clicked() {
             commands.push(DocumentCommand::edit(DocumentEdit::AddAttractor(at)));

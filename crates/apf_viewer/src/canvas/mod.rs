@@ -45,6 +45,8 @@ pub struct CanvasMemory {
     pub drag: Option<Drag>,
     /// Where the context menu was opened, in world metres.
     pub menu_at: Option<DVec2>,
+    /// The element under the pointer where the context menu was opened.
+    pub menu_on: Option<apf_core::edit::Element>,
     heat: Option<HeatTexture>,
     meshes: layers::MeshCaches,
 }

@@ -2,6 +2,7 @@
 //! layers menu (from the layer table), the heatmap scaling and the isolines.
 
 use apf_core::analysis::{HeatScaling, LevelSpacing};
+use apf_core::edit::ObstacleKind;
 
 use super::Panel;
 use crate::canvas::Tool;
@@ -132,7 +133,8 @@ fn view_and_history_buttons(
     }
 }
 
-/// Reset to the paper's scene, add an obstacle or an attractor, delete the selection.
+/// Reset to the paper's scene, add an obstacle (a disc, a wall, a polygon) or an attractor, delete
+/// the selection.
 fn scene_buttons(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
     let reset = ui.button("↺ Paper scene").on_hover_text(
         "Reset to the paper's scene (test 1), fitted to the view; Undo brings this one back",
@@ -144,12 +146,26 @@ fn scene_buttons(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut Comm
         )));
     }
     let at = ctx.view_center();
-    if ui
-        .button("+ Obstacle")
-        .on_hover_text("Add an obstacle at the view centre (or right-click the canvas)")
-        .clicked()
-    {
-        commands.push(DocumentCommand::edit(DocumentEdit::AddObstacle(at)));
+    for (label, hint, kind) in [
+        (
+            "+ Obstacle",
+            "Add a disc obstacle at the view centre (or right-click the canvas)",
+            ObstacleKind::Disc,
+        ),
+        (
+            "+ Wall",
+            "Add a wall 1 m long at the view centre; drag its ends to place it (or right-click the canvas)",
+            ObstacleKind::Wall,
+        ),
+        (
+            "+ Polygon",
+            "Add a square polygon at the view centre; drag its vertices, right-click an edge to add one",
+            ObstacleKind::Polygon,
+        ),
+    ] {
+        if ui.button(label).on_hover_text(hint).clicked() {
+            commands.push(DocumentCommand::edit(DocumentEdit::AddObstacle(at, kind)));
+        }
     }
     if ui
         .button("+ Attractor")

@@ -1,0 +1,188 @@
+//! Moving obstacles and limited, noisy sensing (the paper's future work: "dynamic obstacles" and
+//! "how sensory data could affect collision-free trajectories").
+
+use apf_core::sim::{Model, Outcome, simulate};
+use apf_core::{DVec2, Field, Scene, Shape};
+use apf_tests::{preset, run};
+
+/// A disc that moves along waypoints and loops, with an attractor attached to it.
+const MOVING: &str = r#"{
+  "goal": {"position": [3, 0]},
+  "obstacles": [
+    {"position": [1.5, -1], "motion": {"waypoints": [[1.5, 1], [2, 1]], "speed": 0.2, "loop": true}},
+    {"wall": [[0.5, 1], [1, 1]], "motion": {"velocity": [0, -0.05]}}
+  ],
+  "attractors": [
+    {"position": [1.2, -1.2], "gamma": 10, "alpha_ratio": 0.5, "attached_to": 0},
+    {"position": [2.2, 0.6], "gamma": 17, "alpha": 0.1}
+  ]
+}"#;
+
+#[test]
+fn motions_round_trip_and_bad_ones_are_one_line_naming_the_field() {
+    let scene = Scene::from_json(MOVING).expect("valid");
+    assert!(scene.is_dynamic());
+    assert_eq!(
+        Scene::from_json(&scene.to_json()).expect("round trip"),
+        scene
+    );
+    let with = |obstacle: &str, attractor: &str| {
+        format!(
+            r#"{{"goal": {{"position": [3, 0]}}, "obstacles": [{obstacle}], "attractors": [{attractor}]}}"#
+        )
+    };
+    let disc = r#"{"position": [1, 0]}"#;
+    for (text, field, words) in [
+        (
+            with(
+                r#"{"position": [1, 0], "motion": {"waypoints": [[2, 0]]}}"#,
+                "",
+            ),
+            "obstacles[0].motion",
+            "needs a `speed`",
+        ),
+        (
+            with(
+                r#"{"position": [1, 0], "motion": {"velocity": [0, 1], "speed": 1}}"#,
+                "",
+            ),
+            "obstacles[0].motion",
+            "go with `waypoints`",
+        ),
+        (
+            with(r#"{"position": [1, 0], "motion": {}}"#, ""),
+            "obstacles[0].motion",
+            "give `velocity",
+        ),
+        (
+            with(
+                r#"{"position": [1, 0], "motion": {"velocity": [0, 1e9]}}"#,
+                "",
+            ),
+            "obstacles[0].motion.velocity[1]",
+            "at most 1000",
+        ),
+        (
+            with(
+                r#"{"position": [1, 0], "motion": {"waypoints": [[2, 0]], "speed": -1}}"#,
+                "",
+            ),
+            "obstacles[0].motion.speed",
+            "greater than zero",
+        ),
+        (
+            with(
+                disc,
+                r#"{"position": [1, 1], "alpha": 0.1, "attached_to": 3}"#,
+            ),
+            "attractors[0].attached_to",
+            "there is no obstacle 3",
+        ),
+    ] {
+        let error = Scene::from_json(&text).expect_err(&text);
+        let message = error.to_string();
+        assert_eq!(error.field(), field, "{message}");
+        assert!(message.contains(words), "{message}");
+        assert!(!message.contains('\n'), "{message}");
+    }
+}
+
+#[test]
+fn the_field_at_a_time_is_the_scene_frozen_then() {
+    let scene = Scene::from_json(MOVING).expect("valid");
+    let field = Field::new(&scene).expect("valid");
+    for t in [0.0, 3.0, 12.5, 40.0] {
+        let frozen_scene = scene.frozen_at(t).expect("valid");
+        assert!(!frozen_scene.is_dynamic());
+        let expected = Field::new(&frozen_scene).expect("valid");
+        let frozen = field.frozen_at(t);
+        for (x, y) in [(1.5, 0.0), (1.2, 0.3), (0.7, 0.9), (2.0, 0.9), (1.3, -1.0)] {
+            let p = DVec2::new(x, y);
+            let (a, b) = (frozen.sample(p), expected.sample(p));
+            assert!((a.value - b.value).abs() < 1e-12, "t {t} at {p}");
+            assert!((a.gradient - b.gradient).length() < 1e-10, "t {t} at {p}");
+        }
+    }
+    // The disc reaches the first waypoint after 2 m at 0.2 m/s, the attractor keeps its offset,
+    // and the wall slides down.
+    let at_10 = scene.frozen_at(10.0).expect("valid");
+    assert_eq!(at_10.obstacles[0].shape, Shape::Disc(DVec2::new(1.5, 1.0)));
+    assert!((at_10.attractors[0].position - DVec2::new(1.2, 0.8)).length() < 1e-12);
+    assert_eq!(at_10.attractors[1].position, DVec2::new(2.2, 0.6));
+    assert!((at_10.obstacles[1].position() - DVec2::new(0.75, 0.5)).length() < 1e-12);
+    // The attached attractor keeps the α_a it has at time 0.
+    let alpha_0 = scene.resolved_alphas().expect("valid")[0];
+    assert_eq!(at_10.attractors[0].alpha, Some(alpha_0));
+}
+
+#[test]
+fn the_crossing_obstacle_hits_the_robot_and_its_attached_attractor_leads_it_round() {
+    let scene = preset("crossing-obstacle");
+    let with = run(&scene, Model::Unicycle);
+    assert_eq!(with.outcome, Outcome::Reached);
+    let approach = with.closest_approaches[0];
+    assert_eq!(approach.obstacle, 0);
+    assert!(approach.gap > 0.0, "{approach:?}");
+    // The closest tick is the one the report names.
+    let field = Field::new(&scene).expect("valid");
+    let tick = with.tick_at(approach.time).expect("a tick");
+    assert_eq!(tick.position, approach.robot);
+    assert_eq!(
+        approach.obstacle_position,
+        field.obstacle_position(0, approach.time)
+    );
+    let mut without = scene.clone();
+    without.attractors.clear();
+    let hit = run(&without, Model::Unicycle);
+    assert_eq!(hit.outcome, Outcome::Collision);
+    assert!(hit.closest_approaches[0].gap < 0.0);
+    // Against the obstacle left where it starts, the robot would not have hit it.
+    let mut still = without.clone();
+    still.obstacles[0].motion = None;
+    assert_eq!(run(&still, Model::Unicycle).outcome, Outcome::Reached);
+}
+
+#[test]
+fn runs_on_moving_and_noisy_scenes_are_bit_identical_and_the_seed_changes_the_noise() {
+    for name in ["crossing-obstacle", "paper-test1-short-sight-noisy"] {
+        let scene = preset(name);
+        let field = Field::new(&scene).expect("valid");
+        let a = simulate(&field, &scene.robot, Model::Unicycle);
+        let b = simulate(&field, &scene.robot, Model::Unicycle);
+        assert_eq!(a, b, "{name}");
+        assert_eq!(a.ticks, b.ticks, "{name}");
+    }
+    let noisy = preset("paper-test1-short-sight-noisy");
+    let mut other = noisy.clone();
+    other.robot.seed = 2;
+    let (a, b) = (run(&noisy, Model::Unicycle), run(&other, Model::Unicycle));
+    assert_ne!(a.ticks, b.ticks);
+    assert_eq!(a.outcome, Outcome::Reached);
+    assert_eq!(b.outcome, Outcome::Reached);
+}
+
+#[test]
+fn a_short_sensing_range_delays_the_reaction_and_the_clearance_shrinks() {
+    let short = preset("paper-test1-short-sight");
+    let mut sighted = short.clone();
+    sighted.robot.sensing_range = None;
+    let (near, far) = (run(&short, Model::Unicycle), run(&sighted, Model::Unicycle));
+    assert_eq!(near.outcome, Outcome::Reached);
+    assert_eq!(far.outcome, Outcome::Reached);
+    let (c_near, c_far) = (
+        near.min_clearance.expect("an obstacle"),
+        far.min_clearance.expect("an obstacle"),
+    );
+    assert!(c_near < 0.75 * c_far, "clearance {c_near} vs {c_far}");
+    // At the start the obstacle is out of range: the robot heads straight for the goal.
+    let field = Field::new(&short).expect("valid");
+    let sensed = apf_core::sim::sensed_obstacles(&field, &short.robot, short.robot.start);
+    assert_eq!(sensed, vec![false]);
+    // So its first ticks are those of a scene with the goal alone.
+    let mut bare = short.clone();
+    bare.obstacles.clear();
+    bare.attractors.clear();
+    let alone = run(&bare, Model::Unicycle);
+    assert_eq!(near.ticks[..30], alone.ticks[..30]);
+    assert_ne!(far.ticks[..30], alone.ticks[..30]);
+}
