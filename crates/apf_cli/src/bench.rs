@@ -1,4 +1,4 @@
-//! `apf bench`: wall-clock timings of each step of a full refresh of the paper scene.
+//! `apf bench`: wall-clock timings of each step of a full refresh of the paper scene or a preset.
 
 use std::time::Instant;
 
@@ -36,8 +36,9 @@ fn time<T>(f: impl FnOnce() -> T) -> (T, f64) {
     (out, start.elapsed().as_secs_f64() * 1e3)
 }
 
-/// Runs the refresh `repeat` times on one thread.
+/// Runs the refresh of `scene` `repeat` times on one thread.
 pub fn run(
+    scene: &Scene,
     grid_size: usize,
     level_count: usize,
     streamline_count: usize,
@@ -64,8 +65,7 @@ pub fn run(
         )));
     }
     let repeat = repeat.max(1);
-    let scene = Scene::paper_default();
-    let field = Field::new(&scene).map_err(CliError::internal)?;
+    let field = Field::new(scene).map_err(CliError::internal)?;
     let region = scene.default_region();
     let seeds = analysis::streamline_seeds(region, streamline_count);
     let options = analysis::StreamlineOptions::for_region(region);

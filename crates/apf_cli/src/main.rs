@@ -103,7 +103,8 @@ enum Command {
         /// The preset's name (see `apf presets`).
         name: String,
     },
-    /// Time each step of a full refresh of the paper scene and print JSON (milliseconds).
+    /// Time each step of a full refresh of the paper scene (or a preset) and print JSON
+    /// (milliseconds).
     Bench {
         /// Grid nodes per axis.
         #[arg(long, default_value_t = 512)]
@@ -117,6 +118,9 @@ enum Command {
         /// Repetitions; the median is reported.
         #[arg(long, default_value_t = 15)]
         repeat: usize,
+        /// The preset to refresh instead of the paper scene (see `apf presets`).
+        #[arg(long)]
+        preset: Option<String>,
     },
 }
 
@@ -287,7 +291,8 @@ fn run(command: Command) -> Result<(), CliError> {
             levels,
             streamlines,
             repeat,
-        } => run_bench(grid, levels, streamlines, repeat),
+            preset,
+        } => run_bench(grid, levels, streamlines, repeat, preset.as_deref()),
     }
 }
 
@@ -489,8 +494,21 @@ fn run_bench(
     levels: usize,
     streamlines: usize,
     repeat: usize,
+    preset: Option<&str>,
 ) -> Result<(), CliError> {
-    let report = bench::run(grid, levels, streamlines, repeat)?;
+    let scene = match preset {
+        None => apf_core::Scene::paper_default(),
+        Some(name) => presets::preset(name)
+            .ok_or_else(|| {
+                CliError::Usage(format!(
+                    "--preset: no preset `{}` (see `apf presets`)",
+                    apf_core::text::sanitize(name, 80)
+                ))
+            })?
+            .scene()
+            .map_err(CliError::internal)?,
+    };
+    let report = bench::run(&scene, grid, levels, streamlines, repeat)?;
     print(&serde_json::to_string_pretty(&report).map_err(CliError::internal)?)
 }
 

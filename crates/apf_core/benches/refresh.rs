@@ -1,5 +1,5 @@
 //! The full refresh of the paper-test1 scene (grid, isolines, streamlines, critical points,
-//! simulation) and its parts, plus the grid and the 24 isolines at 1024² on their own and together
+//! simulation) and of the room and polygon presets, and the parts of the first, plus the grid and the 24 isolines at 1024² on their own and together
 //! (the work `bench/contourpy_compare.py` compares with numpy + contourpy).
 #![allow(missing_docs)]
 
@@ -8,13 +8,13 @@ use apf_core::{Field, Scene, sim};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
-fn full_refresh(c: &mut Criterion) {
-    let scene = Scene::paper_default();
-    let field = Field::new(&scene).expect("valid");
+/// The full refresh of `scene` at 512², as `apf bench` times it, under `name`.
+fn refresh_of(c: &mut Criterion, name: &str, scene: &Scene) {
+    let field = Field::new(scene).expect("valid");
     let region = scene.default_region();
     let seeds = analysis::streamline_seeds(region, 64);
     let options = analysis::StreamlineOptions::for_region(region);
-    c.bench_function("full_refresh_512", |b| {
+    c.bench_function(name, |b| {
         b.iter(|| {
             let grid = analysis::Grid::sample(&field, region, 512, 512);
             let levels = analysis::isoline_levels(&grid, 24, LevelSpacing::Quantile);
@@ -25,6 +25,25 @@ fn full_refresh(c: &mut Criterion) {
             black_box((lines, streams, critical, run));
         });
     });
+}
+
+fn full_refresh(c: &mut Criterion) {
+    let scene = Scene::paper_default();
+    refresh_of(c, "full_refresh_512", &scene);
+    // Issue 12's targets: the room of five walls (at most 20 ms) and the L-shaped polygon.
+    for (name, preset) in [
+        ("full_refresh_room_512", "room-with-a-door"),
+        ("full_refresh_polygon_512", "polygon-l-shape"),
+    ] {
+        let shaped = apf_core::presets::preset(preset)
+            .and_then(|p| p.scene().ok())
+            .expect("preset");
+        refresh_of(c, name, &shaped);
+    }
+    let field = Field::new(&scene).expect("valid");
+    let region = scene.default_region();
+    let seeds = analysis::streamline_seeds(region, 64);
+    let options = analysis::StreamlineOptions::for_region(region);
     c.bench_function("grid_512", |b| {
         b.iter(|| analysis::Grid::sample(&field, region, 512, 512))
     });

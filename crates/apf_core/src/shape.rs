@@ -166,19 +166,17 @@ impl Shape {
                         curvature: Hessian::default(),
                     };
                 }
-                edges(vertices)
-                    .map(|(a, b)| nearest_on_segment(p, a, b))
-                    .reduce(|best, n| {
-                        if n.offset.length_squared() < best.offset.length_squared() {
-                            n
-                        } else {
-                            best
-                        }
-                    })
-                    .unwrap_or(Nearest {
-                        offset: DVec2::ZERO,
-                        curvature: Hessian::default(),
-                    })
+                // The nearest edge by squared distance alone, then its nearest point.
+                let mut best = (f64::INFINITY, DVec2::ZERO, DVec2::ZERO);
+                for (a, b) in edges(vertices) {
+                    let ab = b - a;
+                    let t = ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0);
+                    let d_sq = p.distance_squared(a + t * ab);
+                    if d_sq < best.0 {
+                        best = (d_sq, a, b);
+                    }
+                }
+                nearest_on_segment(p, best.1, best.2)
             }
         }
     }

@@ -124,7 +124,7 @@ impl App {
             egui_ctx: None,
             fonts_installed: false,
         };
-        app.derived.update_scene(&app.document);
+        app.derived.update_scene(&app.document, 0.0);
         app
     }
 
@@ -208,7 +208,8 @@ impl App {
         if let Err(error) = &result {
             self.session.error = Some(error.clone());
         }
-        self.derived.update_scene(&self.document);
+        self.derived
+            .update_scene(&self.document, self.session.playback.time);
         self.request_repaint();
         result
     }
@@ -406,7 +407,10 @@ impl App {
                 let outputs = self.derived.outputs().ok_or_else(|| {
                     ViewerError::Export("the scene is invalid; there is no path".to_owned())
                 })?;
-                export::path_csv(outputs.simulation(self.settings.model), &outputs.field)
+                export::path_csv(
+                    outputs.simulation(self.settings.model),
+                    &outputs.moving_field,
+                )
             }
             IoCommand::ExportSweepCsv => {
                 let job = self
@@ -527,7 +531,9 @@ impl App {
             }
             .visible_region()
         });
-        let mut changed = self.derived.update_scene(&self.document);
+        let mut changed = self
+            .derived
+            .update_scene(&self.document, self.session.playback.time);
         changed |= self.derived.update_drawing(DrawingRequest {
             region,
             detail,

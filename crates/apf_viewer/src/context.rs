@@ -4,7 +4,7 @@
 
 use apf_core::{DVec2, Scene};
 
-use crate::canvas::ViewTransform;
+use crate::canvas::{ViewTransform, gpu_field};
 use crate::derived::{Derived, SceneOutputs};
 use crate::document::Document;
 use crate::frame_stats::FrameStats;
@@ -36,10 +36,28 @@ impl<'a> ViewerContext<'a> {
         self.document.scene()
     }
 
-    /// Whether the GPU field pass draws the heatmap and the isolines: it is installed and the
-    /// settings ask for it.
+    /// Whether the GPU field pass draws the heatmap and the isolines: it is installed, the
+    /// settings ask for it and the scene fits its uniforms (else the CPU path draws them, see
+    /// [`ViewerContext::gpu_field_refusal`]).
     pub fn gpu_field(&self) -> bool {
-        self.session.gpu_field && self.settings.renderer == crate::settings::Renderer::Gpu
+        self.session.gpu_field
+            && self.settings.renderer == crate::settings::Renderer::Gpu
+            && self.gpu_field_refusal().is_none()
+    }
+
+    /// Why the GPU field pass cannot draw this scene, if so: its walls and polygons have more
+    /// segments than the pass holds ([`gpu_field::check`]). The 2D canvas then draws the CPU
+    /// heatmap and isolines, and the 3D view says why it shows nothing.
+    pub fn gpu_field_refusal(&self) -> Option<gpu_field::TooManySegments> {
+        self.outputs()
+            .and_then(|outputs| gpu_field::check(&outputs.field).err())
+    }
+
+    /// The scene as drawn: the document's scene frozen at the time the outputs show (moving
+    /// obstacles where they are at the timeline's time), else the document's scene.
+    pub fn shown_scene(&self) -> &'a Scene {
+        self.outputs()
+            .map_or_else(|| self.scene(), |outputs| &outputs.scene)
     }
 
     /// The scene-level outputs of this frame (`None` only if the scene could not be analysed).

@@ -5,13 +5,18 @@
 //! isolines as feathered polylines through the grid's crossings, the GPU from the distance to
 //! the nearest level over |∇U_t| in pixels. So the heatmaps agree to within a few 1/255 except
 //! next to the obstacle's peak (where the grid cannot follow U_t), and the isolines lie within
-//! a pixel or two of each other.
+//! a pixel or two of each other. The same holds of walls and polygons, whose distance the GPU
+//! measures to their segments; a scene with more segments than the GPU holds is drawn on the
+//! CPU path.
 
+use apf_core::{Field, Scene};
 use apf_viewer::App;
+use apf_viewer::canvas::gpu_field::{self, FieldPicture, MAX_SEGMENTS};
 use apf_viewer::persistence::Stored;
 use apf_viewer::settings::{Orbit, Renderer, Settings, ViewMode};
 use eframe::egui_wgpu;
 use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
 use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_setup};
 
 const SIZE: egui::Vec2 = egui::vec2(900.0, 600.0);
@@ -24,6 +29,15 @@ fn harness(change: impl FnOnce(&mut Settings)) -> Harness<'static, App> {
 
 /// [`harness`], at the software rasteriser's resolution if `software`.
 fn harness_at(software: bool, change: impl FnOnce(&mut Settings)) -> Harness<'static, App> {
+    harness_of(None, software, change)
+}
+
+/// [`harness_at`] with `scene` instead of the default one, when given.
+fn harness_of(
+    scene: Option<&Scene>,
+    software: bool,
+    change: impl FnOnce(&mut Settings),
+) -> Harness<'static, App> {
     let stored = Stored {
         scene: None,
         settings: Some(r#"{"intro_seen": true}"#.to_owned()),
@@ -31,8 +45,8 @@ fn harness_at(software: bool, change: impl FnOnce(&mut Settings)) -> Harness<'st
     let app = App::from_stored(&stored);
     let mut settings: Settings = app.settings().clone();
     change(&mut settings);
-    let mut app = App::with_scene(app.document().scene().clone(), settings)
-        .with_software_resolution(software);
+    let scene = scene.unwrap_or(app.document().scene()).clone();
+    let mut app = App::with_scene(scene, settings).with_software_resolution(software);
     let render_state = create_render_state(
         default_wgpu_setup(),
         egui_wgpu::RendererOptions::PREDICTABLE,
@@ -46,19 +60,27 @@ fn harness_at(software: bool, change: impl FnOnce(&mut Settings)) -> Harness<'st
     harness
 }
 
-/// The default scene with only the layers named shown, drawn by `renderer`: the pixels of its
-/// canvas, row by row, and the canvas's size in pixels.
-fn canvas_pixels(renderer: Renderer, layers: &[&str]) -> (Vec<[u8; 4]>, [usize; 2]) {
-    let mut harness = harness(|settings| {
-        for layer in apf_viewer::canvas::layers::LAYERS {
-            settings.layers = settings
-                .layers
-                .clone()
-                .with(layer.id, layers.contains(&layer.id));
-        }
+/// `scene` (the default one when `None`) with only the layers named shown, drawn by
+/// `renderer`: the pixels of its canvas, row by row, and the canvas's size in pixels.
+fn scene_pixels(
+    scene: Option<&Scene>,
+    renderer: Renderer,
+    layers: &[&str],
+) -> (Vec<[u8; 4]>, [usize; 2]) {
+    pixels_of_canvas(&mut harness_of(scene, false, |settings| {
+        show_only(settings, layers);
         settings.renderer = renderer;
-    });
-    pixels_of_canvas(&mut harness)
+    }))
+}
+
+/// `settings` with only the layers named shown.
+fn show_only(settings: &mut Settings, layers: &[&str]) {
+    for layer in apf_viewer::canvas::layers::LAYERS {
+        settings.layers = settings
+            .layers
+            .clone()
+            .with(layer.id, layers.contains(&layer.id));
+    }
 }
 
 /// The pixels of the canvas the app drew last, row by row, and its size in pixels.
@@ -86,8 +108,34 @@ fn channel_difference(a: [u8; 4], b: [u8; 4]) -> u8 {
 
 #[test]
 fn the_gpu_heatmap_matches_the_cpu_heatmap() {
-    let (cpu, size) = canvas_pixels(Renderer::Cpu, &["heatmap"]);
-    let (gpu, gpu_size) = canvas_pixels(Renderer::Gpu, &["heatmap"]);
+    assert_heatmaps_agree(None, "heatmap");
+}
+
+#[test]
+fn the_gpu_heatmap_of_a_wall_and_a_polygon_matches_the_cpu_heatmap() {
+    assert_heatmaps_agree(Some(&shaped_scene()), "heatmap with a wall and a polygon");
+}
+
+/// The default scene's disc obstacle and attractor, with a wall and a concave (L-shaped)
+/// polygon in the view.
+fn shaped_scene() -> Scene {
+    Scene::from_json(
+        r#"{"goal": {"position": [2.5, 0.0], "sigma": 0.5},
+            "obstacles": [
+                {"position": [1.25, 0.0]},
+                {"wall": [[0.3, 0.45], [1.1, 0.75]], "radius": 0.05, "beta": 1, "gamma": 60},
+                {"polygon": [[1.6, -0.75], [2.2, -0.75], [2.2, -0.6], [1.78, -0.6],
+                             [1.78, -0.1], [1.6, -0.1]], "radius": 0.05, "beta": 1, "gamma": 60}],
+            "attractors": [{"position": [0.64, -0.46], "gamma": 10, "alpha": 0.2}]}"#,
+    )
+    .expect("valid scene")
+}
+
+/// The GPU and CPU heatmaps of `scene` (the default one when `None`) agree, within the
+/// tolerance below.
+fn assert_heatmaps_agree(scene: Option<&Scene>, what: &str) {
+    let (cpu, size) = scene_pixels(scene, Renderer::Cpu, &["heatmap"]);
+    let (gpu, gpu_size) = scene_pixels(scene, Renderer::Gpu, &["heatmap"]);
     assert_eq!(size, gpu_size);
     let differences: Vec<u8> = cpu
         .iter()
@@ -97,12 +145,12 @@ fn the_gpu_heatmap_matches_the_cpu_heatmap() {
     let far = differences.iter().filter(|d| **d > 6).count();
     let mean = differences.iter().map(|d| f64::from(*d)).sum::<f64>() / differences.len() as f64;
     eprintln!(
-        "heatmap: mean difference {mean:.3}/255, {far} of {} pixels differ by more than 6/255",
+        "{what}: mean difference {mean:.3}/255, {far} of {} pixels differ by more than 6/255",
         differences.len()
     );
     // Tolerance: 6/255 a channel, the step of the 8-bit colour map over the grid's cell plus
-    // rounding; at most 1 % of the pixels further off (the obstacle's peak, where the grid's
-    // bilinear interpolation cannot follow U_t).
+    // rounding; at most 1 % of the pixels further off (the obstacles' peaks and a polygon's
+    // edges and notch, where the grid's bilinear interpolation cannot follow U_t).
     assert!(mean < 1.5, "{mean}");
     assert!(
         far * 100 < differences.len(),
@@ -132,10 +180,21 @@ fn near(mask: &[bool], [w, h]: [usize; 2], k: usize, radius: usize) -> bool {
 
 #[test]
 fn the_gpu_isolines_lie_on_the_cpu_isolines() {
-    let (cpu_heat, size) = canvas_pixels(Renderer::Cpu, &["heatmap"]);
-    let (cpu_lines, _) = canvas_pixels(Renderer::Cpu, &["heatmap", "isolines"]);
-    let (gpu_heat, _) = canvas_pixels(Renderer::Gpu, &["heatmap"]);
-    let (gpu_lines, _) = canvas_pixels(Renderer::Gpu, &["heatmap", "isolines"]);
+    assert_isolines_agree(None, "isolines");
+}
+
+#[test]
+fn the_gpu_isolines_of_a_wall_and_a_polygon_lie_on_the_cpu_isolines() {
+    assert_isolines_agree(Some(&shaped_scene()), "isolines with a wall and a polygon");
+}
+
+/// The GPU and CPU isolines of `scene` (the default one when `None`) lie on each other, within
+/// the tolerance below.
+fn assert_isolines_agree(scene: Option<&Scene>, what: &str) {
+    let (cpu_heat, size) = scene_pixels(scene, Renderer::Cpu, &["heatmap"]);
+    let (cpu_lines, _) = scene_pixels(scene, Renderer::Cpu, &["heatmap", "isolines"]);
+    let (gpu_heat, _) = scene_pixels(scene, Renderer::Gpu, &["heatmap"]);
+    let (gpu_lines, _) = scene_pixels(scene, Renderer::Gpu, &["heatmap", "isolines"]);
     let cpu = line_mask(&cpu_lines, &cpu_heat);
     let gpu = line_mask(&gpu_lines, &gpu_heat);
     let (cpu_count, gpu_count) = (
@@ -149,7 +208,7 @@ fn the_gpu_isolines_lie_on_the_cpu_isolines() {
         .filter(|&k| cpu[k] && near(&gpu, size, k, 2))
         .count();
     eprintln!(
-        "isolines: {cpu_count} CPU and {gpu_count} GPU line pixels; {on_cpu} GPU ones within \
+        "{what}: {cpu_count} CPU and {gpu_count} GPU line pixels; {on_cpu} GPU ones within \
          2 px of a CPU one, {on_gpu} CPU ones within 2 px of a GPU one"
     );
     assert!(
@@ -157,7 +216,7 @@ fn the_gpu_isolines_lie_on_the_cpu_isolines() {
         "{cpu_count} {gpu_count}"
     );
     // Tolerance: the same lines, so nine in ten line pixels of each lie within 2 px of the
-    // other's; the rest are where the lines crowd near the obstacle's peak, which the grid
+    // other's; the rest are where the lines crowd near the obstacles' peaks, which the grid
     // resolves coarsely.
     assert!(on_cpu * 10 >= gpu_count * 9, "{on_cpu} of {gpu_count}");
     assert!(on_gpu * 10 >= cpu_count * 9, "{on_gpu} of {cpu_count}");
@@ -240,4 +299,96 @@ fn at_half_resolution_the_heatmap_is_the_same_picture() {
     // resolve less sharply.
     assert!(mean < 1.5, "{mean}");
     assert!(far * 200 < differences.len(), "{far}");
+}
+
+/// A scene of `polygons` regular 64-gons side by side, `64 × polygons` segments in all.
+fn scene_of_polygons(polygons: usize) -> Scene {
+    let polygon = |k: usize| {
+        let vertices: Vec<String> = (0..64)
+            .map(|j| {
+                let angle = std::f64::consts::TAU * j as f64 / 64.0;
+                let (x, y) = (
+                    0.4 * k as f64 + 0.15 * angle.cos(),
+                    0.6 + 0.15 * angle.sin(),
+                );
+                format!("[{x}, {y}]")
+            })
+            .collect();
+        format!(
+            r#"{{"polygon": [{}], "beta": 1, "gamma": 60}}"#,
+            vertices.join(", ")
+        )
+    };
+    let obstacles: Vec<String> = (0..polygons).map(polygon).collect();
+    Scene::from_json(&format!(
+        r#"{{"goal": {{"position": [2.5, 0.0]}}, "obstacles": [{}]}}"#,
+        obstacles.join(", ")
+    ))
+    .expect("valid scene")
+}
+
+#[test]
+fn walls_and_polygons_are_packed_about_the_centre_within_the_caps() {
+    let field = Field::new(&shaped_scene()).expect("valid field");
+    let heat = apf_core::analysis::HeatScale {
+        scaling: apf_core::analysis::HeatScaling::Clamped,
+        low: 0.0,
+        high: 1.0,
+        knee: 1.0,
+    };
+    let center = apf_core::DVec2::new(1.0, 0.5);
+    let picture = FieldPicture::new(&field, center, heat, &[]);
+    // The disc and the attractor are Gaussian terms; the wall and the polygon are shapes over
+    // one and six segments.
+    assert_eq!(picture.terms.len(), 2);
+    assert_eq!(picture.shapes.len(), 2);
+    assert_eq!(picture.segments.len(), 7);
+    let [wall, polygon] = [picture.shapes[0], picture.shapes[1]];
+    assert_eq!((wall.first_segment, wall.segment_count), (0, 1));
+    assert_eq!((polygon.first_segment, polygon.segment_count), (1, 6));
+    assert!(!wall.polygon && polygon.polygon);
+    assert_eq!((polygon.amplitude, polygon.gamma), (1.0, 60.0));
+    let expected = [-0.7, -0.05, 0.1, 0.25];
+    let segment = picture.segments[0];
+    assert!(
+        segment
+            .iter()
+            .zip(expected)
+            .all(|(a, b)| (a - b).abs() < 1e-6),
+        "{segment:?}"
+    );
+    assert!(gpu_field::check(&field).is_ok());
+    // Four 64-gons fill the segments; a fifth is refused.
+    let full = Field::new(&scene_of_polygons(4)).expect("valid field");
+    assert!(gpu_field::check(&full).is_ok());
+    assert_eq!(
+        FieldPicture::new(&full, center, heat, &[]).segments.len(),
+        MAX_SEGMENTS
+    );
+    let over = Field::new(&scene_of_polygons(5)).expect("valid field");
+    assert_eq!(
+        gpu_field::check(&over),
+        Err(gpu_field::TooManySegments { segments: 320 })
+    );
+}
+
+#[test]
+fn a_scene_past_the_caps_is_drawn_on_the_cpu_path() {
+    let scene = scene_of_polygons(5);
+    let layers = ["heatmap", "isolines"];
+    let (cpu, _) = scene_pixels(Some(&scene), Renderer::Cpu, &layers);
+    let mut harness = harness_of(Some(&scene), false, |settings| {
+        show_only(settings, &layers);
+        settings.renderer = Renderer::Gpu;
+    });
+    let (asked_gpu, _) = pixels_of_canvas(&mut harness);
+    // The same path, so the same pixels, rather than a picture without the fifth polygon.
+    let differing = cpu
+        .iter()
+        .zip(&asked_gpu)
+        .filter(|(a, b)| channel_difference(**a, **b) > 0)
+        .count();
+    assert_eq!(differing, 0);
+    // And the status bar says why.
+    harness.get_by_label("CPU field");
 }

@@ -36,6 +36,10 @@ pub struct ObstacleTerm {
     pub shape: Shape,
     /// The physical radius around the core (R_c of a disc), in metres.
     pub radius: f64,
+    /// For a wall or a polygon, the squared distance from the core beyond which its value,
+    /// gradient and curvature are all below [`TRUNCATION`] σ, so that its exponential is not
+    /// evaluated there (set by the field; infinite until then).
+    pub reach_sq: f64,
 }
 
 impl ObstacleTerm {
@@ -48,6 +52,13 @@ impl ObstacleTerm {
         }
         let nearest = self.shape.nearest(p);
         let (r, c) = (nearest.offset, nearest.curvature);
+        if r.length_squared() > self.reach_sq {
+            return FieldSample {
+                value: 0.0,
+                gradient: DVec2::ZERO,
+                hessian: Hessian::default(),
+            };
+        }
         let gamma = self.gaussian.gamma;
         let value = self.gaussian.amplitude * (-0.5 * gamma * r.length_squared()).exp();
         let k = gamma * value;
@@ -67,8 +78,11 @@ impl ObstacleTerm {
         if self.shape.is_disc() {
             return self.gaussian.value(p);
         }
-        let d = self.shape.distance(p);
-        self.gaussian.amplitude * (-0.5 * self.gaussian.gamma * d * d).exp()
+        let d_sq = self.shape.nearest(p).offset.length_squared();
+        if d_sq > self.reach_sq {
+            return 0.0;
+        }
+        self.gaussian.amplitude * (-0.5 * self.gaussian.gamma * d_sq).exp()
     }
 
     /// ∇U_o at `p`.
@@ -77,6 +91,9 @@ impl ObstacleTerm {
             return self.gaussian.gradient(p);
         }
         let r = self.shape.nearest(p).offset;
+        if r.length_squared() > self.reach_sq {
+            return DVec2::ZERO;
+        }
         let gamma = self.gaussian.gamma;
         -gamma * self.gaussian.amplitude * (-0.5 * gamma * r.length_squared()).exp() * r
     }
@@ -143,6 +160,7 @@ impl Field {
                     ),
                     shape: o.shape.clone(),
                     radius: o.radius,
+                    reach_sq: f64::INFINITY,
                 })
                 .collect(),
             attractors: scene
@@ -292,10 +310,13 @@ impl Field {
             };
             curvature.max(value)
         };
+        for o in &mut field.obstacles {
+            o.reach_sq = reach(&o.gaussian).powi(2);
+        }
         field.cutoffs_sq = field
             .obstacles
             .iter()
-            .map(|o| (reach(&o.gaussian) + o.extent()).powi(2))
+            .map(|o| (o.reach_sq.sqrt() + o.extent()).powi(2))
             .chain(field.attractors.iter().map(|g| reach(g).powi(2)))
             .collect();
         field

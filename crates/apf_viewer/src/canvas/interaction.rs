@@ -56,7 +56,7 @@ fn heading_tip(ctx: &ViewerContext<'_>, t: &ViewTransform) -> Pos2 {
 /// attractor, a wall's end or a polygon's vertex, then an obstacle (whose body counts when it is
 /// larger than the grab radius).
 pub fn hit(ctx: &ViewerContext<'_>, t: &ViewTransform, p: Pos2) -> Option<Handle> {
-    let scene = ctx.scene();
+    let scene = ctx.shown_scene();
     let near = |w: DVec2, r: f32| t.to_screen(w).distance(p) <= r;
     if heading_tip(ctx, t).distance(p) <= GRAB {
         return Some(Handle::Heading);
@@ -94,7 +94,7 @@ pub fn hit(ctx: &ViewerContext<'_>, t: &ViewTransform, p: Pos2) -> Option<Handle
 fn handle_position(ctx: &ViewerContext<'_>, handle: Handle, t: &ViewTransform) -> DVec2 {
     match handle {
         Handle::Heading => t.to_world(heading_tip(ctx, t)),
-        Handle::Element(element) => element.position(ctx.scene()).unwrap_or(DVec2::ZERO),
+        Handle::Element(element) => element.position(ctx.shown_scene()).unwrap_or(DVec2::ZERO),
     }
 }
 
@@ -153,7 +153,13 @@ pub fn handle(
                 if let Some(p) = response.interact_pointer_pos() {
                     let to = t.to_world(p) + offset;
                     let edit = match handle {
-                        Handle::Element(element) => DocumentEdit::Move(element, to),
+                        // Dragged where it is drawn (a moving obstacle at the timeline's
+                        // time), moved by as much where the document places it.
+                        Handle::Element(element) => DocumentEdit::Move(
+                            element,
+                            to + element.position(ctx.scene()).unwrap_or(DVec2::ZERO)
+                                - element.position(ctx.shown_scene()).unwrap_or(DVec2::ZERO),
+                        ),
                         Handle::Heading => DocumentEdit::HeadingTowards(to),
                     };
                     commands.push(DocumentCommand::Edit {
@@ -247,20 +253,21 @@ pub fn context_menu(
                 .get(i)
                 .is_some_and(|o| matches!(o.shape, apf_core::Shape::Polygon(_)))
         };
-        match on {
-            Some(Element::Obstacle(i)) if polygon(i) => {
-                if ui.button("Add a vertex here").clicked() {
-                    commands.push(DocumentCommand::edit(DocumentEdit::InsertVertex(i, at)));
-                    ui.close();
-                }
-            }
+        let vertex_item = match on {
+            Some(Element::Obstacle(i)) if polygon(i) => Some((
+                "Add a vertex here".to_owned(),
+                DocumentEdit::InsertVertex(i, at),
+            )),
             Some(element @ Element::ObstaclePoint(i, k)) if polygon(i) => {
-                if ui.button(format!("Delete vertex {k}")).clicked() {
-                    commands.push(DocumentCommand::edit(DocumentEdit::Remove(element)));
-                    ui.close();
-                }
+                Some((format!("Delete vertex {k}"), DocumentEdit::Remove(element)))
             }
-            _ => {}
+            _ => None,
+        };
+        if let Some((label, edit)) = vertex_item
+            && ui.button(label).clicked()
+        {
+            commands.push(DocumentCommand::edit(edit));
+            ui.close();
         }
         if ui.button("Add attractor here").clicked() {
             commands.push(DocumentCommand::edit(DocumentEdit::AddAttractor(at)));

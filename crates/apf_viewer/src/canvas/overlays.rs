@@ -121,7 +121,7 @@ pub fn lesson_halo(painter: &Painter, ctx: &ViewerContext<'_>, t: &ViewTransform
     let Some(outputs) = ctx.outputs() else {
         return;
     };
-    let scene = ctx.scene();
+    let scene = ctx.shown_scene();
     let report = &outputs.report;
     let goal = scene.goal.position;
     match highlight {

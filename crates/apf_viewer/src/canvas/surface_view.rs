@@ -208,7 +208,7 @@ impl Marks<'_> {
 
     /// The goal, the obstacles, the attractors and the critical points at their heights.
     fn scene(&self, ctx: &ViewerContext<'_>, outputs: &crate::derived::SceneOutputs) {
-        let scene = ctx.scene();
+        let scene = ctx.shown_scene();
         let along = vec2(1.0, 0.0);
         let mark = |p: DVec2, symbol: Symbol, label: Option<String>| {
             if let Some(at) = self.on_surface(p, 0.0) {

@@ -35,8 +35,8 @@ const MAX_NODES: usize = 1024;
 /// The inputs of a [`GridOutputs`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GridKey {
-    /// The document revision.
-    pub revision: u64,
+    /// The document revision, and the bits of the time shown ([`SceneOutputs::shown_time`]).
+    pub revision: (u64, u64),
     /// The sampled region (the visible part of the world).
     pub region: Region,
     /// Nodes along x and y.
@@ -53,7 +53,7 @@ pub struct GridKey {
 impl GridKey {
     /// The key of `region` sampled at `detail`.
     pub fn new(
-        revision: u64,
+        revision: (u64, u64),
         region: Region,
         detail: Detail,
         isoline_count: usize,
@@ -115,8 +115,8 @@ impl GridOutputs {
 /// The streamlines and what they were computed from.
 #[derive(Clone, Debug)]
 pub struct StreamOutputs {
-    /// The document revision.
-    pub revision: u64,
+    /// The document revision, and the bits of the time shown.
+    pub revision: (u64, u64),
     /// The seed count.
     pub seeds: usize,
     /// One streamline per seed.
@@ -135,7 +135,7 @@ impl StreamOutputs {
             StreamlineOptions::for_region(region),
         );
         Self {
-            revision: outputs.revision,
+            revision: (outputs.revision, outputs.shown_time.to_bits()),
             seeds,
             lines,
         }

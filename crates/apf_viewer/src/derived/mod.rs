@@ -85,14 +85,15 @@ impl Derived {
         self.scene.as_ref()
     }
 
-    /// Brings the scene-level outputs up to the document's revision, and advances their search
-    /// and runs by one frame's work ([`scene_outputs::WORK_PER_FRAME`]). Returns whether
-    /// anything was computed.
-    pub fn update_scene(&mut self, document: &Document) -> bool {
+    /// Brings the scene-level outputs up to the document's revision, shows them at `time` (the
+    /// timeline's, for moving obstacles), and advances their search and runs by one frame's
+    /// work ([`scene_outputs::WORK_PER_FRAME`]). Returns whether anything was computed.
+    pub fn update_scene(&mut self, document: &Document, time: f64) -> bool {
         let revision = document.revision();
         if let Some(outputs) = self.scene.as_mut().filter(|s| s.revision == revision) {
+            let moved = outputs.show_time(document.scene(), time);
             if !outputs.has_work() {
-                return false;
+                return moved;
             }
             outputs.advance(scene_outputs::WORK_PER_FRAME);
             return true;
@@ -108,6 +109,7 @@ impl Derived {
         }
         self.scene = SceneOutputs::new(document.scene(), revision);
         if let Some(outputs) = self.scene.as_mut() {
+            outputs.show_time(document.scene(), time);
             outputs.advance(scene_outputs::WORK_PER_FRAME);
         }
         let count = self.scene.as_ref().map_or(0, |s| s.report.attractors.len());
@@ -133,7 +135,7 @@ impl Derived {
         let mut changed = false;
         if let Some(region) = request.region {
             let key = GridKey::new(
-                outputs.revision,
+                (outputs.revision, outputs.shown_time.to_bits()),
                 region,
                 request.detail,
                 request.isoline_count,
@@ -147,11 +149,9 @@ impl Derived {
             }
         }
         let seeds = request.detail.streamline_seeds;
-        if self
-            .streams
-            .as_ref()
-            .is_none_or(|s| s.revision != outputs.revision || s.seeds != seeds)
-        {
+        if self.streams.as_ref().is_none_or(|s| {
+            s.revision != (outputs.revision, outputs.shown_time.to_bits()) || s.seeds != seeds
+        }) {
             self.streams = Some(StreamOutputs::new(outputs, seeds));
             changed = true;
         }
@@ -290,8 +290,8 @@ mod tests {
         let scene = Scene::paper_default();
         let document = Document::new(scene.clone());
         let mut derived = Derived::default();
-        assert!(derived.update_scene(&document));
-        assert!(!derived.update_scene(&document), "same revision");
+        assert!(derived.update_scene(&document, 0.0));
+        assert!(!derived.update_scene(&document, 0.0), "same revision");
         let mut frames = 0;
         while derived.run_jobs(false, || false).work_left {
             frames += 1;
@@ -316,7 +316,7 @@ mod tests {
     fn the_last_onset_shows_as_stale_until_the_new_one_is_known() {
         let mut document = Document::new(Scene::paper_default());
         let mut derived = Derived::default();
-        derived.update_scene(&document);
+        derived.update_scene(&document, 0.0);
         assert_eq!(derived.onset_view(0), OnsetView::Pending);
         while derived.run_jobs(false, || true).work_left {}
         let OnsetView::Known(first) = derived.onset_view(0) else {
@@ -325,7 +325,7 @@ mod tests {
         let to = DVec2::new(0.6, -0.5);
         let edit = crate::document::DocumentEdit::Move(apf_core::edit::Element::Attractor(0), to);
         document.apply(&edit, None).expect("valid");
-        derived.update_scene(&document);
+        derived.update_scene(&document, 0.0);
         assert_eq!(derived.onset_view(0), OnsetView::Stale(first));
         // Progress is reported while the search runs.
         derived.run_jobs(false, || false);
@@ -343,7 +343,7 @@ mod tests {
             DVec2::new(0.6, -0.55),
         );
         document.apply(&edit, None).expect("valid");
-        derived.update_scene(&document);
+        derived.update_scene(&document, 0.0);
         assert_eq!(derived.onset_view(0), OnsetView::Stale(first));
         while derived.run_jobs(false, || true).work_left {}
         let OnsetView::Known(second) = derived.onset_view(0) else {
@@ -353,7 +353,7 @@ mod tests {
         // Adding an attractor: no stale value for anyone (indices no longer match).
         let add = crate::document::DocumentEdit::AddAttractor(DVec2::new(0.5, 1.0));
         document.apply(&add, None).expect("valid");
-        derived.update_scene(&document);
+        derived.update_scene(&document, 0.0);
         assert_eq!(derived.onset_view(0), OnsetView::Pending);
     }
 
@@ -361,7 +361,7 @@ mod tests {
     fn the_bifurcation_runs_on_request_and_survives_alpha_changes() {
         let mut document = Document::new(Scene::paper_default());
         let mut derived = Derived::default();
-        derived.update_scene(&document);
+        derived.update_scene(&document, 0.0);
         assert!(derived.bifurcation_for(0).is_none());
         derived.request_bifurcation(0);
         while derived.run_jobs(false, || true).work_left {}
@@ -370,12 +370,12 @@ mod tests {
         // Changing this attractor's α keeps the diagram; moving it drops it.
         let edit = crate::document::DocumentEdit::SetAlpha(0, 0.01);
         document.apply(&edit, None).expect("valid");
-        derived.update_scene(&document);
+        derived.update_scene(&document, 0.0);
         assert!(derived.bifurcation_for(0).is_some_and(|j| j.is_done()));
         let to = DVec2::new(0.6, -0.6);
         let edit = crate::document::DocumentEdit::Move(apf_core::edit::Element::Attractor(0), to);
         document.apply(&edit, None).expect("valid");
-        derived.update_scene(&document);
+        derived.update_scene(&document, 0.0);
         assert!(derived.bifurcation_for(0).is_none());
     }
 }

@@ -19,15 +19,24 @@ use apf_core::{Field, Scene};
 /// 2-core machine, so that a frame's compute stays under 50 ms.
 pub const WORK_PER_FRAME: u64 = 1_200_000;
 
-/// The scene-level outputs of one revision.
+/// The scene-level outputs of one revision, shown at one time.
+///
+/// A scene with moving obstacles has a field U_t(x, t): the runs go through it, while the
+/// analysis and every picture describe the field frozen at [`SceneOutputs::shown_time`] (the
+/// timeline's time), which [`SceneOutputs::show_time`] moves without restarting the runs.
 #[derive(Clone, Debug)]
 pub struct SceneOutputs {
     /// The document revision these were computed from.
     pub revision: u64,
-    /// The scene of that revision.
+    /// The time the analysis and the pictures describe, in seconds (0 for a still scene).
+    pub shown_time: f64,
+    /// The scene of that revision frozen at `shown_time` (the scene itself when still).
     pub scene: Scene,
-    /// Its field.
+    /// The field of `scene`: U_t at `shown_time`.
     pub field: Field,
+    /// The field through time, which the runs are simulated on (equal to `field` for a still
+    /// scene).
+    pub moving_field: Field,
     /// The analysis, the object of `apf analyze`; the critical points fill in when the search
     /// is finished ([`SceneOutputs::searching`]), the numeric onsets as they finish.
     pub report: AnalysisReport,
@@ -75,20 +84,18 @@ impl SceneOutputs {
     /// Everything for a scene, with the critical-point search and the runs not yet advanced
     /// (see [`SceneOutputs::advance`]); `None` when the scene is invalid.
     pub fn new(scene: &Scene, revision: u64) -> Option<Self> {
-        let field = Field::new(scene).ok()?;
-        let options = AnalysisOptions {
-            onset: None,
-            ..AnalysisOptions::default()
-        };
-        let report = analysis::report::analyze_field_before_search(scene, &field, options);
-        let search = CriticalPointSearch::new(&field, report.region, options.search);
-        let unicycle = Run::new(&field, &scene.robot, Model::Unicycle);
-        let point = Run::new(&field, &scene.robot, Model::Point);
+        let moving_field = Field::new(scene).ok()?;
+        let field = moving_field.frozen_at(0.0);
+        let (report, search) = analysis_of(scene, &field);
+        let unicycle = Run::new(&moving_field, &scene.robot, Model::Unicycle);
+        let point = Run::new(&moving_field, &scene.robot, Model::Point);
         let heat_scales = HeatScales::new(&field, report.region);
         Some(Self {
             revision,
-            scene: scene.clone(),
+            shown_time: 0.0,
+            scene: scene.frozen_at(0.0).ok()?,
             field,
+            moving_field,
             report,
             search: Some(search),
             unicycle,
@@ -97,18 +104,49 @@ impl SceneOutputs {
         })
     }
 
+    /// Shows the field of `document` (the scene of this revision) at time `t`: for a scene with
+    /// moving obstacles, the frozen scene, its field and its analysis (the critical points
+    /// searched anew) at `t`; the runs and the heat scales stay. Returns whether anything
+    /// changed (never for a still scene).
+    pub fn show_time(&mut self, document: &Scene, t: f64) -> bool {
+        if !self.moving_field.is_dynamic() || t == self.shown_time || !t.is_finite() {
+            return false;
+        }
+        let Ok(scene) = document.frozen_at(t) else {
+            return false;
+        };
+        self.field = self.moving_field.frozen_at(t);
+        let (report, search) = analysis_of(&scene, &self.field);
+        let onsets: Vec<_> = self
+            .report
+            .attractors
+            .iter()
+            .map(|a| (a.numeric_alpha_onset, a.numeric_onset_incomplete))
+            .collect();
+        self.report = report;
+        // The numeric onsets stay those of the revision (see `OnsetJob`).
+        for (a, (onset, incomplete)) in self.report.attractors.iter_mut().zip(onsets) {
+            a.numeric_alpha_onset = onset;
+            a.numeric_onset_incomplete = incomplete;
+        }
+        self.search = Some(search);
+        self.scene = scene;
+        self.shown_time = t;
+        true
+    }
+
     /// Spends about `work` term evaluations on the unicycle run, then the critical-point search,
     /// then the point run, in that order (a part that finishes leaves the rest of `work` to the
     /// next). Returns whether work is left.
     pub fn advance(&mut self, work: u64) -> bool {
-        let per_tick = Run::work_per_tick(&self.field);
+        let per_tick = Run::work_per_tick(&self.moving_field);
         let mut left = work;
         while left > 0 && self.has_work() {
             let ticks = usize::try_from(left / per_tick)
                 .unwrap_or(usize::MAX)
                 .max(1);
             let spent = if !self.unicycle.is_finished() {
-                advance_run(&mut self.unicycle, &self.field, ticks) * per_tick
+                advance_run(&mut self.unicycle, &self.moving_field, ticks) * per_tick
             } else if let Some(search) = self.search.as_mut() {
                 let before = search.work_used();
                 let finished = search.step(&self.field, left);
@@ -124,7 +162,7 @@ impl SceneOutputs {
                 }
                 spent
             } else {
-                advance_run(&mut self.point, &self.field, ticks) * per_tick
+                advance_run(&mut self.point, &self.moving_field, ticks) * per_tick
             };
             left = left.saturating_sub(spent.max(1));
         }
@@ -176,11 +214,22 @@ impl SceneOutputs {
 
     /// The start heading the run uses: the scene's, or −∇U_t at the start.
     pub fn start_heading(&self) -> f64 {
-        self.scene
-            .robot
-            .heading
-            .unwrap_or_else(|| apf_core::sim::start_heading(&self.field, &self.scene.robot))
+        self.scene.robot.heading.unwrap_or_else(|| {
+            apf_core::sim::start_heading(&self.moving_field.frozen_at(0.0), &self.scene.robot)
+        })
     }
+}
+
+/// The analysis of `scene` (with its field `field`) before the critical-point search, and the
+/// search.
+fn analysis_of(scene: &Scene, field: &Field) -> (AnalysisReport, CriticalPointSearch) {
+    let options = AnalysisOptions {
+        onset: None,
+        ..AnalysisOptions::default()
+    };
+    let report = analysis::report::analyze_field_before_search(scene, field, options);
+    let search = CriticalPointSearch::new(field, report.region, options.search);
+    (report, search)
 }
 
 /// Advances `run` by at most `ticks`; the ticks integrated (at least one, the last tick).

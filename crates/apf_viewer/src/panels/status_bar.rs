@@ -82,6 +82,12 @@ impl Panel for StatusBar {
                      times faster",
                 );
             }
+            if let Some(refusal) = ctx.gpu_field_refusal().filter(|_| ctx.session.gpu_field) {
+                fixed_text(ui, egui::RichText::new("CPU field").weak()).on_hover_text(format!(
+                    "The heatmap and the isolines are drawn on the CPU, and the 3D view is off: \
+                     {refusal}"
+                ));
+            }
             // What is left of the row, within bounds: the items before are of fixed widths.
             let room = ui.available_size_before_wrap().x.clamp(100.0, 260.0);
             busy_slot(ui, ctx, room);

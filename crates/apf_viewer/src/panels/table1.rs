@@ -23,6 +23,15 @@ impl Panel for Table1Panel {
         let Some(outputs) = ctx.outputs() else {
             return;
         };
+        if outputs.moving_field.is_dynamic() {
+            ui.label(
+                RichText::new(format!(
+                    "Obstacles move: this is the field frozen at t = {:.2} s, the timeline's time.",
+                    outputs.shown_time
+                ))
+                .strong(),
+            );
+        }
         steps(ui, &outputs.report);
         ui.separator();
         ui.strong("Per attractor");

@@ -146,27 +146,37 @@ fn scene_buttons(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut Comm
         )));
     }
     let at = ctx.view_center();
-    for (label, hint, kind) in [
-        (
-            "+ Obstacle",
-            "Add a disc obstacle at the view centre (or right-click the canvas)",
+    if ui
+        .button("+ Obstacle")
+        .on_hover_text("Add a disc obstacle at the view centre (or right-click the canvas)")
+        .clicked()
+    {
+        commands.push(DocumentCommand::edit(DocumentEdit::AddObstacle(
+            at,
             ObstacleKind::Disc,
-        ),
-        (
-            "+ Wall",
-            "Add a wall 1 m long at the view centre; drag its ends to place it (or right-click the canvas)",
-            ObstacleKind::Wall,
-        ),
-        (
-            "+ Polygon",
-            "Add a square polygon at the view centre; drag its vertices, right-click an edge to add one",
-            ObstacleKind::Polygon,
-        ),
-    ] {
-        if ui.button(label).on_hover_text(hint).clicked() {
-            commands.push(DocumentCommand::edit(DocumentEdit::AddObstacle(at, kind)));
-        }
+        )));
     }
+    ui.menu_button("+ Shape", |ui| {
+        for (label, hint, kind) in [
+            (
+                "Wall",
+                "A wall 1 m long at the view centre; drag its ends to place it",
+                ObstacleKind::Wall,
+            ),
+            (
+                "Polygon",
+                "A square at the view centre; drag its vertices, right-click an edge to add one",
+                ObstacleKind::Polygon,
+            ),
+        ] {
+            if ui.button(label).on_hover_text(hint).clicked() {
+                commands.push(DocumentCommand::edit(DocumentEdit::AddObstacle(at, kind)));
+                ui.close();
+            }
+        }
+    })
+    .response
+    .on_hover_text("Add a wall or a polygon obstacle (or right-click the canvas)");
     if ui
         .button("+ Attractor")
         .on_hover_text("Add a local attractor at the view centre (or right-click the canvas)")

@@ -3,9 +3,9 @@
 //
 // Coordinates are metres relative to the view's centre, so that f32 keeps its precision at any
 // zoom: the CPU subtracts the centre from every position in f64 before uploading.
-
-const MAX_TERMS: u32 = 128u;
-const MAX_LEVEL_VEC4: u32 = 16u;
+//
+// The caps MAX_TERMS, MAX_LEVEL_VEC4, MAX_SHAPES, MAX_SHAPE_VEC4 (two per shape) and
+// MAX_SEGMENTS come before this file, from gpu_field/mod.rs.
 
 struct Field {
     // Canvas rect's centre in framebuffer pixels (x, y), pixels per metre, pixels per point.
@@ -20,15 +20,84 @@ struct Field {
     line_color: vec4<f32>,
     // 1 when the framebuffer is sRGB (the shader outputs linear colour), else 0.
     output: vec4<f32>,
-    // Each Gaussian term: its centre (relative), its amplitude (β or −α), its γ.
+    // The number of walls and polygons, the number of their segments.
+    shaped: vec4<f32>,
+    // Each Gaussian term (a disc obstacle or an attractor): its centre (relative), its amplitude
+    // (β or −α), its γ.
     terms: array<vec4<f32>, MAX_TERMS>,
     // The isoline levels, sorted ascending, four per vector.
     levels: array<vec4<f32>, MAX_LEVEL_VEC4>,
+    // Two vectors per wall or polygon: its first segment, its number of segments, β, γ; then
+    // its core's bounding circle's centre (relative), the distance from that centre beyond
+    // which the core leaves the term out, and 1 for a polygon (0 for a wall).
+    shapes: array<vec4<f32>, MAX_SHAPE_VEC4>,
+    // The walls' and polygons' segments: each one's ends a (xy) and b (zw), relative.
+    segments: array<vec4<f32>, MAX_SEGMENTS>,
 };
 
 @group(0) @binding(0) var<uniform> field: Field;
 @group(0) @binding(1) var colormap: texture_2d<f32>;
 @group(0) @binding(2) var colormap_sampler: sampler;
+
+// p minus the nearest point of the segment a–b (a ≠ b).
+fn segment_offset(p: vec2<f32>, segment: vec4<f32>) -> vec2<f32> {
+    let a = segment.xy;
+    let ab = segment.zw - a;
+    let t = clamp(dot(p - a, ab) / max(dot(ab, ab), 1e-30), 0.0, 1.0);
+    return p - (a + t * ab);
+}
+
+// p minus the nearest point of wall or polygon k's core, the gradient of d²/2: the nearest of
+// its segments, or zero inside a polygon (the even–odd rule over its edges), as
+// apf_core::Shape::nearest.
+fn shape_offset(p: vec2<f32>, k: u32) -> vec2<f32> {
+    let record = field.shapes[2u * k];
+    let first = min(u32(record.x), MAX_SEGMENTS);
+    let end = min(first + u32(record.y), MAX_SEGMENTS);
+    var offset = vec2<f32>(0.0, 0.0);
+    var nearest = 3.0e38;
+    var inside = false;
+    for (var j = first; j < end; j = j + 1u) {
+        let segment = field.segments[j];
+        let r = segment_offset(p, segment);
+        let r2 = dot(r, r);
+        if (r2 < nearest) {
+            nearest = r2;
+            offset = r;
+        }
+        // Does the edge cross the horizontal line through p, right of p?
+        if ((segment.y > p.y) != (segment.w > p.y)) {
+            let along = (p.y - segment.y) / (segment.w - segment.y);
+            let x = segment.x + along * (segment.z - segment.x);
+            if (p.x < x) {
+                inside = !inside;
+            }
+        }
+    }
+    if (inside && field.shapes[2u * k + 1u].w > 0.5) {
+        offset = vec2<f32>(0.0, 0.0);
+    }
+    return offset;
+}
+
+// Wall or polygon k's term at p: U_o = β exp(−γ d²/2) and ∇U_o = −γ U_o (p − nearest), both
+// zero where the core leaves the term out (past its cutoff from the bounding circle's centre).
+fn shaped_term(p: vec2<f32>, k: u32) -> vec3<f32> {
+    let record = field.shapes[2u * k];
+    let reach = field.shapes[2u * k + 1u];
+    var term = vec3<f32>(0.0, 0.0, 0.0);
+    let from_center = p - reach.xy;
+    if (dot(from_center, from_center) <= reach.z * reach.z) {
+        let r = shape_offset(p, k);
+        let q = 0.5 * record.w * dot(r, r);
+        // exp(−q) is below f32's resolution of any term past q = 104.
+        if (q < 104.0) {
+            let u = record.z * exp(-q);
+            term = vec3<f32>(u, -record.w * u * r);
+        }
+    }
+    return term;
+}
 
 fn potential(p: vec2<f32>) -> f32 {
     let to_goal = p - field.goal.xy;
@@ -43,10 +112,15 @@ fn potential(p: vec2<f32>) -> f32 {
             u = u + term.z * exp(-q);
         }
     }
+    let shapes = min(u32(field.shaped.x), MAX_SHAPES);
+    for (var k = 0u; k < shapes; k = k + 1u) {
+        u = u + shaped_term(p, k).x;
+    }
     return u;
 }
 
-// ∇U_t at p: σ(p − x_d) − Σ A γ (p − c) exp(−γ|p − c|²/2).
+// ∇U_t at p: σ(p − x_d) − Σ A γ (p − c) exp(−γ|p − c|²/2) over the Gaussian terms, plus each
+// wall's and polygon's −γ U_o (p − nearest).
 fn gradient(p: vec2<f32>) -> vec2<f32> {
     var g = field.goal.z * (p - field.goal.xy);
     let count = min(u32(field.goal.w), MAX_TERMS);
@@ -57,6 +131,10 @@ fn gradient(p: vec2<f32>) -> vec2<f32> {
         if (q < 104.0) {
             g = g - term.z * term.w * exp(-q) * d;
         }
+    }
+    let shapes = min(u32(field.shaped.x), MAX_SHAPES);
+    for (var k = 0u; k < shapes; k = k + 1u) {
+        g = g + shaped_term(p, k).yz;
     }
     return g;
 }

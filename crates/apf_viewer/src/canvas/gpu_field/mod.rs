@@ -10,13 +10,19 @@
 //! resources are made once per wgpu device ([`install`]); where there is none (or the user chose
 //! so) the canvas draws the CPU heatmap texture and isoline shapes instead, which also remain the
 //! export's path, and the 3D view says it needs the GPU.
+//!
+//! Everything lives in one uniform buffer (WebGL2 has no storage buffers, and guarantees 16 KiB
+//! of uniform block): the Gaussian terms (disc obstacles and attractors), and the walls and
+//! polygons as [`ShapedTerm`] records over a shared list of segments. A scene whose walls and
+//! polygons have more edges than [`MAX_SEGMENTS`] does not fit ([`check`]), and the viewer draws
+//! it on the CPU path instead.
 
 mod offscreen;
 pub mod plane;
 pub mod surface;
 
 use apf_core::analysis::{HeatScale, HeatScaling};
-use apf_core::{DVec2, Field};
+use apf_core::{DVec2, Field, Shape};
 use eframe::egui_wgpu::RenderState;
 use eframe::wgpu;
 
@@ -25,14 +31,75 @@ use eframe::wgpu;
 pub const MAX_TERMS: usize = apf_core::scene::MAX_OBSTACLES + apf_core::scene::MAX_ATTRACTORS;
 /// The most isoline levels the shaders draw.
 pub const MAX_LEVELS: usize = 64;
+/// The most walls and polygons the shaders evaluate: every obstacle a valid scene may have.
+pub const MAX_SHAPES: usize = apf_core::scene::MAX_OBSTACLES;
+/// The most segments (a wall's one, a polygon's edges) the walls and polygons may have in all:
+/// a few rooms of walls and polygons. A scene with more is drawn on the CPU path ([`check`]).
+pub const MAX_SEGMENTS: usize = 256;
 
-/// The field uniform buffer's size in floats: six vectors, the terms and the levels (see
-/// `common.wgsl`).
-const UNIFORM_FLOATS: usize = 4 * (6 + MAX_TERMS + MAX_LEVELS / 4);
+/// The field uniform buffer's size in floats: seven vectors, the terms, the levels, two vectors
+/// per wall or polygon and the segments (see `common.wgsl`); 8,560 bytes.
+const UNIFORM_FLOATS: usize = 4 * (7 + MAX_TERMS + MAX_LEVELS / 4 + 2 * MAX_SHAPES + MAX_SEGMENTS);
+// WebGL2 guarantees uniform blocks of 16 KiB.
+const _: () = assert!(UNIFORM_FLOATS * 4 <= 16 * 1024);
 
-/// The source of a shader that uses the common part.
+/// Why the GPU passes cannot draw a field: its walls and polygons have more segments than the
+/// uniform buffer holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TooManySegments {
+    /// The segments the walls and polygons have in all (each wall one, each polygon its edges).
+    pub segments: usize,
+}
+
+impl std::fmt::Display for TooManySegments {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "the walls and polygons have {} edges in all, more than the {MAX_SEGMENTS} the GPU \
+             field pass holds",
+            self.segments
+        )
+    }
+}
+
+/// Whether the GPU passes can draw `field` exactly: its walls' and polygons' segments fit in
+/// [`MAX_SEGMENTS`] (the Gaussian terms and the walls and polygons always fit their caps, which
+/// are a valid scene's own).
+pub fn check(field: &Field) -> Result<(), TooManySegments> {
+    let segments: usize = field
+        .shaped_obstacles()
+        .map(|(o, _)| segment_count(&o.shape))
+        .sum();
+    if segments > MAX_SEGMENTS {
+        Err(TooManySegments { segments })
+    } else {
+        Ok(())
+    }
+}
+
+/// The segments a core is made of on the GPU: none for a disc (a Gaussian term), one for a
+/// wall, one per edge for a polygon.
+fn segment_count(shape: &Shape) -> usize {
+    match shape {
+        Shape::Disc(_) => 0,
+        Shape::Wall(_) => 1,
+        Shape::Polygon(vertices) => vertices.len(),
+    }
+}
+
+/// The source of a shader that uses the common part, after the caps it is written for.
 fn shader_source(own: &'static str) -> String {
-    format!("{}\n{own}", include_str!("common.wgsl"))
+    format!(
+        "const MAX_TERMS: u32 = {MAX_TERMS}u;\n\
+         const MAX_LEVEL_VEC4: u32 = {}u;\n\
+         const MAX_SHAPES: u32 = {MAX_SHAPES}u;\n\
+         const MAX_SHAPE_VEC4: u32 = {}u;\n\
+         const MAX_SEGMENTS: u32 = {MAX_SEGMENTS}u;\n\
+         {}\n{own}",
+        MAX_LEVELS / 4,
+        2 * MAX_SHAPES,
+        include_str!("common.wgsl")
+    )
 }
 
 /// Makes both passes' pipelines for the render state's device and target format, and stores
@@ -267,6 +334,12 @@ pub struct FieldPicture {
     pub goal: [f32; 3],
     /// Each Gaussian term: its centre relative to the centre, its amplitude, its γ.
     pub terms: Vec<[f32; 4]>,
+    /// Each wall and polygon, in scene order (at most [`MAX_SHAPES`]).
+    pub shapes: Vec<ShapedTerm>,
+    /// The walls' and polygons' segments, each its two ends relative to the centre (a.x, a.y,
+    /// b.x, b.y): a wall's one, a polygon's edges from vertex k to k + 1 (at most
+    /// [`MAX_SEGMENTS`]).
+    pub segments: Vec<[f32; 4]>,
     /// The heat scale.
     pub heat: HeatScale,
     /// The isoline levels, sorted (at most [`MAX_LEVELS`]).
@@ -286,12 +359,41 @@ pub struct FieldPicture {
 
 impl FieldPicture {
     /// The picture of `field` about the world point `center`, with the heat scale and levels
-    /// given; `center_points` and `points_per_metre` place it on a 2D canvas.
+    /// given; `center_points` and `points_per_metre` place it on a 2D canvas. A field that
+    /// fails [`check`] loses the walls and polygons past the caps: draw it on the CPU path.
     pub fn new(field: &Field, center: DVec2, heat: HeatScale, levels: &[f64]) -> Self {
         let relative = |p: DVec2| {
             let d = p - center;
             [d.x as f32, d.y as f32]
         };
+        let mut shapes = Vec::new();
+        let mut segments: Vec<[f32; 4]> = Vec::new();
+        for (obstacle, cutoff) in field.shaped_obstacles().take(MAX_SHAPES) {
+            let first_segment = segments.len();
+            let ends: Vec<[DVec2; 2]> = match &obstacle.shape {
+                Shape::Disc(_) => continue,
+                Shape::Wall(ends) => vec![*ends],
+                Shape::Polygon(vertices) => (0..vertices.len())
+                    .map(|k| [vertices[k], vertices[(k + 1) % vertices.len()]])
+                    .collect(),
+            };
+            if first_segment + ends.len() > MAX_SEGMENTS {
+                break;
+            }
+            segments.extend(ends.iter().map(|[a, b]| {
+                let ([ax, ay], [bx, by]) = (relative(*a), relative(*b));
+                [ax, ay, bx, by]
+            }));
+            shapes.push(ShapedTerm {
+                first_segment,
+                segment_count: ends.len(),
+                polygon: matches!(obstacle.shape, Shape::Polygon(_)),
+                amplitude: obstacle.gaussian.amplitude as f32,
+                gamma: obstacle.gaussian.gamma as f32,
+                center: relative(obstacle.gaussian.center),
+                cutoff: cutoff as f32,
+            });
+        }
         let terms = field
             .gaussians()
             .take(MAX_TERMS)
@@ -310,6 +412,8 @@ impl FieldPicture {
             points_per_metre: 1.0,
             goal: [gx, gy, field.sigma() as f32],
             terms,
+            shapes,
+            segments,
             heat,
             levels,
             line_width: isoline.width,
@@ -355,14 +459,64 @@ impl FieldPicture {
         ]);
         out.extend(framebuffer_color(self.line_color, srgb_target));
         out.extend([f32::from(u8::from(srgb_target)), 0.0, 0.0, 0.0]);
+        out.extend([
+            self.shapes.len() as f32,
+            self.segments.len() as f32,
+            0.0,
+            0.0,
+        ]);
         for k in 0..MAX_TERMS {
             out.extend(self.terms.get(k).copied().unwrap_or([0.0; 4]));
         }
         for k in 0..MAX_LEVELS {
             out.push(self.levels.get(k).copied().unwrap_or(0.0));
         }
+        for k in 0..MAX_SHAPES {
+            out.extend(self.shapes.get(k).map_or([0.0; 8], ShapedTerm::uniforms));
+        }
+        for k in 0..MAX_SEGMENTS {
+            out.extend(self.segments.get(k).copied().unwrap_or([0.0; 4]));
+        }
         debug_assert_eq!(out.len(), UNIFORM_FLOATS);
         out
+    }
+}
+
+/// A wall or a polygon as the shaders evaluate it: β e^{−γ d²/2} with d the distance to its
+/// segments (0 inside a polygon, by the even–odd rule over its edges), as
+/// [`apf_core::ObstacleTerm`] does.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShapedTerm {
+    /// Its first segment in [`FieldPicture::segments`].
+    pub first_segment: usize,
+    /// How many segments it has: 1 for a wall, the vertices of a polygon.
+    pub segment_count: usize,
+    /// Whether it is a filled polygon (else a wall).
+    pub polygon: bool,
+    /// β.
+    pub amplitude: f32,
+    /// γ.
+    pub gamma: f32,
+    /// The centre of the core's bounding circle, relative to the picture's centre.
+    pub center: [f32; 2],
+    /// The distance from `center` beyond which the core leaves it out of U_t
+    /// ([`Field::shaped_obstacles`]).
+    pub cutoff: f32,
+}
+
+impl ShapedTerm {
+    /// Its two uniform vectors (see `common.wgsl`).
+    fn uniforms(&self) -> [f32; 8] {
+        [
+            self.first_segment as f32,
+            self.segment_count as f32,
+            self.amplitude,
+            self.gamma,
+            self.center[0],
+            self.center[1],
+            self.cutoff,
+            f32::from(u8::from(self.polygon)),
+        ]
     }
 }
 
@@ -378,4 +532,64 @@ fn framebuffer_color(color: egui::Color32, srgb_target: bool) -> [f32; 4] {
         }
     };
     [channel(r), channel(g), channel(b), f32::from(a) / 255.0]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The uniforms' vector index of a part of `common.wgsl`'s `Field`.
+    const SHAPED: usize = 6;
+    const SHAPES: usize = 7 + MAX_TERMS + MAX_LEVELS / 4;
+    const SEGMENTS: usize = SHAPES + 2 * MAX_SHAPES;
+
+    fn vector(floats: &[f32], index: usize) -> [f32; 4] {
+        [0, 1, 2, 3].map(|k| floats[4 * index + k])
+    }
+
+    #[test]
+    fn walls_and_polygons_are_packed_after_the_levels() {
+        let scene = apf_core::Scene::from_json(
+            r#"{"goal": {"position": [2.5, 0.0]},
+                "obstacles": [
+                    {"position": [1.25, 0.0]},
+                    {"wall": [[0.5, 0.5], [1.0, 0.75]], "radius": 0.05, "beta": 1, "gamma": 60},
+                    {"polygon": [[1.6, -0.7], [2.1, -0.7], [2.1, -0.55], [1.75, -0.55],
+                                 [1.75, -0.1], [1.6, -0.1]], "beta": 0.5, "gamma": 40}]}"#,
+        )
+        .expect("valid scene");
+        let field = Field::new(&scene).expect("valid field");
+        let heat = HeatScale {
+            scaling: HeatScaling::Clamped,
+            low: 0.0,
+            high: 1.0,
+            knee: 1.0,
+        };
+        let center = DVec2::new(1.0, 0.25);
+        let floats = FieldPicture::new(&field, center, heat, &[0.5]).uniforms(1.0, true);
+        assert_eq!(floats.len(), UNIFORM_FLOATS);
+        // The disc is a Gaussian term, the wall and the polygon are not.
+        assert_eq!(vector(&floats, 1)[3], 1.0);
+        assert_eq!(vector(&floats, SHAPED), [2.0, 7.0, 0.0, 0.0]);
+        // The wall: segment 0, one of them, β, γ; its reach about its bounding circle's centre.
+        assert_eq!(vector(&floats, SHAPES), [0.0, 1.0, 1.0, 60.0]);
+        let [cx, cy, cutoff, polygon] = vector(&floats, SHAPES + 1);
+        assert!(
+            (cx + 0.25).abs() < 1e-6 && (cy - 0.375).abs() < 1e-6,
+            "{cx} {cy}"
+        );
+        assert!(cutoff > 0.5 && polygon == 0.0, "{cutoff} {polygon}");
+        assert_eq!(vector(&floats, SHAPES + 2), [1.0, 6.0, 0.5, 40.0]);
+        assert_eq!(vector(&floats, SHAPES + 3)[3], 1.0);
+        // Segments are relative to the centre; the polygon's last edge closes it.
+        assert_eq!(vector(&floats, SEGMENTS), [-0.5, 0.25, 0.0, 0.5]);
+        let last = vector(&floats, SEGMENTS + 6);
+        let expected = [0.6, -0.35, 0.6, -0.95];
+        assert!(
+            last.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-6),
+            "{last:?}"
+        );
+        assert_eq!(vector(&floats, SEGMENTS + 7), [0.0; 4]);
+        assert!(check(&field).is_ok());
+    }
 }

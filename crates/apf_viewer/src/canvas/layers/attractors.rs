@@ -13,7 +13,7 @@ use crate::session::Selection;
 
 /// The legend's symbols of the layer: the markers and the active regions on screen.
 pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
-    let elements = &view.ctx.scene().attractors;
+    let elements = &view.ctx.shown_scene().attractors;
     let reports = &view.outputs.report.attractors;
     let markers = elements.iter().any(|a| on_screen(view.t, a.position));
     let regions = elements.iter().zip(reports);
@@ -29,7 +29,7 @@ pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
 /// The tooltip of attractor `i`: its name, position, α (and its ratio to the saddle bound), γ
 /// and R_a*.
 fn tooltip(p: &Painting<'_>, i: usize) -> Option<String> {
-    let a = p.ctx.scene().attractors.get(i)?;
+    let a = p.ctx.shown_scene().attractors.get(i)?;
     let r = p.outputs.report.attractors.get(i)?;
     let ratio = r.alpha_ratio.map_or_else(String::new, |ratio| {
         format!(" ({ratio:.3} × the saddle bound)")
@@ -45,7 +45,7 @@ fn tooltip(p: &Painting<'_>, i: usize) -> Option<String> {
 
 /// Paints the layer.
 pub fn paint(p: &mut Painting<'_>) {
-    let scene = p.ctx.scene();
+    let scene = p.ctx.shown_scene();
     let diamond = Symbol::Attractor.style();
     let ring = Symbol::AttractorActiveRegion.style();
     for (i, (a, r)) in scene

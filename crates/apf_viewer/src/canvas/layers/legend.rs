@@ -181,7 +181,7 @@ pub fn key_rects(ctx: &egui::Context) -> Option<KeyRects> {
 /// The scene's markers on screen, which the legend should not hide: the goal, the start, the
 /// obstacles, the attractors and the critical points.
 fn marker_points(view: &LayerView<'_>) -> Vec<Pos2> {
-    let scene = view.ctx.scene();
+    let scene = view.ctx.shown_scene();
     [scene.goal.position, scene.robot.start]
         .into_iter()
         .chain(scene.obstacles.iter().map(apf_core::Obstacle::position))

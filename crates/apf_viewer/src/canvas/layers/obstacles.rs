@@ -21,7 +21,7 @@ pub const HANDLE_RADIUS: f32 = 4.5;
 
 /// The legend's symbols of the layer: the discs and the active regions on screen.
 pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
-    let elements = &view.ctx.scene().obstacles;
+    let elements = &view.ctx.shown_scene().obstacles;
     let reports = &view.outputs.report.obstacles;
     let markers = elements.iter().any(|o| match &o.shape {
         Shape::Disc(center) => circle_on_screen(view.t, *center, o.radius),
@@ -39,7 +39,7 @@ pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
 
 /// The tooltip of obstacle `i`: its name, position, radius, β, γ and R_o*.
 fn tooltip(p: &Painting<'_>, i: usize) -> Option<String> {
-    let o = p.ctx.scene().obstacles.get(i)?;
+    let o = p.ctx.shown_scene().obstacles.get(i)?;
     let active = p
         .outputs
         .report
@@ -62,9 +62,37 @@ fn tooltip(p: &Painting<'_>, i: usize) -> Option<String> {
     ))
 }
 
+/// The faint trajectory of each moving obstacle's anchor, from the start to the end of the run
+/// (or of its time limit while the run is under way), sampled every twentieth of it.
+fn trajectories(p: &Painting<'_>) {
+    let field = &p.outputs.moving_field;
+    if !field.is_dynamic() {
+        return;
+    }
+    let run = p.outputs.simulation(p.ctx.settings.model);
+    let end = if run.outcome == apf_core::sim::Outcome::Running {
+        p.ctx.scene().robot.max_time
+    } else {
+        run.time
+    }
+    .max(p.ctx.session.playback.time);
+    let stroke = Stroke::new(1.5, Color32::from_rgba_unmultiplied(255, 255, 255, 110));
+    for i in (0..field.obstacles().len()).filter(|&i| field.obstacle_moves(i)) {
+        let samples = 200;
+        let points: Vec<egui::Pos2> = (0..=samples)
+            .map(|k| {
+                p.t.to_screen(field.obstacle_position(i, end * f64::from(k) / f64::from(samples)))
+            })
+            .collect();
+        p.painter
+            .extend(egui::Shape::dashed_line(&points, stroke, 5.0, 5.0));
+    }
+}
+
 /// Paints the layer.
 pub fn paint(p: &mut Painting<'_>) {
-    let scene = p.ctx.scene();
+    trajectories(p);
+    let scene = p.ctx.shown_scene();
     let disc = Symbol::Obstacle.style();
     let ring = Symbol::ObstacleActiveRegion.style();
     for (i, (o, r)) in scene

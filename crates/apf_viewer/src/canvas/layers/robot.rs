@@ -1,5 +1,6 @@
 //! The robot's path (the run of the chosen model) and its footprint at the playback time, drawn
-//! from the style table.
+//! from the style table; with a sensing range, the robot's sensing circle and a ring on each
+//! obstacle it senses then.
 
 use apf_core::sim::Model;
 use apf_figure::style::Symbol;
@@ -53,12 +54,48 @@ pub fn paint(p: &mut Painting<'_>) {
         return;
     };
     let robot = Symbol::Robot.style();
-    let radius = p.ctx.scene().robot.radius;
+    let scene = p.ctx.scene();
+    let radius = scene.robot.radius;
     let c = p.t.to_screen(tick.position);
+    if let Some(range) = scene.robot.sensing_range {
+        sensing(p, tick.position, range);
+    }
     style::disc(p.painter, c, p.t.length(radius).max(3.0), robot);
     let dir = vec2(tick.heading.cos() as f32, -(tick.heading.sin() as f32));
     p.painter.line_segment(
         [c, c + dir * p.t.length(radius).max(8.0)],
         style::stroke(robot, true),
     );
+}
+
+/// The colour of the sensing circle and of the rings on the obstacles sensed.
+const SENSING: egui::Color32 = egui::Color32::from_rgb(90, 220, 255);
+
+/// The sensing circle of `range` metres about the robot at `position`, and a ring on each
+/// obstacle of the field shown (at the playback time) that the robot senses from there.
+fn sensing(p: &Painting<'_>, position: apf_core::DVec2, range: f64) {
+    let stroke = egui::Stroke::new(1.5, SENSING);
+    p.painter.extend(egui::Shape::dashed_line(
+        &super::shapes::circle_points(p.t, position, range),
+        stroke,
+        6.0,
+        4.0,
+    ));
+    let robot = &p.ctx.scene().robot;
+    let sensed = apf_core::sim::sensed_obstacles(&p.outputs.field, robot, position);
+    for (o, sensed) in p.outputs.field.obstacles().iter().zip(sensed) {
+        if !sensed {
+            continue;
+        }
+        let outline: Vec<egui::Pos2> = o
+            .shape
+            .outline(o.radius + 4.0 / p.t.scale, 48)
+            .into_iter()
+            .map(|q| p.t.to_screen(q))
+            .collect();
+        p.painter.add(egui::Shape::closed_line(
+            outline,
+            egui::Stroke::new(2.5, SENSING),
+        ));
+    }
 }

@@ -30,7 +30,8 @@ pub fn paint(p: &mut Painting<'_>) {
     };
     let heatmap = p.heatmap_shown();
     let key = MeshKey::new(p.t, p.painter.ctx().pixels_per_point())
-        .with(streams.revision)
+        .with(streams.revision.0)
+        .with(streams.revision.1)
         .with(streams.seeds as u64)
         .with(u64::from(heatmap));
     let t = p.t;

@@ -1,0 +1,162 @@
+//! Walls, polygons, moving obstacles and limited sensing in the viewer (issue 12), through
+//! egui_kittest: the toolbar adds shapes, their points drag, the timeline moves the world and the
+//! analysis with it. No GPU needed.
+
+use apf_core::edit::Element;
+use apf_core::{DVec2, Shape};
+use apf_viewer::App;
+use apf_viewer::command::{DocumentCommand, PlaybackCommand};
+use apf_viewer::persistence::Stored;
+use apf_viewer::test_hook;
+use egui::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+
+fn harness() -> Harness<'static, App> {
+    let app = App::from_stored(&Stored {
+        scene: None,
+        settings: Some(r#"{"intro_seen": true}"#.to_owned()),
+    });
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), app);
+    harness.run_steps(3);
+    harness
+}
+
+fn screen(harness: &Harness<'_, App>, p: DVec2) -> egui::Pos2 {
+    let [x, y] = test_hook::world_to_screen(harness.state(), p.x, p.y).expect("drawn");
+    egui::pos2(x as f32, y as f32)
+}
+
+fn drag(harness: &mut Harness<'_, App>, from: egui::Pos2, to: egui::Pos2) {
+    harness.hover_at(from);
+    harness.step();
+    harness.drag_at(from);
+    harness.step();
+    for k in 1..=6 {
+        harness.hover_at(from + (to - from) * (k as f32 / 6.0));
+        harness.step();
+    }
+    harness.drop_at(to);
+    harness.run_steps(3);
+}
+
+/// Opens the toolbar's "+ Shape" menu and picks `item`.
+fn add_shape(harness: &mut Harness<'_, App>, item: &str) {
+    harness
+        .get_by_role_and_label(Role::Button, "+ Shape")
+        .click();
+    harness.run_steps(2);
+    harness.get_by_role_and_label(Role::Button, item).click();
+    harness.run_steps(3);
+}
+
+fn load(harness: &mut Harness<'_, App>, name: &str) {
+    let scene = apf_core::presets::preset(name)
+        .and_then(|p| p.scene().ok())
+        .expect("preset");
+    harness
+        .state_mut()
+        .submit(DocumentCommand::Load(Box::new(scene)))
+        .expect("valid");
+    harness.run_steps(4);
+}
+
+#[test]
+fn the_toolbar_adds_a_wall_whose_end_drags_and_a_polygon() {
+    let mut harness = harness();
+    add_shape(&mut harness, "Wall");
+    let scene = harness.state().document().scene().clone();
+    assert_eq!(scene.obstacles.len(), 2);
+    let Shape::Wall([_, end]) = scene.obstacles[1].shape else {
+        panic!("a wall: {:?}", scene.obstacles[1].shape);
+    };
+    let to = end + DVec2::new(0.3, 0.1);
+    let (from_px, to_px) = (screen(&harness, end), screen(&harness, to));
+    drag(&mut harness, from_px, to_px);
+    let after = harness.state().document().scene().obstacles[1]
+        .shape
+        .clone();
+    let Shape::Wall([_, moved]) = after else {
+        panic!("still a wall: {after:?}");
+    };
+    assert!(
+        moved.distance(to) < 0.02,
+        "the end followed the mouse: {moved}"
+    );
+    // The analysis sees the wall where it now is.
+    let report = &harness
+        .state()
+        .derived()
+        .outputs()
+        .expect("computed")
+        .report;
+    assert_eq!(report.obstacles[1].kind, Some("wall"));
+
+    add_shape(&mut harness, "Polygon");
+    let scene = harness.state().document().scene().clone();
+    assert!(matches!(scene.obstacles[2].shape, Shape::Polygon(ref v) if v.len() == 4));
+    // A vertex that would make the polygon cross itself is refused, and the scene stays.
+    // (Vertex 0, the lower left, taken across the right edge.)
+    let across = scene.obstacles[2].position() + DVec2::new(0.4, 0.0);
+    let result = harness.state_mut().submit(DocumentCommand::edit(
+        apf_viewer::document::DocumentEdit::Move(Element::ObstaclePoint(2, 0), across),
+    ));
+    assert!(result.is_err());
+    assert_eq!(harness.state().document().scene(), &scene);
+}
+
+#[test]
+fn the_timeline_moves_the_obstacle_the_field_and_the_analysis() {
+    let mut harness = harness();
+    load(&mut harness, "crossing-obstacle");
+    let outputs = harness.state().derived().outputs().expect("computed");
+    assert_eq!(outputs.shown_time, 0.0);
+    let start = outputs.report.obstacles[0].position;
+    let u_before = outputs.field.value(DVec2::new(1.5, 0.0));
+    harness
+        .state_mut()
+        .submit(PlaybackCommand::Seek(16.0))
+        .expect("seek");
+    harness.run_steps(3);
+    let outputs = harness.state().derived().outputs().expect("computed");
+    assert_eq!(outputs.shown_time, 16.0);
+    let moved = outputs.report.obstacles[0].position;
+    assert!(
+        (moved - (start + DVec2::new(0.0, 0.15 * 16.0))).length() < 1e-9,
+        "{moved}"
+    );
+    assert!(outputs.field.value(DVec2::new(1.5, 0.0)) > u_before + 0.5);
+    // The run is the one on the moving field, not restarted by the seek.
+    let run = outputs.simulation(apf_core::sim::Model::Unicycle);
+    assert_eq!(run.outcome, apf_core::sim::Outcome::Reached);
+    // The analysis panel says which time it describes.
+    harness.get_by_label_contains("frozen at t = 16.00 s");
+    // The obstacle is drawn, hit and dragged where it is at 16 s; the drag moves its start.
+    let grab = screen(&harness, moved);
+    let to = moved + DVec2::new(0.2, 0.0);
+    let to_px = screen(&harness, to);
+    drag(&mut harness, grab, to_px);
+    let scene = harness.state().document().scene().clone();
+    assert!(
+        (scene.obstacles[0].position() - (start + DVec2::new(0.2, 0.0))).length() < 0.02,
+        "{}",
+        scene.obstacles[0].position()
+    );
+}
+
+#[test]
+fn a_short_sighted_robot_senses_the_obstacle_only_when_near() {
+    let mut harness = harness();
+    load(&mut harness, "paper-test1-short-sight");
+    let outputs = harness.state().derived().outputs().expect("computed");
+    let run = outputs.simulation(apf_core::sim::Model::Unicycle).clone();
+    let robot = harness.state().document().scene().robot.clone();
+    let sensed_at = |t: f64| {
+        let tick = run.tick_at(t).expect("a tick");
+        apf_core::sim::sensed_obstacles(&outputs.field, &robot, tick.position)[0]
+    };
+    assert!(!sensed_at(0.0));
+    assert!((0..270).any(|k| sensed_at(f64::from(k) * 0.1)));
+}
