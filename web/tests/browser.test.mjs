@@ -285,12 +285,42 @@ try {
   }
 
   // Presets through load_scene_json.
-  for (const [name, outcome] of [["paper-test1", "reached"], ["paper-test2", "reached"], ["paper-fig2b-local-minimum", "stuck"]]) {
+  for (const [name, outcome] of [["paper-test1", "reached"], ["paper-test2", "reached"], ["paper-fig2b-local-minimum", "stuck"],
+    ["room-with-a-door", "reached"], ["polygon-l-shape", "reached"], ["crossing-obstacle", "reached"],
+    ["paper-test1-short-sight", "reached"], ["paper-test1-short-sight-noisy", "reached"]]) {
     const result = await page.evaluate((t) => window.apf.load_scene_json(t), preset(name));
+    await frames(2);
     s = await state();
-    check(result === null && s.simulation.outcome === outcome, `${name}: load_scene_json gives null and the outcome is ${s.simulation.outcome}`);
+    check(result === null && s.simulation.outcome === outcome && !(await page.evaluate(() => window.apf.has_panicked())),
+      `${name}: load_scene_json gives null and the outcome is ${s.simulation.outcome}`);
   }
   await frames(3);
+
+  // Walls and polygons on the GPU path; a moving obstacle at the timeline's time.
+  {
+    await page.evaluate((t) => window.apf.load_scene_json(t), preset("room-with-a-door"));
+    await frames(3);
+    s = await state();
+    check(s.frame.renderer === "gpu" && s.analysis.obstacles[0].kind === "wall",
+      `the room's walls are drawn by the ${s.frame.renderer} path and analysed as walls`);
+    if (process.env.APF_SCREENSHOT_ROOM) {
+      await page.screenshot({ path: process.env.APF_SCREENSHOT_ROOM });
+    }
+    await page.evaluate((t) => window.apf.load_scene_json(t), preset("crossing-obstacle"));
+    await frames(3);
+    const before = (await state()).analysis.obstacles[0].position;
+    const seek = await page.evaluate(() => window.apf.seek(16));
+    await frames(4);
+    s = await state();
+    const after = s.analysis.obstacles[0].position;
+    check(seek === null && s.frame.shown_time === 16 && Math.abs(after[1] - before[1] - 2.4) < 1e-9,
+      `seeking to 16 s shows the crossing obstacle there: y ${before[1]} -> ${after[1]}, shown at ${s.frame.shown_time} s`);
+    if (process.env.APF_SCREENSHOT_CROSSING) {
+      await page.screenshot({ path: process.env.APF_SCREENSHOT_CROSSING });
+    }
+    await page.evaluate(() => window.apf.seek(0));
+    await frames(2);
+  }
 
   // Bad JSON: one message, scene unchanged.
   const sceneBefore = JSON.stringify((await state()).scene);

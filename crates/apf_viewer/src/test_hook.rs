@@ -46,6 +46,7 @@ pub fn state_json(app: &App) -> String {
             "busy": ctx.derived.busy(),
             "onset_done": ctx.derived.onset_done(),
             "time": session.playback.time,
+            "shown_time": outputs.map(|s| s.shown_time),
             "playing": session.playback.playing,
             "error": session.error.as_ref().map(ToString::to_string),
             "notice": session.notice,

@@ -135,6 +135,22 @@ impl WebHandle {
         }
     }
 
+    /// Moves the timeline to simulated time `t` (seconds) and pauses, as dragging its slider
+    /// does; a scene with moving obstacles is then drawn and analysed at that time
+    /// (`state_json().frame.shown_time`). Returns `null` or the error.
+    pub fn seek(&self, t: f64) -> JsValue {
+        let Some(mut app) = self.runner.app_mut::<App>() else {
+            return JsValue::from_str("the app is not running");
+        };
+        let result = app.submit(crate::command::PlaybackCommand::Seek(t));
+        drop(app);
+        self.request_repaint();
+        match result {
+            Ok(()) => JsValue::NULL,
+            Err(error) => JsValue::from_str(&error.to_string()),
+        }
+    }
+
     /// Starts a sweep of the current scene, as the sweep panel's "Run sweep" button does.
     /// Returns `null` or the one-line error; the runs then go a few per frame.
     pub fn start_sweep(&self, path: &str, from: f64, to: f64, count: usize) -> JsValue {

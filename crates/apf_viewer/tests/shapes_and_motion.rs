@@ -160,3 +160,45 @@ fn a_short_sighted_robot_senses_the_obstacle_only_when_near() {
     assert!(!sensed_at(0.0));
     assert!((0..270).any(|k| sensed_at(f64::from(k) * 0.1)));
 }
+
+#[test]
+fn shapes_motion_and_sensing_round_trip_through_share_links_and_stored_state() {
+    use apf_viewer::{persistence, settings::Settings, share};
+    for name in [
+        "room-with-a-door",
+        "polygon-l-shape",
+        "crossing-obstacle",
+        "paper-test1-short-sight-noisy",
+    ] {
+        let scene = apf_core::presets::preset(name)
+            .and_then(|p| p.scene().ok())
+            .expect("preset");
+        let fragment = share::fragment_for(&scene);
+        assert_eq!(share::scene_from_fragment(&fragment).expect("link"), scene, "{name}");
+        let [(_, scene_text), (_, settings_text)] =
+            persistence::texts(&scene, &Settings::default());
+        let (restored, _, notice) = persistence::restore(&Stored {
+            scene: Some(scene_text),
+            settings: Some(settings_text),
+        });
+        assert_eq!(restored, scene, "{name}");
+        assert_eq!(notice, None);
+    }
+    // A broken shape in a link is refused in one line and names the field.
+    let mut broken = apf_core::presets::preset("polygon-l-shape")
+        .and_then(|p| p.scene().ok())
+        .expect("preset");
+    broken.obstacles[0].shape = Shape::Polygon(vec![
+        DVec2::ZERO,
+        DVec2::new(1.0, 1.0),
+        DVec2::new(1.0, 0.0),
+        DVec2::new(0.0, 1.0),
+    ]);
+    let error = share::scene_from_fragment(&share::fragment_for(&broken))
+        .expect_err("self-intersecting")
+        .to_string();
+    assert!(
+        error.contains("obstacles[0].polygon") && !error.contains('\n'),
+        "{error}"
+    );
+}
