@@ -186,3 +186,41 @@ fn a_short_sensing_range_delays_the_reaction_and_the_clearance_shrinks() {
     assert_eq!(near.ticks[..30], alone.ticks[..30]);
     assert_ne!(far.ticks[..30], alone.ticks[..30]);
 }
+
+#[test]
+fn dear_ticks_lower_the_cap_on_a_run_so_that_it_stays_a_few_seconds() {
+    // 64 moving 64-gons and a short-sighted robot: (1 + 32) · 64 · 3 = 6336 per tick.
+    let polygon = |k: usize| {
+        let c = DVec2::new((k % 8) as f64 * 0.6, (k / 8) as f64 * 0.6);
+        (0..64)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / 64.0;
+                c + 0.2 * DVec2::new(a.cos(), a.sin())
+            })
+            .collect::<Vec<_>>()
+    };
+    let mut scene = Scene::from_json(r#"{"goal": {"position": [5, 5]}}"#).expect("valid");
+    for k in 0..64 {
+        scene.obstacles.push(apf_core::Obstacle {
+            shape: Shape::Polygon(polygon(k)),
+            radius: 0.0,
+            beta: 1.0,
+            gamma: 60.0,
+            motion: Some(apf_core::motion::Motion::Velocity(DVec2::new(0.01, 0.0))),
+        });
+    }
+    scene.robot.sensing_range = Some(1.0);
+    scene.robot.max_time = 2000.0;
+    let error = scene.validate().expect_err("too dear");
+    let message = error.to_string();
+    assert_eq!(error.field(), "robot.max_time");
+    assert!(
+        message.contains("this scene allows at most 40404 ticks"),
+        "{message}"
+    );
+    assert!(!message.contains('\n'), "{message}");
+    scene.robot.max_time = 40_404.0 / 30.0;
+    assert!(scene.validate().is_ok());
+    // A scene of discs keeps the 2·10⁶ ticks of before.
+    assert_eq!(preset("paper-test1").tick_cost(), 2.0);
+}

@@ -16,6 +16,9 @@ pub const MAX_OBSTACLES: usize = 64;
 pub const MAX_ATTRACTORS: usize = 64;
 /// The most control ticks one simulation may take (`robot.max_time × robot.control_rate`).
 pub const MAX_CONTROL_TICKS: f64 = 2.0e6;
+/// The most term evaluations one run may cost: [`MAX_CONTROL_TICKS`] ticks of a scene of 64
+/// discs and 64 attractors (see [`Scene::tick_cost`]), a few seconds on one core.
+pub const MAX_RUN_WORK: f64 = MAX_CONTROL_TICKS * 128.0;
 /// The largest coordinate magnitude accepted, in metres.
 pub const MAX_COORDINATE: f64 = 1.0e4;
 /// The largest scene text accepted, in bytes, by every reader: the CLI, pasted JSON, uploads,
@@ -434,6 +437,23 @@ pub enum SceneError {
         /// The number of control ticks asked for.
         ticks: f64,
     },
+    /// The run would cost more than [`MAX_RUN_WORK`] term evaluations: its polygons, moving
+    /// obstacles or limited sensing make each tick dearer than a disc scene's.
+    #[error(
+        "robot.max_time: max_time × control_rate = {} control ticks of {} term evaluations each \
+         (the scene's polygons, moving obstacles and sensing); this scene allows at most {} ticks",
+        Num(*ticks),
+        Num(*cost),
+        Num(*max)
+    )]
+    TooMuchRunWork {
+        /// The number of control ticks asked for.
+        ticks: f64,
+        /// What one tick costs ([`Scene::tick_cost`]).
+        cost: f64,
+        /// The most ticks this scene allows.
+        max: f64,
+    },
     /// A value is a finite number of the right sign but outside the range where the mathematics
     /// holds in f64.
     #[error("{field}: must be between {} and {}, got {}; {reason}", Num(*min), Num(*max), Num(*value))]
@@ -507,7 +527,7 @@ impl SceneError {
             | Self::NoSuchObstacle { field, .. } => field,
             Self::TooLarge { .. } => "scene",
             Self::EmptyRegion => "region",
-            Self::TooManyTicks { .. } => "robot.max_time",
+            Self::TooManyTicks { .. } | Self::TooMuchRunWork { .. } => "robot.max_time",
         }
     }
 }
@@ -1050,7 +1070,35 @@ impl Scene {
         if ticks > MAX_CONTROL_TICKS {
             return Err(SceneError::TooManyTicks { ticks });
         }
+        let cost = self.tick_cost();
+        if ticks * cost > MAX_RUN_WORK {
+            return Err(SceneError::TooMuchRunWork {
+                ticks,
+                cost,
+                max: (MAX_RUN_WORK / cost).floor(),
+            });
+        }
         Ok(())
+    }
+
+    /// What one control tick of a run costs, in term evaluations (the unit of
+    /// [`MAX_RUN_WORK`]): one per disc, wall and attractor; a polygon 1 + half its vertices;
+    /// with moving obstacles each of those again (the field is moved at each tick), and with
+    /// limited sensing once more (the field the robot senses). At most 128 for a scene of discs.
+    pub fn tick_cost(&self) -> f64 {
+        let terms: f64 = self
+            .obstacles
+            .iter()
+            .map(|o| match &o.shape {
+                Shape::Polygon(vertices) => 1.0 + vertices.len().div_ceil(2) as f64,
+                _ => 1.0,
+            })
+            .sum::<f64>()
+            + self.attractors.len() as f64;
+        let copies = 1.0
+            + f64::from(u8::from(self.is_dynamic()))
+            + f64::from(u8::from(crate::sim::is_limited(&self.robot)));
+        (terms * copies).max(1.0)
     }
 
     /// Whether some obstacle moves (and with it the field, U_t(x, t)).

@@ -160,21 +160,29 @@ impl Shape {
             },
             Self::Wall([a, b]) => nearest_on_segment(p, *a, *b),
             Self::Polygon(vertices) => {
-                if contains(vertices, p) {
-                    return Nearest {
-                        offset: DVec2::ZERO,
-                        curvature: Hessian::default(),
-                    };
-                }
-                // The nearest edge by squared distance alone, then its nearest point.
+                // One pass over the edges: the even-odd crossings of the inside test (as
+                // `contains`) and the nearest edge by squared distance alone; then that edge's
+                // nearest point.
+                let mut inside = false;
                 let mut best = (f64::INFINITY, DVec2::ZERO, DVec2::ZERO);
                 for (a, b) in edges(vertices) {
+                    if (a.y > p.y) != (b.y > p.y)
+                        && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x)
+                    {
+                        inside = !inside;
+                    }
                     let ab = b - a;
                     let t = ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0);
                     let d_sq = p.distance_squared(a + t * ab);
                     if d_sq < best.0 {
                         best = (d_sq, a, b);
                     }
+                }
+                if inside {
+                    return Nearest {
+                        offset: DVec2::ZERO,
+                        curvature: Hessian::default(),
+                    };
                 }
                 nearest_on_segment(p, best.1, best.2)
             }

@@ -174,7 +174,11 @@ fn shapes_motion_and_sensing_round_trip_through_share_links_and_stored_state() {
             .and_then(|p| p.scene().ok())
             .expect("preset");
         let fragment = share::fragment_for(&scene);
-        assert_eq!(share::scene_from_fragment(&fragment).expect("link"), scene, "{name}");
+        assert_eq!(
+            share::scene_from_fragment(&fragment).expect("link"),
+            scene,
+            "{name}"
+        );
         let [(_, scene_text), (_, settings_text)] =
             persistence::texts(&scene, &Settings::default());
         let (restored, _, notice) = persistence::restore(&Stored {

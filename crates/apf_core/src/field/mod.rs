@@ -98,6 +98,16 @@ impl ObstacleTerm {
         -gamma * self.gaussian.amplitude * (-0.5 * gamma * r.length_squared()).exp() * r
     }
 
+    /// What an evaluation of this term costs beyond one Gaussian's, in Gaussian evaluations (the
+    /// unit of the work budgets): a polygon's nearest edge and inside test take half of one
+    /// per vertex; a disc and a wall nothing more.
+    pub fn extra_cost(&self) -> usize {
+        match &self.shape {
+            Shape::Polygon(vertices) => vertices.len().div_ceil(2),
+            _ => 0,
+        }
+    }
+
     /// How far beyond the core's bounding circle centre the core reaches (0 for a disc).
     fn extent(&self) -> f64 {
         match self.shape {
@@ -109,6 +119,19 @@ impl ObstacleTerm {
     /// The gap between the body (the core grown by the radius) and `p`: negative inside.
     pub fn gap(&self, p: DVec2) -> f64 {
         self.shape.distance(p) - self.radius
+    }
+
+    /// A lower bound on [`ObstacleTerm::gap`] at `p` from the core's bounding circle alone, in
+    /// O(1): exact for a disc.
+    pub fn gap_at_least(&self, p: DVec2) -> f64 {
+        p.distance(self.gaussian.center) - self.extent() - self.radius
+    }
+
+    /// [`ObstacleTerm::gap`] at `p` when it is below `limit`, else some value of at least
+    /// `limit` (found in O(1) for a far polygon).
+    pub fn gap_below(&self, p: DVec2, limit: f64) -> f64 {
+        let bound = self.gap_at_least(p);
+        if bound >= limit { bound } else { self.gap(p) }
     }
 }
 
@@ -188,8 +211,8 @@ impl Field {
     /// The field at time `t`, U_t(·, t): each moving obstacle (and each attractor attached to
     /// it) moved by its displacement then, every term still; the truncation radii carry over, as
     /// a translation leaves them unchanged. It equals [`Field::new`] of
-    /// [`Scene::frozen_at`] to rounding (which also drops the attachments, kept here for
-    /// [`Field::sensed`]). A still field is returned as a copy.
+    /// [`Scene::frozen_at`] to rounding (which also drops the attachments, kept here). A still
+    /// field is returned as a copy.
     pub fn frozen_at(&self, t: f64) -> Self {
         let mut frozen = self.clone();
         if !self.is_dynamic() {
@@ -217,58 +240,53 @@ impl Field {
                 gaussian.center += d;
             }
         }
-        // Still now; the attachments stay, for what a robot senses ([`Field::sensed`]).
+        // Still now; the attachments stay.
         frozen.motions = vec![None; frozen.obstacles.len()];
         frozen
     }
 
-    /// The field as a robot with limited sensing sees it: obstacle `i` is kept, moved by
-    /// `sensed[i]` (its sensing error), where that is `Some`, and left out where it is `None`;
-    /// an attractor attached to an obstacle goes with it, the others stay. `sensed` has one entry
-    /// per obstacle (missing ones count as `None`). The truncation radii carry over. Meant for a
-    /// still field (a frozen one, [`Field::frozen_at`]): the result has no motion.
-    pub fn sensed(&self, sensed: &[Option<DVec2>]) -> Self {
-        let shift = |i: usize| sensed.get(i).copied().flatten();
-        let (mut obstacles, mut attractors, mut cutoffs_sq) = (Vec::new(), Vec::new(), Vec::new());
-        for (i, (term, cutoff)) in self.obstacles.iter().zip(&self.cutoffs_sq).enumerate() {
-            if let Some(d) = shift(i) {
-                let mut term = term.clone();
-                term.shape = term.shape.translated(d);
-                term.gaussian.center += d;
-                obstacles.push(term);
-                cutoffs_sq.push(*cutoff);
+    /// Makes `out` this field with obstacle `i` moved by `shifts[i]`, or silenced (amplitude 0)
+    /// where that is `None`, and each attached attractor moved or silenced with its obstacle,
+    /// reusing `out`'s storage: the per-tick field of a run ([`crate::sim::Run`]) with moving
+    /// obstacles or limited sensing, without allocating. `out` must be a copy of this field
+    /// (or an earlier result of this call on it); anything else is first replaced by a copy.
+    /// Missing entries of `shifts` count as zero shifts. The result has no motion of its own.
+    pub fn moved_into(&self, shifts: &[Option<DVec2>], out: &mut Self) {
+        let same_shapes = out.obstacles.len() == self.obstacles.len()
+            && out.attractors.len() == self.attractors.len()
+            && out
+                .obstacles
+                .iter()
+                .zip(&self.obstacles)
+                .all(|(a, b)| a.shape.points().len() == b.shape.points().len());
+        if !same_shapes {
+            *out = self.clone();
+        }
+        let shift = |i: usize| shifts.get(i).copied().unwrap_or(Some(DVec2::ZERO));
+        for (i, (term, base)) in out.obstacles.iter_mut().zip(&self.obstacles).enumerate() {
+            let d = shift(i);
+            let d_or_zero = d.unwrap_or(DVec2::ZERO);
+            for (q, p) in term.shape.points_mut().iter_mut().zip(base.shape.points()) {
+                *q = *p + d_or_zero;
             }
-        }
-        let attractor_cutoffs = &self.cutoffs_sq[self.obstacles.len()..];
-        for ((gaussian, attached), cutoff) in self
-            .attractors
-            .iter()
-            .zip(&self.attachments)
-            .zip(attractor_cutoffs)
-        {
-            let d = match attached {
-                Some(k) => match shift(*k) {
-                    Some(d) => d,
-                    None => continue,
-                },
-                None => DVec2::ZERO,
+            term.gaussian.center = base.gaussian.center + d_or_zero;
+            term.gaussian.amplitude = if d.is_some() {
+                base.gaussian.amplitude
+            } else {
+                0.0
             };
-            attractors.push(Gaussian {
-                center: gaussian.center + d,
-                ..*gaussian
-            });
-            cutoffs_sq.push(*cutoff);
         }
-        Self {
-            goal: self.goal,
-            sigma: self.sigma,
-            motions: vec![None; obstacles.len()],
-            attachments: vec![None; attractors.len()],
-            obstacles,
-            attractors,
-            zero_threshold: self.zero_threshold,
-            cutoffs_sq,
+        for ((gaussian, base), attached) in out
+            .attractors
+            .iter_mut()
+            .zip(&self.attractors)
+            .zip(&self.attachments)
+        {
+            let d = attached.map_or(Some(DVec2::ZERO), shift);
+            gaussian.center = base.center + d.unwrap_or(DVec2::ZERO);
+            gaussian.amplitude = if d.is_some() { base.amplitude } else { 0.0 };
         }
+        out.motions.iter_mut().for_each(|m| *m = None);
     }
 
     /// The displacement at time `t` of obstacle `index` from where the scene places it (zero for
@@ -334,6 +352,17 @@ impl Field {
     /// How many terms the field sums besides the goal: the obstacles and the attractors.
     pub fn term_count(&self) -> usize {
         self.obstacles.len() + self.attractors.len()
+    }
+
+    /// What evaluating every term once costs, in Gaussian evaluations: one per term, plus each
+    /// polygon's [`ObstacleTerm::extra_cost`].
+    pub fn term_cost(&self) -> usize {
+        self.term_count()
+            + self
+                .obstacles
+                .iter()
+                .map(ObstacleTerm::extra_cost)
+                .sum::<usize>()
     }
 
     /// Whether some obstacle is a wall or a polygon rather than the paper's disc.
@@ -429,14 +458,15 @@ impl Field {
     /// work budgets.
     pub fn value_counting(&self, p: DVec2, terms: &mut usize) -> f64 {
         let mut value = 0.5 * self.sigma * p.distance_squared(self.goal);
-        let mut evaluated = 0;
+        let (mut evaluated, mut extra) = (0, 0);
         for (term, cutoff) in self.terms() {
             if p.distance_squared(term.center()) <= cutoff {
                 value += term.value(p);
                 evaluated += 1;
+                extra += term.extra_cost();
             }
         }
-        *terms += self.cost(evaluated);
+        *terms += self.cost(evaluated) + extra;
         value
     }
 
@@ -448,14 +478,15 @@ impl Field {
     /// [`Field::gradient`], counting its cost as [`Field::value_counting`] does.
     pub fn gradient_counting(&self, p: DVec2, terms: &mut usize) -> DVec2 {
         let mut gradient = self.sigma * (p - self.goal);
-        let mut evaluated = 0;
+        let (mut evaluated, mut extra) = (0, 0);
         for (term, cutoff) in self.terms() {
             if p.distance_squared(term.center()) <= cutoff {
                 gradient += term.gradient(p);
                 evaluated += 1;
+                extra += term.extra_cost();
             }
         }
-        *terms += self.cost(evaluated);
+        *terms += self.cost(evaluated) + extra;
         gradient
     }
 
@@ -472,22 +503,24 @@ impl Field {
             gradient: self.sigma * d,
             hessian: Hessian::scaled_identity(self.sigma),
         };
-        let mut evaluated = 0;
+        let (mut evaluated, mut extra) = (0, 0);
         for (term, cutoff) in self.terms() {
             if p.distance_squared(term.center()) > cutoff {
                 continue;
             }
             evaluated += 1;
+            extra += term.extra_cost();
             let s = term.sample(p);
             sample.value += s.value;
             sample.gradient += s.gradient;
             sample.hessian = sample.hessian + s.hessian;
         }
-        *terms += self.cost(evaluated);
+        *terms += self.cost(evaluated) + extra;
         sample
     }
 
-    /// The cost of one evaluation that computed `evaluated` Gaussians (see
+    /// The cost of one evaluation that computed `evaluated` Gaussians, before the extra cost of
+    /// polygons ([`ObstacleTerm::extra_cost`]) (see
     /// [`Field::value_counting`]).
     fn cost(&self, evaluated: usize) -> usize {
         1 + evaluated + (self.cutoffs_sq.len() - evaluated).div_ceil(8)
@@ -585,6 +618,14 @@ impl Term<'_> {
         match self {
             Self::Obstacle(o) => o.gaussian.center,
             Self::Attractor(g) => g.center,
+        }
+    }
+
+    #[inline]
+    fn extra_cost(self) -> usize {
+        match self {
+            Self::Obstacle(o) => o.extra_cost(),
+            Self::Attractor(_) => 0,
         }
     }
 

@@ -2,6 +2,8 @@
 //! run can be spread over the frames of an interactive viewer. [`super::simulate`] is a run
 //! advanced to its end; both give the same ticks, bit for bit.
 
+use glam::DVec2;
+
 use super::{Model, Outcome, ProgressMonitor, Simulation, Tick, point, speed_law, unicycle};
 use super::{Sensors, is_limited, start_heading, wrap_angle};
 use crate::field::Field;
@@ -21,6 +23,13 @@ pub struct Run {
     heading: f64,
     monitor: ProgressMonitor,
     sensors: Sensors,
+    /// The field at the last tick, updated in place (with moving obstacles).
+    truth: Option<Field>,
+    /// The field the robot sensed at the last tick, updated in place (with limited sensing).
+    sensed: Option<Field>,
+    /// Each obstacle's displacement at the last tick, and what the robot sensed of it.
+    displacements: Vec<DVec2>,
+    shifts: Vec<Option<DVec2>>,
     simulation: Simulation,
 }
 
@@ -38,6 +47,10 @@ impl Run {
             heading: wrap_angle(start_heading(field, robot)),
             monitor: ProgressMonitor::new(field.value(robot.start)),
             sensors: Sensors::new(robot.seed),
+            truth: None,
+            sensed: None,
+            displacements: Vec::new(),
+            shifts: Vec::new(),
             simulation: Simulation {
                 model,
                 outcome: Outcome::Running,
@@ -70,7 +83,7 @@ impl Run {
     /// The term evaluations (see [`Field::value_counting`]) one control tick costs on `field`
     /// (about three evaluations of every term: the gradient, the potential and the clearance).
     pub fn work_per_tick(field: &Field) -> u64 {
-        3 * (field.term_count() as u64 + 1)
+        3 * (field.term_cost() as u64 + 1)
     }
 
     /// Integrates at most `ticks` more control ticks on `field` (the field the run was made
@@ -91,21 +104,44 @@ impl Run {
     /// robot senses it when its sensing is limited); the outcome when the run ends at it.
     fn tick(&mut self, field: &Field) -> Option<Outcome> {
         let t = self.simulation.steps as f64 * self.dt;
-        let frozen;
-        let truth = if field.is_dynamic() {
-            frozen = field.frozen_at(t);
-            self.record_approaches(field, &frozen, t);
-            &frozen
-        } else {
-            field
-        };
-        if is_limited(&self.robot) {
-            let position = self.simulation.final_position;
-            let sensed = self.sensors.sense(truth, &self.robot, position);
-            self.tick_on(truth, &sensed, t)
-        } else {
-            self.tick_on(truth, truth, t)
+        let dynamic = field.is_dynamic();
+        if !dynamic && !is_limited(&self.robot) {
+            return self.tick_on(field, field, t);
         }
+        // The fields of this tick, updated in place: the truth (obstacles where they are at t)
+        // and what the robot senses of it.
+        let mut truth = self.truth.take().unwrap_or_else(|| field.clone());
+        self.displacements.clear();
+        self.displacements
+            .extend((0..field.obstacles().len()).map(|i| field.obstacle_displacement(i, t)));
+        if dynamic {
+            self.shifts.clear();
+            self.shifts
+                .extend(self.displacements.iter().map(|d| Some(*d)));
+            field.moved_into(&self.shifts, &mut truth);
+            self.record_approaches(field, &truth, t);
+        }
+        let outcome = if is_limited(&self.robot) {
+            let mut sensed = self.sensed.take().unwrap_or_else(|| field.clone());
+            let position = self.simulation.final_position;
+            let mut shifts = std::mem::take(&mut self.shifts);
+            self.sensors.sense_into(
+                &truth,
+                &self.robot,
+                position,
+                &self.displacements,
+                &mut shifts,
+            );
+            field.moved_into(&shifts, &mut sensed);
+            self.shifts = shifts;
+            let outcome = self.tick_on(&truth, &sensed, t);
+            self.sensed = Some(sensed);
+            outcome
+        } else {
+            self.tick_on(&truth, &truth, t)
+        };
+        self.truth = Some(truth);
+        outcome
     }
 
     /// Keeps, for each moving obstacle of `field`, the tick where the robot is nearest its body
@@ -115,7 +151,9 @@ impl Run {
         let approaches = &mut self.simulation.closest_approaches;
         let moving = (0..field.obstacles().len()).filter(|&i| field.obstacle_moves(i));
         for (slot, i) in moving.enumerate() {
-            let gap = frozen.obstacles()[i].gap(position) - self.robot.radius;
+            let best = approaches.get(slot).map_or(f64::INFINITY, |a| a.gap);
+            let gap = frozen.obstacles()[i].gap_below(position, best + self.robot.radius)
+                - self.robot.radius;
             let approach = super::ClosestApproach {
                 obstacle: i,
                 time: t,
@@ -138,11 +176,15 @@ impl Run {
         let run = &mut self.simulation;
         let position = run.final_position;
         let heading = self.heading;
+        // The nearest body; a far polygon is passed over by its bounding circle.
         let gap = field
             .obstacles()
             .iter()
-            .map(|o| o.gap(position) - robot.radius)
-            .reduce(f64::min);
+            .fold(None, |nearest: Option<f64>, o| {
+                let limit = nearest.map_or(f64::INFINITY, |g| g + robot.radius);
+                let gap = o.gap_below(position, limit) - robot.radius;
+                Some(nearest.map_or(gap, |g| g.min(gap)))
+            });
         if let Some(gap) = gap {
             run.min_clearance = Some(run.min_clearance.map_or(gap, |m: f64| m.min(gap)));
         }

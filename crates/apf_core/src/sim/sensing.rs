@@ -47,25 +47,33 @@ impl Sensors {
         }
     }
 
-    /// The field as the robot senses it at `position`: `field` (the true field at the tick)
-    /// with the obstacles out of range left out and the others moved by their sensing error.
-    /// Draws two deviates per obstacle, sensed or not, so that the errors of one obstacle do not
-    /// depend on which others are in range.
-    pub fn sense(&mut self, field: &Field, robot: &Robot, position: DVec2) -> Field {
-        let in_range = sensed_obstacles(field, robot, position);
+    /// Fills `shifts` with what the robot senses from `position` of each obstacle of `truth`
+    /// (the true field at the tick): `None` for an obstacle out of range, else `moved[i]` (how
+    /// far it has moved from where the scene places it, zero when missing) plus its sensing
+    /// error. Draws two deviates per obstacle, sensed or not,
+    /// so that the errors of one obstacle do not depend on which others are in range.
+    pub fn sense_into(
+        &mut self,
+        truth: &Field,
+        robot: &Robot,
+        position: DVec2,
+        moved: &[DVec2],
+        shifts: &mut Vec<Option<DVec2>>,
+    ) {
         let sigma = robot.sensor_noise;
-        let shifts: Vec<Option<DVec2>> = in_range
-            .into_iter()
-            .map(|sensed| {
-                let error = if sigma > 0.0 {
-                    sigma * DVec2::new(self.normal(), self.normal())
-                } else {
-                    DVec2::ZERO
-                };
-                sensed.then_some(error)
-            })
-            .collect();
-        field.sensed(&shifts)
+        shifts.clear();
+        for (i, o) in truth.obstacles().iter().enumerate() {
+            let error = if sigma > 0.0 {
+                sigma * DVec2::new(self.normal(), self.normal())
+            } else {
+                DVec2::ZERO
+            };
+            let sensed = robot
+                .sensing_range
+                .is_none_or(|range| o.gap_at_least(position) <= range && o.gap(position) <= range);
+            let d = moved.get(i).copied().unwrap_or(DVec2::ZERO);
+            shifts.push(sensed.then_some(d + error));
+        }
     }
 
     /// The next uniform deviate in (0, 1), from SplitMix64 (Steele, Lea and Flood 2014).
