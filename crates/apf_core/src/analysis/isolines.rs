@@ -287,6 +287,18 @@ fn row_mask(nodes: &[f64], level: f64) -> u32 {
         .fold(0, |mask, (n, &v)| mask | (u32::from(v >= level) << n))
 }
 
+/// [`row_mask`] of a full block row: its first [`Grid::BLOCK`] nodes, a power of two, as one
+/// fixed-size loop (which compiles to packed compares), then the last.
+#[inline]
+fn full_row_mask(nodes: &[f64; Grid::BLOCK + 1], level: f64) -> u32 {
+    let [head @ .., last] = nodes;
+    let mut mask = 0u32;
+    for (n, &v) in head.iter().enumerate() {
+        mask |= u32::from(v >= level) << n;
+    }
+    mask | u32::from(*last >= level) << Grid::BLOCK
+}
+
 /// The segments of every level, in row-major cell order, visiting only the blocks of cells whose
 /// recorded value range some level crosses.
 ///
@@ -422,18 +434,24 @@ fn block_row_masks(
     const B: usize = Grid::BLOCK;
     let nx = grid.nx;
     masks.clear();
-    for block in blocks {
-        for &level in &levels[block.first..block.last] {
-            let start = masks.len();
-            for j in j0..=j1 {
-                let nodes = &grid.values[j * nx + block.i0..=j * nx + block.i1];
-                // Fixed length for a full block, so the loop unrolls.
-                masks.push(match <&[f64; B + 1]>::try_from(nodes) {
-                    Ok(nodes) => row_mask(nodes, level),
+    let size = blocks
+        .last()
+        .map_or(0, |b| b.masks + (B + 1) * (b.last - b.first));
+    // Rows past the grid's last stay zero.
+    masks.resize(size, 0);
+    // Node row by node row, each row's blocks left to right, so that the grid is read in
+    // address order (one stream, which the hardware prefetches) rather than one 8-kB-strided
+    // column of rows per block.
+    for (r, j) in (j0..=j1).enumerate() {
+        let row = &grid.values[j * nx..(j + 1) * nx];
+        for block in blocks {
+            let nodes = &row[block.i0..=block.i1];
+            for (k, &level) in levels[block.first..block.last].iter().enumerate() {
+                masks[block.masks + (B + 1) * k + r] = match <&[f64; B + 1]>::try_from(nodes) {
+                    Ok(nodes) => full_row_mask(nodes, level),
                     Err(_) => row_mask(nodes, level),
-                });
+                };
             }
-            masks.resize(start + B + 1, 0);
         }
     }
 }
