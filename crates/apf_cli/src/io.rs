@@ -58,7 +58,7 @@ pub fn print(text: &str) -> Result<(), CliError> {
         .map_err(stdout_error)
 }
 
-/// Prints `text` as is (no newline added), like [`print`].
+/// Prints `text` as is (no newline added), like [`print()`].
 pub fn print_raw(text: &str) -> Result<(), CliError> {
     let mut out = std::io::stdout().lock();
     out.write_all(text.as_bytes())

@@ -93,7 +93,7 @@ pub fn parameter_choices(scene: &Scene) -> Vec<(String, String)> {
 }
 
 /// A sweep parameter's path in the paper's notation, for axis labels and legends:
-/// `attractors.0.alpha_ratio` is "α_a[0] / α̃", `robot.start.1` is "y_s [m]"; a path it does not
+/// `attractors.0.alpha_ratio` is `α_a[0] / α̃`, `robot.start.1` is `y_s [m]`; a path it does not
 /// know is shown as it is.
 pub fn parameter_label(path: &str) -> String {
     let parts: Vec<&str> = path.split('.').collect();
@@ -125,7 +125,7 @@ pub struct SweepMember {
 }
 
 impl SweepMember {
-    /// The path for the overlay: about [`OVERLAY_POINTS`] evenly spaced ticks, and the last.
+    /// The path for the overlay: about `OVERLAY_POINTS` evenly spaced ticks, and the last.
     pub fn overlay_points(&self) -> impl Iterator<Item = DVec2> + '_ {
         let stride = self.path.len().div_ceil(OVERLAY_POINTS).max(1);
         let last = self.path.len().saturating_sub(1);
@@ -230,7 +230,7 @@ impl SweepJob {
     }
 
     /// Runs the next member. If it cannot be simulated, the family stops there (the finished
-    /// runs are kept) and [`SweepJob::failure`] says why.
+    /// runs are kept) and `SweepJob::failure` says why.
     pub fn run_next(&mut self) {
         if self.is_done() {
             return;

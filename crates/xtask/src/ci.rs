@@ -6,16 +6,46 @@ use std::process::Command;
 const FORBIDDEN_IN_CORE: &[&str] = &["egui", "eframe", "wgpu", "winit", "epaint", "emath"];
 
 fn cargo(args: &[&str]) -> Result<(), String> {
-    println!("\n==> cargo {}", args.join(" "));
+    cargo_with(args, &[])
+}
+
+/// `cargo args…` with the environment variables `env` set.
+fn cargo_with(args: &[&str], env: &[(&str, &str)]) -> Result<(), String> {
+    let shown: String = env.iter().map(|(k, v)| format!("{k}=\"{v}\" ")).collect();
+    println!("\n==> {shown}cargo {}", args.join(" "));
     let status = Command::new(env!("CARGO"))
         .args(args)
+        .envs(env.iter().copied())
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if status.success() {
         Ok(())
     } else {
-        Err(format!("`cargo {}` failed ({status})", args.join(" ")))
+        Err(format!(
+            "`{shown}cargo {}` failed ({status})",
+            args.join(" ")
+        ))
     }
+}
+
+/// The API documentation of the project's crates, with every warning (a broken or ambiguous
+/// intra-doc link, a link to a private item) an error.
+fn docs() -> Result<(), String> {
+    cargo_with(
+        &[
+            "doc",
+            "--no-deps",
+            "-p",
+            "apf_core",
+            "-p",
+            "apf_figure",
+            "-p",
+            "apf_viewer",
+            "-p",
+            "apf_cli",
+        ],
+        &[("RUSTDOCFLAGS", "-D warnings")],
+    )
 }
 
 /// Fails if `apf_core` depends, directly or not, on a UI crate.
@@ -119,6 +149,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
         "warnings",
     ])?;
     cargo(&["test", "--workspace"])?;
+    docs()?;
     cargo(&[
         "build",
         "-p",

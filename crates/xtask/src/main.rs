@@ -12,9 +12,9 @@ const HELP: &str = "\
 cargo xtask <command>
 
 Commands:
-  ci      the whole gate: fmt, clippy -D warnings, tests, the wasm32 build of apf_core,
-          the check that apf_core's dependency tree holds no UI crate, then `web` and the
-          browser test in Chromium [--no-browser skips it]
+  ci      the whole gate: fmt, clippy -D warnings, tests, the docs with -D warnings, the
+          wasm32 build of apf_core, the check that apf_core's dependency tree holds no UI
+          crate, then `web` and the browser test in Chromium [--no-browser skips it]
   web     the wasm build of apf_viewer (profile web), bindgen, and a self-contained dist/
   serve   `web`, then serve dist/ on 127.0.0.1 [--port 8080] [--no-build]
   help    this text

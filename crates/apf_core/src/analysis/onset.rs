@@ -22,7 +22,7 @@ pub struct OnsetOptions {
     /// Bisection stops when the bracket is narrower than this fraction of α.
     pub relative_tolerance: f64,
     /// Search a window around the attractor over the terms that reach it (see
-    /// [`OnsetSearch`](super::onset_search::OnsetSearch)) rather than the whole region.
+    /// [`OnsetSearch`]) rather than the whole region.
     pub localize: bool,
     /// The most term evaluations the whole onset search of one attractor may make.
     pub max_work: u64,
@@ -48,7 +48,7 @@ impl Default for OnsetOptions {
 /// `reference_alpha` scales the search: pass α̃ when it exists. Otherwise the scale is
 /// σ x'_a² / 2, the goal potential at the attractor. The ladder of trial values runs from 0.02 to
 /// 8 times the reference; the bracket found is then bisected. This runs an
-/// [`OnsetSearch`](super::onset_search::OnsetSearch) to the end; interactive callers step one
+/// [`OnsetSearch`] to the end; interactive callers step one
 /// instead.
 ///
 /// Returns `None` for an out-of-range index, when no trial value up to 8× the reference makes a

@@ -30,7 +30,7 @@ pub fn line(painter: &Painter, points: &[Pos2], style: &Style, heatmap: bool) {
     painter.extend(line_shapes(points, style, heatmap));
 }
 
-/// The shapes [`line`] paints.
+/// The shapes [`line()`] paints.
 pub fn line_shapes(points: &[Pos2], style: &Style, heatmap: bool) -> Vec<Shape> {
     if points.len() < 2 {
         return Vec::new();
@@ -103,7 +103,7 @@ fn fill_star_shaped(painter: &Painter, center: Pos2, points: &[Pos2], fill: Colo
 }
 
 /// The marker of `style` at `center`; a tick lies across the unit direction `along` (screen,
-/// y down). Lines, rings and discs have no marker (see [`line`], [`disc`]).
+/// y down). Lines, rings and discs have no marker (see [`line()`], [`disc`]).
 pub fn marker(painter: &Painter, center: Pos2, style: &Style, along: Vec2) {
     let size = style.size;
     let outline = stroke(style, true);

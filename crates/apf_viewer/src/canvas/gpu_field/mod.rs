@@ -484,7 +484,7 @@ impl FieldPicture {
 
 /// A wall or a polygon as the shaders evaluate it: β e^{−γ d²/2} with d the distance to its
 /// segments (0 inside a polygon, by the even–odd rule over its edges), as
-/// [`apf_core::ObstacleTerm`] does.
+/// [`apf_core::field::ObstacleTerm`] does.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ShapedTerm {
     /// Its first segment in [`FieldPicture::segments`].

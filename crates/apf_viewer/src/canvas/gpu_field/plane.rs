@@ -1,6 +1,6 @@
 //! The 2D pass: U_t per pixel over the canvas (`field.wgsl`), drawn straight into egui's render
 //! pass by a paint callback, or, at a lower resolution (on a software rasteriser), into an
-//! [`Offscreen`] target that is then drawn over the canvas.
+//! `Offscreen` target that is then drawn over the canvas.
 
 use eframe::egui_wgpu::{self, CallbackResources, CallbackTrait, RenderState, ScreenDescriptor};
 use eframe::wgpu;

@@ -1,6 +1,6 @@
 //! The 3D pass: the surface of U_t as a mesh whose heights the vertex shader evaluates
 //! (`surface.wgsl`), with the isolines on it and on the floor, rendered in the callback's
-//! prepare step into an [`Offscreen`] target with its own depth buffer at the canvas's size in
+//! prepare step into an `Offscreen` target with its own depth buffer at the canvas's size in
 //! pixels, then drawn into egui's pass.
 
 use eframe::egui_wgpu::{self, CallbackResources, CallbackTrait, RenderState, ScreenDescriptor};
