@@ -13,12 +13,18 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
 fn harness() -> Harness<'static, App> {
+    harness_of_height(800.0)
+}
+
+/// The app in a window 1280 points wide and `height` tall (tall enough to click the side
+/// panel's lower sections without scrolling).
+fn harness_of_height(height: f32) -> Harness<'static, App> {
     let app = App::from_stored(&Stored {
         scene: None,
         settings: Some(r#"{"intro_seen": true}"#.to_owned()),
     });
     let mut harness = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
+        .with_size(egui::vec2(1280.0, height))
         .build_ui_state(|ui, app: &mut App| app.ui_root(ui), app);
     harness.run_steps(3);
     harness
@@ -204,5 +210,66 @@ fn shapes_motion_and_sensing_round_trip_through_share_links_and_stored_state() {
     assert!(
         error.contains("obstacles[0].polygon") && !error.contains('\n'),
         "{error}"
+    );
+}
+
+#[test]
+fn the_robot_panel_turns_limited_sensing_on_and_the_run_follows() {
+    let mut harness = harness();
+    let sighted = harness
+        .state()
+        .derived()
+        .outputs()
+        .expect("computed")
+        .simulation(apf_core::sim::Model::Unicycle)
+        .min_clearance;
+    harness
+        .get_by_role_and_label(Role::CheckBox, "sensing range")
+        .click();
+    harness.run_steps(4);
+    let scene = harness.state().document().scene().clone();
+    assert_eq!(scene.robot.sensing_range, Some(0.4));
+    let short = harness
+        .state()
+        .derived()
+        .outputs()
+        .expect("computed")
+        .simulation(apf_core::sim::Model::Unicycle)
+        .min_clearance;
+    assert_ne!(short, sighted, "the run is the short-sighted one");
+    // One undo step turns it off again.
+    harness
+        .state_mut()
+        .submit(DocumentCommand::Undo)
+        .expect("undo");
+    assert_eq!(harness.state().document().scene().robot.sensing_range, None);
+}
+
+#[test]
+fn an_obstacle_set_moving_in_the_panel_moves_on_the_timeline() {
+    let mut harness = harness_of_height(2400.0);
+    // The Parameters section starts folded.
+    harness.get_by_label("Parameters").click();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::CheckBox, "moves")
+        .click();
+    harness.run_steps(4);
+    let scene = harness.state().document().scene().clone();
+    assert_eq!(
+        scene.obstacles[0].motion,
+        Some(apf_core::motion::Motion::Velocity(DVec2::new(0.0, 0.05)))
+    );
+    let start = scene.obstacles[0].position();
+    harness
+        .state_mut()
+        .submit(PlaybackCommand::Seek(10.0))
+        .expect("seek");
+    harness.run_steps(3);
+    let outputs = harness.state().derived().outputs().expect("computed");
+    let shown = outputs.report.obstacles[0].position;
+    assert!(
+        (shown - (start + DVec2::new(0.0, 0.5))).length() < 1e-9,
+        "{shown}"
     );
 }

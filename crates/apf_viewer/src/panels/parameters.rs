@@ -194,7 +194,50 @@ fn obstacle_rows(
             ),
         ],
     );
+    motion_rows(ui, group, o);
     delete
+}
+
+/// Whether and how the obstacle moves: a velocity (typed here), or waypoints (their speed typed
+/// here; the way itself comes from the scene file).
+fn motion_rows(ui: &mut egui::Ui, group: &mut Option<EditGroup>, o: &mut apf_core::Obstacle) {
+    use apf_core::motion::Motion;
+    let mut moves = o.motion.is_some();
+    let toggle = ui.checkbox(&mut moves, "moves").on_hover_text(
+        "Let the obstacle move (beyond the paper): the timeline then plays the world and the \
+         field is drawn at its time",
+    );
+    if toggle.changed() {
+        o.motion = moves.then_some(Motion::Velocity(apf_core::DVec2::new(0.0, 0.05)));
+        *group = undo_group(&toggle);
+    }
+    match &mut o.motion {
+        Some(Motion::Velocity(velocity)) => rows(
+            ui,
+            group,
+            vec![
+                (
+                    "v.x",
+                    "The obstacle's velocity, x in m/s",
+                    &mut velocity.x,
+                    0.005,
+                    -10.0..=10.0,
+                ),
+                (
+                    "v.y",
+                    "The obstacle's velocity, y in m/s",
+                    &mut velocity.y,
+                    0.005,
+                    -10.0..=10.0,
+                ),
+            ],
+        ),
+        Some(Motion::Waypoints { points, speed, .. }) => {
+            let tip = format!("The speed along its {} waypoints, in m/s", points.len());
+            rows(ui, group, vec![("speed", &tip, speed, 0.005, 1e-3..=10.0)]);
+        }
+        None => {}
+    }
 }
 
 /// Attractor `i`: x_a, γ_a and its intensity in the form the scene gives it (α_a/α̃ or α_a).

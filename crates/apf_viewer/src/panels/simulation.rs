@@ -203,6 +203,60 @@ fn robot(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue
             group = undo_group(&response);
         }
     }
+    // Limited sensing (beyond the paper): a range, and noise on what is sensed.
+    ui.horizontal(|ui| {
+        let mut limited = robot.sensing_range.is_some();
+        if ui
+            .checkbox(&mut limited, "sensing range")
+            .on_hover_text(
+                "Limit what the robot knows to the obstacles whose body is within this range \
+                 (and the attractors attached to them); off, it knows all, as in the paper",
+            )
+            .changed()
+        {
+            robot.sensing_range = limited.then_some(0.4);
+            changed = true;
+        }
+        if let Some(range) = robot.sensing_range {
+            let mut edited = range;
+            let r = ui.add(
+                egui::DragValue::new(&mut edited)
+                    .speed(0.01)
+                    .range(0.01..=100.0)
+                    .suffix(" m"),
+            );
+            if r.changed() && edited != range {
+                robot.sensing_range = Some(edited);
+                group = undo_group(&r);
+            }
+        }
+    });
+    if let Some((edited, response)) = number(
+        ui,
+        "sensor noise",
+        "The standard deviation of the error on each sensed obstacle position, drawn afresh at \
+         each tick, m (0: exact)",
+        robot.sensor_noise,
+        0.002,
+        0.0..=1.0,
+    ) {
+        robot.sensor_noise = edited;
+        group = undo_group(&response);
+    }
+    if robot.sensor_noise > 0.0 {
+        let mut seed = robot.seed;
+        let r = ui
+            .horizontal(|ui| {
+                ui.label("noise seed");
+                ui.add(egui::DragValue::new(&mut seed).speed(1.0))
+            })
+            .inner
+            .on_hover_text("The seed of the noise: the same seed gives the same run, bit for bit");
+        if r.changed() && seed != robot.seed {
+            robot.seed = seed;
+            group = undo_group(&r);
+        }
+    }
     ui.horizontal(|ui| {
         ui.label("start heading");
         match robot.heading {
