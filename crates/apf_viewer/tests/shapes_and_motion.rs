@@ -216,26 +216,23 @@ fn shapes_motion_and_sensing_round_trip_through_share_links_and_stored_state() {
 #[test]
 fn the_robot_panel_turns_limited_sensing_on_and_the_run_follows() {
     let mut harness = harness();
-    let sighted = harness
-        .state()
-        .derived()
-        .outputs()
-        .expect("computed")
-        .simulation(apf_core::sim::Model::Unicycle)
-        .min_clearance;
+    let clearance = |harness: &Harness<'_, App>| {
+        harness
+            .state()
+            .derived()
+            .outputs()
+            .expect("computed")
+            .simulation(apf_core::sim::Model::Unicycle)
+            .min_clearance
+    };
+    let sighted = clearance(&harness);
     harness
         .get_by_role_and_label(Role::CheckBox, "sensing range")
         .click();
     harness.run_steps(4);
     let scene = harness.state().document().scene().clone();
     assert_eq!(scene.robot.sensing_range, Some(0.4));
-    let short = harness
-        .state()
-        .derived()
-        .outputs()
-        .expect("computed")
-        .simulation(apf_core::sim::Model::Unicycle)
-        .min_clearance;
+    let short = clearance(&harness);
     assert_ne!(short, sighted, "the run is the short-sighted one");
     // One undo step turns it off again.
     harness
