@@ -224,3 +224,45 @@ fn dear_ticks_lower_the_cap_on_a_run_so_that_it_stays_a_few_seconds() {
     // A scene of discs keeps the 2·10⁶ ticks of before.
     assert_eq!(preset("paper-test1").tick_cost(), 2.0);
 }
+
+#[test]
+fn the_side_passed_is_measured_against_the_obstacle_where_it_is() {
+    use apf_core::sim::{Side, passing_side, passing_side_of};
+    let scene = preset("crossing-obstacle");
+    let field = Field::new(&scene).expect("valid");
+    let run = run(&scene, Model::Unicycle);
+    let (start, goal) = (scene.robot.start, scene.goal.position);
+    // At the closest approach the robot is below the obstacle, which has come up to y ≈ 0.67;
+    // against where the obstacle starts (y = −2.4) the path would count as above it.
+    assert_eq!(
+        passing_side_of(&field, 0, &run.ticks, start, goal),
+        Some(Side::Right)
+    );
+    assert_eq!(
+        passing_side(
+            run.ticks.iter().map(|t| t.position),
+            &scene.obstacles[0].shape,
+            start,
+            goal
+        ),
+        Some(Side::Left)
+    );
+    // A still obstacle gives what passing_side gives.
+    let still = preset("paper-test1");
+    let still_run = apf_tests::run(&still, Model::Unicycle);
+    assert_eq!(
+        passing_side_of(
+            &Field::new(&still).expect("valid"),
+            0,
+            &still_run.ticks,
+            still.robot.start,
+            still.goal.position
+        ),
+        passing_side(
+            still_run.ticks.iter().map(|t| t.position),
+            &still.obstacles[0].shape,
+            still.robot.start,
+            still.goal.position
+        )
+    );
+}

@@ -298,14 +298,13 @@ pub fn run_member(
 ) -> Result<(SweepRow, sim::Simulation), SceneError> {
     let field = Field::new(scene)?;
     let run = sim::simulate(&field, &scene.robot, model);
-    let side = scene.obstacles.first().and_then(|o| {
-        sim::passing_side(
-            run.ticks.iter().map(|t| t.position),
-            &o.shape,
-            scene.robot.start,
-            scene.goal.position,
-        )
-    });
+    let side = sim::passing_side_of(
+        &field,
+        0,
+        &run.ticks,
+        scene.robot.start,
+        scene.goal.position,
+    );
     let row = SweepRow {
         index,
         value,

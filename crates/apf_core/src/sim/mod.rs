@@ -16,7 +16,7 @@ pub use metrics::max_curvature;
 pub use outcome::{Outcome, ProgressMonitor, STUCK_WINDOW};
 pub use run::Run;
 pub use sensing::{Sensors, is_limited, sensed_obstacles};
-pub use side::{Side, passing_side, side_of};
+pub use side::{Side, passing_side, passing_side_of, side_of};
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};

@@ -43,3 +43,29 @@ pub fn passing_side(
         .min_by(|a, b| a.1.length_squared().total_cmp(&b.1.length_squared()))?;
     side_of(closest, closest - offset, start, goal)
 }
+
+/// [`passing_side`] for obstacle `index` of `field`, which may move: each tick of `ticks` is
+/// compared with the obstacle where it is at that tick's time. `None` as for [`passing_side`],
+/// or for an index out of range.
+pub fn passing_side_of(
+    field: &crate::field::Field,
+    index: usize,
+    ticks: &[super::Tick],
+    start: DVec2,
+    goal: DVec2,
+) -> Option<Side> {
+    let shape = &field.obstacles().get(index)?.shape;
+    if !field.obstacle_moves(index) {
+        return passing_side(ticks.iter().map(|t| t.position), shape, start, goal);
+    }
+    // The nearest approach with the obstacle where it was then: the robot's offset from the
+    // moved core is its offset from the still core at the robot's point less the displacement.
+    let (closest, offset) = ticks
+        .iter()
+        .map(|tick| {
+            let moved = field.obstacle_displacement(index, tick.t);
+            (tick.position, shape.nearest(tick.position - moved).offset)
+        })
+        .min_by(|a, b| a.1.length_squared().total_cmp(&b.1.length_squared()))?;
+    side_of(closest, closest - offset, start, goal)
+}
