@@ -105,11 +105,15 @@ impl Motion {
                 speed,
                 looped,
             } => {
-                let way: Vec<DVec2> = std::iter::once(start)
-                    .chain(points.iter().copied())
-                    .chain(looped.then_some(start))
-                    .collect();
-                let total: f64 = way.windows(2).map(|w| w[0].distance(w[1])).sum();
+                // The way's legs, from the start through each waypoint (and back when looped),
+                // walked twice without a copy: once for its length, once to the point reached.
+                let legs = || {
+                    let ends = points.iter().copied().chain(looped.then_some(start));
+                    std::iter::once(start)
+                        .chain(points.iter().copied())
+                        .zip(ends)
+                };
+                let total: f64 = legs().map(|(a, b)| a.distance(b)).sum();
                 if total <= 0.0 {
                     return DVec2::ZERO;
                 }
@@ -117,14 +121,16 @@ impl Motion {
                 if *looped {
                     s = s.rem_euclid(total);
                 }
-                for w in way.windows(2) {
-                    let length = w[0].distance(w[1]);
+                let mut last = start;
+                for (a, b) in legs() {
+                    let length = a.distance(b);
                     if s <= length && length > 0.0 {
-                        return w[0].lerp(w[1], s / length) - start;
+                        return a.lerp(b, s / length) - start;
                     }
                     s -= length;
+                    last = b;
                 }
-                way[way.len() - 1] - start
+                last - start
             }
         }
     }

@@ -760,22 +760,33 @@ pub(crate) fn legend_box(
         .into_iter()
         .min_by_key(|&corner| (hidden_markers(corner), hidden(corner)))
         .unwrap_or((left, top));
+    open_legend_box(out, x, y, width, height);
+    for (k, (label, symbol)) in entries.iter().enumerate() {
+        legend_entry(out, x, y + 16.0 + row * k as f64, label, symbol);
+    }
+    let _ = writeln!(out, "</g>");
+}
+
+/// Opens the legend's group with its white box at `x`, `y` of `width` × `height` pixels (the
+/// caller closes the group).
+fn open_legend_box(out: &mut String, x: f64, y: f64, width: f64, height: f64) {
     let _ = writeln!(
         out,
         r##"<g id="legend"><rect x="{x:.2}" y="{y:.2}" width="{width:.2}" height="{height:.2}" fill="white" fill-opacity="0.85" stroke="#444" rx="4"/>"##
     );
-    for (k, (label, symbol)) in entries.iter().enumerate() {
-        let cy = y + 16.0 + row * k as f64;
-        let _ = writeln!(
-            out,
-            r#"<g transform="translate({:.2} {cy:.2})">{symbol}</g><text x="{:.2}" y="{:.2}" font-size="13">{}</text>"#,
-            x + 8.0,
-            x + 40.0,
-            cy + 5.0,
-            escape(label)
-        );
-    }
-    let _ = writeln!(out, "</g>");
+}
+
+/// One legend entry, its swatch `symbol` and its `label`, in the column at `x`, centred on the
+/// row at `cy`.
+fn legend_entry(out: &mut String, x: f64, cy: f64, label: &str, symbol: &str) {
+    let _ = writeln!(
+        out,
+        r#"<g transform="translate({:.2} {cy:.2})">{symbol}</g><text x="{:.2}" y="{:.2}" font-size="13">{}</text>"#,
+        x + 8.0,
+        x + 40.0,
+        cy + 5.0,
+        escape(label)
+    );
 }
 
 /// The legend's entries in columns, row by row, in a box at `left`, `top` at most `width`
@@ -805,21 +816,15 @@ pub(crate) fn legend_grid(
     let rows = entries.len().div_ceil(columns);
     let height = 10.0 + row * rows as f64;
     let box_width = 8.0 + column * columns as f64;
-    let _ = writeln!(
-        out,
-        r##"<g id="legend"><rect x="{left:.2}" y="{top:.2}" width="{box_width:.2}" height="{height:.2}" fill="white" fill-opacity="0.85" stroke="#444" rx="4"/>"##
-    );
+    open_legend_box(out, left, top, box_width, height);
     for (k, (label, symbol)) in entries.iter().enumerate() {
         let (r, c) = (k / columns, k % columns);
-        let x = left + column * c as f64;
-        let cy = top + 16.0 + row * r as f64;
-        let _ = writeln!(
+        legend_entry(
             out,
-            r#"<g transform="translate({:.2} {cy:.2})">{symbol}</g><text x="{:.2}" y="{:.2}" font-size="13">{}</text>"#,
-            x + 8.0,
-            x + 40.0,
-            cy + 5.0,
-            escape(label)
+            left + column * c as f64,
+            top + 16.0 + row * r as f64,
+            label,
+            symbol,
         );
     }
     let _ = writeln!(out, "</g>");

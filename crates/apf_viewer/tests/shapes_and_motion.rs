@@ -270,3 +270,38 @@ fn an_obstacle_set_moving_in_the_panel_moves_on_the_timeline() {
         "{shown}"
     );
 }
+
+#[test]
+fn walls_and_polygons_are_tessellated_once_per_change_not_per_frame() {
+    let mut harness = harness();
+    load(&mut harness, "room-with-a-door");
+    let count = |harness: &Harness<'_, App>| {
+        harness
+            .state()
+            .canvas_memory()
+            .meshes()
+            .obstacles
+            .tessellations()
+    };
+    let first = count(&harness);
+    assert!(first >= 1);
+    for _ in 0..5 {
+        harness.step();
+    }
+    assert_eq!(count(&harness), first, "idle frames draw the cached mesh");
+    // Moving a wall changes the scene: tessellated again.
+    let end = harness.state().document().scene().obstacles[0]
+        .shape
+        .points()[0];
+    harness
+        .state_mut()
+        .submit(DocumentCommand::edit(
+            apf_viewer::document::DocumentEdit::Move(
+                Element::ObstaclePoint(0, 0),
+                end + DVec2::new(-0.1, 0.0),
+            ),
+        ))
+        .expect("valid");
+    harness.run_steps(3);
+    assert!(count(&harness) > first);
+}

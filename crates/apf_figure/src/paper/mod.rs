@@ -177,7 +177,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "",
         kind: FigureKind::Surface,
         size: SURFACE_SIZE,
-        draw: scenes::figure_2a,
+        draw: scenes::rim_surface,
     },
     PaperFigure {
         id: "2b",
@@ -187,7 +187,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "",
         kind: FigureKind::Surface,
         size: SURFACE_SIZE,
-        draw: scenes::figure_2b,
+        draw: scenes::rim_surface,
     },
     PaperFigure {
         id: "3",
@@ -197,7 +197,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "",
         kind: FigureKind::Surface,
         size: SURFACE_SIZE,
-        draw: scenes::figure_3,
+        draw: scenes::rim_surface,
     },
     PaperFigure {
         id: "4",

@@ -99,26 +99,9 @@ pub(super) fn figure_1b(
     )
 }
 
-/// Figure 2a: the surface of test 2 (no attractor).
-pub(super) fn figure_2a(
-    scene: &Scene,
-    size: (u32, u32),
-    heading: &str,
-) -> Result<String, FigureError> {
-    surface_figure(scene, size, heading, paper_view()?, SurfaceClip::Rim)
-}
-
-/// Figure 2b: the surface with α_a = 1.5 α̃.
-pub(super) fn figure_2b(
-    scene: &Scene,
-    size: (u32, u32),
-    heading: &str,
-) -> Result<String, FigureError> {
-    surface_figure(scene, size, heading, paper_view()?, SurfaceClip::Rim)
-}
-
-/// Figure 3: the surface of test 1 (α_a = 0.8 α̃).
-pub(super) fn figure_3(
+/// Figures 2a, 2b and 3: the surface of the figure's preset (test 2 without the attractor,
+/// α_a = 1.5 α̃, test 1 with α_a = 0.8 α̃), from the paper's view, clipped at the bowl's rim.
+pub(super) fn rim_surface(
     scene: &Scene,
     size: (u32, u32),
     heading: &str,

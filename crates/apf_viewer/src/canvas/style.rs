@@ -51,13 +51,14 @@ pub fn disc(painter: &Painter, center: Pos2, radius: f32, style: &Style) {
     painter.circle(center, radius, fill, stroke(style, true));
 }
 
-/// A region bounded by the closed screen polyline `outline` (a wall's or polygon's body), filled
-/// and outlined as `style` says. The fill comes from the core's ear clipping; an outline that
-/// crosses itself (see [`apf_core::Shape::outline`]) is drawn unfilled.
-pub fn region(painter: &Painter, outline: &[Pos2], style: &Style) {
+/// The shapes of a region bounded by the closed screen polyline `outline` (a wall's or polygon's
+/// body), filled and outlined as `style` says. The fill comes from the core's ear clipping; an
+/// outline that crosses itself (see [`apf_core::Shape::outline`]) is drawn unfilled.
+pub fn region_shapes(outline: &[Pos2], style: &Style) -> Vec<Shape> {
     if outline.len() < 3 {
-        return;
+        return Vec::new();
     }
+    let mut shapes = Vec::new();
     if let Some(fill) = style.fill.map(color) {
         let points: Vec<apf_core::DVec2> = outline
             .iter()
@@ -71,10 +72,11 @@ pub fn region(painter: &Painter, outline: &[Pos2], style: &Style) {
             for [a, b, c] in triangles {
                 mesh.add_triangle(a as u32, b as u32, c as u32);
             }
-            painter.add(Shape::mesh(mesh));
+            shapes.push(Shape::mesh(mesh));
         }
     }
-    painter.add(Shape::closed_line(outline.to_vec(), stroke(style, true)));
+    shapes.push(Shape::closed_line(outline.to_vec(), stroke(style, true)));
+    shapes
 }
 
 /// The vertices of a marker's polygon about `center`.

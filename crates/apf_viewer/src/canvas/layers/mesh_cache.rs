@@ -80,4 +80,6 @@ pub struct MeshCaches {
     pub path: MeshCache,
     /// The holonomic point's path.
     pub holonomic: MeshCache,
+    /// The walls' and polygons' bodies and active regions, and the moving obstacles' paths.
+    pub obstacles: MeshCache,
 }

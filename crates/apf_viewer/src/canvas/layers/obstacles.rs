@@ -8,8 +8,10 @@ use egui::{Align2, Color32, Stroke, vec2};
 
 use apf_core::Shape;
 
+use super::mesh_cache::MeshKey;
 use super::shapes::{any_on_screen, circle_on_screen, circle_points, element_symbols, label};
 use super::{LayerView, Painting};
+use crate::canvas::ViewTransform;
 use crate::canvas::style;
 use crate::session::Selection;
 
@@ -63,35 +65,90 @@ fn tooltip(p: &Painting<'_>, i: usize) -> Option<String> {
 }
 
 /// The faint trajectory of each moving obstacle's anchor, from the start to the end of the run
-/// (or of its time limit while the run is under way), sampled every twentieth of it.
-fn trajectories(p: &Painting<'_>) {
+/// (or of its time limit while the run is under way), in 200 steps.
+fn trajectories(p: &LayerView<'_>) -> Vec<egui::Shape> {
     let field = &p.outputs.moving_field;
     if !field.is_dynamic() {
-        return;
+        return Vec::new();
     }
     let run = p.outputs.simulation(p.ctx.settings.model);
     let end = if run.outcome == apf_core::sim::Outcome::Running {
         p.ctx.scene().robot.max_time
     } else {
         run.time
-    }
-    .max(p.ctx.session.playback.time);
+    };
     let stroke = Stroke::new(1.5, Color32::from_rgba_unmultiplied(255, 255, 255, 110));
-    for i in (0..field.obstacles().len()).filter(|&i| field.obstacle_moves(i)) {
-        let samples = 200;
-        let points: Vec<egui::Pos2> = (0..=samples)
-            .map(|k| {
-                p.t.to_screen(field.obstacle_position(i, end * f64::from(k) / f64::from(samples)))
-            })
-            .collect();
-        p.painter
-            .extend(egui::Shape::dashed_line(&points, stroke, 5.0, 5.0));
+    let samples = 200;
+    (0..field.obstacles().len())
+        .filter(|&i| field.obstacle_moves(i))
+        .flat_map(|i| {
+            let points: Vec<egui::Pos2> = (0..=samples)
+                .map(|k| {
+                    let t = end * f64::from(k) / f64::from(samples);
+                    p.t.to_screen(field.obstacle_position(i, t))
+                })
+                .collect();
+            egui::Shape::dashed_line(&points, stroke, 5.0, 5.0)
+        })
+        .collect()
+}
+
+/// The outline, on screen, of the set within `r` metres of a wall's or polygon's core.
+fn outline(t: &ViewTransform, shape: &Shape, r: f64, points_per_turn: usize) -> Vec<egui::Pos2> {
+    shape
+        .outline(r, points_per_turn)
+        .into_iter()
+        .map(|q| t.to_screen(q))
+        .collect()
+}
+
+/// A wall's or polygon's body drawn at least 2 px thick, as a disc is at least 2 px wide.
+fn body_radius(t: &ViewTransform, o: &apf_core::Obstacle) -> f64 {
+    o.radius.max(1.0 / t.scale)
+}
+
+/// What the layer draws of the walls and polygons and of the moving obstacles that stays the
+/// same from frame to frame (tessellated once per scene, time shown, run and view): the bodies,
+/// the active regions and the trajectories.
+fn lasting_shapes(p: &LayerView<'_>) -> Vec<egui::Shape> {
+    let mut shapes = trajectories(p);
+    let scene = p.ctx.shown_scene();
+    for (o, r) in scene.obstacles.iter().zip(&p.outputs.report.obstacles) {
+        if o.shape.is_disc() {
+            continue;
+        }
+        shapes.extend(style::region_shapes(
+            &outline(p.t, &o.shape, body_radius(p.t, o), 48),
+            Symbol::Obstacle.style(),
+        ));
+        if let Some(active) = r.active_radius {
+            let mut points = outline(p.t, &o.shape, active, 96);
+            points.extend(points.first().copied());
+            shapes.extend(style::line_shapes(
+                &points,
+                Symbol::ObstacleActiveRegion.style(),
+                true,
+            ));
+        }
     }
+    shapes
 }
 
 /// Paints the layer.
 pub fn paint(p: &mut Painting<'_>) {
-    trajectories(p);
+    let run = p.outputs.simulation(p.ctx.settings.model);
+    let key = MeshKey::new(p.t, p.painter.ctx().pixels_per_point())
+        .with(p.outputs.revision)
+        .with(p.outputs.shown_time.to_bits())
+        .with(run.ticks.len() as u64);
+    let view = LayerView {
+        ctx: p.ctx,
+        outputs: p.outputs,
+        t: p.t,
+    };
+    p.meshes
+        .obstacles
+        .paint(p.painter, key, || lasting_shapes(&view));
     let scene = p.ctx.shown_scene();
     let disc = Symbol::Obstacle.style();
     let ring = Symbol::ObstacleActiveRegion.style();
@@ -111,20 +168,16 @@ pub fn paint(p: &mut Painting<'_>) {
                     p.painter
                         .circle_stroke(c, radius, Stroke::new(3.0, SELECTED));
                 }
+                if let Some(active) = r.active_radius {
+                    let points = circle_points(p.t, *center, active);
+                    style::line(p.painter, &points, ring, true);
+                }
                 (c, radius)
             }
             shape => {
-                // At least 2 px thick on screen, as a disc is at least 2 px wide.
-                let grown = o.radius.max(1.0 / p.t.scale);
-                let outline: Vec<egui::Pos2> = shape
-                    .outline(grown, 48)
-                    .into_iter()
-                    .map(|q| p.t.to_screen(q))
-                    .collect();
-                style::region(p.painter, &outline, disc);
                 if selected {
                     p.painter.add(egui::Shape::closed_line(
-                        outline,
+                        outline(p.t, shape, body_radius(p.t, o), 48),
                         Stroke::new(3.0, SELECTED),
                     ));
                 }
@@ -139,21 +192,6 @@ pub fn paint(p: &mut Painting<'_>) {
                 (p.t.to_screen(shape.anchor()), 6.0)
             }
         };
-        if let Some(active) = r.active_radius {
-            let points = match &o.shape {
-                Shape::Disc(center) => circle_points(p.t, *center, active),
-                shape => {
-                    let mut points: Vec<egui::Pos2> = shape
-                        .outline(active, 96)
-                        .into_iter()
-                        .map(|q| p.t.to_screen(q))
-                        .collect();
-                    points.extend(points.first().copied());
-                    points
-                }
-            };
-            style::line(p.painter, &points, ring, true);
-        }
         label(
             p.painter,
             c + vec2(radius * 0.75 + 4.0, -radius * 0.75 - 4.0),
