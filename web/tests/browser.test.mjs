@@ -419,10 +419,40 @@ try {
   } else {
     console.log("  info APF_BIN is not set: the comparison with `apf render` was not run");
   }
+  // The PNG is rasterised by the browser's canvas (resvg stays out of the wasm): the same picture
+  // as `apf render`'s PNG (resvg), up to anti-aliasing and the fonts of the labels.
   const [pngDownload] = await Promise.all([page.waitForEvent("download", { timeout: 60000 }), clickWidget("export_png")]);
-  const png = readFileSync(await pngDownload.path());
-  const pngSize = PNG.sync.read(png);
-  check(pngDownload.suggestedFilename() === "apf-figure.png" && pngSize.width === 1600 && pngSize.height === 1200, `the PNG export is ${pngSize.width}x${pngSize.height}`);
+  const pngBytes = readFileSync(await pngDownload.path());
+  const png = PNG.sync.read(pngBytes);
+  check(pngDownload.suggestedFilename() === "apf-figure.png" && png.width === 1600 && png.height === 1200, `the PNG export is ${png.width}x${png.height}`);
+  await page.waitForFunction(() => JSON.parse(window.apf.state_json()).frame.last_export?.name === "apf-figure.png", null, { timeout: 10000 });
+  const reported = (await state()).frame.last_export;
+  check(reported.bytes === pngBytes.length, `the app reports the PNG it made (${reported.bytes} bytes; the download has ${pngBytes.length})`);
+  if (process.env.APF_BIN) {
+    const dir = mkdtempSync(join(tmpdir(), "apf-render-"));
+    writeFileSync(join(dir, "scene.json"), JSON.stringify((await state()).scene));
+    execSync(`"${process.env.APF_BIN}" render scene.json --out cli.png --size 1600x1200`, { cwd: dir });
+    const cli = PNG.sync.read(readFileSync(join(dir, "cli.png")));
+    // Channels composited over white, then compared pixel by pixel.
+    const over = (img, k, c) => img.data[4 * k + c] * (img.data[4 * k + 3] / 255) + 255 * (1 - img.data[4 * k + 3] / 255);
+    let total = 0;
+    let far = 0;
+    const pixels = png.width * png.height;
+    for (let k = 0; k < pixels && cli.width === png.width && cli.height === png.height; k++) {
+      let worst = 0;
+      for (let c = 0; c < 3; c++) {
+        const d = Math.abs(over(png, k, c) - over(cli, k, c));
+        total += d;
+        worst = Math.max(worst, d);
+      }
+      if (worst > 64) far += 1;
+    }
+    const mean = total / (3 * pixels);
+    // Anti-aliased edges and the labels' glyphs differ between the two rasterisers; the heatmap,
+    // the lines and the markers must not: a mean under 3/255 and under 2% of pixels off by more
+    // than a quarter of the range.
+    check(cli.width === png.width && mean < 3 && far / pixels < 0.02, `the browser's PNG is \`apf render\`'s picture (mean difference ${mean.toFixed(2)}/255; ${(100 * far / pixels).toFixed(2)}% of pixels off by more than 64/255)`);
+  }
 
   // Figure 12a with one click, then a 300-run sweep: the runs spread over frames, the UI keeps drawing.
   await clickWidget("sweep_header");

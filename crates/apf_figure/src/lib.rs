@@ -45,6 +45,7 @@ use apf_core::SceneError;
 
 /// The DejaVu Sans font (Bitstream Vera licence, `assets/fonts/LICENSE-DejaVu.txt`), used for
 /// every label, so that PNGs look the same on every machine.
+#[cfg(feature = "png")]
 pub const FONT: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
 
 /// Which layers a figure draws. Obstacles, attractors, the goal and the start are always drawn.

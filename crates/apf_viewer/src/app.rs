@@ -18,7 +18,7 @@ use crate::context::ViewerContext;
 use crate::derived::{Derived, Detail, DrawingRequest};
 use crate::document::{Document, DocumentEdit};
 use crate::error::ViewerError;
-use crate::export::{self, ExportFile};
+use crate::export::{self, ExportFile, FigureExport};
 use crate::frame_stats::FrameStats;
 use crate::panels::{HelpWindow, Panel, PasteWindow, SidePanel, StatusBar, Toolbar};
 use crate::persistence::{self, Stored};
@@ -37,16 +37,6 @@ pub const NARROW_WIDTH: f32 = 760.0;
 /// Below this width (in points) a window taller than wide puts the side panel under the canvas
 /// (a tablet held upright); wider windows keep it at the side, which leaves the canvas enough.
 pub const UPRIGHT_MAX_WIDTH: f32 = 1100.0;
-
-/// The default fonts, with Hack after Ubuntu-Light in the proportional family: Hack has the
-/// glyphs of the paper's notation that Ubuntu-Light lacks (∇, ‖, the combining tilde of α̃).
-pub fn install_fonts(ctx: &egui::Context) {
-    let mut fonts = egui::FontDefinitions::default();
-    if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
-        family.insert(1.min(family.len()), "Hack".to_owned());
-    }
-    ctx.set_fonts(fonts);
-}
 
 /// The panels of the frame.
 #[derive(Default)]
@@ -74,7 +64,7 @@ impl App {
     /// (a part that cannot be read gives its default and a notice), then applies a `#scene=`
     /// fragment.
     pub fn new(cc: &eframe::CreationContext<'_>, fragment: Option<String>) -> Self {
-        install_fonts(&cc.egui_ctx);
+        crate::fonts::install(&cc.egui_ctx);
         let stored = Stored::read(|key| cc.storage.and_then(|s| s.get_string(key)));
         let mut app = Self::from_stored(&stored);
         app.session.graphics = cc
@@ -388,7 +378,7 @@ impl App {
                 let layers = self.settings.layers.figure_layers();
                 // The figure's colours are the canvas's: the same scaling and the same values.
                 let heat_scale = export::canvas_heat_scale(&self.context());
-                let file = export::figure(
+                let figure = export::figure(
                     scene,
                     layers,
                     self.settings.export_size,
@@ -396,13 +386,15 @@ impl App {
                     heat_scale,
                     format,
                 )?;
-                self.deliver(file)?;
+                self.deliver_figure(figure)?;
                 if let Some(why) = left_out {
                     self.session.notice = Some(format!("The figure leaves the sweep out: {why}."));
                 }
                 return Ok(());
             }
-            IoCommand::ExportPaperFigure(id, format) => export::paper_figure(id, format)?,
+            IoCommand::ExportPaperFigure(id, format) => {
+                return self.deliver_figure(export::paper_figure(id, format)?);
+            }
             IoCommand::ExportPathCsv => {
                 let outputs = self.derived.outputs().ok_or_else(|| {
                     ViewerError::Export("the scene is invalid; there is no path".to_owned())
@@ -450,6 +442,20 @@ impl App {
     }
 
     /// Offers a file for download (a file in the working directory natively).
+    /// Delivers a figure: in the browser a PNG is rasterised by the page's canvas, and the
+    /// download (or its failure) arrives later through the inbox.
+    fn deliver_figure(&mut self, figure: FigureExport) -> Result<(), ViewerError> {
+        #[cfg(target_arch = "wasm32")]
+        if figure.format == export::FigureFormat::Png {
+            let repaint = self.egui_ctx.clone();
+            platform::download_svg_as_png(figure.name, &figure.svg, &self.inbox, repaint)
+                .map_err(ViewerError::Export)?;
+            self.session.error = None;
+            return Ok(());
+        }
+        self.deliver(figure.into_file()?)
+    }
+
     fn deliver(&mut self, file: ExportFile) -> Result<(), ViewerError> {
         platform::download(
             self.session.export_dir.as_deref(),
@@ -565,6 +571,12 @@ impl App {
                     }
                 }
                 Delivery::Fragment(_) => {}
+                Delivery::Exported { name, bytes } => {
+                    self.session.last_export = Some((name, bytes));
+                }
+                Delivery::ExportFailed(why) => {
+                    self.session.error = Some(ViewerError::Export(why));
+                }
             }
         }
     }
@@ -577,7 +589,7 @@ impl App {
         }
         if !self.fonts_installed {
             // The fonts apply from the next pass: draw nothing with the wrong ones.
-            install_fonts(&egui_ctx);
+            crate::fonts::install(&egui_ctx);
             self.fonts_installed = true;
             egui_ctx.request_repaint();
             return;

@@ -32,6 +32,32 @@ pub struct ExportFile {
     pub bytes: Vec<u8>,
 }
 
+/// A figure to deliver: its SVG and the format asked for. SVG is delivered as it is; PNG is
+/// rasterised by resvg natively ([`FigureExport::into_file`], the bytes of `apf render`) and by
+/// the browser's own canvas on the web (`platform::download_svg_as_png`), which keeps resvg and
+/// its font out of the wasm.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FigureExport {
+    /// The suggested file name, with the format's extension.
+    pub name: String,
+    /// The figure as SVG.
+    pub svg: String,
+    /// The format of the file to deliver.
+    pub format: FigureFormat,
+}
+
+impl FigureExport {
+    /// The file in its format: the SVG's bytes, or the SVG rasterised by resvg (a build without
+    /// `apf_figure`'s `png` feature, the browser's, refuses PNG here in one line).
+    pub fn into_file(self) -> Result<ExportFile, ViewerError> {
+        Ok(ExportFile {
+            name: self.name,
+            mime: self.format.mime(),
+            bytes: self.format.encode(self.svg)?,
+        })
+    }
+}
+
 /// The figure options for a scene with these figure `layers` (see
 /// [`crate::canvas::layers::Layers::figure_layers`]), at `size` pixels, with a sweep's family
 /// and the canvas's heat scale (see [`canvas_heat_scale`]): `apf render` with the same
@@ -63,7 +89,7 @@ pub fn canvas_heat_scale(ctx: &crate::context::ViewerContext<'_>) -> apf_figure:
         })
 }
 
-/// The figure of `scene` as a file, with a sweep's family if given and the heatmap drawn with
+/// The figure of `scene`, with a sweep's family if given and the heatmap drawn with
 /// `heat_scale` (the canvas's: [`canvas_heat_scale`]).
 pub fn figure(
     scene: &Scene,
@@ -72,23 +98,24 @@ pub fn figure(
     family: Option<apf_figure::PathFamily>,
     heat_scale: apf_figure::HeatmapScale,
     format: FigureFormat,
-) -> Result<ExportFile, ViewerError> {
+) -> Result<FigureExport, ViewerError> {
     let options = figure_options(layers, size, family, heat_scale);
-    let svg = apf_figure::figure_svg(scene, &options)?;
-    Ok(ExportFile {
+    Ok(FigureExport {
         name: format!("apf-figure.{}", format.extension()),
-        mime: format.mime(),
-        bytes: format.encode(svg)?,
+        svg: apf_figure::figure_svg(scene, &options)?,
+        format,
     })
 }
 
-/// Figure `id` of the paper, regenerated as `apf figure ID` does (the same bytes).
-pub fn paper_figure(id: &str, format: FigureFormat) -> Result<ExportFile, ViewerError> {
-    let file = apf_figure::paper::render(id, None, format)?;
-    Ok(ExportFile {
-        name: file.name,
-        mime: file.mime,
-        bytes: file.bytes,
+/// Figure `id` of the paper, regenerated as `apf figure ID` does (the same SVG; natively the
+/// same PNG).
+pub fn paper_figure(id: &str, format: FigureFormat) -> Result<FigureExport, ViewerError> {
+    let figure = apf_figure::paper::find(id)
+        .ok_or_else(|| apf_figure::FigureError::UnknownFigure(apf_core::text::sanitize(id, 40)))?;
+    Ok(FigureExport {
+        name: figure.file_name(format),
+        svg: figure.svg(None)?,
+        format,
     })
 }
 
@@ -142,6 +169,7 @@ mod tests {
             apf_figure::HeatmapScale::default(),
             FigureFormat::Svg,
         )
+        .and_then(FigureExport::into_file)
         .expect("svg");
         let cli = cli_figure(&scene, apf_figure::HeatmapScale::default());
         assert_eq!(String::from_utf8(file.bytes).expect("utf-8"), cli);
@@ -153,6 +181,7 @@ mod tests {
             apf_figure::HeatmapScale::default(),
             FigureFormat::Png,
         )
+        .and_then(FigureExport::into_file)
         .expect("png");
         assert_eq!(&png.bytes[..8], b"\x89PNG\r\n\x1a\n");
         // The IHDR chunk holds the width and height, big-endian, at bytes 16..24.
@@ -163,8 +192,9 @@ mod tests {
         let canvas = apf_figure::HeatmapScale::Fixed(
             outputs.heat_scale(apf_core::analysis::HeatScaling::Clamped),
         );
-        let file =
-            figure(&scene, layers, [800, 600], None, canvas, FigureFormat::Svg).expect("svg");
+        let file = figure(&scene, layers, [800, 600], None, canvas, FigureFormat::Svg)
+            .and_then(FigureExport::into_file)
+            .expect("svg");
         let clamped = apf_figure::HeatmapScale::Fitted(apf_core::analysis::HeatScaling::Clamped);
         let cli = cli_figure(&scene, clamped);
         assert_eq!(String::from_utf8(file.bytes).expect("utf-8"), cli);

@@ -26,6 +26,7 @@ pub mod derived;
 pub mod document;
 pub mod error;
 pub mod export;
+pub mod fonts;
 pub mod frame_stats;
 pub mod graphics;
 pub mod history;

@@ -45,11 +45,10 @@ pub fn target_dir(root: &Path) -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from)
 }
 
-/// The most gzipped bytes the web build may have before CI fails: a guard against growth, at
-/// the size measured when it was set (4.37 MB with the `web` profile) plus a margin. The 2.5 MB
-/// aimed at needs the PNG export moved to the browser's canvas (resvg and its font are 2.5 MB of
-/// the wasm) and the icon fonts subset.
-pub const MAX_GZIPPED_BYTES: usize = 4_600_000;
+/// The most gzipped bytes the web build may have before CI fails (issue 11's gate): 2.45 MB were
+/// measured when it was set, with resvg left out (the browser rasterises PNGs), the icon fonts
+/// subset, WebAssembly SIMD on and everything but the core at `opt-level = "z"`.
+pub const MAX_GZIPPED_BYTES: usize = 3_000_000;
 
 /// Builds the wasm, runs bindgen and writes `dist/`. Returns the `dist/` path and the gzipped
 /// size of the wasm.

@@ -262,7 +262,7 @@ fn the_export_draws_with_the_canvas_scale() {
             apf_viewer::export::FigureFormat::Svg,
         )
         .expect("figure");
-        let svg = String::from_utf8(file.bytes).expect("utf-8");
+        let svg = file.svg;
         assert_eq!(canvas["scaling"], colorbar_attribute(&svg, "data-scaling"));
         for end in ["low", "high"] {
             let value: f64 = colorbar_attribute(&svg, &format!("data-{end}"))

@@ -1,0 +1,72 @@
+//! Every character the UI can draw has a glyph in the fonts the viewer installs: the icons come
+//! from two small subsets of egui's emoji fonts (`assets/fonts/README.md`), so an icon added to
+//! the UI without adding it to a subset would draw as a box. This test finds it first.
+
+use std::collections::BTreeSet;
+use std::path::Path;
+
+use egui::{FontFamily, FontId};
+
+/// The non-ASCII characters of the Rust sources under `dir`, outside `//` comment lines: the
+/// texts of the viewer and the messages of the core and the figures, which the UI shows.
+fn characters_in_sources(dir: &Path, out: &mut BTreeSet<char>) {
+    for entry in std::fs::read_dir(dir).expect("a source directory") {
+        let path = entry.expect("an entry").path();
+        if path.is_dir() {
+            characters_in_sources(&path, out);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            let text = std::fs::read_to_string(&path).expect("UTF-8 source");
+            for line in text.lines().filter(|l| !l.trim_start().starts_with("//")) {
+                out.extend(line.chars().filter(|c| !c.is_ascii()));
+            }
+        }
+    }
+}
+
+#[test]
+fn every_character_of_the_ui_has_a_glyph() {
+    let crates = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut characters = BTreeSet::new();
+    for krate in ["apf_viewer", "apf_core", "apf_figure"] {
+        characters_in_sources(&crates.join(krate).join("src"), &mut characters);
+    }
+    // The icons themselves must be among them, or the subsets carry glyphs nobody draws.
+    for icon in apf_viewer::fonts::NOTO_EMOJI_ICONS
+        .chars()
+        .chain(apf_viewer::fonts::EMOJI_ICON_FONT_ICONS.chars())
+    {
+        assert!(
+            characters.contains(&icon),
+            "{icon} is in a font subset but nowhere in the UI"
+        );
+    }
+    let ctx = egui::Context::default();
+    ctx.set_fonts(apf_viewer::fonts::definitions());
+    // The fonts apply from the next pass.
+    ctx.run_ui(egui::RawInput::default(), |_| {})
+        .textures_delta
+        .clear();
+    let missing: Vec<(char, &str)> = ctx.fonts_mut(|fonts| {
+        let mut missing = Vec::new();
+        for &c in &characters {
+            for (family, name) in [
+                (FontFamily::Proportional, "proportional"),
+                (FontFamily::Monospace, "monospace"),
+            ] {
+                if !fonts.has_glyph(&FontId::new(14.0, family), c) {
+                    missing.push((c, name));
+                }
+            }
+        }
+        missing
+    });
+    assert!(
+        missing.is_empty(),
+        "no glyph for {missing:?}: add them to the subsets (assets/fonts/README.md)"
+    );
+    assert!(
+        characters.len() > 50,
+        "only {} characters",
+        characters.len()
+    );
+}
