@@ -119,24 +119,27 @@ fn potential(p: vec2<f32>) -> f32 {
     return u;
 }
 
-// ∇U_t at p: σ(p − x_d) − Σ A γ (p − c) exp(−γ|p − c|²/2) over the Gaussian terms, plus each
-// wall's and polygon's −γ U_o (p − nearest).
-fn gradient(p: vec2<f32>) -> vec2<f32> {
-    var g = field.goal.z * (p - field.goal.xy);
+// U_t and ∇U_t at p in one pass over the terms, as (U, ∂U/∂x, ∂U/∂y): each term's exponential
+// and each shape's nearest point serve both. ∇U_t = σ(p − x_d) − Σ A γ (p − c) exp(−γ|p − c|²/2)
+// over the Gaussian terms, plus each wall's and polygon's −γ U_o (p − nearest).
+fn potential_and_gradient(p: vec2<f32>) -> vec3<f32> {
+    let to_goal = p - field.goal.xy;
+    var out = vec3<f32>(0.5 * field.goal.z * dot(to_goal, to_goal), field.goal.z * to_goal);
     let count = min(u32(field.goal.w), MAX_TERMS);
     for (var k = 0u; k < count; k = k + 1u) {
         let term = field.terms[k];
         let d = p - term.xy;
         let q = 0.5 * term.w * dot(d, d);
         if (q < 104.0) {
-            g = g - term.z * term.w * exp(-q) * d;
+            let u = term.z * exp(-q);
+            out = out + vec3<f32>(u, -term.w * u * d);
         }
     }
     let shapes = min(u32(field.shaped.x), MAX_SHAPES);
     for (var k = 0u; k < shapes; k = k + 1u) {
-        g = g + shaped_term(p, k).yz;
+        out = out + shaped_term(p, k);
     }
-    return g;
+    return out;
 }
 
 fn level(k: u32) -> f32 {

@@ -29,21 +29,26 @@ fn vs_surface(@builtin(vertex_index) index: u32, @builtin(instance_index) instan
     let i = index % n;
     let j = index / n;
     let p = surface.grid.xy + surface.grid.zw * vec2<f32>(f32(i), f32(j)) / f32(n - 1u);
-    let u = potential(p);
     let low = surface.height.x;
     let top = surface.height.y;
     let scale = surface.height.z;
-    var z = (min(u, top) - low) * scale;
-    var slope = gradient(p) * scale;
-    if (u > top) {
-        slope = vec2<f32>(0.0, 0.0);
-    }
     var out: VertexOut;
-    out.on_floor = 0.0;
+    var u: f32;
+    var z: f32;
+    var slope = vec2<f32>(0.0, 0.0);
     if (instance == 1u) {
+        // The floor is flat: U_t for its colour and isolines, no gradient.
+        u = potential(p);
         z = surface.height.w;
-        slope = vec2<f32>(0.0, 0.0);
         out.on_floor = 1.0;
+    } else {
+        let field_at_p = potential_and_gradient(p);
+        u = field_at_p.x;
+        z = (min(u, top) - low) * scale;
+        if (u <= top) {
+            slope = field_at_p.yz * scale;
+        }
+        out.on_floor = 0.0;
     }
     out.clip = surface.view_projection * vec4<f32>(p.x, p.y, z, 1.0);
     out.u = u;
