@@ -97,13 +97,29 @@ pub fn isoline_levels(grid: &Grid, count: usize, spacing: LevelSpacing) -> Vec<f
 /// A cell with a NaN corner has no segments, so a line that meets one ends open there.
 pub fn isolines(grid: &Grid, levels: &[f64]) -> Vec<Isoline> {
     let levels = clean_levels(levels);
-    let nodes = Nodes::new(grid);
-    let segments = block_segments(grid, &nodes, &levels);
-    // Segments come in row-major cell order, so an edge's two segment ends are at most a row of
-    // cells apart and three rows of slots (two for horizontal edges, one for vertical) suffice.
-    let mut slots = vec![u32::MAX; 3 * grid.nx];
-    let point = |edge, level| crossing(grid, &nodes, edge, level);
-    assemble(&levels, segments, point, EdgeIds::slot, &mut slots)
+    if levels.is_empty() {
+        return Vec::new();
+    }
+    let tracer = Tracer::new(grid, &levels);
+    // One bit per segment of a crossed cell row (the first segment of a cell, and the second of a
+    // saddle), at the offsets of the masks: each level's bits are its own, so they need no
+    // clearing between levels.
+    let mut visited = Visited {
+        first: vec![0; tracer.masks.len()],
+        second: vec![0; tracer.masks.len()],
+    };
+    levels
+        .iter()
+        .enumerate()
+        .map(|(k, &level)| {
+            let mut polylines = tracer.level(k, &mut visited);
+            polylines.sort_by(|a, b| {
+                let (pa, pb) = (a.points[0], b.points[0]);
+                pa.x.total_cmp(&pb.x).then(pa.y.total_cmp(&pb.y))
+            });
+            Isoline { level, polylines }
+        })
+        .collect()
 }
 
 /// The finite levels, sorted and deduplicated, at most `u16::MAX` of them.
@@ -115,164 +131,61 @@ fn clean_levels(levels: &[f64]) -> Vec<f64> {
     levels
 }
 
-/// Edge ids: `(j << 32) | slot`, where the horizontal edge `(i, j)` joins nodes `(i, j)` and
-/// `(i + 1, j)` and has the slot `(j mod 2) · nx + i`, and the vertical edge `(i, j)` joins nodes
-/// `(i, j)` and `(i, j + 1)` and has the slot `2 · nx + i`. The slot (the low 32 bits) picks one
-/// of three rows of `nx` entries, enough to pair segment ends that come in row-major cell order
-/// (see [`join_segments`]); with the row it makes the id unique (for fewer than 2³² rows and 2³⁰
-/// columns, far beyond any grid that fits in memory).
-#[derive(Clone, Copy)]
-struct EdgeIds {
-    nx: usize,
+/// The sides of a cell: bottom, right, top, left.
+const BOTTOM: u8 = 0;
+const RIGHT: u8 = 1;
+const TOP: u8 = 2;
+const LEFT: u8 = 3;
+
+/// The side of the neighbouring cell that is the same edge as `side`.
+#[inline]
+fn opposite(side: u8) -> u8 {
+    (side + 2) & 3
 }
 
-impl EdgeIds {
-    #[inline]
-    fn horizontal(self, i: usize, j: usize) -> u64 {
-        ((j as u64) << 32) | ((j & 1) * self.nx + i) as u64
-    }
-
-    #[inline]
-    fn vertical(self, i: usize, j: usize) -> u64 {
-        ((j as u64) << 32) | (2 * self.nx + i) as u64
-    }
-
-    /// The nodes `(i, j)` that `edge` joins, lower index first.
-    #[inline]
-    fn ends(self, edge: u64) -> ((usize, usize), (usize, usize)) {
-        let j = (edge >> 32) as usize;
-        let slot = Self::slot(edge);
-        // Branch-free: horizontal and vertical edges alternate unpredictably along a line.
-        let vertical = slot >= 2 * self.nx;
-        let i = slot
-            - if vertical {
-                2 * self.nx
-            } else {
-                (j & 1) * self.nx
-            };
-        let (di, dj) = if vertical { (0, 1) } else { (1, 0) };
-        ((i, j), (i + di, j + dj))
-    }
-
-    /// The slot of `edge`, in `0..3 · nx`.
-    #[inline]
-    fn slot(edge: u64) -> usize {
-        (edge & u64::from(u32::MAX)) as usize
-    }
-}
-
-/// The segments of one level, in row-major cell order: the edges each joins.
-type Segments = Vec<[u64; 2]>;
-
-/// Edges of a cell: bottom, right, top, left.
-const BOTTOM: usize = 0;
-const RIGHT: usize = 1;
-const TOP: usize = 2;
-const LEFT: usize = 3;
-
-/// Where the nodes of a grid lie and how its edges are numbered.
-struct Nodes {
-    /// The node coordinates along x and y, exactly as [`Grid::node`] computes them.
-    xs: Vec<f64>,
-    ys: Vec<f64>,
-    ids: EdgeIds,
-}
-
-impl Nodes {
-    fn new(grid: &Grid) -> Self {
-        Self {
-            xs: (0..grid.nx).map(|i| grid.node(i, 0).x).collect(),
-            ys: (0..grid.ny).map(|j| grid.node(0, j).y).collect(),
-            ids: EdgeIds { nx: grid.nx },
-        }
-    }
-}
-
-/// Cell `(i, j)` and its corner values (bottom-left, bottom-right, top-right, top-left).
-struct Cell {
-    i: usize,
-    j: usize,
-    values: [f64; 4],
-}
-
-impl Cell {
-    #[inline]
-    fn new(grid: &Grid, i: usize, j: usize) -> Self {
-        let (row, above) = (j * grid.nx, (j + 1) * grid.nx);
-        let v = &grid.values;
-        Self {
-            i,
-            j,
-            values: [v[row + i], v[row + i + 1], v[above + i + 1], v[above + i]],
-        }
-    }
-
-    /// The ids of the cell's edges: bottom, right, top, left.
-    #[inline]
-    fn edges(&self, nodes: &Nodes) -> [u64; 4] {
-        let (i, j, ids) = (self.i, self.j, nodes.ids);
-        [
-            ids.horizontal(i, j),
-            ids.vertical(i + 1, j),
-            ids.horizontal(i, j + 1),
-            ids.vertical(i, j),
-        ]
-    }
-
-    /// Pushes onto `out` the segments of the cell at `level`, whose corners at or above it are
-    /// `case` (corner k at bit k, neither 0 nor 15). Saddles (5: corners 0 and 2 high, 10:
-    /// corners 1 and 3 high) are resolved by the centre value, the mean of the corners; the
-    /// other cases come from a table, without branches.
-    #[inline]
-    fn segments(&self, nodes: &Nodes, case: u8, level: f64, out: &mut Segments) {
-        /// The edges joined by the one segment of each case that is not a saddle.
-        const PAIRS: [[usize; 2]; 16] = [
-            [0, 0],
-            [LEFT, BOTTOM],
-            [BOTTOM, RIGHT],
-            [LEFT, RIGHT],
-            [RIGHT, TOP],
-            [0, 0],
-            [BOTTOM, TOP],
-            [LEFT, TOP],
-            [LEFT, TOP],
-            [BOTTOM, TOP],
-            [0, 0],
-            [RIGHT, TOP],
-            [LEFT, RIGHT],
-            [BOTTOM, RIGHT],
-            [LEFT, BOTTOM],
-            [0, 0],
-        ];
-        let e = self.edges(nodes);
-        if case == 5 || case == 10 {
-            let c = self.values;
-            let centre_high = 0.25 * (c[0] + c[1] + c[2] + c[3]) >= level;
-            if (case == 5) == centre_high {
-                out.push([e[BOTTOM], e[RIGHT]]);
-                out.push([e[LEFT], e[TOP]]);
-            } else {
-                out.push([e[LEFT], e[BOTTOM]]);
-                out.push([e[RIGHT], e[TOP]]);
-            }
-        } else {
-            let [k, l] = PAIRS[usize::from(case & 15)];
-            out.push([e[k], e[l]]);
-        }
-    }
-}
+/// The sides joined by the one segment of each case that is not a saddle (corner k at or above
+/// the level at bit k: bottom-left, bottom-right, top-right, top-left).
+const PAIRS: [[u8; 2]; 16] = [
+    [0, 0],
+    [LEFT, BOTTOM],
+    [BOTTOM, RIGHT],
+    [LEFT, RIGHT],
+    [RIGHT, TOP],
+    [0, 0],
+    [BOTTOM, TOP],
+    [LEFT, TOP],
+    [LEFT, TOP],
+    [BOTTOM, TOP],
+    [0, 0],
+    [RIGHT, TOP],
+    [LEFT, RIGHT],
+    [BOTTOM, RIGHT],
+    [LEFT, BOTTOM],
+    [0, 0],
+];
 
 /// A block of cells that some level crosses.
 struct CrossedBlock {
     /// The node columns `i0..=i1` of the block.
     i0: usize,
     i1: usize,
+    /// The block's first cell row.
+    j0: usize,
     /// The levels `first..last` lie inside the block's range.
     first: usize,
     last: usize,
-    /// Where the block's node-row masks start in the block row's mask buffer: `BLOCK + 1` masks
-    /// per level, level by level.
+    /// Where the block's node-row masks start in the mask buffer: `BLOCK + 1` masks per level,
+    /// level by level.
     masks: usize,
+}
+
+impl CrossedBlock {
+    /// Where the masks of node row `r` of the block (counted from its first) at `level` lie;
+    /// the next row's follow.
+    #[inline]
+    fn mask_at(&self, level: usize, r: usize) -> usize {
+        self.masks + (Grid::BLOCK + 1) * (level - self.first) + r
+    }
 }
 
 // A node-row mask holds the BLOCK + 1 nodes of a block row.
@@ -299,308 +212,448 @@ fn full_row_mask(nodes: &[f64; Grid::BLOCK + 1], level: f64) -> u32 {
     mask | u32::from(*last >= level) << Grid::BLOCK
 }
 
-/// The segments of every level, in row-major cell order, visiting only the blocks of cells whose
-/// recorded value range some level crosses.
+/// The segments of a crossed cell at one level: one, or two in a saddle, each the two sides it
+/// joins, in the order marching squares gives them.
+#[derive(Clone, Copy)]
+struct CellSegments {
+    /// Where the cell's row masks (and visited bits) lie, and the cell's bit in them.
+    at: usize,
+    bit: u32,
+    /// The sides each segment joins.
+    sides: [[u8; 2]; 2],
+    /// 1, or 2 for a saddle.
+    count: usize,
+}
+
+impl CellSegments {
+    /// The segment of the cell that has `side`, and the index (0 or 1) of `side` in its pair.
+    #[inline]
+    fn with_side(&self, side: u8) -> Option<(usize, usize)> {
+        (0..self.count).find_map(|s| {
+            let [a, b] = self.sides[s];
+            if a == side {
+                Some((s, 0))
+            } else if b == side {
+                Some((s, 1))
+            } else {
+                None
+            }
+        })
+    }
+}
+
+/// Which segments of each level a trace has taken: bit n of `first[at]` for the first segment of
+/// cell n, of `second[at]` for the second segment of a saddle (and for the one segment of any
+/// other cell, so that a cell wholly taken has both bits).
+struct Visited {
+    first: Vec<u32>,
+    second: Vec<u32>,
+}
+
+impl Visited {
+    #[inline]
+    fn bits(&mut self, segment: usize) -> &mut Vec<u32> {
+        if segment == 0 {
+            &mut self.first
+        } else {
+            &mut self.second
+        }
+    }
+
+    #[inline]
+    fn is_set(&mut self, cell: &CellSegments, segment: usize) -> bool {
+        self.bits(segment)[cell.at] & cell.bit != 0
+    }
+
+    /// Marks `segment` of `cell` taken; a cell of one segment is then wholly taken (both bits),
+    /// which lets the scan skip it without looking at its corners.
+    #[inline]
+    fn set(&mut self, cell: &CellSegments, segment: usize) {
+        if cell.count == 1 {
+            self.first[cell.at] |= cell.bit;
+            self.second[cell.at] |= cell.bit;
+        } else {
+            self.bits(segment)[cell.at] |= cell.bit;
+        }
+    }
+}
+
+/// The first segment of a closed line in row-major order, as a trace finds it: its key (cell
+/// row, cell column, segment of the cell), the index in the trace of the vertex it was entered
+/// at, and whether that is its first side (where the line starts).
+struct LoopStart {
+    key: (usize, usize, usize),
+    vertex: usize,
+    forward: bool,
+}
+
+/// A segment of a line: its cell, the cell's block, the cell's segments, and which of them.
+type Position<'a> = ((usize, usize), &'a CrossedBlock, CellSegments, usize);
+
+/// Where a line ends open: the segment (cell row, cell column, segment of the cell) and the
+/// index of the end in it. Marching squares over every cell, joined, starts an open line at
+/// the end that comes first in this order.
+type EndKey = (usize, usize, usize, usize);
+
+/// The isolines of a grid, traced cell to cell from the bit masks of the blocks whose recorded
+/// value range some level crosses.
 ///
 /// The band of a value is how many levels lie at or below it; a cell has a segment at a level
 /// only if its corners' bands differ there. A block whose range `[lo, hi]` has both ends in one
-/// band (no level in `(lo, hi]`) holds no such cell and is skipped whole. In a crossed block, each
-/// level inside its range gets one bit mask per node row (bit k: node k of the row lies at or
-/// above the level); a cell is crossed where the bits of its corners differ, which a few shifts
-/// and xors find for a whole row of the block at once, and the bits are also the cell's case.
-/// Cells are visited row by row across the block row, so each level's segments come in the order
-/// a plain scan of all cells gives them.
-fn block_segments(grid: &Grid, nodes: &Nodes, levels: &[f64]) -> Vec<Segments> {
-    const B: usize = Grid::BLOCK;
-    let mut segments = vec![Segments::default(); levels.len()];
-    if levels.is_empty() {
-        return segments;
-    }
-    let crossed = crossed_blocks(grid, levels);
-    for (out, &count) in segments.iter_mut().zip(&crossed.per_level) {
-        // A line crosses about B cells of a block; the lists grow if a block holds more.
-        out.reserve(2 * B * count);
-    }
-    let mut masks: Vec<u32> = Vec::new();
-    for (bj, blocks) in crossed.rows().enumerate() {
-        let j0 = bj * B;
-        let j1 = (j0 + B).min(grid.ny - 1);
-        block_row_masks(grid, levels, blocks, j0, j1, &mut masks);
-        for j in j0..j1 {
-            let r = j - j0;
-            for block in blocks {
-                for (k, (&level, out)) in levels[block.first..block.last]
-                    .iter()
-                    .zip(&mut segments[block.first..block.last])
-                    .enumerate()
-                {
-                    let at = block.masks + (B + 1) * k + r;
-                    row_segments(
-                        grid,
-                        nodes,
-                        block,
-                        j,
-                        level,
-                        (masks[at], masks[at + 1]),
-                        out,
-                    );
-                }
-            }
-        }
-    }
-    segments
-}
-
-/// The blocks of a grid that some level crosses, block row by block row.
-struct CrossedBlocks {
+/// band (no level in `(lo, hi]`) holds no such cell and is skipped whole. In a crossed block,
+/// each level inside its range gets one bit mask per node row (bit k: node k of the row lies at
+/// or above the level): a cell is crossed where the bits of its corners differ, which a few
+/// shifts and xors find for a whole row of the block at once, and the bits are also the cell's
+/// case. Each level's crossed cells are scanned in row-major order; the first segment not yet
+/// traced starts a line, which is followed cell to cell through the edges its segments share,
+/// each vertex interpolated once, while the nodes around it are in the cache. The start and the
+/// direction of each line are those of marching squares over every cell with its segments
+/// joined in that order: a closed line starts at its first segment's first side, an open line
+/// at whichever of its two ends comes first.
+struct Tracer<'a> {
+    grid: &'a Grid,
+    levels: &'a [f64],
+    /// The node coordinates along x and y, exactly as [`Grid::node`] computes them.
+    xs: Vec<f64>,
+    ys: Vec<f64>,
     /// The crossed blocks, block row by block row, left to right.
     blocks: Vec<CrossedBlock>,
-    /// Where each block row's blocks start in `blocks`, then `blocks.len()`.
-    row_starts: Vec<usize>,
-    /// How many blocks each level crosses.
-    per_level: Vec<usize>,
+    /// Each block's index in `blocks`, or `u32::MAX` where no level crosses it.
+    block_at: Vec<u32>,
+    blocks_x: usize,
+    /// The crossed blocks of each level, in row-major order.
+    per_level: Vec<Vec<u32>>,
+    /// The node-row masks of every crossed block and level, as [`CrossedBlock::mask_at`]
+    /// indexes them (those past the grid's last row are zero).
+    masks: Vec<u32>,
 }
 
-impl CrossedBlocks {
-    /// The crossed blocks of each block row, bottom to top.
-    fn rows(&self) -> impl Iterator<Item = &[CrossedBlock]> {
-        self.row_starts.windows(2).map(|w| &self.blocks[w[0]..w[1]])
-    }
-}
-
-/// The crossed blocks of every block row, and how many each level crosses, so that the segment
-/// lists can be sized once. `levels` is not empty.
-fn crossed_blocks(grid: &Grid, levels: &[f64]) -> CrossedBlocks {
-    const B: usize = Grid::BLOCK;
-    let (blocks_x, blocks_y) = grid.blocks();
-    // The band of a value is how many levels lie at or below it. Neighbouring blocks mostly
-    // share bands, so walking from the last block's band is O(1).
-    let walk = |mut band: usize, x: f64| {
-        while band < levels.len() && levels[band] <= x {
-            band += 1;
-        }
-        while band > 0 && levels[band - 1] > x {
-            band -= 1;
-        }
-        band
-    };
-    let mut blocks: Vec<CrossedBlock> = Vec::new();
-    let mut row_starts = Vec::with_capacity(blocks_y + 1);
-    let mut per_level = vec![0usize; levels.len()];
-    let (mut low_band, mut high_band) = (0, 0);
-    for bj in 0..blocks_y {
-        row_starts.push(blocks.len());
+impl<'a> Tracer<'a> {
+    /// The crossed blocks of `grid` at `levels` (not empty) and their masks.
+    fn new(grid: &'a Grid, levels: &'a [f64]) -> Self {
+        const B: usize = Grid::BLOCK;
+        let (blocks_x, blocks_y) = grid.blocks();
+        // Neighbouring blocks mostly share bands, so walking from the last block's band is O(1).
+        let walk = |mut band: usize, x: f64| {
+            while band < levels.len() && levels[band] <= x {
+                band += 1;
+            }
+            while band > 0 && levels[band - 1] > x {
+                band -= 1;
+            }
+            band
+        };
+        let mut blocks: Vec<CrossedBlock> = Vec::new();
+        let mut block_at = vec![u32::MAX; blocks_x * blocks_y];
+        let mut per_level = vec![Vec::new(); levels.len()];
+        let mut row_starts = Vec::with_capacity(blocks_y + 1);
+        let (mut low_band, mut high_band) = (0, 0);
         let mut masks = 0;
-        for bi in 0..blocks_x {
-            let (lo, hi) = grid.block_range(bi, bj);
-            low_band = walk(low_band, lo);
-            high_band = walk(high_band, hi);
-            if low_band < high_band {
-                let i0 = bi * B;
-                blocks.push(CrossedBlock {
-                    i0,
-                    i1: (i0 + B).min(grid.nx - 1),
-                    first: low_band,
-                    last: high_band,
-                    masks,
-                });
-                masks += (B + 1) * (high_band - low_band);
-                for count in &mut per_level[low_band..high_band] {
-                    *count += 1;
+        for bj in 0..blocks_y {
+            row_starts.push(blocks.len());
+            for bi in 0..blocks_x {
+                let (lo, hi) = grid.block_range(bi, bj);
+                low_band = walk(low_band, lo);
+                high_band = walk(high_band, hi);
+                if low_band < high_band {
+                    let i0 = bi * B;
+                    let index = blocks.len() as u32;
+                    block_at[bj * blocks_x + bi] = index;
+                    for list in &mut per_level[low_band..high_band] {
+                        list.push(index);
+                    }
+                    blocks.push(CrossedBlock {
+                        i0,
+                        i1: (i0 + B).min(grid.nx - 1),
+                        j0: bj * B,
+                        first: low_band,
+                        last: high_band,
+                        masks,
+                    });
+                    masks += (B + 1) * (high_band - low_band);
+                }
+            }
+        }
+        row_starts.push(blocks.len());
+        let mut tracer = Self {
+            grid,
+            levels,
+            xs: (0..grid.nx).map(|i| grid.node(i, 0).x).collect(),
+            ys: (0..grid.ny).map(|j| grid.node(0, j).y).collect(),
+            blocks,
+            block_at,
+            blocks_x,
+            per_level,
+            // Rows past the grid's last stay zero.
+            masks: vec![0; masks],
+        };
+        for (bj, w) in row_starts.windows(2).enumerate() {
+            tracer.fill_masks(w[0]..w[1], bj * B, (bj * B + B).min(grid.ny - 1));
+        }
+        tracer
+    }
+
+    /// Fills the masks of the crossed blocks `range` of the block row of node rows `j0..=j1`.
+    fn fill_masks(&mut self, range: std::ops::Range<usize>, j0: usize, j1: usize) {
+        const B: usize = Grid::BLOCK;
+        let nx = self.grid.nx;
+        // Node row by node row, each row's blocks left to right, so that the grid is read in
+        // address order (one stream, which the hardware prefetches) rather than one 8-kB-strided
+        // column of rows per block.
+        for (r, j) in (j0..=j1).enumerate() {
+            let row = &self.grid.values[j * nx..(j + 1) * nx];
+            for block in &self.blocks[range.clone()] {
+                let nodes = &row[block.i0..=block.i1];
+                for (k, &level) in self.levels[block.first..block.last].iter().enumerate() {
+                    self.masks[block.masks + (B + 1) * k + r] =
+                        match <&[f64; B + 1]>::try_from(nodes) {
+                            Ok(nodes) => full_row_mask(nodes, level),
+                            Err(_) => row_mask(nodes, level),
+                        };
                 }
             }
         }
     }
-    row_starts.push(blocks.len());
-    CrossedBlocks {
-        blocks,
-        row_starts,
-        per_level,
-    }
-}
 
-/// Fills `masks` with the node-row masks of the block row of node rows `j0..=j1`: for each of
-/// its crossed `blocks` and each level inside the block's range, `BLOCK + 1` masks (those past
-/// the grid's last row are zero), as [`CrossedBlock::masks`] indexes them.
-#[inline]
-fn block_row_masks(
-    grid: &Grid,
-    levels: &[f64],
-    blocks: &[CrossedBlock],
-    j0: usize,
-    j1: usize,
-    masks: &mut Vec<u32>,
-) {
-    const B: usize = Grid::BLOCK;
-    let nx = grid.nx;
-    masks.clear();
-    let size = blocks
-        .last()
-        .map_or(0, |b| b.masks + (B + 1) * (b.last - b.first));
-    // Rows past the grid's last stay zero.
-    masks.resize(size, 0);
-    // Node row by node row, each row's blocks left to right, so that the grid is read in
-    // address order (one stream, which the hardware prefetches) rather than one 8-kB-strided
-    // column of rows per block.
-    for (r, j) in (j0..=j1).enumerate() {
-        let row = &grid.values[j * nx..(j + 1) * nx];
-        for block in blocks {
-            let nodes = &row[block.i0..=block.i1];
-            for (k, &level) in levels[block.first..block.last].iter().enumerate() {
-                masks[block.masks + (B + 1) * k + r] = match <&[f64; B + 1]>::try_from(nodes) {
-                    Ok(nodes) => full_row_mask(nodes, level),
-                    Err(_) => row_mask(nodes, level),
-                };
+    /// The lines of level `k`, found block by block.
+    fn level(&self, k: usize, visited: &mut Visited) -> Vec<Polyline> {
+        const B: usize = Grid::BLOCK;
+        let mut lines = Vec::new();
+        for &b in &self.per_level[k] {
+            let block = &self.blocks[b as usize];
+            let base = block.mask_at(k, 0);
+            let rows = (block.j0 + B).min(self.grid.ny - 1) - block.j0;
+            let cells_mask = (1u32 << (block.i1 - block.i0)) - 1;
+            // Cell n of a row is crossed unless its corners' bits agree: bottom n with bottom
+            // n + 1, bottom n with top n, top n with top n + 1; the cells whose segments are all
+            // taken are left out.
+            let untaken = |r: usize, visited: &Visited| {
+                let (lower, upper) = (self.masks[base + r], self.masks[base + r + 1]);
+                let crossed = (lower ^ (lower >> 1)) | (lower ^ upper) | (upper ^ (upper >> 1));
+                crossed & cells_mask & !(visited.first[base + r] & visited.second[base + r])
+            };
+            // Most blocks are wholly taken by the lines traced through them from earlier ones.
+            if (0..rows).fold(0, |any, r| any | untaken(r, visited)) == 0 {
+                continue;
+            }
+            for r in 0..rows {
+                let mut crossings = untaken(r, visited);
+                let j = block.j0 + r;
+                while crossings != 0 {
+                    let n = crossings.trailing_zeros();
+                    crossings &= crossings - 1;
+                    let i = block.i0 + n as usize;
+                    let Some(cell) = self.cell_in(block, i, j, k) else {
+                        continue;
+                    };
+                    for segment in 0..cell.count {
+                        if !visited.is_set(&cell, segment) {
+                            let at = ((i, j), block, cell, segment);
+                            lines.push(self.trace(k, at, visited));
+                        }
+                    }
+                }
             }
         }
+        lines
     }
-}
 
-/// Pushes onto `out` the segments at `level` of the crossed cells of `block` in cell row `j`,
-/// whose lower and upper node rows have the masks `lower` and `upper` at that level.
-#[inline]
-fn row_segments(
-    grid: &Grid,
-    nodes: &Nodes,
-    block: &CrossedBlock,
-    j: usize,
-    level: f64,
-    (lower, upper): (u32, u32),
-    out: &mut Segments,
-) {
-    let cells = block.i1 - block.i0;
-    // Cell n is crossed unless its corners' bits agree: bottom n with bottom n + 1, bottom n with
-    // top n, top n with top n + 1.
-    let mut crossings =
-        ((lower ^ (lower >> 1)) | (lower ^ upper) | (upper ^ (upper >> 1))) & ((1 << cells) - 1);
-    while crossings != 0 {
-        let n = crossings.trailing_zeros();
-        crossings &= crossings - 1;
-        let cell = Cell::new(grid, block.i0 + n as usize, j);
-        // A cell with a NaN corner has no segments.
-        if cell.values.iter().any(|x| x.is_nan()) {
-            continue;
+    /// The crossed block of cell `(i, j)`, or `None` outside the grid or where no level crosses.
+    #[inline(always)]
+    fn block_of(&self, i: usize, j: usize) -> Option<&CrossedBlock> {
+        const B: usize = Grid::BLOCK;
+        if i + 1 >= self.grid.nx || j + 1 >= self.grid.ny {
+            return None;
         }
+        let index = self.block_at[(j / B) * self.blocks_x + i / B];
+        self.blocks.get(index as usize)
+    }
+
+    /// The segments of cell `(i, j)` of `block` at level `k`, or `None` where it has none (a
+    /// level outside the block's range, an uncrossed cell, or a NaN corner).
+    #[inline(always)]
+    fn cell_in(&self, block: &CrossedBlock, i: usize, j: usize, k: usize) -> Option<CellSegments> {
+        if k < block.first || k >= block.last {
+            return None;
+        }
+        let at = block.mask_at(k, j - block.j0);
+        let (lower, upper) = (self.masks[at], self.masks[at + 1]);
+        let n = (i - block.i0) as u32;
         let bit = |mask: u32, at: u32| ((mask >> at) & 1) as u8;
         let case =
             bit(lower, n) | bit(lower, n + 1) << 1 | bit(upper, n + 1) << 2 | bit(upper, n) << 3;
-        cell.segments(nodes, case, level, out);
-    }
-}
-
-/// Where `level` crosses `edge` (linear interpolation from its lower node), exactly as
-/// [`Grid::node`] and [`Grid::value`] give the nodes.
-#[inline]
-fn crossing(grid: &Grid, nodes: &Nodes, edge: u64, level: f64) -> DVec2 {
-    let ((i, j), (k, l)) = nodes.ids.ends(edge);
-    let (va, vb) = (grid.value(i, j), grid.value(k, l));
-    let t = ((level - va) / (vb - va)).clamp(0.0, 1.0);
-    let (a, b) = (
-        DVec2::new(nodes.xs[i], nodes.ys[j]),
-        DVec2::new(nodes.xs[k], nodes.ys[l]),
-    );
-    a.lerp(b, t)
-}
-
-/// Joins each level's segments into polylines, sorted by their first vertex. `point(edge,
-/// level)` is the vertex on an edge; `slot_of` maps an edge to its entry in `slots` (see
-/// [`join_segments`]).
-fn assemble(
-    levels: &[f64],
-    segments: Vec<Segments>,
-    point: impl Fn(u64, f64) -> DVec2,
-    slot_of: impl Fn(u64) -> usize + Copy,
-    slots: &mut [u32],
-) -> Vec<Isoline> {
-    levels
-        .iter()
-        .zip(segments)
-        .map(|(&level, segs)| {
-            let mut polylines = join_segments(&segs, slot_of, slots, |edge| point(edge, level));
-            polylines.sort_by(|a, b| {
-                let (pa, pb) = (a.points[0], b.points[0]);
-                pa.x.total_cmp(&pb.x).then(pa.y.total_cmp(&pb.y))
-            });
-            Isoline { level, polylines }
-        })
-        .collect()
-}
-
-/// Joins segments (pairs of edge ids, in row-major cell order) into polylines; `point(edge)` is
-/// the vertex on an edge. Each edge is shared by at most two segments. `slots[slot_of(edge)]`
-/// holds the first segment end seen on an edge until its partner arrives; it must hold
-/// `u32::MAX` everywhere on entry and is restored so on return. Edges may share a slot if, in
-/// that order, no other edge's end comes between the two ends of one edge (a slot is only
-/// trusted when its end lies on the same edge).
-fn join_segments(
-    segments: &[[u64; 2]],
-    slot_of: impl Fn(u64) -> usize,
-    slots: &mut [u32],
-    point: impl Fn(u64) -> DVec2,
-) -> Vec<Polyline> {
-    // End `2s + k` is end `k` of segment `s`.
-    let edge_of = |end: u32| segments[(end / 2) as usize][(end % 2) as usize];
-    // partner[end] = the end of another segment on the same edge.
-    let mut partner = vec![u32::MAX; 2 * segments.len()];
-    // Whether an end finds its partner waiting is close to a coin toss, so this is branch-free:
-    // a miss writes only what a later hit overwrites.
-    for (s, edges) in segments.iter().enumerate() {
-        for (k, &edge) in edges.iter().enumerate() {
-            let end = (2 * s + k) as u32;
-            let slot = &mut slots[slot_of(edge)];
-            let waiting = *slot;
-            // With no end waiting, probe this segment's other end, which lies on another edge.
-            let probe = if waiting == u32::MAX {
-                end ^ 1
-            } else {
-                waiting
-            };
-            let hit = edge_of(probe) == edge;
-            partner[end as usize] = if hit { waiting } else { u32::MAX };
-            partner[if hit { waiting } else { end } as usize] = if hit { end } else { u32::MAX };
-            *slot = if hit { u32::MAX } else { end };
+        if case == 0 || case == 15 {
+            return None;
         }
-    }
-    let mut used = vec![false; segments.len()];
-    let mut polylines = Vec::new();
-    let mut walk = |start_end: u32, used: &mut Vec<bool>| {
-        let mut points = vec![point(edge_of(start_end))];
-        let mut end = start_end;
-        let closed = loop {
-            let segment = (end / 2) as usize;
-            used[segment] = true;
-            let other = end ^ 1;
-            let next = partner[other as usize];
-            if next == u32::MAX {
-                points.push(point(edge_of(other)));
-                break false;
-            }
-            if used[(next / 2) as usize] {
-                // Back at the start: a closed loop, whose first vertex is not repeated.
-                break true;
-            }
-            points.push(point(edge_of(other)));
-            end = next;
+        // The corners are read for every crossed cell: a NaN corner means no segments, and
+        // reading them here brings in the nodes that the vertices are interpolated from.
+        let c = self.corners(i, j);
+        if c.iter().any(|x| x.is_nan()) {
+            return None;
+        }
+        let mut cell = CellSegments {
+            at,
+            bit: 1 << n,
+            sides: [PAIRS[usize::from(case)], [0, 0]],
+            count: 1,
         };
-        polylines.push(Polyline { points, closed });
-    };
-    // Open chains first, from an end on the domain edge (no partner). The ends without partner
-    // are the ones still in a slot (or overwritten there), so clearing their slots restores the
-    // table.
-    for end in 0..2 * segments.len() as u32 {
-        if partner[end as usize] == u32::MAX {
-            slots[slot_of(edge_of(end))] = u32::MAX;
-            if !used[(end / 2) as usize] {
-                walk(end, &mut used);
+        if case == 5 || case == 10 {
+            // Saddles (5: corners 0 and 2 high, 10: corners 1 and 3 high) are resolved by the
+            // centre value, the mean of the corners.
+            let centre_high = 0.25 * (c[0] + c[1] + c[2] + c[3]) >= self.levels[k];
+            cell.sides = if (case == 5) == centre_high {
+                [[BOTTOM, RIGHT], [LEFT, TOP]]
+            } else {
+                [[LEFT, BOTTOM], [RIGHT, TOP]]
+            };
+            cell.count = 2;
+        }
+        Some(cell)
+    }
+
+    /// The corner values of cell `(i, j)`: bottom-left, bottom-right, top-right, top-left.
+    #[inline]
+    fn corners(&self, i: usize, j: usize) -> [f64; 4] {
+        let (v, nx) = (&self.grid.values, self.grid.nx);
+        let (row, above) = (j * nx, (j + 1) * nx);
+        [v[row + i], v[row + i + 1], v[above + i + 1], v[above + i]]
+    }
+
+    /// The cell across `side` of cell `(i, j)`, if the grid has one.
+    #[inline]
+    fn across(&self, (i, j): (usize, usize), side: u8) -> Option<(usize, usize)> {
+        match side {
+            BOTTOM => Some((i, j.checked_sub(1)?)),
+            RIGHT => Some((i + 1, j)),
+            TOP => Some((i, j + 1)),
+            _ => Some((i.checked_sub(1)?, j)),
+        }
+    }
+
+    /// Where level `k` crosses `side` of cell `(i, j)`: linear interpolation from the edge's
+    /// lower node, exactly as [`Grid::node`] and [`Grid::value`] give the nodes.
+    #[inline(always)]
+    fn vertex(&self, k: usize, (i, j): (usize, usize), side: u8) -> DVec2 {
+        let ((ia, ja), (ib, jb)) = match side {
+            BOTTOM => ((i, j), (i + 1, j)),
+            RIGHT => ((i + 1, j), (i + 1, j + 1)),
+            TOP => ((i, j + 1), (i + 1, j + 1)),
+            _ => ((i, j), (i, j + 1)),
+        };
+        let (va, vb) = (self.grid.value(ia, ja), self.grid.value(ib, jb));
+        let t = ((self.levels[k] - va) / (vb - va)).clamp(0.0, 1.0);
+        let (a, b) = (
+            DVec2::new(self.xs[ia], self.ys[ja]),
+            DVec2::new(self.xs[ib], self.ys[jb]),
+        );
+        a.lerp(b, t)
+    }
+
+    /// Follows the line through from `side` of segment `segment` of `cell` at `(i, j)`, pushing
+    /// the vertex of each further edge onto `out` and marking each segment taken. Returns where
+    /// it ends open, or `None` if it came back to a segment already taken (the line is closed).
+    fn follow(
+        &self,
+        k: usize,
+        (mut ij, mut block, mut cell, mut segment): Position<'_>,
+        mut side: u8,
+        visited: &mut Visited,
+        out: &mut Vec<DVec2>,
+        first: &mut LoopStart,
+    ) -> Option<EndKey> {
+        const B: usize = Grid::BLOCK;
+        loop {
+            let next = self.across(ij, side).and_then(|(i, j)| {
+                // A line crosses about a block's width of cells in each block: the block it is in
+                // is mostly the next cell's too.
+                let inside = i >= block.i0 && i < block.i1 && j >= block.j0 && j < block.j0 + B;
+                let next_block = if inside && j + 1 < self.grid.ny {
+                    block
+                } else {
+                    self.block_of(i, j)?
+                };
+                let next_cell = self.cell_in(next_block, i, j, k)?;
+                Some((
+                    (i, j),
+                    next_block,
+                    next_cell,
+                    next_cell.with_side(opposite(side))?,
+                ))
+            });
+            let Some((next, next_block, next_cell, (next_segment, entry))) = next else {
+                let end = usize::from(cell.sides[segment][1] == side);
+                return Some((ij.1, ij.0, segment, end));
+            };
+            if visited.is_set(&next_cell, next_segment) {
+                return None;
             }
+            visited.set(&next_cell, next_segment);
+            (ij, block, cell, segment) = (next, next_block, next_cell, next_segment);
+            side = cell.sides[segment][1 - entry];
+            // The segment joins the last vertex (its side `entry`) and the one pushed now.
+            let key = (ij.1, ij.0, segment);
+            if key < first.key {
+                *first = LoopStart {
+                    key,
+                    vertex: out.len() - 1,
+                    forward: entry == 0,
+                };
+            }
+            out.push(self.vertex(k, ij, side));
         }
     }
-    for s in 0..segments.len() {
-        if !used[s] {
-            walk(2 * s as u32, &mut used);
+
+    /// The line through segment `segment` of `cell` at `(i, j)`, not yet taken.
+    fn trace(&self, k: usize, at: Position<'_>, visited: &mut Visited) -> Polyline {
+        let (ij, _, cell, segment) = at;
+        visited.set(&cell, segment);
+        let [first, second] = cell.sides[segment];
+        let mut points = Vec::with_capacity(64);
+        points.push(self.vertex(k, ij, first));
+        points.push(self.vertex(k, ij, second));
+        let mut start = LoopStart {
+            key: (ij.1, ij.0, segment),
+            vertex: 0,
+            forward: true,
+        };
+        let Some(forward_end) = self.follow(k, at, second, visited, &mut points, &mut start) else {
+            // Closed: back at the first vertex, which is not repeated. The line starts at the
+            // first side of its first segment in row-major order, towards its second side.
+            points.pop();
+            // The first segment of a closed line is its bottom-left cell's, joining its right
+            // side to its top (PAIRS and the saddles order them so). The scan meets a closed
+            // line first at the bottom-left cell of its part in the first block it reaches,
+            // which the trace leaves through the top and comes back to from the right: the
+            // trace runs clockwise, and reaches the first segment from the right, through its
+            // first side.
+            debug_assert!(
+                start.forward,
+                "a closed line reaches its first segment backwards"
+            );
+            points.rotate_left(start.vertex);
+            return Polyline {
+                points,
+                closed: true,
+            };
+        };
+        // Open: follow the other way too, then start at the end that comes first.
+        let mut backward = Vec::new();
+        let backward_end = self
+            .follow(k, at, first, visited, &mut backward, &mut start)
+            .unwrap_or(forward_end);
+        if !backward.is_empty() {
+            backward.reverse();
+            backward.append(&mut points);
+            points = backward;
+        }
+        if forward_end < backward_end {
+            points.reverse();
+        }
+        Polyline {
+            points,
+            closed: false,
         }
     }
-    polylines
 }
 
 #[cfg(test)]
@@ -608,6 +661,160 @@ mod tests {
     use super::*;
     use crate::field::Field;
     use crate::scene::{Region, Scene};
+
+    // The reference's edge numbering and joining: plain marching squares over every cell, with
+    // its segments joined through the edges they share.
+
+    /// Edge ids: `(j << 32) | slot`, where the horizontal edge `(i, j)` joins nodes `(i, j)` and
+    /// `(i + 1, j)` and has the slot `(j mod 2) · nx + i`, and the vertical edge `(i, j)` joins nodes
+    /// `(i, j)` and `(i, j + 1)` and has the slot `2 · nx + i`. The slot (the low 32 bits) picks one
+    /// of three rows of `nx` entries, enough to pair segment ends that come in row-major cell order
+    /// (see [`join_segments`]); with the row it makes the id unique (for fewer than 2³² rows and 2³⁰
+    /// columns, far beyond any grid that fits in memory).
+    #[derive(Clone, Copy)]
+    struct EdgeIds {
+        nx: usize,
+    }
+
+    impl EdgeIds {
+        #[inline]
+        fn horizontal(self, i: usize, j: usize) -> u64 {
+            ((j as u64) << 32) | ((j & 1) * self.nx + i) as u64
+        }
+
+        #[inline]
+        fn vertical(self, i: usize, j: usize) -> u64 {
+            ((j as u64) << 32) | (2 * self.nx + i) as u64
+        }
+
+        /// The nodes `(i, j)` that `edge` joins, lower index first.
+        #[inline]
+        fn ends(self, edge: u64) -> ((usize, usize), (usize, usize)) {
+            let j = (edge >> 32) as usize;
+            let slot = Self::slot(edge);
+            // Branch-free: horizontal and vertical edges alternate unpredictably along a line.
+            let vertical = slot >= 2 * self.nx;
+            let i = slot
+                - if vertical {
+                    2 * self.nx
+                } else {
+                    (j & 1) * self.nx
+                };
+            let (di, dj) = if vertical { (0, 1) } else { (1, 0) };
+            ((i, j), (i + di, j + dj))
+        }
+
+        /// The slot of `edge`, in `0..3 · nx`.
+        #[inline]
+        fn slot(edge: u64) -> usize {
+            (edge & u64::from(u32::MAX)) as usize
+        }
+    }
+
+    /// The segments of one level, in row-major cell order: the edges each joins.
+    type Segments = Vec<[u64; 2]>;
+
+    /// Joins each level's segments into polylines, sorted by their first vertex. `point(edge,
+    /// level)` is the vertex on an edge; `slot_of` maps an edge to its entry in `slots` (see
+    /// [`join_segments`]).
+    fn assemble(
+        levels: &[f64],
+        segments: Vec<Segments>,
+        point: impl Fn(u64, f64) -> DVec2,
+        slot_of: impl Fn(u64) -> usize + Copy,
+        slots: &mut [u32],
+    ) -> Vec<Isoline> {
+        levels
+            .iter()
+            .zip(segments)
+            .map(|(&level, segs)| {
+                let mut polylines = join_segments(&segs, slot_of, slots, |edge| point(edge, level));
+                polylines.sort_by(|a, b| {
+                    let (pa, pb) = (a.points[0], b.points[0]);
+                    pa.x.total_cmp(&pb.x).then(pa.y.total_cmp(&pb.y))
+                });
+                Isoline { level, polylines }
+            })
+            .collect()
+    }
+
+    /// Joins segments (pairs of edge ids, in row-major cell order) into polylines; `point(edge)` is
+    /// the vertex on an edge. Each edge is shared by at most two segments. `slots[slot_of(edge)]`
+    /// holds the first segment end seen on an edge until its partner arrives; it must hold
+    /// `u32::MAX` everywhere on entry and is restored so on return. Edges may share a slot if, in
+    /// that order, no other edge's end comes between the two ends of one edge (a slot is only
+    /// trusted when its end lies on the same edge).
+    fn join_segments(
+        segments: &[[u64; 2]],
+        slot_of: impl Fn(u64) -> usize,
+        slots: &mut [u32],
+        point: impl Fn(u64) -> DVec2,
+    ) -> Vec<Polyline> {
+        // End `2s + k` is end `k` of segment `s`.
+        let edge_of = |end: u32| segments[(end / 2) as usize][(end % 2) as usize];
+        // partner[end] = the end of another segment on the same edge.
+        let mut partner = vec![u32::MAX; 2 * segments.len()];
+        // Whether an end finds its partner waiting is close to a coin toss, so this is branch-free:
+        // a miss writes only what a later hit overwrites.
+        for (s, edges) in segments.iter().enumerate() {
+            for (k, &edge) in edges.iter().enumerate() {
+                let end = (2 * s + k) as u32;
+                let slot = &mut slots[slot_of(edge)];
+                let waiting = *slot;
+                // With no end waiting, probe this segment's other end, which lies on another edge.
+                let probe = if waiting == u32::MAX {
+                    end ^ 1
+                } else {
+                    waiting
+                };
+                let hit = edge_of(probe) == edge;
+                partner[end as usize] = if hit { waiting } else { u32::MAX };
+                partner[if hit { waiting } else { end } as usize] =
+                    if hit { end } else { u32::MAX };
+                *slot = if hit { u32::MAX } else { end };
+            }
+        }
+        let mut used = vec![false; segments.len()];
+        let mut polylines = Vec::new();
+        let mut walk = |start_end: u32, used: &mut Vec<bool>| {
+            let mut points = vec![point(edge_of(start_end))];
+            let mut end = start_end;
+            let closed = loop {
+                let segment = (end / 2) as usize;
+                used[segment] = true;
+                let other = end ^ 1;
+                let next = partner[other as usize];
+                if next == u32::MAX {
+                    points.push(point(edge_of(other)));
+                    break false;
+                }
+                if used[(next / 2) as usize] {
+                    // Back at the start: a closed loop, whose first vertex is not repeated.
+                    break true;
+                }
+                points.push(point(edge_of(other)));
+                end = next;
+            };
+            polylines.push(Polyline { points, closed });
+        };
+        // Open chains first, from an end on the domain edge (no partner). The ends without partner
+        // are the ones still in a slot (or overwritten there), so clearing their slots restores the
+        // table.
+        for end in 0..2 * segments.len() as u32 {
+            if partner[end as usize] == u32::MAX {
+                slots[slot_of(edge_of(end))] = u32::MAX;
+                if !used[(end / 2) as usize] {
+                    walk(end, &mut used);
+                }
+            }
+        }
+        for s in 0..segments.len() {
+            if !used[s] {
+                walk(2 * s as u32, &mut used);
+            }
+        }
+        polylines
+    }
 
     fn bowl_grid(n: usize, region: Region) -> Grid {
         let scene =
@@ -841,6 +1048,58 @@ mod tests {
             assert_matches_reference(&grid, &format!("plateaus at {nx} × {ny}"));
             let half = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0];
             assert_eq!(isolines(&grid, &half), reference(&grid, &half));
+        }
+    }
+
+    #[test]
+    fn block_pass_equals_every_cell_marching_squares_on_random_grids() {
+        // Rough random values make many small closed lines, saddles and lines that wander from
+        // block to block, traced from wherever the scan meets them first; smoothed ones make
+        // long lines. A deterministic generator (SplitMix64) keeps the test reproducible.
+        let mut state = 0x9E37_79B9_7F4A_7C15_u64;
+        let mut next = move || {
+            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            (z ^ (z >> 31)) as f64 / u64::MAX as f64
+        };
+        let region = Region {
+            min: DVec2::ZERO,
+            max: DVec2::ONE,
+        };
+        for round in 0..120 {
+            let nx = 2 + (next() * 60.0) as usize;
+            let ny = 2 + (next() * 60.0) as usize;
+            let mut values: Vec<f64> = (0..nx * ny).map(|_| next()).collect();
+            if round % 2 == 1 {
+                // One pass of a box filter: smoother, longer lines.
+                let raw = values.clone();
+                for j in 0..ny {
+                    for i in 0..nx {
+                        let (mut sum, mut count) = (0.0, 0.0);
+                        for (di, dj) in [(0, 0), (1, 0), (0, 1)] {
+                            if let Some(v) = raw.get((j + dj) * nx + i + di)
+                                && i + di < nx
+                            {
+                                sum += v;
+                                count += 1.0;
+                            }
+                        }
+                        values[j * nx + i] = sum / count;
+                    }
+                }
+            }
+            if round % 5 == 0 {
+                values[nx * ny / 2] = f64::NAN;
+            }
+            let grid = Grid::from_values(region, nx, ny, values).expect("dimensions");
+            let levels: Vec<f64> = (1..8).map(|k| f64::from(k) / 8.0).collect();
+            assert_eq!(
+                isolines(&grid, &levels),
+                reference(&grid, &levels),
+                "round {round}: {nx} × {ny}"
+            );
         }
     }
 
