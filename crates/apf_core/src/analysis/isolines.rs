@@ -1,14 +1,16 @@
-//! Isolines of a sampled grid by marching squares, joined into polylines.
+//! Isolines of a sampled grid by marching squares, as polylines.
 //!
 //! - Saddle cells are resolved with the cell's centre value (the mean of its corners).
-//! - Segments are joined into polylines through the cell edges they share.
+//! - A line goes from cell to cell through the edges they share.
 //! - A line cut by the domain edge stays open there; no segment is ever drawn along the border.
 //!
-//! Every level is handled in one pass over the grid, block by block ([`Grid::BLOCK`] cells a
-//! side): a block whose recorded value range ([`Grid::block_range`]) holds no level is skipped
-//! whole, and in the others each level inside the block's range finds its crossed cells a row of
-//! the block at a time with bit masks, so the cost follows the crossed blocks and the crossings
-//! rather than cells × levels. The output is exactly that of marching squares over every cell.
+//! The grid is visited block by block ([`Grid::BLOCK`] cells a side): a block whose recorded
+//! value range ([`Grid::block_range`]) holds no level is skipped whole, and in the others each
+//! level inside the block's range gets bit masks of its node rows, from which a row's crossed
+//! cells come at once. Each line is traced cell to cell from the first of its segments that the
+//! scan meets, so the cost follows the crossed blocks and the length of the lines rather than
+//! cells × levels. The output is exactly that of marching squares over every cell with its
+//! segments joined in row-major order (the reference of the tests).
 
 use glam::DVec2;
 use serde::Serialize;
