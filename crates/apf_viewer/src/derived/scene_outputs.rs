@@ -15,9 +15,10 @@ use apf_core::sim::{Model, Run, Simulation};
 use apf_core::{Field, Scene};
 
 /// The term evaluations (see [`Field::value_counting`]) a frame spends on the critical-point
-/// search and the runs: about 20 ms of WebAssembly in headless Chromium on the project's
-/// 2-core machine, so that a frame's compute stays under 50 ms.
-pub const WORK_PER_FRAME: u64 = 1_200_000;
+/// search and the runs: about 13 ms of WebAssembly in headless Chromium on the project's
+/// 2-core machine, so that a frame's compute stays under 50 ms even when the machine is busy
+/// (at 1 200 000 the heaviest scene's frames took up to 58 ms in the browser test).
+pub const WORK_PER_FRAME: u64 = 800_000;
 
 /// The scene-level outputs of one revision, shown at one time.
 ///
