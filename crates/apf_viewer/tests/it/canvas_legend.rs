@@ -9,33 +9,16 @@ use apf_figure::style::Symbol;
 use apf_viewer::App;
 use apf_viewer::canvas::layers::{COMPACT_WIDTH, key_rects};
 use apf_viewer::panels::alpha_slider;
-use apf_viewer::persistence::Stored;
 use apf_viewer::settings::View;
 use apf_viewer::test_hook;
 use egui::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
-/// The app with its default scene and settings, the first-visit introduction already read (its
-/// window would cover the canvas).
-fn default_app() -> App {
-    App::from_stored(&Stored {
-        scene: None,
-        settings: Some(r#"{"intro_seen": true}"#.to_owned()),
-    })
-}
-
-/// `app` in a window of `size`, after its first frames.
-fn harness_with(app: App, size: egui::Vec2) -> Harness<'static, App> {
-    let mut harness = Harness::builder()
-        .with_size(size)
-        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), app);
-    harness.run_steps(4);
-    harness
-}
+use crate::support::{default_app, harness_with, report};
 
 fn harness_of_size(size: egui::Vec2) -> Harness<'static, App> {
-    harness_with(default_app(), size)
+    harness_with(default_app(), size, 4)
 }
 
 fn harness() -> Harness<'static, App> {
@@ -96,12 +79,7 @@ fn the_legend_lists_exactly_the_symbols_drawn() {
         .filter(|s| !matches!(s, Symbol::SpuriousMinimum | Symbol::Degenerate))
         .collect();
     assert_eq!(legend(&harness), names(&default_view));
-    let report = &harness
-        .state()
-        .derived()
-        .outputs()
-        .expect("computed")
-        .report;
+    let report = &report(&harness);
     let kinds: Vec<_> = report.critical_points.iter().map(|p| p.kind).collect();
     use apf_core::analysis::CriticalKind;
     assert_eq!(
@@ -248,6 +226,7 @@ fn the_export_draws_with_the_canvas_scale() {
     let mut harness = harness_with(
         default_app().with_export_dir(dir.clone()),
         egui::vec2(1280.0, 800.0),
+        4,
     );
     for scaling in [HeatScaling::Clamped, HeatScaling::Log] {
         change_settings(&mut harness, |s| s.heat_scale = scaling);

@@ -6,4 +6,5 @@ mod canvas_legend;
 mod fonts;
 mod gpu_field;
 mod shapes_and_motion;
+mod support;
 mod ui;

@@ -7,10 +7,11 @@ use apf_core::{DVec2, Shape};
 use apf_viewer::App;
 use apf_viewer::command::{DocumentCommand, PlaybackCommand};
 use apf_viewer::persistence::Stored;
-use apf_viewer::test_hook;
 use egui::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
+
+use crate::support::{default_app, drag, harness_with, report, screen};
 
 fn harness() -> Harness<'static, App> {
     harness_of_height(800.0)
@@ -19,36 +20,9 @@ fn harness() -> Harness<'static, App> {
 /// The app in a window 1280 points wide and `height` tall (tall enough to click the side
 /// panel's lower sections without scrolling).
 fn harness_of_height(height: f32) -> Harness<'static, App> {
-    let app = App::from_stored(&Stored {
-        scene: None,
-        settings: Some(r#"{"intro_seen": true}"#.to_owned()),
-    });
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(1280.0, height))
-        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), app);
-    harness.run_steps(3);
-    harness
+    harness_with(default_app(), egui::vec2(1280.0, height), 3)
 }
 
-fn screen(harness: &Harness<'_, App>, p: DVec2) -> egui::Pos2 {
-    let [x, y] = test_hook::world_to_screen(harness.state(), p.x, p.y).expect("drawn");
-    egui::pos2(x as f32, y as f32)
-}
-
-fn drag(harness: &mut Harness<'_, App>, from: egui::Pos2, to: egui::Pos2) {
-    harness.hover_at(from);
-    harness.step();
-    harness.drag_at(from);
-    harness.step();
-    for k in 1..=6 {
-        harness.hover_at(from + (to - from) * (k as f32 / 6.0));
-        harness.step();
-    }
-    harness.drop_at(to);
-    harness.run_steps(3);
-}
-
-/// Opens the toolbar's "+ Shape" menu and picks `item`.
 fn add_shape(harness: &mut Harness<'_, App>, item: &str) {
     harness
         .get_by_role_and_label(Role::Button, "+ Shape")
@@ -92,12 +66,7 @@ fn the_toolbar_adds_a_wall_whose_end_drags_and_a_polygon() {
         "the end followed the mouse: {moved}"
     );
     // The analysis sees the wall where it now is.
-    let report = &harness
-        .state()
-        .derived()
-        .outputs()
-        .expect("computed")
-        .report;
+    let report = &report(&harness);
     assert_eq!(report.obstacles[1].kind, Some("wall"));
 
     add_shape(&mut harness, "Polygon");

@@ -13,16 +13,9 @@ use egui::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
-const SIZE: egui::Vec2 = egui::vec2(1280.0, 800.0);
+use crate::support::{default_app, drag, harness_with, report, screen};
 
-/// The app of a returning visitor: nothing stored but the read introduction, so that the help
-/// window does not cover the canvas (the first visit has its own test).
-fn default_app() -> App {
-    App::from_stored(&Stored {
-        scene: None,
-        settings: Some(r#"{"intro_seen": true}"#.to_owned()),
-    })
-}
+const SIZE: egui::Vec2 = egui::vec2(1280.0, 800.0);
 
 /// A fresh directory for the files a test exports.
 fn export_dir(test: &str) -> std::path::PathBuf {
@@ -32,30 +25,11 @@ fn export_dir(test: &str) -> std::path::PathBuf {
 }
 
 fn harness(app: App) -> Harness<'static, App> {
-    let mut harness = Harness::builder()
-        .with_size(SIZE)
-        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), app);
-    harness.run_steps(3);
-    harness
-}
-
-fn report(harness: &Harness<'_, App>) -> apf_core::analysis::AnalysisReport {
-    harness
-        .state()
-        .derived()
-        .outputs()
-        .expect("computed")
-        .report
-        .clone()
+    harness_with(app, SIZE, 3)
 }
 
 fn scene(harness: &Harness<'_, App>) -> apf_core::Scene {
     harness.state().document().scene().clone()
-}
-
-fn screen(harness: &Harness<'_, App>, p: apf_core::DVec2) -> egui::Pos2 {
-    let [x, y] = test_hook::world_to_screen(harness.state(), p.x, p.y).expect("drawn");
-    egui::pos2(x as f32, y as f32)
 }
 
 fn load_preset(harness: &mut Harness<'_, App>, name: &str) {
@@ -155,16 +129,7 @@ fn dragging_the_attractor_changes_the_analysis() {
     let to = from + apf_core::DVec2::new(0.0, -0.35);
     let start = screen(&harness, from);
     let end = screen(&harness, to);
-    harness.hover_at(start);
-    harness.step();
-    harness.drag_at(start);
-    harness.step();
-    for k in 1..=6 {
-        harness.hover_at(start + (end - start) * (k as f32 / 6.0));
-        harness.step();
-    }
-    harness.drop_at(end);
-    harness.run_steps(3);
+    drag(&mut harness, start, end);
     let after = report(&harness);
     let moved = after.attractors[0].position;
     assert!(

@@ -1,0 +1,57 @@
+//! What the viewer's kittest modules share: the app of a returning visitor, a harness around it,
+//! world-to-screen positions and a pointer drag.
+
+use apf_core::DVec2;
+use apf_viewer::App;
+use apf_viewer::persistence::Stored;
+use apf_viewer::test_hook;
+use egui_kittest::Harness;
+
+/// The app with its default scene and settings, the first-visit introduction already read (its
+/// window would cover the canvas; the first visit has its own test).
+pub fn default_app() -> App {
+    App::from_stored(&Stored {
+        scene: None,
+        settings: Some(r#"{"intro_seen": true}"#.to_owned()),
+    })
+}
+
+/// `app` in a window of `size`, after its first `steps` frames.
+pub fn harness_with(app: App, size: egui::Vec2, steps: usize) -> Harness<'static, App> {
+    let mut harness = Harness::builder()
+        .with_size(size)
+        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), app);
+    harness.run_steps(steps);
+    harness
+}
+
+/// The analysis report of the scene shown.
+pub fn report(harness: &Harness<'_, App>) -> apf_core::analysis::AnalysisReport {
+    harness
+        .state()
+        .derived()
+        .outputs()
+        .expect("computed")
+        .report
+        .clone()
+}
+
+/// Where the world point `p` is drawn.
+pub fn screen(harness: &Harness<'_, App>, p: DVec2) -> egui::Pos2 {
+    let [x, y] = test_hook::world_to_screen(harness.state(), p.x, p.y).expect("drawn");
+    egui::pos2(x as f32, y as f32)
+}
+
+/// A pointer drag from `from` to `to` in six moves, each in its own frame, then three frames.
+pub fn drag(harness: &mut Harness<'_, App>, from: egui::Pos2, to: egui::Pos2) {
+    harness.hover_at(from);
+    harness.step();
+    harness.drag_at(from);
+    harness.step();
+    for k in 1..=6 {
+        harness.hover_at(from + (to - from) * (k as f32 / 6.0));
+        harness.step();
+    }
+    harness.drop_at(to);
+    harness.run_steps(3);
+}
