@@ -282,6 +282,10 @@ try {
     await page.evaluate(() => window.apf.set_view("2d"));
     await frames(3);
     check(typeof (await page.evaluate(() => window.apf.set_view("4d"))) === "string", "set_view refuses an unknown view with a message");
+    check((await page.evaluate(() => window.apf.set_layer("streamlines", false))) === null && !(await state()).frame.layers.includes("streamlines"), "set_layer hides a layer (state_json().frame.layers)");
+    await page.evaluate(() => window.apf.set_layer("streamlines", true));
+    check((await state()).frame.layers.includes("streamlines"), "and shows it again");
+    check(/unknown id/.test(await page.evaluate(() => window.apf.set_layer("contours", true))), "set_layer refuses an unknown layer with a message");
   }
 
   // Presets through load_scene_json.

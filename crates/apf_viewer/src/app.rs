@@ -71,6 +71,7 @@ impl App {
             .wgpu_render_state
             .as_ref()
             .map(|render| crate::graphics::describe(&render.adapter.get_info()));
+        app.session.panels_on_clear = true;
         if let Some(render_state) = &cc.wgpu_render_state {
             app.install_gpu_field(render_state);
             app.session.software_renderer =
@@ -622,13 +623,19 @@ impl App {
         let width = ui.available_width();
         let height = ui.available_height();
         let narrow = width < NARROW_WIDTH;
-        egui::Panel::top("toolbar").show(ui, |ui| Toolbar { narrow }.ui(ui, &ctx, queue));
-        egui::Panel::bottom("status").show(ui, |ui| StatusBar.ui(ui, &ctx, queue));
+        let frame = panel_frame(ui, self.session.panels_on_clear);
+        egui::Panel::top("toolbar")
+            .frame(frame)
+            .show(ui, |ui| Toolbar { narrow }.ui(ui, &ctx, queue));
+        egui::Panel::bottom("status")
+            .frame(frame)
+            .show(ui, |ui| StatusBar.ui(ui, &ctx, queue));
         let side = &mut self.panels.side;
         if !narrow && width < UPRIGHT_MAX_WIDTH && height > width {
             // A tablet held upright: a side panel would leave the canvas a tall narrow strip in
             // which the scene fits small, so the panel sits under the canvas, always shown.
             egui::Panel::bottom("below")
+                .frame(frame)
                 .resizable(true)
                 .default_size(0.42 * height)
                 .size_range((0.25 * height)..=(0.6 * height))
@@ -636,6 +643,7 @@ impl App {
         } else if !narrow {
             // The canvas keeps at least 55 % of the width, so wide content cannot squeeze it.
             egui::Panel::right("side")
+                .frame(frame)
                 .resizable(true)
                 .default_size(380.0)
                 .size_range(300.0..=(0.45 * width).max(300.0))
@@ -643,6 +651,7 @@ impl App {
         } else if self.session.sheet_open {
             // On a phone the canvas comes first; the panel is a bottom sheet under it.
             egui::Panel::bottom("sheet")
+                .frame(frame)
                 .resizable(true)
                 .default_size(0.45 * height)
                 .size_range((0.2 * height)..=(0.6 * height))
@@ -697,7 +706,24 @@ impl App {
     }
 }
 
+/// The toolbar's, the status bar's and the side panel's frame: egui's, without its fill where
+/// eframe clears the frame to that colour already ([`Session::panels_on_clear`]).
+fn panel_frame(ui: &egui::Ui, panels_on_clear: bool) -> egui::Frame {
+    let frame = egui::Frame::side_top_panel(ui.style());
+    if panels_on_clear {
+        frame.fill(egui::Color32::TRANSPARENT)
+    } else {
+        frame
+    }
+}
+
 impl eframe::App for App {
+    /// The panels' colour (see [`Session::panels_on_clear`]); the canvas is covered by its own
+    /// layers.
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        visuals.panel_fill.to_normalized_gamma_f32()
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         self.ui_root(ui);
     }

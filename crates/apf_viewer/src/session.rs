@@ -79,6 +79,11 @@ pub struct Session {
     pub software_renderer: bool,
     /// Whether the user is dragging something (a canvas marker, a pan or a widget).
     pub interacting: bool,
+    /// Whether eframe clears each frame to the panels' colour ([`crate::App`]'s `clear_color`),
+    /// so that the toolbar, the status bar and the side panel draw no fill of their own: a
+    /// software rasteriser pays every pixel of every egui shape through egui's shader, and the
+    /// clear costs next to nothing. Off where nothing clears to it (kittest's harness).
+    pub panels_on_clear: bool,
 }
 
 impl Session {

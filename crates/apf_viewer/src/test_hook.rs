@@ -56,6 +56,11 @@ pub fn state_json(app: &App) -> String {
             "field_resolution": ctx.session.field_resolution(),
             "camera": ctx.settings.view,
             "view": ctx.settings.view_mode.name(),
+            "layers": crate::canvas::layers::LAYERS
+                .iter()
+                .filter(|layer| ctx.settings.layers.is_shown(layer.id))
+                .map(|layer| layer.id)
+                .collect::<Vec<_>>(),
             "orbit": ctx.settings.orbit,
             "last_export": session.last_export.as_ref().map(|(name, bytes)| {
                 serde_json::json!({ "name": name, "bytes": bytes })

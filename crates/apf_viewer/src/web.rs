@@ -82,16 +82,7 @@ impl WebHandle {
     /// Loads scene-file text. Returns `null` on success or the error message; on error the
     /// current scene is kept.
     pub fn load_scene_json(&self, text: &str) -> JsValue {
-        let Some(mut app) = self.runner.app_mut::<App>() else {
-            return JsValue::from_str("the app is not running");
-        };
-        let result = app.load_text(text);
-        drop(app);
-        self.request_repaint();
-        match result {
-            Ok(()) => JsValue::NULL,
-            Err(error) => JsValue::from_str(&error.to_string()),
-        }
+        self.update_app(|app| app.load_text(text))
     }
 
     /// Chooses who draws the heatmap and the isolines: `"gpu"` or `"cpu"` (as the Heatmap
@@ -103,18 +94,29 @@ impl WebHandle {
             "cpu" => crate::settings::Renderer::Cpu,
             _ => return JsValue::from_str("renderer: expected \"gpu\" or \"cpu\""),
         };
-        let Some(mut app) = self.runner.app_mut::<App>() else {
-            return JsValue::from_str("the app is not running");
-        };
-        let mut settings = app.settings().clone();
-        settings.renderer = renderer;
-        let result = app.submit(settings);
-        drop(app);
-        self.request_repaint();
-        match result {
-            Ok(()) => JsValue::NULL,
-            Err(error) => JsValue::from_str(&error.to_string()),
+        self.update_app(|app| {
+            let mut settings = app.settings().clone();
+            settings.renderer = renderer;
+            app.submit(settings)
+        })
+    }
+
+    /// Shows or hides canvas layer `id` (one of the Layers menu's: `"heatmap"`, `"isolines"`,
+    /// `"streamlines"`, …), as the menu's checkbox does. Returns `null`, or the error for an id
+    /// the table does not know; `state_json().frame.layers` lists the shown ones.
+    pub fn set_layer(&self, id: &str, shown: bool) -> JsValue {
+        if crate::canvas::layers::spec(id).is_none() {
+            let known: Vec<&str> = crate::canvas::layers::LAYERS.iter().map(|l| l.id).collect();
+            return JsValue::from_str(&format!(
+                "layer: unknown id {id:?} (expected one of {})",
+                known.join(", ")
+            ));
         }
+        self.update_app(|app| {
+            let mut settings = app.settings().clone();
+            settings.layers = settings.layers.with(id, shown);
+            app.submit(settings)
+        })
     }
 
     /// Shows the plane, the surface or both: `"2d"`, `"3d"` or `"split"` (as the toolbar does).
@@ -123,54 +125,29 @@ impl WebHandle {
         let Some(mode) = crate::settings::ViewMode::from_name(name) else {
             return JsValue::from_str("view: expected \"2d\", \"3d\" or \"split\"");
         };
-        let Some(mut app) = self.runner.app_mut::<App>() else {
-            return JsValue::from_str("the app is not running");
-        };
-        let result = app.submit(crate::command::ViewCommand::SetViewMode(mode));
-        drop(app);
-        self.request_repaint();
-        match result {
-            Ok(()) => JsValue::NULL,
-            Err(error) => JsValue::from_str(&error.to_string()),
-        }
+        self.update_app(|app| app.submit(crate::command::ViewCommand::SetViewMode(mode)))
     }
 
     /// Moves the timeline to simulated time `t` (seconds) and pauses, as dragging its slider
     /// does; a scene with moving obstacles is then drawn and analysed at that time
     /// (`state_json().frame.shown_time`). Returns `null` or the error.
     pub fn seek(&self, t: f64) -> JsValue {
-        let Some(mut app) = self.runner.app_mut::<App>() else {
-            return JsValue::from_str("the app is not running");
-        };
-        let result = app.submit(crate::command::PlaybackCommand::Seek(t));
-        drop(app);
-        self.request_repaint();
-        match result {
-            Ok(()) => JsValue::NULL,
-            Err(error) => JsValue::from_str(&error.to_string()),
-        }
+        self.update_app(|app| app.submit(crate::command::PlaybackCommand::Seek(t)))
     }
 
     /// Starts a sweep of the current scene, as the sweep panel's "Run sweep" button does.
     /// Returns `null` or the one-line error; the runs then go a few per frame.
     pub fn start_sweep(&self, path: &str, from: f64, to: f64, count: usize) -> JsValue {
-        let Some(mut app) = self.runner.app_mut::<App>() else {
-            return JsValue::from_str("the app is not running");
-        };
-        let result = app.submit(crate::command::JobCommand::StartSweep(
-            crate::sweep::SweepSettings {
-                path: path.to_owned(),
-                from,
-                to,
-                count,
-            },
-        ));
-        drop(app);
-        self.request_repaint();
-        match result {
-            Ok(()) => JsValue::NULL,
-            Err(error) => JsValue::from_str(&error.to_string()),
-        }
+        self.update_app(|app| {
+            app.submit(crate::command::JobCommand::StartSweep(
+                crate::sweep::SweepSettings {
+                    path: path.to_owned(),
+                    from,
+                    to,
+                    count,
+                },
+            ))
+        })
     }
 
     /// Where world point `(x, y)` (metres) was last drawn, as `[px, py]` in CSS pixels relative
@@ -216,6 +193,24 @@ impl WebHandle {
             .app_mut::<App>()
             .map_or(1.0, |app| crate::test_hook::zoom_factor(&app));
         [left + px * zoom, top + py * zoom]
+    }
+
+    /// Runs `change` on the app and asks for a frame: `null`, or the error's message (also when
+    /// the app is not running).
+    fn update_app<E: std::fmt::Display>(
+        &self,
+        change: impl FnOnce(&mut App) -> Result<(), E>,
+    ) -> JsValue {
+        let Some(mut app) = self.runner.app_mut::<App>() else {
+            return JsValue::from_str("the app is not running");
+        };
+        let result = change(&mut app);
+        drop(app);
+        self.request_repaint();
+        match result {
+            Ok(()) => JsValue::NULL,
+            Err(error) => JsValue::from_str(&error.to_string()),
+        }
     }
 
     fn request_repaint(&self) {

@@ -18,7 +18,9 @@ struct Field {
     lines: vec4<f32>,
     // The isolines' colour, straight (not premultiplied) alpha, in the framebuffer's space.
     line_color: vec4<f32>,
-    // 1 when the framebuffer is sRGB (the shader outputs linear colour), else 0.
+    // 1 when the framebuffer is sRGB (the shader outputs linear colour), else 0; the heat
+    // scale's normaliser (1 / log(1 + (high − low) / knee) for the log scale, 1 / (high − low)
+    // for the clamped one, 0 for an empty range), so that a pixel takes one logarithm.
     output: vec4<f32>,
     // The number of walls and polygons, the number of their segments.
     shaped: vec4<f32>,
@@ -36,6 +38,8 @@ struct Field {
 };
 
 @group(0) @binding(0) var<uniform> field: Field;
+// The colour map: the 2D pass's samples are in the framebuffer's space (linear for an sRGB
+// framebuffer, gamma-encoded otherwise), the surface's linear, for its lighting.
 @group(0) @binding(1) var colormap: texture_2d<f32>;
 @group(0) @binding(2) var colormap_sampler: sampler;
 
@@ -149,13 +153,12 @@ fn level(k: u32) -> f32 {
 // The heat scale's position of a value in [0, 1] (apf_core::analysis::HeatScale::position).
 fn heat_position(u: f32) -> f32 {
     let low = field.heat.x;
-    let high = field.heat.y;
     let knee = field.heat.z;
     var t: f32;
     if (field.heat.w > 0.5) {
-        t = log(1.0 + max(u - low, 0.0) / knee) / log(1.0 + (high - low) / knee);
+        t = log(1.0 + max(u - low, 0.0) / knee) * field.output.y;
     } else {
-        t = (u - low) / (high - low);
+        t = (u - low) * field.output.y;
     }
     return clamp(t, 0.0, 1.0);
 }

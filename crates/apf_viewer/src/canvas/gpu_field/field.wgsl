@@ -21,9 +21,9 @@ fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     var color = vec4<f32>(0.0, 0.0, 0.0, 0.0);
     if (field.lines.z > 0.5) {
         let t = heat_position(u);
-        // The colour map's texels are sRGB, so the sampler returns linear colour.
+        // This pass's colour map is in the framebuffer's space already.
         let heat = textureSampleLevel(colormap, colormap_sampler, vec2<f32>(t, 0.5), 0.0).rgb;
-        color = vec4<f32>(to_output(heat), 1.0);
+        color = vec4<f32>(heat, 1.0);
     }
     if (field.lines.w > 0.5) {
         let width = field.lines.y;

@@ -114,10 +114,13 @@ pub fn install(render_state: &RenderState) {
     renderer.callback_resources.insert(surface);
 }
 
-/// What both passes are made with: the field's bind group layout and the colour map.
+/// What both passes are made with: the field's bind group layout and the colour map, as linear
+/// samples (for the surface's lighting) and as samples in the framebuffer's space (for the 2D
+/// pass, which then writes them as they are: no conversion per pixel).
 struct Shared {
     layout: wgpu::BindGroupLayout,
-    colormap: wgpu::TextureView,
+    colormap_linear: wgpu::TextureView,
+    colormap_framebuffer: wgpu::TextureView,
     sampler: wgpu::Sampler,
     srgb_target: bool,
 }
@@ -144,18 +147,31 @@ impl Shared {
                         sampler_entry(2),
                     ],
                 });
+        let srgb_target = render_state.target_format.is_srgb();
+        let view = |texture: wgpu::Texture| texture.create_view(&Default::default());
+        let colormap_linear = view(colormap_texture(render_state, true));
+        // An sRGB framebuffer takes linear colour; any other one takes the sRGB bytes as they are.
+        let colormap_framebuffer = if srgb_target {
+            colormap_linear.clone()
+        } else {
+            view(colormap_texture(render_state, false))
+        };
         Self {
             layout,
-            colormap: colormap_texture(render_state)
-                .create_view(&wgpu::TextureViewDescriptor::default()),
+            colormap_linear,
+            colormap_framebuffer,
             sampler: linear_sampler(&render_state.device),
-            srgb_target: render_state.target_format.is_srgb(),
+            srgb_target,
         }
     }
 
-    /// A field uniform buffer and its bind group (each pass has its own, so that both can be
-    /// drawn in one frame with different centres).
-    fn field_binding(&self, device: &wgpu::Device) -> (wgpu::Buffer, wgpu::BindGroup) {
+    /// A field uniform buffer and its bind group with the colour map `colormap` (each pass has
+    /// its own, so that both can be drawn in one frame with different centres).
+    fn field_binding(
+        &self,
+        device: &wgpu::Device,
+        colormap: &wgpu::TextureView,
+    ) -> (wgpu::Buffer, wgpu::BindGroup) {
         let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("apf field"),
             size: (UNIFORM_FLOATS * 4) as u64,
@@ -172,7 +188,7 @@ impl Shared {
                 },
                 wgpu::BindGroupEntry {
                     binding: 1,
-                    resource: wgpu::BindingResource::TextureView(&self.colormap),
+                    resource: wgpu::BindingResource::TextureView(colormap),
                 },
                 wgpu::BindGroupEntry {
                     binding: 2,
@@ -278,8 +294,9 @@ fn write_floats(queue: &wgpu::Queue, buffer: &wgpu::Buffer, floats: &[f32]) {
     queue.write_buffer(buffer, 0, &bytes);
 }
 
-/// The colour map as a 256 × 1 sRGB texture: the CPU path's viridis at the texel centres.
-fn colormap_texture(render_state: &RenderState) -> wgpu::Texture {
+/// The colour map as a 256 × 1 texture of the CPU path's viridis at the texel centres: an sRGB
+/// texture (sampled as linear colour) if `srgb`, else the same bytes sampled as they are.
+fn colormap_texture(render_state: &RenderState, srgb: bool) -> wgpu::Texture {
     const TEXELS: u32 = 256;
     let size = wgpu::Extent3d {
         width: TEXELS,
@@ -294,7 +311,11 @@ fn colormap_texture(render_state: &RenderState) -> wgpu::Texture {
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
-            format: wgpu::TextureFormat::Rgba8UnormSrgb,
+            format: if srgb {
+                wgpu::TextureFormat::Rgba8UnormSrgb
+            } else {
+                wgpu::TextureFormat::Rgba8Unorm
+            },
             usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
             view_formats: &[],
         });
@@ -458,7 +479,12 @@ impl FieldPicture {
             f32::from(u8::from(self.isolines)),
         ]);
         out.extend(framebuffer_color(self.line_color, srgb_target));
-        out.extend([f32::from(u8::from(srgb_target)), 0.0, 0.0, 0.0]);
+        out.extend([
+            f32::from(u8::from(srgb_target)),
+            heat_normaliser(&self.heat),
+            0.0,
+            0.0,
+        ]);
         out.extend([
             self.shapes.len() as f32,
             self.segments.len() as f32,
@@ -479,6 +505,21 @@ impl FieldPicture {
         }
         debug_assert_eq!(out.len(), UNIFORM_FLOATS);
         out
+    }
+}
+
+/// What the shaders multiply a value's distance along the heat scale by to get its position in
+/// [0, 1] (see [`HeatScale::position`]): 1 / log(1 + (high − low) / knee) for the log scale,
+/// 1 / (high − low) for the clamped one; 0 for an empty or invalid range (every value at 0).
+fn heat_normaliser(heat: &HeatScale) -> f32 {
+    let span = match heat.scaling {
+        HeatScaling::Clamped => heat.high - heat.low,
+        HeatScaling::Log => ((heat.high - heat.low) / heat.knee).ln_1p(),
+    };
+    if span > 0.0 && span.is_finite() {
+        (1.0 / span) as f32
+    } else {
+        0.0
     }
 }
 
@@ -545,6 +586,48 @@ mod tests {
 
     fn vector(floats: &[f32], index: usize) -> [f32; 4] {
         [0, 1, 2, 3].map(|k| floats[4 * index + k])
+    }
+
+    /// The shaders' position of `u` on the heat scale, as `common.wgsl`'s `heat_position`
+    /// computes it from the uniforms.
+    fn shader_position(heat: &HeatScale, u: f64) -> f64 {
+        let normaliser = f64::from(heat_normaliser(heat));
+        let t = match heat.scaling {
+            HeatScaling::Clamped => (u - heat.low) * normaliser,
+            HeatScaling::Log => ((u - heat.low).max(0.0) / heat.knee).ln_1p() * normaliser,
+        };
+        t.clamp(0.0, 1.0)
+    }
+
+    #[test]
+    fn the_heat_normaliser_gives_the_cpu_positions() {
+        for scaling in [HeatScaling::Clamped, HeatScaling::Log] {
+            let heat = HeatScale {
+                scaling,
+                low: -0.3,
+                high: 6.5,
+                knee: 0.25,
+            };
+            for k in 0..=40 {
+                let u = -1.0 + 0.2 * f64::from(k);
+                let (gpu, cpu) = (shader_position(&heat, u), heat.position(u));
+                assert!(
+                    (gpu - cpu).abs() < 1e-6,
+                    "{scaling:?} at {u}: {gpu} against {cpu}"
+                );
+            }
+        }
+        let empty = HeatScale {
+            scaling: HeatScaling::Clamped,
+            low: 1.0,
+            high: 1.0,
+            knee: 1.0,
+        };
+        assert_eq!(
+            heat_normaliser(&empty),
+            0.0,
+            "no division by zero in the shader"
+        );
     }
 
     #[test]

@@ -29,9 +29,12 @@ pub(super) struct Target {
     blit: wgpu::BindGroup,
 }
 
-/// The blit pipeline and the target, remade when the size changes.
+/// The blit pipelines and the target, remade when the size changes.
 pub(super) struct Offscreen {
-    blit: wgpu::RenderPipeline,
+    /// Copies an opaque picture (a software rasteriser pays for each blend).
+    opaque_blit: wgpu::RenderPipeline,
+    /// Blends a premultiplied picture over what is below.
+    blended_blit: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
     format: wgpu::TextureFormat,
@@ -50,17 +53,20 @@ impl Offscreen {
             label: Some("apf offscreen picture"),
             entries: &[texture_entry(0), sampler_entry(1)],
         });
-        let blit = pipeline(
-            device,
-            "apf offscreen blit",
-            include_str!("blit.wgsl").to_owned(),
-            &[&layout],
-            ("vs_blit", "fs_blit"),
-            (format, Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING)),
-            None,
-        );
+        let blit = |blend| {
+            pipeline(
+                device,
+                "apf offscreen blit",
+                include_str!("blit.wgsl").to_owned(),
+                &[&layout],
+                ("vs_blit", "fs_blit"),
+                (format, blend),
+                None,
+            )
+        };
         Self {
-            blit,
+            opaque_blit: blit(None),
+            blended_blit: blit(Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING)),
             layout,
             sampler: linear_sampler(device),
             format,
@@ -160,10 +166,15 @@ impl Offscreen {
         })
     }
 
-    /// Draws the target, if one was rendered, over the callback's rect.
-    pub(super) fn paint(&self, pass: &mut wgpu::RenderPass<'static>) {
+    /// Draws the target, if one was rendered, over the callback's rect: copied if `opaque` (its
+    /// every pixel has alpha 1), else blended.
+    pub(super) fn paint(&self, pass: &mut wgpu::RenderPass<'static>, opaque: bool) {
         if let Some(target) = &self.target {
-            pass.set_pipeline(&self.blit);
+            pass.set_pipeline(if opaque {
+                &self.opaque_blit
+            } else {
+                &self.blended_blit
+            });
             pass.set_bind_group(0, &target.blit, &[]);
             pass.draw(0..3, 0..1);
         }

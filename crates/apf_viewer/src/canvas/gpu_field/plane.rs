@@ -11,7 +11,11 @@ use crate::canvas::ViewTransform;
 
 /// The 2D pass's wgpu objects, in egui_wgpu's callback resources.
 pub(super) struct PlanePipeline {
-    pipeline: wgpu::RenderPipeline,
+    /// Writes its pixels as they are: into the cleared offscreen target, and over the canvas
+    /// when the heatmap makes them opaque (a software rasteriser pays for each blend).
+    opaque: wgpu::RenderPipeline,
+    /// Blends its premultiplied pixels over the canvas: the isolines without the heatmap.
+    blended: wgpu::RenderPipeline,
     uniforms: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
     srgb_target: bool,
@@ -21,21 +25,21 @@ pub(super) struct PlanePipeline {
 impl PlanePipeline {
     pub(super) fn new(render_state: &RenderState, shared: &Shared) -> Self {
         let device = &render_state.device;
-        let pipeline = pipeline(
-            device,
-            "apf field plane",
-            shader_source(include_str!("field.wgsl")),
-            &[&shared.layout],
-            ("vs_main", "fs_main"),
-            (
-                render_state.target_format,
-                Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
-            ),
-            None,
-        );
-        let (uniforms, bind_group) = shared.field_binding(device);
+        let with_blend = |blend| {
+            pipeline(
+                device,
+                "apf field plane",
+                shader_source(include_str!("field.wgsl")),
+                &[&shared.layout],
+                ("vs_main", "fs_main"),
+                (render_state.target_format, blend),
+                None,
+            )
+        };
+        let (uniforms, bind_group) = shared.field_binding(device, &shared.colormap_framebuffer);
         Self {
-            pipeline,
+            opaque: with_blend(None),
+            blended: with_blend(Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING)),
             uniforms,
             bind_group,
             srgb_target: shared.srgb_target,
@@ -89,7 +93,7 @@ impl CallbackTrait for PlaneCallback {
         );
         let target = plane.offscreen.target(device, size);
         let mut pass = Offscreen::begin(target, encoder, wgpu::Color::TRANSPARENT);
-        pass.set_pipeline(&plane.pipeline);
+        pass.set_pipeline(&plane.opaque);
         pass.set_bind_group(0, &plane.bind_group, &[]);
         pass.draw(0..3, 0..1);
         Vec::new()
@@ -105,9 +109,13 @@ impl CallbackTrait for PlaneCallback {
             return;
         };
         if self.offscreen() {
-            plane.offscreen.paint(pass);
+            plane.offscreen.paint(pass, self.picture.heatmap);
         } else {
-            pass.set_pipeline(&plane.pipeline);
+            pass.set_pipeline(if self.picture.heatmap {
+                &plane.opaque
+            } else {
+                &plane.blended
+            });
             pass.set_bind_group(0, &plane.bind_group, &[]);
             pass.draw(0..3, 0..1);
         }

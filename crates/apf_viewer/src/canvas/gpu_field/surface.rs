@@ -1,5 +1,6 @@
 //! The 3D pass: the surface of U_t as a mesh whose heights the vertex shader evaluates
-//! (`surface.wgsl`), with the isolines on it and on the floor, rendered in the callback's
+//! (`surface.wgsl`), with the isolines on it, and the floor as one quad whose pixels evaluate
+//! the field (it is flat: a mesh would only add triangles), rendered in the callback's
 //! prepare step into an `Offscreen` target with its own depth buffer at the canvas's size in
 //! pixels, then drawn into egui's pass.
 
@@ -95,6 +96,7 @@ pub fn camera(
 /// The 3D pass's wgpu objects, in egui_wgpu's callback resources.
 pub(super) struct SurfacePipeline {
     surface: wgpu::RenderPipeline,
+    floor: wgpu::RenderPipeline,
     offscreen: Offscreen,
     field_uniforms: wgpu::Buffer,
     field_bind_group: wgpu::BindGroup,
@@ -136,8 +138,11 @@ impl SurfacePipeline {
                 resource: camera_uniforms.as_entire_binding(),
             }],
         });
-        let surface = surface_pipeline(device, format, &[&shared.layout, &camera_layout]);
-        let (field_uniforms, field_bind_group) = shared.field_binding(device);
+        let layouts = [&shared.layout, &camera_layout];
+        let surface = surface_pipeline(device, format, &layouts, ("vs_surface", "fs_surface"));
+        let floor = surface_pipeline(device, format, &layouts, ("vs_floor", "fs_floor"));
+        let (field_uniforms, field_bind_group) =
+            shared.field_binding(device, &shared.colormap_linear);
         let indices = mesh_indices();
         let index_buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("apf surface mesh"),
@@ -149,6 +154,7 @@ impl SurfacePipeline {
         render_state.queue.write_buffer(&index_buffer, 0, &bytes);
         Self {
             surface,
+            floor,
             offscreen: Offscreen::new(device, format, true),
             field_uniforms,
             field_bind_group,
@@ -175,17 +181,20 @@ fn mesh_indices() -> Vec<u32> {
     indices
 }
 
+/// A pipeline of `surface.wgsl` with the entry points `entries` (the surface's or the floor's),
+/// depth-tested.
 fn surface_pipeline(
     device: &wgpu::Device,
     format: wgpu::TextureFormat,
     layouts: &[&wgpu::BindGroupLayout],
+    entries: (&str, &str),
 ) -> wgpu::RenderPipeline {
     pipeline(
         device,
         "apf surface",
         shader_source(include_str!("surface.wgsl")),
         layouts,
-        ("vs_surface", "fs_surface"),
+        entries,
         (format, None),
         Some(DEPTH_FORMAT),
     )
@@ -229,8 +238,11 @@ impl CallbackTrait for SurfaceCallback {
         pass.set_bind_group(0, &surface.field_bind_group, &[]);
         pass.set_bind_group(1, &surface.camera_bind_group, &[]);
         pass.set_index_buffer(surface.indices.slice(..), wgpu::IndexFormat::Uint32);
-        // Instance 0 is the surface, instance 1 the floor under it.
-        pass.draw_indexed(0..surface.index_count, 0, 0..2);
+        pass.draw_indexed(0..surface.index_count, 0, 0..1);
+        // The floor after the surface, so that the depth test skips the pixels it hides before
+        // their shader evaluates the field.
+        pass.set_pipeline(&surface.floor);
+        pass.draw(0..6, 0..1);
         Vec::new()
     }
 
@@ -241,7 +253,8 @@ impl CallbackTrait for SurfaceCallback {
         resources: &CallbackResources,
     ) {
         if let Some(surface) = resources.get::<SurfacePipeline>() {
-            surface.offscreen.paint(pass);
+            // The target was cleared to the opaque background.
+            surface.offscreen.paint(pass, true);
         }
     }
 }

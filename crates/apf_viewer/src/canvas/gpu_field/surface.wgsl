@@ -1,7 +1,7 @@
 // The 3D surface of U_t (after common.wgsl), as in the paper's Figures 2, 3 and 7: a mesh over
 // the scene's region whose heights the vertex shader evaluates from the same field uniforms as
 // the 2D pass, clipped at a height, coloured through the heat scale, Lambert-lit, with the
-// isolines drawn on it and, on a second instance, projected on the floor.
+// isolines drawn on it; and the floor, a quad evaluated per pixel, with the isolines projected.
 
 struct Surface {
     view_projection: mat4x4<f32>,
@@ -20,11 +20,10 @@ struct VertexOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) u: f32,
     @location(1) normal: vec3<f32>,
-    @location(2) on_floor: f32,
 };
 
 @vertex
-fn vs_surface(@builtin(vertex_index) index: u32, @builtin(instance_index) instance: u32) -> VertexOut {
+fn vs_surface(@builtin(vertex_index) index: u32) -> VertexOut {
     let n = u32(surface.light.w);
     let i = index % n;
     let j = index / n;
@@ -32,53 +31,68 @@ fn vs_surface(@builtin(vertex_index) index: u32, @builtin(instance_index) instan
     let low = surface.height.x;
     let top = surface.height.y;
     let scale = surface.height.z;
-    var out: VertexOut;
-    var u: f32;
-    var z: f32;
+    let field_at_p = potential_and_gradient(p);
+    let u = field_at_p.x;
+    let z = (min(u, top) - low) * scale;
     var slope = vec2<f32>(0.0, 0.0);
-    if (instance == 1u) {
-        // The floor is flat: U_t for its colour and isolines, no gradient.
-        u = potential(p);
-        z = surface.height.w;
-        out.on_floor = 1.0;
-    } else {
-        let field_at_p = potential_and_gradient(p);
-        u = field_at_p.x;
-        z = (min(u, top) - low) * scale;
-        if (u <= top) {
-            slope = field_at_p.yz * scale;
-        }
-        out.on_floor = 0.0;
+    if (u <= top) {
+        slope = field_at_p.yz * scale;
     }
+    var out: VertexOut;
     out.clip = surface.view_projection * vec4<f32>(p.x, p.y, z, 1.0);
     out.u = u;
     out.normal = normalize(vec3<f32>(-slope.x, -slope.y, 1.0));
     return out;
 }
 
+// The isolines' colour over `rgb` where U_t is `u` (unless the surface is clipped there).
+fn with_isolines(rgb: vec3<f32>, u: f32, line: vec3<f32>) -> vec3<f32> {
+    if (field.lines.w < 0.5) {
+        return rgb;
+    }
+    let d = isoline_distance(u, fwidth(u));
+    let coverage = clamp(0.5 * field.lines.y + 0.5 - d, 0.0, 1.0) * field.line_color.a;
+    return mix(rgb, line, coverage);
+}
+
 @fragment
 fn fs_surface(in: VertexOut) -> @location(0) vec4<f32> {
+    // fwidth in uniform control flow, before the clipped top branches off.
     let pixel_change = fwidth(in.u);
     let heat = textureSampleLevel(colormap, colormap_sampler, vec2<f32>(heat_position(in.u), 0.5), 0.0).rgb;
-    var rgb: vec3<f32>;
-    if (in.on_floor > 0.5) {
-        // The floor: the colour map faded towards white, under the projected isolines.
-        rgb = mix(heat, vec3<f32>(1.0, 1.0, 1.0), 0.75);
-    } else {
-        let light = normalize(surface.light.xyz);
-        let diffuse = max(dot(normalize(in.normal), light), 0.0);
-        rgb = heat * (0.35 + 0.75 * diffuse);
-    }
-    rgb = to_output(rgb);
-    let clipped = in.u > surface.height.y && in.on_floor < 0.5;
-    if (field.lines.w > 0.5 && !clipped) {
+    let light = normalize(surface.light.xyz);
+    let diffuse = max(dot(normalize(in.normal), light), 0.0);
+    var rgb = to_output(heat * (0.35 + 0.75 * diffuse));
+    if (field.lines.w > 0.5 && in.u <= surface.height.y) {
         let d = isoline_distance(in.u, pixel_change);
         let coverage = clamp(0.5 * field.lines.y + 0.5 - d, 0.0, 1.0) * field.line_color.a;
-        var line = field.line_color.rgb;
-        if (in.on_floor > 0.5) {
-            line = to_output(vec3<f32>(0.25, 0.25, 0.3));
-        }
-        rgb = mix(rgb, line, coverage);
+        rgb = mix(rgb, field.line_color.rgb, coverage);
     }
     return vec4<f32>(rgb, 1.0);
+}
+
+struct FloorOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) p: vec2<f32>,
+};
+
+// The floor under the surface: one quad (two triangles) over the region, since it is flat.
+@vertex
+fn vs_floor(@builtin(vertex_index) index: u32) -> FloorOut {
+    // The corners (0,0) (1,0) (1,1) and (0,0) (1,1) (0,1), a bit of x and y per vertex.
+    let corner = vec2<f32>(f32((0x16u >> index) & 1u), f32((0x34u >> index) & 1u));
+    let p = surface.grid.xy + surface.grid.zw * corner;
+    var out: FloorOut;
+    out.clip = surface.view_projection * vec4<f32>(p.x, p.y, surface.height.w, 1.0);
+    out.p = p;
+    return out;
+}
+
+// The floor per pixel: the colour map faded towards white, under the isolines projected on it.
+@fragment
+fn fs_floor(in: FloorOut) -> @location(0) vec4<f32> {
+    let u = potential(in.p);
+    let heat = textureSampleLevel(colormap, colormap_sampler, vec2<f32>(heat_position(u), 0.5), 0.0).rgb;
+    let rgb = to_output(mix(heat, vec3<f32>(1.0, 1.0, 1.0), 0.75));
+    return vec4<f32>(with_isolines(rgb, u, to_output(vec3<f32>(0.25, 0.25, 0.3))), 1.0);
 }
