@@ -2,13 +2,13 @@
 //
 // Run after `cargo xtask web` from web/tests: `npm ci && node browser.test.mjs`.
 // Env: CHROMIUM (default: `command -v chromium`), APF_SCREENSHOT (where to write the README
-// screenshot, e.g. ../../docs/screenshot.png; by default a temporary file, so that a run never
-// changes a tracked file).
+// screenshot, e.g. ../../docs/screenshot.png; by default a temporary file, removed at the end, so
+// that a run never changes a tracked file), APF_SCREENSHOT_PHONE (the same at 390×844).
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
 import { execSync } from "node:child_process";
 import { createServer } from "node:http";
-import { mkdtempSync, readFileSync, writeFileSync, existsSync, mkdirSync } from "node:fs";
+import { mkdtempSync, readFileSync, writeFileSync, existsSync, mkdirSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { dirname, extname, join, normalize, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
@@ -16,9 +16,17 @@ import { fileURLToPath } from "node:url";
 const here = dirname(fileURLToPath(import.meta.url));
 const root = resolve(here, "../..");
 const dist = join(root, "dist");
+// The temporary folders of this run (the browser's profile, the CLI's renders, the default
+// screenshots), removed at its end.
+const temporary = [];
+const tempDir = (prefix) => {
+  const dir = mkdtempSync(join(tmpdir(), prefix));
+  temporary.push(dir);
+  return dir;
+};
 const screenshotPath = process.env.APF_SCREENSHOT
   ? resolve(process.env.APF_SCREENSHOT)
-  : join(mkdtempSync(join(tmpdir(), "apf-screenshot-")), "screenshot.png");
+  : join(tempDir("apf-screenshot-"), "screenshot.png");
 const TYPES = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".json": "application/json", ".svg": "image/svg+xml" };
 
 let failures = 0;
@@ -61,7 +69,7 @@ const chromiumArgs = [
   "--headless", "--no-sandbox", "--disable-quic", "--no-first-run", "--disable-background-networking",
   "--disable-component-update", "--disable-sync", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
 ];
-const browser = await chromium.launchPersistentContext(mkdtempSync(join(tmpdir(), "apf-chromium-")), {
+const browser = await chromium.launchPersistentContext(tempDir("apf-chromium-"), {
   executablePath,
   headless: true,
   viewport: { width: 1280, height: 800 },
@@ -363,7 +371,7 @@ try {
   await frames(10);
   mkdirSync(dirname(screenshotPath), { recursive: true });
   writeFileSync(screenshotPath, await page.screenshot());
-  console.log(`  info screenshot saved to ${screenshotPath}`);
+  console.log(`  info screenshot saved to ${screenshotPath}${process.env.APF_SCREENSHOT ? "" : " (removed at the end: set APF_SCREENSHOT to keep it)"}`);
 
   // The lesson, clicked through with the mouse on the real widgets (window.apf.widget says
   // where egui drew them; the side panel is scrolled with the wheel until they are in view).
@@ -408,7 +416,7 @@ try {
   check(svgDownload.suggestedFilename() === "apf-figure.svg" && svg.startsWith("<svg") && svg.trimEnd().endsWith("</svg>"), `the SVG export downloads apf-figure.svg (${svg.length} bytes)`);
   check(count(svg, "<image") === 1 && svg.includes("U_t") && count(svg, "<text") > 20, `the SVG has the heatmap, the colorbar label and ${count(svg, "<text")} text elements`);
   if (process.env.APF_BIN) {
-    const dir = mkdtempSync(join(tmpdir(), "apf-render-"));
+    const dir = tempDir("apf-render-");
     writeFileSync(join(dir, "scene.json"), JSON.stringify((await state()).scene));
     execSync(`"${process.env.APF_BIN}" render scene.json --out cli.svg --size 1600x1200`, { cwd: dir });
     const cli = readFileSync(join(dir, "cli.svg"), "utf8");
@@ -433,7 +441,7 @@ try {
   const reported = (await state()).frame.last_export;
   check(reported.bytes === pngBytes.length, `the app reports the PNG it made (${reported.bytes} bytes; the download has ${pngBytes.length})`);
   if (process.env.APF_BIN) {
-    const dir = mkdtempSync(join(tmpdir(), "apf-render-"));
+    const dir = tempDir("apf-render-");
     writeFileSync(join(dir, "scene.json"), JSON.stringify((await state()).scene));
     execSync(`"${process.env.APF_BIN}" render scene.json --out cli.png --size 1600x1200`, { cwd: dir });
     const cli = PNG.sync.read(readFileSync(join(dir, "cli.png")));
@@ -471,7 +479,7 @@ try {
   const familyGroup = familySvg.split('<g id="family">')[1]?.split("</g>")[0] ?? "";
   check(count(familyGroup, "<path") === 12 && familySvg.includes("attractors.0.alpha_ratio from 0.4000 to 0.9000 (6 runs)"), `the SVG export of the sweep draws its six paths with the legend entry (${count(familyGroup, "<path")} paths in the family group)`);
   if (process.env.APF_BIN) {
-    const dir = mkdtempSync(join(tmpdir(), "apf-render-"));
+    const dir = tempDir("apf-render-");
     writeFileSync(join(dir, "scene.json"), JSON.stringify((await state()).scene));
     execSync(`"${process.env.APF_BIN}" render scene.json --out cli.svg --sweep attractors.0.alpha_ratio --from 0.4 --to 0.9 --count 6`, { cwd: dir });
     const cli = readFileSync(join(dir, "cli.svg"), "utf8");
@@ -662,6 +670,7 @@ try {
 } finally {
   await browser.close();
   server.close();
+  for (const dir of temporary) rmSync(dir, { recursive: true, force: true });
 }
 console.log(failures === 0 ? "browser test: all checks passed" : `browser test: ${failures} check(s) failed`);
 console.log(`browser: ${passes} passed, ${failures} failed`);

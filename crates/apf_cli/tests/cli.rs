@@ -19,10 +19,17 @@ fn stdout_json(output: &Output) -> serde_json::Value {
     serde_json::from_slice(&output.stdout).expect("stdout is JSON")
 }
 
-fn scratch(name: &str, contents: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("apf-cli-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let path = dir.join(name);
+/// A fresh folder for one test's files, removed when it is dropped (also when the test fails).
+fn temp_folder() -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix("apf-cli-")
+        .tempdir()
+        .expect("temp dir")
+}
+
+/// Writes `contents` to the file `name` in `dir`.
+fn scratch(dir: &tempfile::TempDir, name: &str, contents: &str) -> PathBuf {
+    let path = dir.path().join(name);
     std::fs::write(&path, contents).expect("write scene");
     path
 }
@@ -77,7 +84,9 @@ fn analyze_prints_the_report() {
 
 #[test]
 fn analyze_writes_null_where_a_value_does_not_exist() {
+    let dir = temp_folder();
     let path = scratch(
+        &dir,
         "near.json",
         r#"{"goal": {"position": [0, 0]}, "attractors": [{"position": [0.2, 0], "alpha": 0.1}]}"#,
     );
@@ -102,7 +111,8 @@ fn analyze_writes_null_where_a_value_does_not_exist() {
 #[test]
 fn simulate_prints_json_and_writes_csv() {
     let path = preset_file("paper-test1");
-    let csv = std::env::temp_dir().join(format!("apf-cli-test-{}.csv", std::process::id()));
+    let dir = temp_folder();
+    let csv = dir.path().join("run.csv");
     let out = apf(&[
         "simulate",
         path.to_str().expect("utf-8"),
@@ -255,8 +265,9 @@ fn bad_input_is_one_line_naming_file_and_field() {
             "attractors[0].alpha_ratio: alpha_ratio needs the bound α̃",
         ),
     ];
+    let dir = temp_folder();
     for (file, contents, expected) in cases {
-        let path = scratch(file, contents);
+        let path = scratch(&dir, file, contents);
         let path_text = path.to_str().expect("utf-8");
         for command in ["analyze", "simulate"] {
             let out = apf(&[command, path_text]);
@@ -285,8 +296,8 @@ fn bad_input_is_one_line_naming_file_and_field() {
 #[test]
 fn render_writes_an_svg_with_the_expected_elements_and_a_png_of_the_asked_size() {
     let scene = preset_file("paper-test1");
-    let dir = std::env::temp_dir().join(format!("apf-cli-render-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("dir");
+    let folder = temp_folder();
+    let dir = folder.path();
     let svg_path = dir.join("fig.svg");
     let out = apf(&[
         "render",
@@ -358,8 +369,8 @@ fn render_writes_an_svg_with_the_expected_elements_and_a_png_of_the_asked_size()
 fn render_refuses_bad_input_with_2_and_draws_any_title() {
     let scene = preset_file("paper-test1");
     let scene = scene.to_str().expect("utf-8");
-    let dir = std::env::temp_dir().join(format!("apf-cli-render-input-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("dir");
+    let folder = temp_folder();
+    let dir = folder.path();
     let png = dir.join("title.png");
     let png = png.to_str().expect("utf-8");
     let refused = |args: &[&str], expected: &str| {
@@ -457,7 +468,8 @@ fn sweep_gives_one_row_per_run_deterministically() {
     }
     assert!((runs[4]["value"].as_f64().expect("value") - 0.15).abs() < 1e-12);
 
-    let csv = std::env::temp_dir().join(format!("apf-sweep-{}.csv", std::process::id()));
+    let dir = temp_folder();
+    let csv = dir.path().join("sweep.csv");
     let out = apf(&[
         "sweep",
         path,
@@ -523,8 +535,8 @@ fn sweep_gives_one_row_per_run_deterministically() {
 #[test]
 fn render_overlays_a_sweep_family_as_in_figure_12a() {
     let scene = preset_file("paper-test3");
-    let dir = std::env::temp_dir().join(format!("apf-cli-family-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("dir");
+    let folder = temp_folder();
+    let dir = folder.path();
     // `apf render` of test 3 with the family of α/α̃ from 0.4 to 0.9 in 6 runs, over `param`.
     let render = |out: &std::path::Path, param: &str| {
         apf(&[

@@ -74,8 +74,8 @@ fn the_gradient_and_hessian_match_differences_of_what_it_prints() {
 
 #[test]
 fn points_come_from_a_csv_file_too_and_bad_ones_are_refused_in_one_line() {
-    let dir = std::env::temp_dir().join(format!("apf-field-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
+    let folder = tempfile::tempdir().expect("temp dir");
+    let dir = folder.path();
     let csv = dir.join("points.csv");
     std::fs::write(&csv, "x,y\n1.0,0.2\n\n-0.3,0.1\n").expect("write");
     let csv = csv.display().to_string();

@@ -21,10 +21,12 @@ fn apf(args: &[&str]) -> Output {
         .expect("apf runs")
 }
 
-fn scratch_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("apf-figures-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    dir
+/// A fresh folder for one test's files, removed when it is dropped (also when the test fails).
+fn scratch_dir(name: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("apf-figures-{name}-"))
+        .tempdir()
+        .expect("temp dir")
 }
 
 fn utf8(path: &Path) -> &str {
@@ -57,7 +59,8 @@ fn png_size(png: &[u8]) -> (u32, u32) {
 /// `apf figure ID` as SVG (its own size) and as a small PNG, each twice: the same bytes both
 /// times, a sane size, the figure's caption in `<title>` and `<desc>`.
 fn renders_deterministically(id: &str) {
-    let dir = scratch_dir(id);
+    let folder = scratch_dir(id);
+    let dir = folder.path();
     let svg: Vec<String> = (0..2)
         .map(|k| {
             let path = dir.join(format!("figure-{id}-{k}.svg"));
@@ -100,7 +103,6 @@ fn renders_deterministically(id: &str) {
         png[0].len()
     );
     assert_eq!(png_size(&png[0]), (480, 360));
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 macro_rules! figure_tests {
@@ -173,7 +175,8 @@ fn the_list_is_the_papers_figures_with_titles_that_name_equations() {
 
 #[test]
 fn an_unknown_figure_is_refused_in_one_line_naming_the_known_ones() {
-    let dir = scratch_dir("unknown");
+    let folder = scratch_dir("unknown");
+    let dir = folder.path();
     let out_path = dir.join("nine.svg");
     let (code, line) = refused(&apf(&["figure", "9", "--out", utf8(&out_path)]));
     assert_eq!(code, Some(2));
@@ -207,7 +210,6 @@ fn an_unknown_figure_is_refused_in_one_line_naming_the_known_ones() {
     let (code, _) = refused(&apf(&["figure", "list", "--out", utf8(&svg)]));
     assert_eq!(code, Some(2));
     assert!(!svg.exists() && !jpg.exists());
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 fn preset_file(name: &str) -> PathBuf {
@@ -220,7 +222,8 @@ fn preset_file(name: &str) -> PathBuf {
 fn render_draws_the_surface_in_3d_and_the_same_plane_figure_in_2d() {
     let scene = preset_file("paper-test1");
     let scene = utf8(&scene);
-    let dir = scratch_dir("render-3d");
+    let folder = scratch_dir("render-3d");
+    let dir = folder.path();
     let path = |name: &str| dir.join(name);
     let surface = path("surface.svg");
     let args = [
@@ -296,14 +299,14 @@ fn render_draws_the_surface_in_3d_and_the_same_plane_figure_in_2d() {
         std::fs::read(&plain).expect("written"),
         std::fs::read(&plane).expect("written")
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn render_refuses_bad_views_in_one_line_naming_the_flag() {
     let scene = preset_file("paper-test1");
     let scene = utf8(&scene);
-    let dir = scratch_dir("render-views");
+    let folder = scratch_dir("render-views");
+    let dir = folder.path();
     let out = dir.join("fig.svg");
     let out = utf8(&out);
     let cases: [(&[&str], &str); 5] = [
@@ -336,5 +339,4 @@ fn render_refuses_bad_views_in_one_line_naming_the_flag() {
         assert!(line.starts_with(message), "{flags:?}: {line}");
     }
     assert!(!Path::new(out).exists(), "nothing written");
-    let _ = std::fs::remove_dir_all(&dir);
 }

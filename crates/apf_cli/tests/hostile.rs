@@ -19,12 +19,12 @@ fn stderr(output: &Output) -> String {
     String::from_utf8_lossy(&output.stderr).into_owned()
 }
 
-/// A fresh folder for one test.
-fn folder(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("apf-hostile-{}-{test}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    dir
+/// A fresh folder for one test, removed when it is dropped (also when the test fails).
+fn folder(test: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("apf-hostile-{test}-"))
+        .tempdir()
+        .expect("temp dir")
 }
 
 fn write(dir: &Path, name: &str, contents: impl AsRef<[u8]>) -> PathBuf {
@@ -58,8 +58,9 @@ fn assert_refused(output: &Output, expected: &str) {
 
 #[test]
 fn a_closed_stdout_ends_every_printing_command_quietly() {
-    let dir = folder("pipe");
-    let scene = write(&dir, "scene.json", paper_scene());
+    let scratch = folder("pipe");
+    let dir = scratch.path();
+    let scene = write(dir, "scene.json", paper_scene());
     let scene = scene.to_str().expect("utf-8");
     let commands: [&[&str]; 6] = [
         &["presets"],
@@ -124,10 +125,11 @@ fn endless_and_huge_input_is_refused_in_bounded_time() {
         .output()
         .expect("apf runs");
     assert_refused(&output, "too large");
-    let dir = folder("huge");
+    let scratch = folder("huge");
+    let dir = scratch.path();
     let obstacles = vec![r#"{"position": [1, 0]}"#; 100_000].join(",");
     let huge = write(
-        &dir,
+        dir,
         "huge.json",
         format!(r#"{{"goal": {{"position": [0, 0]}}, "obstacles": [{obstacles}]}}"#),
     );
@@ -141,9 +143,10 @@ fn endless_and_huge_input_is_refused_in_bounded_time() {
 
 #[test]
 fn the_error_line_cannot_be_broken() {
-    let dir = folder("line");
+    let scratch = folder("line");
+    let dir = scratch.path();
     let nasty = write(
-        &dir,
+        dir,
         "nasty.json",
         "{\"goal\": {\"position\": [0, 0]}, \"a\\nb\\u0007\\u001b[31m\\t\\u0000\": 1}",
     );
@@ -153,7 +156,7 @@ fn the_error_line_cannot_be_broken() {
 
     let long_key = "k".repeat(1_000_000);
     let long = write(
-        &dir,
+        dir,
         "long.json",
         format!(r#"{{"goal": {{"position": [0, 0]}}, "{long_key}": 1}}"#),
     );
@@ -165,12 +168,12 @@ fn the_error_line_cannot_be_broken() {
         stderr(&output).len()
     );
 
-    let array = write(&dir, "array.json", "[[[1, 2]]]");
+    let array = write(dir, "array.json", "[[[1, 2]]]");
     assert_refused(
         &run(&["analyze", array.to_str().expect("utf-8")]),
         "scene: must be a JSON object, got an array",
     );
-    let part = write(&dir, "part.json", r#"{"goal": [[1, 2], 0.5]}"#);
+    let part = write(dir, "part.json", r#"{"goal": [[1, 2], 0.5]}"#);
     assert_refused(
         &run(&["analyze", part.to_str().expect("utf-8")]),
         "goal: must be a JSON object, got an array",
@@ -178,12 +181,12 @@ fn the_error_line_cannot_be_broken() {
 
     let mut bom = vec![0xef, 0xbb, 0xbf];
     bom.extend_from_slice(br#"{"goal": {"position": [1, 2]}}"#);
-    let bom = write(&dir, "bom.json", bom);
+    let bom = write(dir, "bom.json", bom);
     let output = run(&["analyze", "--no-onset", bom.to_str().expect("utf-8")]);
     assert!(output.status.success(), "{}", stderr(&output));
 
     let latin1 = write(
-        &dir,
+        dir,
         "latin1.json",
         b"{\"goal\": {\"position\": [0, 0]}, \"\xe9\": 1}",
     );
@@ -195,7 +198,8 @@ fn the_error_line_cannot_be_broken() {
 
 #[test]
 fn values_where_the_mathematics_breaks_down_are_refused_with_their_range() {
-    let dir = folder("ranges");
+    let scratch = folder("ranges");
+    let dir = scratch.path();
     let cases = [
         (
             r#"{"goal": {"position": [2.5, 0]}, "obstacles": [{"position": [1, 0], "beta": 1e308}]}"#,
@@ -231,16 +235,17 @@ fn values_where_the_mathematics_breaks_down_are_refused_with_their_range() {
         ),
     ];
     for (index, (text, expected)) in cases.iter().enumerate() {
-        let path = write(&dir, &format!("case{index}.json"), text);
+        let path = write(dir, &format!("case{index}.json"), text);
         assert_refused(&run(&["analyze", path.to_str().expect("utf-8")]), expected);
     }
 }
 
 #[test]
 fn an_output_file_is_never_the_input() {
-    let dir = folder("overwrite");
+    let scratch = folder("overwrite");
+    let dir = scratch.path();
     let original = paper_scene();
-    let scene = write(&dir, "scene.json", &original);
+    let scene = write(dir, "scene.json", &original);
     let link = dir.join("link.json");
     std::os::unix::fs::symlink(&scene, &link).expect("symlink");
     let scene_arg = scene.to_str().expect("utf-8");
@@ -284,18 +289,14 @@ fn an_output_file_is_never_the_input() {
         missing.to_str().expect("utf-8"),
     ]);
     assert_refused(&output, "cannot write the file");
-    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+    let leftovers: Vec<_> = std::fs::read_dir(dir)
         .expect("dir")
         .filter_map(Result::ok)
         .filter(|e| e.file_name().to_string_lossy().contains(".tmp"))
         .collect();
     assert!(leftovers.is_empty(), "{leftovers:?}");
     // A good output replaces an existing file whole.
-    let csv = write(
-        &dir,
-        "path.csv",
-        "old contents that are longer than nothing",
-    );
+    let csv = write(dir, "path.csv", "old contents that are longer than nothing");
     let output = run(&["simulate", scene_arg, "--csv", csv.to_str().expect("utf-8")]);
     assert!(output.status.success(), "{}", stderr(&output));
     assert!(
@@ -307,8 +308,9 @@ fn an_output_file_is_never_the_input() {
 
 #[test]
 fn sweep_messages_name_the_file_and_never_blame_the_parameter_with_nan() {
-    let dir = folder("messages");
-    let scene = write(&dir, "scene.json", paper_scene());
+    let scratch = folder("messages");
+    let dir = scratch.path();
+    let scene = write(dir, "scene.json", paper_scene());
     let scene = scene.to_str().expect("utf-8");
     let output = run(&[
         "sweep",
@@ -368,10 +370,11 @@ fn sweep_messages_name_the_file_and_never_blame_the_parameter_with_nan() {
 
 #[test]
 fn a_long_run_renders_a_figure_of_bounded_size() {
-    let dir = folder("render");
+    let scratch = folder("render");
+    let dir = scratch.path();
     // 2·10⁵ ticks along a straight 100 m line.
     let scene = write(
-        &dir,
+        dir,
         "long.json",
         r#"{"goal": {"position": [50, 0]}, "robot": {"start": [-50, 0], "max_speed": 1, "max_acceleration": 1, "control_rate": 20, "max_time": 10000}}"#,
     );
@@ -399,13 +402,14 @@ fn a_long_run_renders_a_figure_of_bounded_size() {
 
 #[test]
 fn ctrl_c_stops_a_sweep_and_writes_the_finished_rows() {
-    let dir = folder("interrupt");
+    let scratch = folder("interrupt");
+    let dir = scratch.path();
     // A start 40 m from the goal: every run lasts its full max_time (9000 ticks), so the
     // 20 000 runs (about the most the tick budget allows) take seconds, far longer than the wait
     // below. With the paper's start they once all finished before the signal came.
     let far = paper_scene().replacen("\"start\": [\n      0.0,", "\"start\": [\n      -40.0,", 1);
     assert_ne!(far, paper_scene(), "the preset's start moved");
-    let scene = write(&dir, "scene.json", &far);
+    let scene = write(dir, "scene.json", &far);
     let out = dir.join("rows.csv");
     let mut child = apf()
         .args([
@@ -456,8 +460,9 @@ fn ctrl_c_stops_a_sweep_and_writes_the_finished_rows() {
 
 #[test]
 fn figures_stay_small_whatever_the_scene_and_size() {
-    let dir = folder("figure-size");
-    let scene = write(&dir, "scene.json", paper_scene());
+    let scratch = folder("figure-size");
+    let dir = scratch.path();
+    let scene = write(dir, "scene.json", paper_scene());
     let out = dir.join("big.png");
     assert_refused(
         &run(&[
@@ -473,7 +478,7 @@ fn figures_stay_small_whatever_the_scene_and_size() {
     // Active regions of millions of pixels (wide, strong Gaussians) are drawn as the arc over
     // the plot, not as dashed circles millions of pixels round (48 s and 14 GB before).
     let wide = write(
-        &dir,
+        dir,
         "wide.json",
         r#"{"goal": {"position": [2.5, 0], "sigma": 1e-6},
             "obstacles": [{"position": [1.25, 0], "beta": 1e6, "gamma": 1e-6}],

@@ -69,8 +69,8 @@ fn analyze_and_field_at_a_time_see_the_obstacle_where_it_is_then() {
 
 #[test]
 fn simulate_reports_the_closest_approach_and_writes_the_obstacles_positions() {
-    let dir = std::env::temp_dir().join(format!("apf-moving-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
+    let folder = tempfile::tempdir().expect("temp dir");
+    let dir = folder.path();
     let csv = dir.join("path.csv");
     let scene = preset("crossing-obstacle");
     let run = json(&apf(&[
@@ -107,7 +107,6 @@ fn simulate_reports_the_closest_approach_and_writes_the_obstacles_positions() {
     assert!(still.get("closest_approaches").is_none());
     let text = std::fs::read_to_string(&csv).expect("CSV");
     assert_eq!(text.lines().next(), Some("t,x,y,theta,v,omega"));
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

@@ -221,8 +221,8 @@ fn colorbar_attribute(svg: &str, name: &str) -> String {
 
 #[test]
 fn the_export_draws_with_the_canvas_scale() {
-    let dir = std::env::temp_dir().join(format!("apf-viewer-legend-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temporary directory");
+    let folder = tempfile::tempdir().expect("temporary directory");
+    let dir = folder.path().to_path_buf();
     let mut harness = harness_with(
         default_app().with_export_dir(dir.clone()),
         egui::vec2(1280.0, 800.0),
@@ -272,7 +272,6 @@ fn the_export_draws_with_the_canvas_scale() {
             assert!(svg.contains(&name), "the figure's legend names {name}");
         }
     }
-    std::fs::remove_dir_all(&dir).expect("removed");
 }
 
 /// The key's three parts in a canvas of `size`: inside it, apart, off its centre and clear

@@ -17,11 +17,13 @@ use crate::support::{default_app, drag, harness_with, report, screen};
 
 const SIZE: egui::Vec2 = egui::vec2(1280.0, 800.0);
 
-/// A fresh directory for the files a test exports.
-fn export_dir(test: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("apf-viewer-{test}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temporary directory");
-    dir
+/// A fresh directory for the files a test exports, removed when it is dropped (also when the
+/// test fails).
+fn export_dir(test: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("apf-viewer-{test}-"))
+        .tempdir()
+        .expect("temporary directory")
 }
 
 fn harness(app: App) -> Harness<'static, App> {
@@ -525,7 +527,8 @@ fn two_attractors_below_their_bounds_are_flagged_when_they_make_a_minimum() {
 
 #[test]
 fn the_figure_and_path_exports_write_the_cli_figure() {
-    let dir = export_dir("exports");
+    let folder = export_dir("exports");
+    let dir = folder.path().to_path_buf();
     // Tall enough for the side panel's last section, "Scene file and sharing", to be in view.
     let mut harness = Harness::builder()
         .with_size(egui::vec2(1280.0, 2600.0))
@@ -623,7 +626,6 @@ fn the_figure_and_path_exports_write_the_cli_figure() {
     .expect("figure");
     assert!(written.contains(r#"<g id="family">"#));
     assert_eq!(written, cli);
-    std::fs::remove_dir_all(&dir).expect("removed");
 }
 
 #[test]
@@ -1073,7 +1075,8 @@ fn on_a_tablet_held_upright_the_panel_sits_under_a_full_width_canvas() {
 
 #[test]
 fn the_figures_of_the_paper_download_what_apf_figure_writes() {
-    let dir = export_dir("paper_figures");
+    let folder = export_dir("paper_figures");
+    let dir = folder.path().to_path_buf();
     let mut harness = Harness::builder()
         .with_size(egui::vec2(1280.0, 2600.0))
         .build_ui_state(
