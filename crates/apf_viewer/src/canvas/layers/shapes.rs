@@ -45,7 +45,10 @@ pub fn circle_points(t: &ViewTransform, center: DVec2, radius: f64) -> Vec<Pos2>
 /// Points less than [`MIN_STEP_PX`] from the last one kept are dropped (the last point is always
 /// kept), so that a path of millions of ticks becomes at most a few thousand screen points: a
 /// line never needs more points than it has pixels, and egui's index buffer has a size limit
-/// (a 2·10⁶-tick run once made a 573 MB mesh and a wgpu validation panic).
+/// (a 2·10⁶-tick run once made a 573 MB mesh and a wgpu validation panic). Then the points
+/// that the line passes within [`SIMPLIFY_TOLERANCE_PX`] of anyway are dropped ([`simplified`]):
+/// a smooth streamline needs a few points where it bends, and every point egui draws costs
+/// triangles (six a segment, feathered), which a software rasteriser pays one by one.
 pub fn polyline(t: &ViewTransform, points: impl IntoIterator<Item = DVec2>) -> Vec<Pos2> {
     let mut out: Vec<Pos2> = Vec::new();
     let mut pending = None;
@@ -68,8 +71,62 @@ pub fn polyline(t: &ViewTransform, points: impl IntoIterator<Item = DVec2>) -> V
         out = out.into_iter().step_by(stride).collect();
         out.push(last);
     }
-    out
+    simplified(&out, SIMPLIFY_TOLERANCE_PX)
 }
+
+/// The points of the polyline `points` that keep it within `tolerance` of every point dropped
+/// (Ramer–Douglas–Peucker), its ends always kept. It works on runs of at most
+/// [`SIMPLIFY_RUN`] points, whose ends are kept, so that no input makes it quadratic in the
+/// whole length.
+pub fn simplified(points: &[Pos2], tolerance: f32) -> Vec<Pos2> {
+    if points.len() <= 2 {
+        return points.to_vec();
+    }
+    let last = points.len() - 1;
+    let mut keep = vec![false; points.len()];
+    let mut stack: Vec<(usize, usize)> = (0..last)
+        .step_by(SIMPLIFY_RUN)
+        .map(|a| (a, (a + SIMPLIFY_RUN).min(last)))
+        .collect();
+    for &(a, b) in &stack {
+        keep[a] = true;
+        keep[b] = true;
+    }
+    while let Some((a, b)) = stack.pop() {
+        let farthest = (a + 1..b)
+            .map(|k| (k, distance_sq_to_segment(points[k], points[a], points[b])))
+            .max_by(|x, y| x.1.total_cmp(&y.1));
+        if let Some((k, d2)) = farthest
+            && d2 > tolerance * tolerance
+        {
+            keep[k] = true;
+            stack.push((a, k));
+            stack.push((k, b));
+        }
+    }
+    points
+        .iter()
+        .zip(keep)
+        .filter_map(|(p, kept)| kept.then_some(*p))
+        .collect()
+}
+
+/// The squared distance from `p` to the segment `a`–`b` (to `a` when they coincide).
+fn distance_sq_to_segment(p: Pos2, a: Pos2, b: Pos2) -> f32 {
+    let ab = b - a;
+    let length_sq = ab.length_sq();
+    let t = if length_sq > 0.0 {
+        ((p - a).dot(ab) / length_sq).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p - (a + t * ab)).length_sq()
+}
+
+/// How far, in screen points, a drawn polyline may pass from the points it drops.
+pub const SIMPLIFY_TOLERANCE_PX: f32 = 0.2;
+/// The longest run [`simplified`] works on at once.
+pub const SIMPLIFY_RUN: usize = 512;
 
 /// The shortest step between two points of a drawn polyline, in screen points.
 pub const MIN_STEP_PX: f32 = 0.75;
@@ -204,29 +261,78 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_long_path_is_drawn_with_about_a_point_per_pixel_and_keeps_its_ends() {
+    fn a_long_path_is_drawn_with_at_most_a_point_per_pixel_and_keeps_its_ends() {
         let t = ViewTransform {
             rect: egui::Rect::from_min_size(pos2(0.0, 0.0), vec2(800.0, 600.0)),
             center: DVec2::ZERO,
             scale: 100.0,
         };
-        // Two million ticks along 4 m: 400 px on screen.
+        // Two million ticks along 4 m of a wave: 400 px across on screen.
         let n = 2_000_000;
-        let points = (0..=n).map(|k| DVec2::new(-2.0 + 4.0 * k as f64 / n as f64, 0.0));
-        let drawn = polyline(&t, points);
+        let wave = |k: usize| {
+            let x = -2.0 + 4.0 * k as f64 / n as f64;
+            DVec2::new(x, 0.5 * (3.0 * x).sin())
+        };
+        let drawn = polyline(&t, (0..=n).map(wave));
         assert!(
-            drawn.len() < 600 && drawn.len() > 300,
+            drawn.len() < 600 && drawn.len() > 20,
             "{} points",
             drawn.len()
         );
-        assert_eq!(drawn[0], t.to_screen(DVec2::new(-2.0, 0.0)));
-        assert_eq!(
-            *drawn.last().expect("points"),
-            t.to_screen(DVec2::new(2.0, 0.0))
-        );
+        assert_eq!(drawn[0], t.to_screen(wave(0)));
+        assert_eq!(*drawn.last().expect("points"), t.to_screen(wave(n)));
         // Zoomed in a million-fold the count is capped.
         let close = ViewTransform { scale: 1e8, ..t };
-        let points = (0..=n).map(|k| DVec2::new(-2.0 + 4.0 * k as f64 / n as f64, 0.0));
-        assert!(polyline(&close, points).len() <= MAX_POLYLINE_POINTS + 1);
+        assert!(polyline(&close, (0..=n).map(wave)).len() <= MAX_POLYLINE_POINTS + 1);
+    }
+
+    /// The distance from `p` to the polyline `points`.
+    fn distance_to_polyline(p: Pos2, points: &[Pos2]) -> f32 {
+        points
+            .windows(2)
+            .map(|pair| distance_sq_to_segment(p, pair[0], pair[1]).sqrt())
+            .fold(f32::INFINITY, f32::min)
+    }
+
+    #[test]
+    fn a_simplified_polyline_passes_within_the_tolerance_of_every_point() {
+        // A spiral, a zigzag of 0.1 px (all of it within the tolerance) and a loop that ends
+        // where it starts, with far more points than a run.
+        let spiral: Vec<Pos2> = (0..3000)
+            .map(|k| {
+                let a = k as f32 * 0.01;
+                pos2(300.0 + a * 10.0 * a.cos(), 300.0 + a * 10.0 * a.sin())
+            })
+            .collect();
+        let zigzag: Vec<Pos2> = (0..2000)
+            .map(|k| pos2(k as f32 * 0.8, if k % 2 == 0 { 0.0 } else { 0.1 }))
+            .collect();
+        let circle: Vec<Pos2> = (0..=1000)
+            .map(|k| {
+                let a = std::f32::consts::TAU * k as f32 / 1000.0;
+                pos2(100.0 * a.cos(), 100.0 * a.sin())
+            })
+            .collect();
+        for (name, points) in [("spiral", spiral), ("zigzag", zigzag), ("circle", circle)] {
+            let kept = simplified(&points, SIMPLIFY_TOLERANCE_PX);
+            assert_eq!(kept.first(), points.first(), "{name}");
+            assert_eq!(kept.last(), points.last(), "{name}");
+            assert!(
+                kept.len() < points.len() / 3,
+                "{name}: {} of {}",
+                kept.len(),
+                points.len()
+            );
+            let worst = points
+                .iter()
+                .map(|p| distance_to_polyline(*p, &kept))
+                .fold(0.0, f32::max);
+            assert!(worst <= SIMPLIFY_TOLERANCE_PX + 1e-4, "{name}: {worst}");
+            // Kept points keep their order: the simplified line is a subsequence.
+            let mut rest = points.iter();
+            assert!(kept.iter().all(|k| rest.any(|p| p == k)), "{name}");
+        }
+        assert_eq!(simplified(&[pos2(1.0, 2.0)], 0.2), vec![pos2(1.0, 2.0)]);
+        assert!(simplified(&[], 0.2).is_empty());
     }
 }
