@@ -283,7 +283,7 @@ try {
     s = await state();
     const after3d = await canvasShot();
     check(Math.abs(s.frame.orbit.azimuth - orbitBefore) > 10 && after3d !== before3d, `a drag orbits the camera (azimuth ${orbitBefore.toFixed(0)}° → ${s.frame.orbit.azimuth.toFixed(0)}°) and the picture changes`);
-    info(`orbiting the 3D view (256×256 mesh): frames ${median(orbitTimes).toFixed(0)} ms apart (median), against ${gpuFrame.toFixed(0)} ms dragging in 2D`);
+    info(`orbiting the 3D view (256×256 mesh, heights ${s.frame.surface_heights}): frames ${median(orbitTimes).toFixed(0)} ms apart (median), against ${gpuFrame.toFixed(0)} ms dragging in 2D`);
     await page.evaluate(() => window.apf.set_view("split"));
     await frames(3);
     check((await state()).frame.view === "split" && !(await page.evaluate(() => window.apf.has_panicked())), "the split view shows both without a panic");

@@ -122,8 +122,19 @@ impl App {
     /// Makes the GPU field pass for `render_state` (the wgpu device the frames are drawn with)
     /// and draws the heatmap and the isolines with it while the settings ask for the GPU.
     pub fn install_gpu_field(&mut self, render_state: &eframe::egui_wgpu::RenderState) {
-        canvas::gpu_field::install(render_state);
+        self.install_gpu_field_with(render_state, canvas::gpu_field::InstallOptions::default());
+    }
+
+    /// [`App::install_gpu_field`] with the passes made with `options`.
+    pub fn install_gpu_field_with(
+        &mut self,
+        render_state: &eframe::egui_wgpu::RenderState,
+        options: canvas::gpu_field::InstallOptions,
+    ) {
+        canvas::gpu_field::install_with(render_state, options);
         self.session.gpu_field = true;
+        self.session.surface_heights_cached =
+            canvas::gpu_field::surface::caches_heights(render_state);
     }
 
     /// Renders the GPU passes at [`crate::graphics::SOFTWARE_RESOLUTION`], as on a software

@@ -75,6 +75,9 @@ pub struct Session {
     /// Whether the GPU field pass is installed on the wgpu device the frames are drawn with
     /// (see [`crate::canvas::gpu_field::install`]).
     pub gpu_field: bool,
+    /// Whether the 3D surface keeps its nodes' heights in a texture
+    /// ([`crate::canvas::gpu_field::surface::caches_heights`]).
+    pub surface_heights_cached: bool,
     /// Whether the wgpu adapter is a software rasteriser ([`crate::graphics::is_software`]).
     pub software_renderer: bool,
     /// Whether the user is dragging something (a canvas marker, a pan or a widget).

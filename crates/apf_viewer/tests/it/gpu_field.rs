@@ -11,7 +11,7 @@
 
 use apf_core::{Field, Scene};
 use apf_viewer::App;
-use apf_viewer::canvas::gpu_field::{self, FieldPicture, MAX_SEGMENTS};
+use apf_viewer::canvas::gpu_field::{self, FieldPicture, InstallOptions, MAX_SEGMENTS};
 use apf_viewer::persistence::Stored;
 use apf_viewer::settings::{Orbit, Renderer, Settings, ViewMode};
 use eframe::egui_wgpu;
@@ -38,6 +38,16 @@ fn harness_of(
     software: bool,
     change: impl FnOnce(&mut Settings),
 ) -> Harness<'static, App> {
+    harness_installed(scene, software, InstallOptions::default(), change)
+}
+
+/// [`harness_of`] with the GPU passes made with `install`.
+fn harness_installed(
+    scene: Option<&Scene>,
+    software: bool,
+    install: InstallOptions,
+    change: impl FnOnce(&mut Settings),
+) -> Harness<'static, App> {
     let stored = Stored {
         scene: None,
         settings: Some(r#"{"intro_seen": true}"#.to_owned()),
@@ -51,7 +61,12 @@ fn harness_of(
         default_wgpu_setup(),
         egui_wgpu::RendererOptions::PREDICTABLE,
     );
-    app.install_gpu_field(&render_state);
+    app.install_gpu_field_with(&render_state, install);
+    // lavapipe renders float targets: the cache is there when asked for.
+    assert_eq!(
+        gpu_field::surface::caches_heights(&render_state),
+        install.cache_heights
+    );
     let mut harness = Harness::builder()
         .with_size(SIZE)
         .renderer(WgpuTestRenderer::from_render_state(render_state))
@@ -220,6 +235,53 @@ fn assert_isolines_agree(scene: Option<&Scene>, what: &str) {
     // resolves coarsely.
     assert!(on_cpu * 10 >= gpu_count * 9, "{on_cpu} of {gpu_count}");
     assert!(on_gpu * 10 >= cpu_count * 9, "{on_gpu} of {cpu_count}");
+}
+
+/// The mean and the count over 16/255 of the channel differences of two pictures.
+fn compare(a: &[[u8; 4]], b: &[[u8; 4]]) -> (f64, usize) {
+    let differences: Vec<u8> = a
+        .iter()
+        .zip(b)
+        .map(|(a, b)| channel_difference(*a, *b))
+        .collect();
+    let mean = differences.iter().map(|d| f64::from(*d)).sum::<f64>() / differences.len() as f64;
+    (mean, differences.iter().filter(|d| **d > 16).count())
+}
+
+#[test]
+fn the_surface_from_cached_heights_is_the_one_whose_vertices_evaluate_the_field() {
+    let surface = |settings: &mut Settings| settings.view_mode = ViewMode::Surface;
+    let mut cached = harness_installed(None, false, InstallOptions::default(), surface);
+    let per_vertex = InstallOptions {
+        cache_heights: false,
+    };
+    let mut evaluated = harness_installed(None, false, per_vertex, surface);
+    let (a, _) = pixels_of_canvas(&mut cached);
+    let (b, _) = pixels_of_canvas(&mut evaluated);
+    let (mean, far) = compare(&a, &b);
+    eprintln!("cached heights: mean difference {mean:.4}/255, {far} pixels over 16/255");
+    // The same f32 arithmetic in a fragment shader instead of a vertex shader: a last-bit
+    // difference moves an isoline's edge by a fraction of a pixel at most.
+    assert!(mean < 0.2 && far * 1000 < a.len(), "{mean} {far}");
+    // A change of the field rewrites the heights: both draw the stronger attractor.
+    for harness in [&mut cached, &mut evaluated] {
+        let mut scene = harness.state().document().scene().clone();
+        scene.attractors[0].position.y -= 0.3;
+        harness
+            .state_mut()
+            .load_text(&scene.to_json())
+            .expect("valid scene");
+        harness.run_steps(3);
+    }
+    let (c, _) = pixels_of_canvas(&mut cached);
+    let (d, _) = pixels_of_canvas(&mut evaluated);
+    let (mean, far) = compare(&c, &d);
+    assert!(
+        mean < 0.2 && far * 1000 < c.len(),
+        "after the change: {mean} {far}"
+    );
+    let (moved, _) = compare(&a, &c);
+    assert!(moved > 1.0, "the change shows: {moved}");
 }
 
 #[test]

@@ -205,3 +205,9 @@ fn to_output(linear: vec3<f32>) -> vec3<f32> {
     return select(high, low, cutoff);
 }
 
+// Vertex `index` of the one triangle that covers the viewport, in clip space.
+fn viewport_triangle(index: u32) -> vec4<f32> {
+    let x = f32((index << 1u) & 2u) * 2.0 - 1.0;
+    let y = f32(index & 2u) * 2.0 - 1.0;
+    return vec4<f32>(x, y, 0.0, 1.0);
+}

@@ -4,10 +4,8 @@
 
 @vertex
 fn vs_main(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
-    // One triangle that covers the viewport (egui sets it to the canvas rect).
-    let x = f32((index << 1u) & 2u) * 2.0 - 1.0;
-    let y = f32(index & 2u) * 2.0 - 1.0;
-    return vec4<f32>(x, y, 0.0, 1.0);
+    // egui sets the viewport to the canvas rect.
+    return viewport_triangle(index);
 }
 
 @fragment

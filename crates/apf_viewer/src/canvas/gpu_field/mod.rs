@@ -102,11 +102,33 @@ fn shader_source(own: &'static str) -> String {
     )
 }
 
+/// How [`install_with`] makes the passes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct InstallOptions {
+    /// Whether the 3D surface keeps its nodes' heights in a float texture, where the device can
+    /// render one; otherwise (or where it cannot) every vertex evaluates the field every frame.
+    pub cache_heights: bool,
+}
+
+impl Default for InstallOptions {
+    fn default() -> Self {
+        Self {
+            cache_heights: true,
+        }
+    }
+}
+
 /// Makes both passes' pipelines for the render state's device and target format, and stores
 /// them where the paint callbacks find them. Call once per render state (eframe's at start-up,
 /// a test's own).
 pub fn install(render_state: &RenderState) {
-    let shared = Shared::new(render_state);
+    install_with(render_state, InstallOptions::default());
+}
+
+/// [`install`] with `options`.
+pub fn install_with(render_state: &RenderState, options: InstallOptions) {
+    let mut shared = Shared::new(render_state);
+    shared.cache_heights = options.cache_heights;
     let plane = plane::PlanePipeline::new(render_state, &shared);
     let surface = surface::SurfacePipeline::new(render_state, &shared);
     let mut renderer = render_state.renderer.write();
@@ -123,6 +145,7 @@ struct Shared {
     colormap_framebuffer: wgpu::TextureView,
     sampler: wgpu::Sampler,
     srgb_target: bool,
+    cache_heights: bool,
 }
 
 impl Shared {
@@ -162,6 +185,7 @@ impl Shared {
             colormap_framebuffer,
             sampler: linear_sampler(&render_state.device),
             srgb_target,
+            cache_heights: true,
         }
     }
 
@@ -255,13 +279,19 @@ fn pipeline(
     })
 }
 
-/// A fragment-visible 2D float texture at `binding`.
+/// A filterable 2D float texture at `binding`, for both stages.
 fn texture_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    float_texture_entry(binding, true)
+}
+
+/// A 2D float texture at `binding`, for both stages, filterable or not (a 32-bit float one is
+/// not: it is read with `textureLoad`).
+fn float_texture_entry(binding: u32, filterable: bool) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
         visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
         ty: wgpu::BindingType::Texture {
-            sample_type: wgpu::TextureSampleType::Float { filterable: true },
+            sample_type: wgpu::TextureSampleType::Float { filterable },
             view_dimension: wgpu::TextureViewDimension::D2,
             multisampled: false,
         },

@@ -9,7 +9,10 @@ use eframe::wgpu;
 use glam::{Mat4, Vec3};
 
 use super::offscreen::{DEPTH_FORMAT, Offscreen, pixel_size};
-use super::{FieldPicture, Shared, framebuffer_color, pipeline, shader_source, write_floats};
+use super::{
+    FieldPicture, Shared, float_texture_entry, framebuffer_color, pipeline, shader_source,
+    write_floats,
+};
 
 /// The mesh's nodes per side.
 pub const MESH_NODES: u32 = 256;
@@ -93,10 +96,146 @@ pub fn camera(
     }
 }
 
+/// The format of the heights target: U_t, ∂U_t/∂x, ∂U_t/∂y at full precision.
+const HEIGHTS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Float;
+
+/// Whether the device can render into a [`HEIGHTS_FORMAT`] target and read it back in a vertex
+/// shader (WebGL2 needs `EXT_color_buffer_float` for the first).
+fn can_cache_heights(render_state: &RenderState) -> bool {
+    let usages = render_state
+        .adapter
+        .get_texture_format_features(HEIGHTS_FORMAT)
+        .allowed_usages;
+    usages.contains(wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING)
+}
+
+/// Whether the 3D pass installed on `render_state` ([`super::install`]) keeps its nodes'
+/// heights in a texture (else each vertex evaluates the field).
+pub fn caches_heights(render_state: &RenderState) -> bool {
+    render_state
+        .renderer
+        .read()
+        .callback_resources
+        .get::<SurfacePipeline>()
+        .is_some_and(|surface| surface.heights.is_some())
+}
+
+/// U_t and ∇U_t at the mesh's nodes in a float texture, a node per texel, written only when
+/// the field or the region changes: orbiting the camera then evaluates no field, which a
+/// software rasteriser's vertex stage pays at every node of every frame otherwise.
+struct HeightCache {
+    /// Writes the heights (`fs_heights`).
+    pass: wgpu::RenderPipeline,
+    /// The mesh whose vertices read them (`vs_surface_cached`).
+    surface: wgpu::RenderPipeline,
+    target: wgpu::TextureView,
+    bind_group: wgpu::BindGroup,
+    /// The field's and the camera's grid uniforms the texture holds the heights of.
+    written_for: Option<(Vec<f32>, [f32; 4])>,
+}
+
+impl HeightCache {
+    fn new(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        layouts: [&wgpu::BindGroupLayout; 2],
+    ) -> Self {
+        let heights_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("apf surface heights"),
+            entries: &[float_texture_entry(0, false)],
+        });
+        let target = device
+            .create_texture(&wgpu::TextureDescriptor {
+                label: Some("apf surface heights"),
+                size: wgpu::Extent3d {
+                    width: MESH_NODES,
+                    height: MESH_NODES,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: HEIGHTS_FORMAT,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+                    | wgpu::TextureUsages::TEXTURE_BINDING,
+                view_formats: &[],
+            })
+            .create_view(&wgpu::TextureViewDescriptor::default());
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("apf surface heights"),
+            layout: &heights_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::TextureView(&target),
+            }],
+        });
+        let pass = pipeline(
+            device,
+            "apf surface heights",
+            shader_source(include_str!("surface.wgsl")),
+            &layouts,
+            ("vs_heights", "fs_heights"),
+            (HEIGHTS_FORMAT, None),
+            None,
+        );
+        let [field, camera] = layouts;
+        let surface = surface_pipeline(
+            device,
+            format,
+            &[field, camera, &heights_layout],
+            ("vs_surface_cached", "fs_surface"),
+        );
+        Self {
+            pass,
+            surface,
+            target,
+            bind_group,
+            written_for: None,
+        }
+    }
+
+    /// Writes the heights of `key` (the field's and the grid's uniforms, already in the bound
+    /// buffers) unless the texture holds them already.
+    fn update(
+        &mut self,
+        encoder: &mut wgpu::CommandEncoder,
+        bind_groups: [&wgpu::BindGroup; 2],
+        key: (Vec<f32>, [f32; 4]),
+    ) {
+        if self.written_for.as_ref() == Some(&key) {
+            return;
+        }
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("apf surface heights"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &self.target,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&self.pass);
+        pass.set_bind_group(0, bind_groups[0], &[]);
+        pass.set_bind_group(1, bind_groups[1], &[]);
+        pass.draw(0..3, 0..1);
+        drop(pass);
+        self.written_for = Some(key);
+    }
+}
+
 /// The 3D pass's wgpu objects, in egui_wgpu's callback resources.
 pub(super) struct SurfacePipeline {
     surface: wgpu::RenderPipeline,
     floor: wgpu::RenderPipeline,
+    /// The nodes' heights in a texture, where the device can render floats.
+    heights: Option<HeightCache>,
     offscreen: Offscreen,
     field_uniforms: wgpu::Buffer,
     field_bind_group: wgpu::BindGroup,
@@ -141,6 +280,8 @@ impl SurfacePipeline {
         let layouts = [&shared.layout, &camera_layout];
         let surface = surface_pipeline(device, format, &layouts, ("vs_surface", "fs_surface"));
         let floor = surface_pipeline(device, format, &layouts, ("vs_floor", "fs_floor"));
+        let heights = (shared.cache_heights && can_cache_heights(render_state))
+            .then(|| HeightCache::new(device, format, layouts));
         let (field_uniforms, field_bind_group) =
             shared.field_binding(device, &shared.colormap_linear);
         let indices = mesh_indices();
@@ -155,6 +296,7 @@ impl SurfacePipeline {
         Self {
             surface,
             floor,
+            heights,
             offscreen: Offscreen::new(device, format, true),
             field_uniforms,
             field_bind_group,
@@ -225,6 +367,10 @@ impl CallbackTrait for SurfaceCallback {
         let floats = self.picture.uniforms(ppp, surface.srgb_target);
         write_floats(queue, &surface.field_uniforms, &floats);
         write_floats(queue, &surface.camera_uniforms, &self.camera.uniforms());
+        if let Some(heights) = &mut surface.heights {
+            let bind_groups = [&surface.field_bind_group, &surface.camera_bind_group];
+            heights.update(encoder, bind_groups, (floats, self.camera.grid));
+        }
         let [r, g, b, _] = framebuffer_color(self.background, surface.srgb_target);
         let target = surface.offscreen.target(device, size);
         let clear = wgpu::Color {
@@ -234,7 +380,13 @@ impl CallbackTrait for SurfaceCallback {
             a: 1.0,
         };
         let mut pass = Offscreen::begin(target, encoder, clear);
-        pass.set_pipeline(&surface.surface);
+        match &surface.heights {
+            Some(heights) => {
+                pass.set_pipeline(&heights.surface);
+                pass.set_bind_group(2, &heights.bind_group, &[]);
+            }
+            None => pass.set_pipeline(&surface.surface),
+        }
         pass.set_bind_group(0, &surface.field_bind_group, &[]);
         pass.set_bind_group(1, &surface.camera_bind_group, &[]);
         pass.set_index_buffer(surface.indices.slice(..), wgpu::IndexFormat::Uint32);

@@ -22,16 +22,18 @@ struct VertexOut {
     @location(1) normal: vec3<f32>,
 };
 
-@vertex
-fn vs_surface(@builtin(vertex_index) index: u32) -> VertexOut {
+// Mesh node (i, j) of the region, relative to the field's centre.
+fn node(i: u32, j: u32) -> vec2<f32> {
     let n = u32(surface.light.w);
-    let i = index % n;
-    let j = index / n;
-    let p = surface.grid.xy + surface.grid.zw * vec2<f32>(f32(i), f32(j)) / f32(n - 1u);
+    return surface.grid.xy + surface.grid.zw * vec2<f32>(f32(i), f32(j)) / f32(n - 1u);
+}
+
+// The vertex of node (i, j), given U_t and ∇U_t there.
+fn surface_vertex(i: u32, j: u32, field_at_p: vec3<f32>) -> VertexOut {
+    let p = node(i, j);
     let low = surface.height.x;
     let top = surface.height.y;
     let scale = surface.height.z;
-    let field_at_p = potential_and_gradient(p);
     let u = field_at_p.x;
     let z = (min(u, top) - low) * scale;
     var slope = vec2<f32>(0.0, 0.0);
@@ -43,6 +45,40 @@ fn vs_surface(@builtin(vertex_index) index: u32) -> VertexOut {
     out.u = u;
     out.normal = normalize(vec3<f32>(-slope.x, -slope.y, 1.0));
     return out;
+}
+
+// The mesh, each vertex evaluating the field (where no float target holds the heights).
+@vertex
+fn vs_surface(@builtin(vertex_index) index: u32) -> VertexOut {
+    let n = u32(surface.light.w);
+    let i = index % n;
+    let j = index / n;
+    return surface_vertex(i, j, potential_and_gradient(node(i, j)));
+}
+
+// U_t and ∇U_t at every node, texel (i, j) for node (i, j): written by the heights pass when
+// the field or the region changes, read by the mesh's vertices, so that orbiting the camera
+// evaluates no field.
+@group(2) @binding(0) var heights: texture_2d<f32>;
+
+// The mesh, each vertex reading its node's texel.
+@vertex
+fn vs_surface_cached(@builtin(vertex_index) index: u32) -> VertexOut {
+    let n = u32(surface.light.w);
+    let i = index % n;
+    let j = index / n;
+    return surface_vertex(i, j, textureLoad(heights, vec2<i32>(i32(i), i32(j)), 0).xyz);
+}
+
+// The heights pass: one triangle over the nodes' target, a node per pixel.
+@vertex
+fn vs_heights(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
+    return viewport_triangle(index);
+}
+
+@fragment
+fn fs_heights(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
+    return vec4<f32>(potential_and_gradient(node(u32(frag.x), u32(frag.y))), 0.0);
 }
 
 // The isolines' colour over `rgb` where U_t is `u` (unless the surface is clipped there).
