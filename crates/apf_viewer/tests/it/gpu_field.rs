@@ -335,6 +335,43 @@ fn the_surface_of_u_t_is_drawn_and_orbits() {
 }
 
 #[test]
+fn at_half_resolution_the_picture_is_kept_while_the_field_stays_and_redrawn_when_it_changes() {
+    let heatmap_and_isolines =
+        |settings: &mut Settings| show_only(settings, &["heatmap", "isolines"]);
+    let mut harness = harness_at(true, heatmap_and_isolines);
+    // Past the draft grid of the first frames (its isoline levels are the coarse grid's).
+    harness.run_steps(6);
+    let (first, _) = pixels_of_canvas(&mut harness);
+    // Frames that change nothing on the canvas draw the kept picture (the pointer moves
+    // outside it: over the canvas the viewer marks the place it points at).
+    let rect = harness.state().canvas_transform().expect("drawn").rect;
+    harness.hover_at(egui::pos2(rect.right() + 20.0, rect.bottom() - 20.0));
+    harness.run_steps(3);
+    let (kept, _) = pixels_of_canvas(&mut harness);
+    assert_eq!(compare(&first, &kept), (0.0, 0));
+    // A moved attractor redraws it: the same pixels as a fresh app showing the moved one.
+    let mut scene = harness.state().document().scene().clone();
+    scene.attractors[0].position.y -= 0.3;
+    harness
+        .state_mut()
+        .load_text(&scene.to_json())
+        .expect("valid scene");
+    harness.run_steps(9);
+    let (moved, _) = pixels_of_canvas(&mut harness);
+    // The fresh app with the same settings (the camera among them).
+    let settings = harness.state().settings().clone();
+    let mut fresh = harness_of(Some(&scene), true, move |s| *s = settings);
+    fresh.run_steps(6);
+    assert_eq!(
+        fresh.state().canvas_transform(),
+        harness.state().canvas_transform()
+    );
+    let (fresh, _) = pixels_of_canvas(&mut fresh);
+    assert_eq!(compare(&moved, &fresh), (0.0, 0));
+    assert!(compare(&first, &moved).0 > 10.0, "the change shows");
+}
+
+#[test]
 fn at_half_resolution_the_heatmap_is_the_same_picture() {
     let only_heatmap = |settings: &mut Settings| {
         for layer in apf_viewer::canvas::layers::LAYERS {

@@ -20,6 +20,9 @@ pub(super) struct PlanePipeline {
     bind_group: wgpu::BindGroup,
     srgb_target: bool,
     offscreen: Offscreen,
+    /// The uniforms and the size the offscreen picture was rendered with: a frame that changes
+    /// neither (hovering, the robot's playback) draws it again without evaluating the field.
+    rendered_for: Option<(Vec<f32>, [u32; 2])>,
 }
 
 impl PlanePipeline {
@@ -44,6 +47,7 @@ impl PlanePipeline {
             bind_group,
             srgb_target: shared.srgb_target,
             offscreen: Offscreen::new(device, render_state.target_format, false),
+            rendered_for: None,
         }
     }
 }
@@ -86,11 +90,13 @@ impl CallbackTrait for PlaneCallback {
             center_points: egui::pos2(0.5 * size[0] as f32, 0.5 * size[1] as f32) / scale,
             ..self.picture.clone()
         };
-        write_floats(
-            queue,
-            &plane.uniforms,
-            &picture.uniforms(scale, plane.srgb_target),
-        );
+        let floats = picture.uniforms(scale, plane.srgb_target);
+        let key = (floats, size);
+        if plane.rendered_for.as_ref() == Some(&key) {
+            return Vec::new();
+        }
+        write_floats(queue, &plane.uniforms, &key.0);
+        plane.rendered_for = Some(key);
         let target = plane.offscreen.target(device, size);
         let mut pass = Offscreen::begin(target, encoder, wgpu::Color::TRANSPARENT);
         pass.set_pipeline(&plane.opaque);
