@@ -248,6 +248,18 @@ fn compare(a: &[[u8; 4]], b: &[[u8; 4]]) -> (f64, usize) {
     (mean, differences.iter().filter(|d| **d > 16).count())
 }
 
+/// Loads the shown scene with its first attractor 0.3 m lower, as a user's file would be, and
+/// returns that scene.
+fn move_the_attractor(harness: &mut Harness<'static, App>) -> Scene {
+    let mut scene = harness.state().document().scene().clone();
+    scene.attractors[0].position.y -= 0.3;
+    harness
+        .state_mut()
+        .load_text(&scene.to_json())
+        .expect("valid scene");
+    scene
+}
+
 #[test]
 fn the_surface_from_cached_heights_is_the_one_whose_vertices_evaluate_the_field() {
     let surface = |settings: &mut Settings| settings.view_mode = ViewMode::Surface;
@@ -265,12 +277,7 @@ fn the_surface_from_cached_heights_is_the_one_whose_vertices_evaluate_the_field(
     assert!(mean < 0.2 && far * 1000 < a.len(), "{mean} {far}");
     // A change of the field rewrites the heights: both draw the stronger attractor.
     for harness in [&mut cached, &mut evaluated] {
-        let mut scene = harness.state().document().scene().clone();
-        scene.attractors[0].position.y -= 0.3;
-        harness
-            .state_mut()
-            .load_text(&scene.to_json())
-            .expect("valid scene");
+        move_the_attractor(harness);
         harness.run_steps(3);
     }
     let (c, _) = pixels_of_canvas(&mut cached);
@@ -350,12 +357,7 @@ fn at_half_resolution_the_picture_is_kept_while_the_field_stays_and_redrawn_when
     let (kept, _) = pixels_of_canvas(&mut harness);
     assert_eq!(compare(&first, &kept), (0.0, 0));
     // A moved attractor redraws it: the same pixels as a fresh app showing the moved one.
-    let mut scene = harness.state().document().scene().clone();
-    scene.attractors[0].position.y -= 0.3;
-    harness
-        .state_mut()
-        .load_text(&scene.to_json())
-        .expect("valid scene");
+    let scene = move_the_attractor(&mut harness);
     harness.run_steps(9);
     let (moved, _) = pixels_of_canvas(&mut harness);
     // The fresh app with the same settings (the camera among them).
