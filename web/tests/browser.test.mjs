@@ -238,7 +238,9 @@ try {
       await page.mouse.down();
       const times = [];
       const computes = [];
-      let last = await page.evaluate(() => performance.now());
+      const start = await page.evaluate(() => performance.now());
+      const framesBefore = (await state()).frame.frames;
+      let last = start;
       for (let k = 1; k <= 16; k++) {
         await page.mouse.move(at[0] + 2 * k, at[1] + k);
         await frames(1);
@@ -247,18 +249,21 @@ try {
         last = now;
         computes.push((await state()).frame.compute_ms);
       }
+      // A step of the pointer takes two of the app's frames here (the input's and the next),
+      // so the frame interval is the time over the frames drawn, not the time of a step.
+      const drawn = (await state()).frame.frames - framesBefore;
       await page.mouse.up();
       await frames(3);
       await page.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test1"));
       await frames(3);
-      return [median(times), median(computes)];
+      return [(last - start) / Math.max(drawn, 1), median(computes), median(times), drawn];
     };
-    const [gpuFrame, gpuCompute] = await dragIntervals();
+    const [gpuFrame, gpuCompute, gpuStep, gpuDrawn] = await dragIntervals();
     check((await page.evaluate(() => window.apf.set_renderer("cpu"))) === null && (await state()).frame.renderer === "cpu", "set_renderer('cpu') switches to the CPU path");
-    const [cpuFrame, cpuCompute] = await dragIntervals();
+    const [cpuFrame, cpuCompute, cpuStep, cpuDrawn] = await dragIntervals();
     await page.evaluate(() => window.apf.set_renderer("gpu"));
     await frames(2);
-    info(`dragging the attractor, GPU path (at ${s.frame.field_resolution}× resolution, ${s.frame.graphics}): frames ${gpuFrame.toFixed(0)} ms apart (median), compute ${gpuCompute.toFixed(2)} ms; CPU path: ${cpuFrame.toFixed(0)} ms, compute ${cpuCompute.toFixed(2)} ms; ratio ${(cpuFrame / gpuFrame).toFixed(2)}`);
+    info(`dragging the attractor, GPU path (at ${s.frame.field_resolution}× resolution, ${s.frame.graphics}): frames ${gpuFrame.toFixed(0)} ms apart (${gpuDrawn} frames over 16 pointer steps of ${gpuStep.toFixed(0)} ms, median), compute ${gpuCompute.toFixed(2)} ms; CPU path: ${cpuFrame.toFixed(0)} ms (${cpuDrawn} frames, steps of ${cpuStep.toFixed(0)} ms), compute ${cpuCompute.toFixed(2)} ms; ratio ${(cpuFrame / gpuFrame).toFixed(2)}`);
     // The 3D view: switch to it, orbit with a drag, and see the canvas change.
     const canvasShot = async () => (await page.screenshot({ clip: { x: 0, y: 60, width: 880, height: 700 } })).toString("base64");
     check((await page.evaluate(() => window.apf.set_view("3d"))) === null, "set_view('3d') is accepted");
@@ -270,7 +275,9 @@ try {
     await page.mouse.move(450, 420);
     await page.mouse.down();
     const orbitTimes = [];
-    let last = await page.evaluate(() => performance.now());
+    const orbitStart = await page.evaluate(() => performance.now());
+    const orbitFramesBefore = (await state()).frame.frames;
+    let last = orbitStart;
     for (let k = 1; k <= 10; k++) {
       await page.mouse.move(450 + 12 * k, 420);
       await frames(1);
@@ -278,12 +285,14 @@ try {
       orbitTimes.push(now - last);
       last = now;
     }
+    const orbitDrawn = (await state()).frame.frames - orbitFramesBefore;
+    const orbitFrame = (last - orbitStart) / Math.max(orbitDrawn, 1);
     await page.mouse.up();
     await frames(3);
     s = await state();
     const after3d = await canvasShot();
     check(Math.abs(s.frame.orbit.azimuth - orbitBefore) > 10 && after3d !== before3d, `a drag orbits the camera (azimuth ${orbitBefore.toFixed(0)}° → ${s.frame.orbit.azimuth.toFixed(0)}°) and the picture changes`);
-    info(`orbiting the 3D view (256×256 mesh, heights ${s.frame.surface_heights}): frames ${median(orbitTimes).toFixed(0)} ms apart (median), against ${gpuFrame.toFixed(0)} ms dragging in 2D`);
+    info(`orbiting the 3D view (256×256 mesh, heights ${s.frame.surface_heights}): frames ${orbitFrame.toFixed(0)} ms apart (${orbitDrawn} frames over 10 pointer steps of ${median(orbitTimes).toFixed(0)} ms, median), against ${gpuFrame.toFixed(0)} ms dragging in 2D: ${(orbitFrame / gpuFrame).toFixed(2)}×`);
     await page.evaluate(() => window.apf.set_view("split"));
     await frames(3);
     check((await state()).frame.view === "split" && !(await page.evaluate(() => window.apf.has_panicked())), "the split view shows both without a panic");

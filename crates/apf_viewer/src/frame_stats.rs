@@ -23,6 +23,8 @@ pub struct FrameStats {
     pub jobs_ms: f64,
     /// Whether the last frame drew at the draft detail (so a refined frame must follow).
     pub draft: bool,
+    /// How many frames have begun: a test divides a span of time by the frames in it.
+    pub frames: u64,
 }
 
 fn median(values: &[f64]) -> f64 {
@@ -42,6 +44,7 @@ impl FrameStats {
     /// Marks the start of a frame.
     pub fn begin(&mut self) {
         let now = Instant::now();
+        self.frames += 1;
         if let Some(last) = self.last_frame {
             push_window(&mut self.recent_dt, now.duration_since(last).as_secs_f64());
         }

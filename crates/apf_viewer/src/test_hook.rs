@@ -41,6 +41,7 @@ pub fn state_json(app: &App) -> String {
             "compute_ms": frame.compute_ms,
             "compute_ms_median": frame.median_compute_ms(),
             "fps": frame.fps(),
+            "frames": frame.frames,
             "grid_nodes": frame.grid_nodes,
             "jobs_ms": frame.jobs_ms,
             "busy": ctx.derived.busy(),
