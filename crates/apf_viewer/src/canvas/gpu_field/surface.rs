@@ -61,6 +61,11 @@ impl SurfaceCamera {
     }
 }
 
+/// The narrowest canvas (width over height) the framing distance shows the whole region on;
+/// a narrower one, a phone held upright, moves the camera back in proportion, since the field
+/// of view is vertical.
+const FRAMING_ASPECT: f32 = 0.9;
+
 /// The camera looking at a region of `size` metres from `azimuth` and `elevation` (degrees),
 /// `zoom` times closer than the framing distance, at `target` (relative to the region's centre),
 /// for a canvas of `aspect` (width over height); heights from `low` to `top` of U_t span about
@@ -79,7 +84,8 @@ pub fn camera(
         (azimuth as f32).to_radians(),
         (elevation as f32).to_radians(),
     );
-    let distance = 2.4 * extent / zoom as f32;
+    let narrow = (FRAMING_ASPECT / aspect.max(0.1)).max(1.0);
+    let distance = 2.4 * extent * narrow / zoom as f32;
     let eye = look_at + distance * Vec3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin());
     let view = Mat4::look_at_rh(eye, look_at, Vec3::Z);
     let projection = Mat4::perspective_rh(
@@ -429,4 +435,34 @@ pub fn paint(
             background,
         },
     ));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// How far across the canvas the region's floor corners reach at the default orbit (300°,
+    /// 35°), as the largest |x| in normalised device coordinates.
+    fn widest_corner(aspect: f32) -> f32 {
+        let size = [2.5, 1.6];
+        let camera = camera(size, (300.0, 35.0, 1.0), [0.0, 0.0], aspect, (0.0, 1.0));
+        let [x, y, w, h] = camera.grid;
+        [(x, y), (x + w, y), (x, y + h), (x + w, y + h)]
+            .into_iter()
+            .map(|(cx, cy)| {
+                let clip = camera.view_projection * Vec3::new(cx, cy, camera.height[3]).extend(1.0);
+                (clip.x / clip.w).abs()
+            })
+            .fold(0.0, f32::max)
+    }
+
+    #[test]
+    fn an_upright_phone_sees_the_whole_region() {
+        // A phone held upright (390 × 790 points), a square canvas and a landscape one: the
+        // region's floor fits across each.
+        for aspect in [0.49, 0.95, 1.4] {
+            let widest = widest_corner(aspect);
+            assert!(widest < 1.0, "aspect {aspect}: {widest}");
+        }
+    }
 }
