@@ -194,6 +194,18 @@ fn isoline_distance(u: f32, pixel_change: f32) -> f32 {
     return nearest / max(pixel_change, 1e-30);
 }
 
+// How much of this pixel the nearest isoline covers, where U_t is `u` and changes by
+// `pixel_change` across a pixel (fwidth, taken in uniform control flow by the caller): lines of
+// the uniforms' width in pixels, anti-aliased over one pixel, at the line colour's alpha; 0
+// when the isolines are off.
+fn isoline_coverage(u: f32, pixel_change: f32) -> f32 {
+    if (field.lines.w < 0.5) {
+        return 0.0;
+    }
+    let d = isoline_distance(u, pixel_change);
+    return clamp(0.5 * field.lines.y + 0.5 - d, 0.0, 1.0) * field.line_color.a;
+}
+
 fn to_output(linear: vec3<f32>) -> vec3<f32> {
     if (field.output.x > 0.5) {
         return linear;

@@ -24,9 +24,7 @@ fn fs_main(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
         color = vec4<f32>(heat, 1.0);
     }
     if (field.lines.w > 0.5) {
-        let width = field.lines.y;
-        let d = isoline_distance(u, pixel_change);
-        let coverage = clamp(0.5 * width + 0.5 - d, 0.0, 1.0) * field.line_color.a;
+        let coverage = isoline_coverage(u, pixel_change);
         // Over: the line's colour (already in the framebuffer's space) on what is below.
         let below = color.rgb * color.a;
         let rgb = field.line_color.rgb * coverage + below * (1.0 - coverage);

@@ -127,10 +127,9 @@ pub fn install(render_state: &RenderState) {
 
 /// [`install`] with `options`.
 pub fn install_with(render_state: &RenderState, options: InstallOptions) {
-    let mut shared = Shared::new(render_state);
-    shared.cache_heights = options.cache_heights;
+    let shared = Shared::new(render_state);
     let plane = plane::PlanePipeline::new(render_state, &shared);
-    let surface = surface::SurfacePipeline::new(render_state, &shared);
+    let surface = surface::SurfacePipeline::new(render_state, &shared, options.cache_heights);
     let mut renderer = render_state.renderer.write();
     renderer.callback_resources.insert(plane);
     renderer.callback_resources.insert(surface);
@@ -145,7 +144,6 @@ struct Shared {
     colormap_framebuffer: wgpu::TextureView,
     sampler: wgpu::Sampler,
     srgb_target: bool,
-    cache_heights: bool,
 }
 
 impl Shared {
@@ -185,7 +183,6 @@ impl Shared {
             colormap_framebuffer,
             sampler: linear_sampler(&render_state.device),
             srgb_target,
-            cache_heights: true,
         }
     }
 

@@ -8,7 +8,7 @@ use eframe::egui_wgpu::{self, CallbackResources, CallbackTrait, RenderState, Scr
 use eframe::wgpu;
 use glam::{Mat4, Vec3};
 
-use super::offscreen::{DEPTH_FORMAT, Offscreen, pixel_size};
+use super::offscreen::{DEPTH_FORMAT, Offscreen, begin_pass, pixel_size};
 use super::{
     FieldPicture, Shared, float_texture_entry, framebuffer_color, pipeline, shader_source,
     write_floats,
@@ -211,22 +211,7 @@ impl HeightCache {
         if self.written_for.as_ref() == Some(&key) {
             return;
         }
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("apf surface heights"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &self.target,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let mut pass = begin_pass(&self.target, None, encoder, wgpu::Color::TRANSPARENT);
         pass.set_pipeline(&self.pass);
         pass.set_bind_group(0, bind_groups[0], &[]);
         pass.set_bind_group(1, bind_groups[1], &[]);
@@ -253,7 +238,7 @@ pub(super) struct SurfacePipeline {
 }
 
 impl SurfacePipeline {
-    pub(super) fn new(render_state: &RenderState, shared: &Shared) -> Self {
+    pub(super) fn new(render_state: &RenderState, shared: &Shared, cache_heights: bool) -> Self {
         let device = &render_state.device;
         let format = render_state.target_format;
         let camera_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -286,7 +271,7 @@ impl SurfacePipeline {
         let layouts = [&shared.layout, &camera_layout];
         let surface = surface_pipeline(device, format, &layouts, ("vs_surface", "fs_surface"));
         let floor = surface_pipeline(device, format, &layouts, ("vs_floor", "fs_floor"));
-        let heights = (shared.cache_heights && can_cache_heights(render_state))
+        let heights = (cache_heights && can_cache_heights(render_state))
             .then(|| HeightCache::new(device, format, layouts));
         let (field_uniforms, field_bind_group) =
             shared.field_binding(device, &shared.colormap_linear);
@@ -441,28 +426,35 @@ pub fn paint(
 mod tests {
     use super::*;
 
-    /// How far across the canvas the region's floor corners reach at the default orbit (300°,
-    /// 35°), as the largest |x| in normalised device coordinates.
-    fn widest_corner(aspect: f32) -> f32 {
-        let size = [2.5, 1.6];
-        let camera = camera(size, (300.0, 35.0, 1.0), [0.0, 0.0], aspect, (0.0, 1.0));
+    /// Whether the region's floor corners are all drawn across a canvas of `aspect` (between
+    /// its left and right edges) at the default orbit (300°, 35°).
+    fn floor_in_view(aspect: f32) -> bool {
+        let rect = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(400.0 * aspect, 400.0));
+        let camera = camera(
+            [2.5, 1.6],
+            (300.0, 35.0, 1.0),
+            [0.0, 0.0],
+            aspect,
+            (0.0, 1.0),
+        );
         let [x, y, w, h] = camera.grid;
         [(x, y), (x + w, y), (x, y + h), (x + w, y + h)]
             .into_iter()
-            .map(|(cx, cy)| {
-                let clip = camera.view_projection * Vec3::new(cx, cy, camera.height[3]).extend(1.0);
-                (clip.x / clip.w).abs()
+            .all(|(cx, cy)| {
+                let corner = Vec3::new(cx, cy, camera.height[3]);
+                camera
+                    .project(rect, corner)
+                    .is_some_and(|p| rect.x_range().contains(p.x))
             })
-            .fold(0.0, f32::max)
     }
 
     #[test]
     fn an_upright_phone_sees_the_whole_region() {
         // A phone held upright (390 × 790 points), a square canvas and a landscape one: the
-        // region's floor fits across each.
+        // region's floor fits across each (the field of view is vertical, so width is what a
+        // narrow canvas lacks).
         for aspect in [0.49, 0.95, 1.4] {
-            let widest = widest_corner(aspect);
-            assert!(widest < 1.0, "aspect {aspect}: {widest}");
+            assert!(floor_in_view(aspect), "aspect {aspect}");
         }
     }
 }

@@ -81,16 +81,6 @@ fn fs_heights(@builtin(position) frag: vec4<f32>) -> @location(0) vec4<f32> {
     return vec4<f32>(potential_and_gradient(node(u32(frag.x), u32(frag.y))), 0.0);
 }
 
-// The isolines' colour over `rgb` where U_t is `u` (unless the surface is clipped there).
-fn with_isolines(rgb: vec3<f32>, u: f32, line: vec3<f32>) -> vec3<f32> {
-    if (field.lines.w < 0.5) {
-        return rgb;
-    }
-    let d = isoline_distance(u, fwidth(u));
-    let coverage = clamp(0.5 * field.lines.y + 0.5 - d, 0.0, 1.0) * field.line_color.a;
-    return mix(rgb, line, coverage);
-}
-
 @fragment
 fn fs_surface(in: VertexOut) -> @location(0) vec4<f32> {
     // fwidth in uniform control flow, before the clipped top branches off.
@@ -99,10 +89,9 @@ fn fs_surface(in: VertexOut) -> @location(0) vec4<f32> {
     let light = normalize(surface.light.xyz);
     let diffuse = max(dot(normalize(in.normal), light), 0.0);
     var rgb = to_output(heat * (0.35 + 0.75 * diffuse));
-    if (field.lines.w > 0.5 && in.u <= surface.height.y) {
-        let d = isoline_distance(in.u, pixel_change);
-        let coverage = clamp(0.5 * field.lines.y + 0.5 - d, 0.0, 1.0) * field.line_color.a;
-        rgb = mix(rgb, field.line_color.rgb, coverage);
+    // No isolines on the clipped top.
+    if (in.u <= surface.height.y) {
+        rgb = mix(rgb, field.line_color.rgb, isoline_coverage(in.u, pixel_change));
     }
     return vec4<f32>(rgb, 1.0);
 }
@@ -128,7 +117,8 @@ fn vs_floor(@builtin(vertex_index) index: u32) -> FloorOut {
 @fragment
 fn fs_floor(in: FloorOut) -> @location(0) vec4<f32> {
     let u = potential(in.p);
+    let coverage = isoline_coverage(u, fwidth(u));
     let heat = textureSampleLevel(colormap, colormap_sampler, vec2<f32>(heat_position(u), 0.5), 0.0).rgb;
     let rgb = to_output(mix(heat, vec3<f32>(1.0, 1.0, 1.0), 0.75));
-    return vec4<f32>(with_isolines(rgb, u, to_output(vec3<f32>(0.25, 0.25, 0.3))), 1.0);
+    return vec4<f32>(mix(rgb, to_output(vec3<f32>(0.25, 0.25, 0.3)), coverage), 1.0);
 }
