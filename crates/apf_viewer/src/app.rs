@@ -528,6 +528,9 @@ impl App {
             UiCommand::DismissError => self.session.error = None,
             UiCommand::DismissNotice => self.session.notice = None,
             UiCommand::Lesson(lesson) => self.settings.lesson = lesson.clamped(),
+            UiCommand::SideSection { title, open } => {
+                self.settings.side_sections.insert(title.to_owned(), open);
+            }
         }
     }
 

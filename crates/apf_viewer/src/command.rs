@@ -120,6 +120,13 @@ pub enum UiCommand {
     DismissNotice,
     /// Open or close the lesson, at a step.
     Lesson(LessonState),
+    /// Open or close a section of the side panel, by its title.
+    SideSection {
+        /// The section's title.
+        title: &'static str,
+        /// Whether it is to be open.
+        open: bool,
+    },
 }
 
 /// Anything the UI asks for.

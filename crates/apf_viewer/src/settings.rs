@@ -2,6 +2,8 @@
 //! the heatmap and isolines, playback, the panels' inputs. Each field is read on its own, so one
 //! stored value that no longer fits falls back to its default and costs nothing else.
 
+use std::collections::BTreeMap;
+
 use apf_core::DVec2;
 use apf_core::analysis::{HeatScaling, LevelSpacing};
 use apf_core::sim::Model;
@@ -215,6 +217,10 @@ pub struct Settings {
     /// The 3D view's camera.
     #[serde(deserialize_with = "or_default")]
     pub orbit: Orbit,
+    /// The side panel's sections that were opened or closed, by title, and whether they are
+    /// open; the others are as their panel starts them (see [`Settings::section_open`]).
+    #[serde(deserialize_with = "or_default")]
+    pub side_sections: BTreeMap<String, bool>,
 }
 
 /// Reads a stored setting, or its default when the stored value does not fit.
@@ -249,11 +255,26 @@ impl Default for Settings {
             renderer: Renderer::default(),
             view_mode: ViewMode::default(),
             orbit: Orbit::default(),
+            side_sections: BTreeMap::new(),
         }
     }
 }
 
+/// The most side-panel sections whose state is kept (there are about a dozen).
+pub const MAX_SIDE_SECTIONS: usize = 64;
+/// The longest section title whose state is kept, in bytes.
+pub const MAX_SECTION_TITLE: usize = 80;
+
 impl Settings {
+    /// Whether the side panel's section `title` is open: as it was last opened or closed, or
+    /// `default_open` if it never was.
+    pub fn section_open(&self, title: &str, default_open: bool) -> bool {
+        self.side_sections
+            .get(title)
+            .copied()
+            .unwrap_or(default_open)
+    }
+
     /// The settings with every value inside the range its control offers (stored values may
     /// come from an older version or be edited by hand), for a scene of `attractors` attractors.
     pub fn sanitized(mut self, attractors: usize) -> Self {
@@ -282,6 +303,12 @@ impl Settings {
             self.sweep = SweepSettings::default();
         }
         self.lesson = self.lesson.clamped();
+        // A hand-edited store could name any number of sections; the panel has a dozen.
+        self.side_sections
+            .retain(|title, _| title.len() <= MAX_SECTION_TITLE);
+        while self.side_sections.len() > MAX_SIDE_SECTIONS {
+            self.side_sections.pop_last();
+        }
         if self
             .section
             .is_some_and(|[a, b]| !(a.is_finite() && b.is_finite()))
@@ -295,6 +322,35 @@ impl Settings {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_stored_section_state_is_kept_within_bounds() {
+        let mut value = serde_json::to_value(Settings::default()).expect("json");
+        let many: serde_json::Map<String, serde_json::Value> = (0..1000)
+            .map(|i| {
+                (
+                    format!("section {i:04}"),
+                    serde_json::Value::Bool(i % 2 == 0),
+                )
+            })
+            .chain([("x".repeat(500), serde_json::Value::Bool(false))])
+            .collect();
+        value["side_sections"] = serde_json::Value::Object(many);
+        let settings = serde_json::from_value::<Settings>(value)
+            .expect("read")
+            .sanitized(1);
+        assert_eq!(settings.side_sections.len(), MAX_SIDE_SECTIONS);
+        assert!(settings.section_open("section 0000", false));
+        assert!(!settings.section_open("section 0001", true));
+        assert!(settings.section_open(&"x".repeat(500), true), "dropped");
+        // Not a map of booleans: the defaults, and nothing else is lost.
+        let mut value = serde_json::to_value(Settings::default()).expect("json");
+        value["side_sections"] = serde_json::json!({"Presets": "yes"});
+        value["isoline_count"] = serde_json::json!(12);
+        let settings = serde_json::from_value::<Settings>(value).expect("read");
+        assert!(settings.side_sections.is_empty());
+        assert_eq!(settings.isoline_count, 12);
+    }
 
     #[test]
     fn a_bad_stored_value_falls_back_alone() {

@@ -45,9 +45,10 @@ pub fn target_dir(root: &Path) -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from)
 }
 
-/// The most gzipped bytes the web build may have before CI fails (issue 11's gate): 2.50 MB were
-/// measured when it was set, with resvg left out (the browser rasterises PNGs), the icon fonts
-/// subset, WebAssembly SIMD on and everything but the core and the viewer at `opt-level = "z"`.
+/// The most gzipped bytes the web build may have before CI fails (issue 11's gate). The build
+/// measured 2.50 MB when it was set, with resvg left out (the browser rasterises PNGs), the icon
+/// fonts subset, WebAssembly SIMD on and everything but the core and the viewer at
+/// `opt-level = "z"`; 2.38 MB once eframe's `persistence` (RON) left the browser build.
 pub const MAX_GZIPPED_BYTES: usize = 3_000_000;
 
 /// Builds the wasm, runs bindgen and writes `dist/`. Returns the `dist/` path and the gzipped

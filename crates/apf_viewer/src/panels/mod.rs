@@ -24,7 +24,7 @@ pub use paste::PasteWindow;
 pub use status_bar::StatusBar;
 pub use toolbar::Toolbar;
 
-use crate::command::CommandQueue;
+use crate::command::{CommandQueue, UiCommand};
 use crate::context::ViewerContext;
 
 /// A part of the UI: it draws from the context and asks for changes with commands.
@@ -47,8 +47,9 @@ pub trait Panel {
         None
     }
 
-    /// Whether its section is open, when a setting decides (the lesson); `None` lets egui keep
-    /// the header's state.
+    /// Whether its section is open, when a setting of its own decides (the lesson); `None`
+    /// leaves it to [`crate::settings::Settings::section_open`], which remembers the clicks on
+    /// its header.
     fn open(&self, _ctx: &ViewerContext<'_>) -> Option<bool> {
         None
     }
@@ -98,15 +99,22 @@ impl Panel for SidePanel {
                     ui.separator();
                     continue;
                 }
-                let shown = egui::CollapsingHeader::new(section.title())
-                    .default_open(section.default_open())
-                    .open(section.open(ctx))
+                let title = section.title();
+                let decided = section.open(ctx);
+                let open = decided
+                    .unwrap_or_else(|| ctx.settings.section_open(title, section.default_open()));
+                let shown = egui::CollapsingHeader::new(title)
+                    .open(Some(open))
                     .show(ui, |ui| section.ui(ui, ctx, commands));
                 if let Some(name) = section.header_anchor() {
                     crate::anchors::record(ui, name, &shown.header_response);
                 }
-                if shown.header_response.clicked() && section.open(ctx).is_some() {
-                    section.header_clicked(ctx, commands);
+                if shown.header_response.clicked() {
+                    if decided.is_some() {
+                        section.header_clicked(ctx, commands);
+                    } else {
+                        commands.push(UiCommand::SideSection { title, open: !open });
+                    }
                 }
             }
         });

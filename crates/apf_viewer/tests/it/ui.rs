@@ -8,6 +8,7 @@ use apf_viewer::App;
 use apf_viewer::command::{DocumentCommand, JobCommand};
 use apf_viewer::panels::alpha_slider;
 use apf_viewer::persistence::Stored;
+use apf_viewer::settings::Settings;
 use apf_viewer::test_hook;
 use egui::Role;
 use egui_kittest::Harness;
@@ -1108,4 +1109,44 @@ fn the_figures_of_the_paper_download_what_apf_figure_writes() {
         harness.state().session().last_export,
         Some(("figure-2a.svg".to_owned(), cli.bytes.len()))
     );
+}
+
+#[test]
+fn the_side_panel_sections_stay_as_they_were_left_after_a_reload() {
+    // Tall enough that every header is in view.
+    let tall = egui::vec2(1280.0, 2400.0);
+    let mut first = harness_with(default_app(), tall, 3);
+    // Presets starts open, Parameters folded; a click on each header swaps them.
+    assert!(first.query_by_label("test1-ys010").is_some());
+    first.get_by_label("Presets").click();
+    first.run_steps(3);
+    first.get_by_label("Parameters").click();
+    first.run_steps(3);
+    assert!(
+        first.query_by_label("test1-ys010").is_none(),
+        "Presets folded"
+    );
+    assert!(first.state().settings().section_open("Parameters", false));
+    let settings =
+        apf_viewer::persistence::texts(first.state().document().scene(), first.state().settings())
+            .into_iter()
+            .find(|(key, _)| *key == apf_viewer::persistence::SETTINGS_KEY)
+            .map(|(_, text)| text);
+    let mut again = harness_with(
+        App::from_stored(&Stored {
+            scene: None,
+            settings,
+        }),
+        tall,
+        3,
+    );
+    again.run_steps(3);
+    assert!(
+        again.query_by_label("test1-ys010").is_none(),
+        "still folded"
+    );
+    assert!(again.state().settings().section_open("Parameters", false));
+    // A fresh visitor gets the panels' defaults.
+    assert!(!Settings::default().section_open("Parameters", false));
+    assert!(Settings::default().section_open("Presets", true));
 }
