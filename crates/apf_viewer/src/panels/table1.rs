@@ -153,6 +153,18 @@ fn per_attractor(ui: &mut egui::Ui, report: &apf_core::analysis::AnalysisReport)
         ui.weak("No attractor: nothing to check per attractor.");
         return;
     }
+    // One column per attractor: with many, the grid scrolls sideways instead of widening the
+    // panel past the window.
+    egui::ScrollArea::horizontal()
+        .id_salt("per_attractor_checklist_scroll")
+        .show(ui, |ui| per_attractor_grid(ui, attractors));
+    if let Some(message) = super::alpha::interaction_message(report) {
+        ui.colored_label(verdict_color(ui, Some(false)), message);
+    }
+}
+
+/// The grid of [`per_attractor`].
+fn per_attractor_grid(ui: &mut egui::Ui, attractors: &[AttractorReport]) {
     egui::Grid::new("per_attractor_checklist")
         .striped(true)
         .show(ui, |ui| {
@@ -175,7 +187,4 @@ fn per_attractor(ui: &mut egui::Ui, report: &apf_core::analysis::AnalysisReport)
                 ui.end_row();
             }
         });
-    if let Some(message) = super::alpha::interaction_message(report) {
-        ui.colored_label(verdict_color(ui, Some(false)), message);
-    }
 }

@@ -2,6 +2,7 @@
 //! assertions are on the app's public state. Everything but the snapshot runs without a GPU;
 //! the snapshot needs a wgpu adapter (lavapipe in CI) and fails without one.
 
+use apf_core::DVec2;
 use apf_core::presets::PRESETS;
 use apf_core::sim::Outcome;
 use apf_viewer::App;
@@ -1149,4 +1150,41 @@ fn the_side_panel_sections_stay_as_they_were_left_after_a_reload() {
     // A fresh visitor gets the panels' defaults.
     assert!(!Settings::default().section_open("Parameters", false));
     assert!(Settings::default().section_open("Presets", true));
+}
+
+#[test]
+fn many_attractors_never_widen_the_side_panel() {
+    // 24 obstacles and 24 attractors in rows: the per-attractor checklist has a column for each.
+    let mut scene = apf_core::Scene::paper_default();
+    let (obstacle, attractor) = (scene.obstacles[0].clone(), scene.attractors[0].clone());
+    for k in 1..24 {
+        let step = DVec2::new(0.02 * f64::from(k), 0.0);
+        scene.obstacles.push(apf_core::Obstacle {
+            shape: obstacle.shape.translated(step),
+            ..obstacle.clone()
+        });
+        scene.attractors.push(apf_core::Attractor {
+            position: attractor.position + step,
+            ..attractor.clone()
+        });
+    }
+    let app = App::from_stored(&Stored {
+        scene: Some(scene.to_json()),
+        settings: Some(r#"{"intro_seen": true}"#.to_owned()),
+    });
+    let width = 1280.0;
+    let mut harness = harness_with(app, egui::vec2(width, 2400.0), 3);
+    assert_eq!(harness.state().document().scene().attractors.len(), 24);
+    // The checklist's section is open by default, with a column for each attractor.
+    harness.get_by_label("a23");
+    harness.run_steps(6);
+    // The play button may be scrolled out of view below the 24 sliders; where it is across
+    // shows how wide the panel is. It keeps its 380 points: before the checklist scrolled
+    // sideways, its columns widened the panel to its limit, and 64 of them pushed it off the
+    // window.
+    let (play, _) = apf_viewer::anchors::get(&harness.ctx, "play").expect("drawn");
+    assert!(
+        play.min.x >= width - 400.0 && play.max.x <= width,
+        "the panel stays in the window: the play button at {play:?}"
+    );
 }
