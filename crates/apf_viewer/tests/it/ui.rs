@@ -130,7 +130,7 @@ fn dragging_the_attractor_changes_the_analysis() {
     let mut harness = harness(default_app());
     let before = report(&harness);
     let from = before.attractors[0].position;
-    let to = from + apf_core::DVec2::new(0.0, -0.35);
+    let to = from + DVec2::new(0.0, -0.35);
     let start = screen(&harness, from);
     let end = screen(&harness, to);
     drag(&mut harness, start, end);
@@ -346,8 +346,8 @@ fn shift_drag_draws_a_cross_section_and_its_plot() {
     harness.run_steps(3);
     harness.get_by_label_contains("Draw a cross-section on the canvas");
     let (a, b) = (
-        screen(&harness, apf_core::DVec2::new(0.3, 0.6)),
-        screen(&harness, apf_core::DVec2::new(2.2, -0.6)),
+        screen(&harness, DVec2::new(0.3, 0.6)),
+        screen(&harness, DVec2::new(2.2, -0.6)),
     );
     let view = harness.state().settings().view;
     harness.event(egui::Event::ModifiersChanged(egui::Modifiers::SHIFT));
@@ -372,14 +372,8 @@ fn shift_drag_draws_a_cross_section_and_its_plot() {
         .settings()
         .section
         .expect("a section was drawn");
-    assert!(
-        from.distance(apf_core::DVec2::new(0.3, 0.6)) < 0.02,
-        "{from:?}"
-    );
-    assert!(
-        to.distance(apf_core::DVec2::new(2.2, -0.6)) < 0.02,
-        "{to:?}"
-    );
+    assert!(from.distance(DVec2::new(0.3, 0.6)) < 0.02, "{from:?}");
+    assert!(to.distance(DVec2::new(2.2, -0.6)) < 0.02, "{to:?}");
     assert_eq!(
         harness.state().settings().view,
         view,
@@ -870,7 +864,7 @@ fn the_panel_says_what_a_drag_keeps_and_toggles_it() {
         .submit(DocumentCommand::edit(
             apf_viewer::document::DocumentEdit::Move(
                 apf_core::edit::Element::Attractor(0),
-                apf_core::DVec2::new(0.6, -0.5),
+                DVec2::new(0.6, -0.5),
             ),
         ))
         .expect("valid");
@@ -883,7 +877,7 @@ fn a_global_minimum_pulled_off_the_goal_is_explained() {
     let mut harness = harness(default_app());
     let mut scene = scene(&harness);
     scene.attractors.push(apf_core::scene::Attractor {
-        position: apf_core::DVec2::new(2.3, 0.15),
+        position: DVec2::new(2.3, 0.15),
         gamma: 17.02,
         alpha: Some(0.2),
         alpha_ratio: None,
