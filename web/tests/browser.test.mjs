@@ -270,6 +270,8 @@ try {
     await frames(4);
     s = await state();
     check(s.frame.view === "3d" && !(await page.evaluate(() => window.apf.has_panicked())), `the 3D view is shown (${s.frame.view})`);
+    // SwiftShader is a software rasteriser: the 3D view is drawn without multisampling there.
+    check(s.frame.surface_samples === 1, `the 3D view takes one sample per pixel on software GL (${s.frame.surface_samples})`);
     const before3d = await canvasShot();
     const orbitBefore = s.frame.orbit.azimuth;
     await page.mouse.move(450, 420);

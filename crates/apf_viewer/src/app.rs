@@ -73,9 +73,12 @@ impl App {
             .map(|render| crate::graphics::describe(&render.adapter.get_info()));
         app.session.panels_on_clear = true;
         if let Some(render_state) = &cc.wgpu_render_state {
-            app.install_gpu_field(render_state);
-            app.session.software_renderer =
-                crate::graphics::is_software(&render_state.adapter.get_info());
+            let software = crate::graphics::is_software(&render_state.adapter.get_info());
+            app.install_gpu_field_with(
+                render_state,
+                canvas::gpu_field::InstallOptions::for_renderer(software),
+            );
+            app.session.software_renderer = software;
         }
         if let Some(fragment) = fragment.filter(|f| share::has_scene(f)) {
             app.run(Command::Ui(UiCommand::DismissError));
@@ -135,6 +138,8 @@ impl App {
         self.session.gpu_field = true;
         self.session.surface_heights_cached =
             canvas::gpu_field::surface::caches_heights(render_state);
+        self.session.surface_samples =
+            canvas::gpu_field::surface::samples(render_state).unwrap_or(1);
     }
 
     /// Renders the GPU passes at [`crate::graphics::SOFTWARE_RESOLUTION`], as on a software

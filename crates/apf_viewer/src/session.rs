@@ -78,6 +78,9 @@ pub struct Session {
     /// Whether the 3D surface keeps its nodes' heights in a texture
     /// ([`crate::canvas::gpu_field::surface::caches_heights`]).
     pub surface_heights_cached: bool,
+    /// The 3D view's samples per pixel
+    /// ([`crate::canvas::gpu_field::InstallOptions::surface_samples`]); 0 without the GPU passes.
+    pub surface_samples: u32,
     /// Whether the wgpu adapter is a software rasteriser ([`crate::graphics::is_software`]).
     pub software_renderer: bool,
     /// Whether the user is dragging something (a canvas marker, a pan or a widget).

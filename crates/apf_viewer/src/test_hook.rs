@@ -56,6 +56,7 @@ pub fn state_json(app: &App) -> String {
             "renderer": if ctx.gpu_field() { "gpu" } else { "cpu" },
             "field_resolution": ctx.session.field_resolution(),
             "surface_heights": if ctx.session.surface_heights_cached { "texture" } else { "per vertex" },
+            "surface_samples": ctx.session.surface_samples,
             "camera": ctx.settings.view,
             "view": ctx.settings.view_mode.name(),
             "layers": crate::canvas::layers::LAYERS

@@ -266,6 +266,7 @@ fn the_surface_from_cached_heights_is_the_one_whose_vertices_evaluate_the_field(
     let mut cached = harness_installed(None, false, InstallOptions::default(), surface);
     let per_vertex = InstallOptions {
         cache_heights: false,
+        ..InstallOptions::default()
     };
     let mut evaluated = harness_installed(None, false, per_vertex, surface);
     let (a, _) = pixels_of_canvas(&mut cached);
@@ -289,6 +290,52 @@ fn the_surface_from_cached_heights_is_the_one_whose_vertices_evaluate_the_field(
     );
     let (moved, _) = compare(&a, &c);
     assert!(moved > 1.0, "the change shows: {moved}");
+}
+
+#[test]
+fn the_surface_is_multisampled_at_its_edges_and_nowhere_else() {
+    let surface = |settings: &mut Settings| settings.view_mode = ViewMode::Surface;
+    let mut smooth = harness_installed(None, false, InstallOptions::default(), surface);
+    let single = InstallOptions {
+        surface_samples: 1,
+        ..InstallOptions::default()
+    };
+    let mut aliased = harness_installed(None, false, single, surface);
+    assert_eq!(
+        smooth.state().session().surface_samples,
+        4,
+        "lavapipe has 4"
+    );
+    assert_eq!(aliased.state().session().surface_samples, 1);
+    let (a, [width, _]) = pixels_of_canvas(&mut smooth);
+    let (b, _) = pixels_of_canvas(&mut aliased);
+    let (mean, far) = compare(&a, &b);
+    // The pixels that differ sit on an edge: the surface's outline or a crease of an isoline,
+    // where a neighbour of the single-sampled picture differs from them too.
+    let edge = |i: usize| {
+        [i.wrapping_sub(1), i + 1, i.wrapping_sub(width), i + width]
+            .into_iter()
+            .filter_map(|j| b.get(j))
+            .any(|&n| channel_difference(n, b[i]) > 16)
+    };
+    let changed: Vec<usize> = (0..a.len())
+        .filter(|&i| channel_difference(a[i], b[i]) > 16)
+        .collect();
+    let on_edges = changed.iter().filter(|&&i| edge(i)).count();
+    eprintln!(
+        "4 samples against 1: mean difference {mean:.4}/255, {far} pixels over 16/255, {on_edges} on edges"
+    );
+    assert!(far > 100, "the edges are smoothed: {far} pixels changed");
+    assert!(
+        far * 20 < a.len(),
+        "only the edges change: {far} of {}",
+        a.len()
+    );
+    assert!(
+        on_edges * 10 >= changed.len() * 9,
+        "{on_edges} of {}",
+        changed.len()
+    );
 }
 
 #[test]

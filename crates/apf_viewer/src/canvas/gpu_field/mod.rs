@@ -108,12 +108,31 @@ pub struct InstallOptions {
     /// Whether the 3D surface keeps its nodes' heights in a float texture, where the device can
     /// render one; otherwise (or where it cannot) every vertex evaluates the field every frame.
     pub cache_heights: bool,
+    /// The samples per pixel of the 3D view (multisample anti-aliasing of the surface's edges),
+    /// lowered to what the device renders: 4 by default, 1 on a software rasteriser, whose cost
+    /// follows the samples it fills ([`InstallOptions::for_renderer`]).
+    pub surface_samples: u32,
 }
 
 impl Default for InstallOptions {
     fn default() -> Self {
         Self {
             cache_heights: true,
+            surface_samples: SURFACE_SAMPLES,
+        }
+    }
+}
+
+/// The 3D view's samples per pixel on a GPU.
+pub const SURFACE_SAMPLES: u32 = 4;
+
+impl InstallOptions {
+    /// The options for a renderer: a software rasteriser draws the 3D view without
+    /// multisampling.
+    pub fn for_renderer(software: bool) -> Self {
+        Self {
+            surface_samples: if software { 1 } else { SURFACE_SAMPLES },
+            ..Self::default()
         }
     }
 }
@@ -129,7 +148,7 @@ pub fn install(render_state: &RenderState) {
 pub fn install_with(render_state: &RenderState, options: InstallOptions) {
     let shared = Shared::new(render_state);
     let plane = plane::PlanePipeline::new(render_state, &shared);
-    let surface = surface::SurfacePipeline::new(render_state, &shared, options.cache_heights);
+    let surface = surface::SurfacePipeline::new(render_state, &shared, options);
     let mut renderer = render_state.renderer.write();
     renderer.callback_resources.insert(plane);
     renderer.callback_resources.insert(surface);
@@ -231,7 +250,7 @@ fn pipeline(
     layouts: &[&wgpu::BindGroupLayout],
     (vs, fs): (&str, &str),
     (format, blend): (wgpu::TextureFormat, Option<wgpu::BlendState>),
-    depth: Option<wgpu::TextureFormat>,
+    (depth, samples): (Option<wgpu::TextureFormat>, u32),
 ) -> wgpu::RenderPipeline {
     let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some(label),
@@ -260,7 +279,10 @@ fn pipeline(
             stencil: wgpu::StencilState::default(),
             bias: wgpu::DepthBiasState::default(),
         }),
-        multisample: wgpu::MultisampleState::default(),
+        multisample: wgpu::MultisampleState {
+            count: samples,
+            ..wgpu::MultisampleState::default()
+        },
         fragment: Some(wgpu::FragmentState {
             module: &shader,
             entry_point: Some(fs),

@@ -22,9 +22,12 @@ pub(super) fn pixel_size(rect: egui::Rect, pixels_per_point: f32) -> [u32; 2] {
 /// The target at one size.
 pub(super) struct Target {
     size: [u32; 2],
-    /// The colour attachment.
+    /// The colour attachment, or where the multisampled one resolves to: what the blit draws.
     pub(super) color: wgpu::TextureView,
-    /// The depth attachment, when the offscreen was made with one.
+    /// The multisampled colour attachment, when the offscreen has more than one sample.
+    multisampled: Option<wgpu::TextureView>,
+    /// The depth attachment, when the offscreen was made with one (with the samples of the
+    /// colour).
     pub(super) depth: Option<wgpu::TextureView>,
     blit: wgpu::BindGroup,
 }
@@ -39,15 +42,18 @@ pub(super) struct Offscreen {
     sampler: wgpu::Sampler,
     format: wgpu::TextureFormat,
     with_depth: bool,
+    samples: u32,
     target: Option<Target>,
 }
 
 impl Offscreen {
-    /// An offscreen of `format` (egui's target format), with a depth buffer if `with_depth`.
+    /// An offscreen of `format` (egui's target format), with a depth buffer if `with_depth`,
+    /// at `samples` per pixel (resolved before the blit).
     pub(super) fn new(
         device: &wgpu::Device,
         format: wgpu::TextureFormat,
         with_depth: bool,
+        samples: u32,
     ) -> Self {
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("apf offscreen picture"),
@@ -61,7 +67,7 @@ impl Offscreen {
                 &[&layout],
                 ("vs_blit", "fs_blit"),
                 (format, blend),
-                None,
+                (None, 1),
             )
         };
         Self {
@@ -71,8 +77,14 @@ impl Offscreen {
             sampler: linear_sampler(device),
             format,
             with_depth,
+            samples,
             target: None,
         }
+    }
+
+    /// Its samples per pixel.
+    pub(super) fn samples(&self) -> u32 {
+        self.samples
     }
 
     /// The target of `size` pixels, made anew when the size changed.
@@ -83,13 +95,13 @@ impl Offscreen {
                 height: size[1],
                 depth_or_array_layers: 1,
             };
-            let texture = |format, usage, label| {
+            let texture = |format, usage, samples, label| {
                 device
                     .create_texture(&wgpu::TextureDescriptor {
                         label: Some(label),
                         size: extent,
                         mip_level_count: 1,
-                        sample_count: 1,
+                        sample_count: samples,
                         dimension: wgpu::TextureDimension::D2,
                         format,
                         usage,
@@ -100,12 +112,22 @@ impl Offscreen {
             let color = texture(
                 self.format,
                 wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+                1,
                 "apf offscreen picture",
             );
+            let multisampled = (self.samples > 1).then(|| {
+                texture(
+                    self.format,
+                    wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    self.samples,
+                    "apf offscreen samples",
+                )
+            });
             let depth = self.with_depth.then(|| {
                 texture(
                     DEPTH_FORMAT,
                     wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    self.samples,
                     "apf offscreen depth",
                 )
             });
@@ -126,6 +148,7 @@ impl Offscreen {
             self.target = Some(Target {
                 size,
                 color,
+                multisampled,
                 depth,
                 blit,
             });
@@ -139,7 +162,14 @@ impl Offscreen {
         encoder: &'e mut wgpu::CommandEncoder,
         clear: wgpu::Color,
     ) -> wgpu::RenderPass<'e> {
-        begin_pass(&target.color, target.depth.as_ref(), encoder, clear)
+        let attachment = match &target.multisampled {
+            Some(samples) => ColorAttachment::Resolved {
+                samples,
+                into: &target.color,
+            },
+            None => ColorAttachment::Single(&target.color),
+        };
+        begin_pass(attachment, target.depth.as_ref(), encoder, clear)
     }
 
     /// Draws the target, if one was rendered, over the callback's rect: copied if `opaque` (its
@@ -157,22 +187,42 @@ impl Offscreen {
     }
 }
 
+/// Where a pass draws its colour.
+pub(super) enum ColorAttachment<'e> {
+    /// Into one texture, a sample per pixel.
+    Single(&'e wgpu::TextureView),
+    /// Into a multisampled texture, resolved into a texture of one sample per pixel at the end
+    /// of the pass (the samples themselves need not be kept).
+    Resolved {
+        /// The multisampled texture.
+        samples: &'e wgpu::TextureView,
+        /// The texture it resolves into.
+        into: &'e wgpu::TextureView,
+    },
+}
+
 /// A render pass into `color` (and `depth`, when given), cleared to `clear` (and the depth to 1).
 pub(super) fn begin_pass<'e>(
-    color: &'e wgpu::TextureView,
+    color: ColorAttachment<'e>,
     depth: Option<&'e wgpu::TextureView>,
     encoder: &'e mut wgpu::CommandEncoder,
     clear: wgpu::Color,
 ) -> wgpu::RenderPass<'e> {
+    let (view, resolve_target, store) = match color {
+        ColorAttachment::Single(view) => (view, None, wgpu::StoreOp::Store),
+        ColorAttachment::Resolved { samples, into } => {
+            (samples, Some(into), wgpu::StoreOp::Discard)
+        }
+    };
     encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
         label: Some("apf offscreen"),
         color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-            view: color,
+            view,
             depth_slice: None,
-            resolve_target: None,
+            resolve_target,
             ops: wgpu::Operations {
                 load: wgpu::LoadOp::Clear(clear),
-                store: wgpu::StoreOp::Store,
+                store,
             },
         })],
         depth_stencil_attachment: depth.map(|view| wgpu::RenderPassDepthStencilAttachment {

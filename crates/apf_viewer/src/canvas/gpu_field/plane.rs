@@ -36,7 +36,7 @@ impl PlanePipeline {
                 &[&shared.layout],
                 ("vs_main", "fs_main"),
                 (render_state.target_format, blend),
-                None,
+                (None, 1),
             )
         };
         let (uniforms, bind_group) = shared.field_binding(device, &shared.colormap_framebuffer);
@@ -46,7 +46,7 @@ impl PlanePipeline {
             uniforms,
             bind_group,
             srgb_target: shared.srgb_target,
-            offscreen: Offscreen::new(device, render_state.target_format, false),
+            offscreen: Offscreen::new(device, render_state.target_format, false, 1),
             rendered_for: None,
         }
     }

@@ -8,10 +8,10 @@ use eframe::egui_wgpu::{self, CallbackResources, CallbackTrait, RenderState, Scr
 use eframe::wgpu;
 use glam::{Mat4, Vec3};
 
-use super::offscreen::{DEPTH_FORMAT, Offscreen, begin_pass, pixel_size};
+use super::offscreen::{ColorAttachment, DEPTH_FORMAT, Offscreen, begin_pass, pixel_size};
 use super::{
-    FieldPicture, Shared, float_texture_entry, framebuffer_color, pipeline, shader_source,
-    write_floats,
+    FieldPicture, InstallOptions, Shared, float_texture_entry, framebuffer_color, pipeline,
+    shader_source, write_floats,
 };
 
 /// The mesh's nodes per side.
@@ -118,12 +118,17 @@ fn can_cache_heights(render_state: &RenderState) -> bool {
 /// Whether the 3D pass installed on `render_state` ([`super::install`]) keeps its nodes'
 /// heights in a texture (else each vertex evaluates the field).
 pub fn caches_heights(render_state: &RenderState) -> bool {
+    installed(render_state, |surface| surface.heights.is_some()).unwrap_or(false)
+}
+
+/// `read` of the 3D pass installed on `render_state`, or `None` before [`super::install`].
+fn installed<T>(render_state: &RenderState, read: impl FnOnce(&SurfacePipeline) -> T) -> Option<T> {
     render_state
         .renderer
         .read()
         .callback_resources
         .get::<SurfacePipeline>()
-        .is_some_and(|surface| surface.heights.is_some())
+        .map(read)
 }
 
 /// U_t and ∇U_t at the mesh's nodes in a float texture, a node per texel, written only when
@@ -143,7 +148,7 @@ struct HeightCache {
 impl HeightCache {
     fn new(
         device: &wgpu::Device,
-        format: wgpu::TextureFormat,
+        (format, samples): (wgpu::TextureFormat, u32),
         layouts: [&wgpu::BindGroupLayout; 2],
     ) -> Self {
         let heights_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -182,12 +187,12 @@ impl HeightCache {
             &layouts,
             ("vs_heights", "fs_heights"),
             (HEIGHTS_FORMAT, None),
-            None,
+            (None, 1),
         );
         let [field, camera] = layouts;
         let surface = surface_pipeline(
             device,
-            format,
+            (format, samples),
             &[field, camera, &heights_layout],
             ("vs_surface_cached", "fs_surface"),
         );
@@ -211,7 +216,12 @@ impl HeightCache {
         if self.written_for.as_ref() == Some(&key) {
             return;
         }
-        let mut pass = begin_pass(&self.target, None, encoder, wgpu::Color::TRANSPARENT);
+        let mut pass = begin_pass(
+            ColorAttachment::Single(&self.target),
+            None,
+            encoder,
+            wgpu::Color::TRANSPARENT,
+        );
         pass.set_pipeline(&self.pass);
         pass.set_bind_group(0, bind_groups[0], &[]);
         pass.set_bind_group(1, bind_groups[1], &[]);
@@ -238,9 +248,14 @@ pub(super) struct SurfacePipeline {
 }
 
 impl SurfacePipeline {
-    pub(super) fn new(render_state: &RenderState, shared: &Shared, cache_heights: bool) -> Self {
+    pub(super) fn new(
+        render_state: &RenderState,
+        shared: &Shared,
+        options: InstallOptions,
+    ) -> Self {
         let device = &render_state.device;
         let format = render_state.target_format;
+        let samples = supported_samples(render_state, options.surface_samples);
         let camera_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("apf surface camera"),
             entries: &[wgpu::BindGroupLayoutEntry {
@@ -269,10 +284,11 @@ impl SurfacePipeline {
             }],
         });
         let layouts = [&shared.layout, &camera_layout];
-        let surface = surface_pipeline(device, format, &layouts, ("vs_surface", "fs_surface"));
-        let floor = surface_pipeline(device, format, &layouts, ("vs_floor", "fs_floor"));
-        let heights = (cache_heights && can_cache_heights(render_state))
-            .then(|| HeightCache::new(device, format, layouts));
+        let targets = (format, samples);
+        let surface = surface_pipeline(device, targets, &layouts, ("vs_surface", "fs_surface"));
+        let floor = surface_pipeline(device, targets, &layouts, ("vs_floor", "fs_floor"));
+        let heights = (options.cache_heights && can_cache_heights(render_state))
+            .then(|| HeightCache::new(device, targets, layouts));
         let (field_uniforms, field_bind_group) =
             shared.field_binding(device, &shared.colormap_linear);
         let indices = mesh_indices();
@@ -288,7 +304,7 @@ impl SurfacePipeline {
             surface,
             floor,
             heights,
-            offscreen: Offscreen::new(device, format, true),
+            offscreen: Offscreen::new(device, format, true, samples),
             field_uniforms,
             field_bind_group,
             camera_uniforms,
@@ -315,10 +331,10 @@ fn mesh_indices() -> Vec<u32> {
 }
 
 /// A pipeline of `surface.wgsl` with the entry points `entries` (the surface's or the floor's),
-/// depth-tested.
+/// depth-tested, into a target of `format` at `samples` per pixel.
 fn surface_pipeline(
     device: &wgpu::Device,
-    format: wgpu::TextureFormat,
+    (format, samples): (wgpu::TextureFormat, u32),
     layouts: &[&wgpu::BindGroupLayout],
     entries: (&str, &str),
 ) -> wgpu::RenderPipeline {
@@ -329,8 +345,33 @@ fn surface_pipeline(
         layouts,
         entries,
         (format, None),
-        Some(DEPTH_FORMAT),
+        (Some(DEPTH_FORMAT), samples),
     )
+}
+
+/// The most samples per pixel, up to `wanted`, that the device renders both the colour target
+/// and the depth buffer at (every device renders one).
+fn supported_samples(render_state: &RenderState, wanted: u32) -> u32 {
+    let renders = |format, samples| {
+        render_state
+            .adapter
+            .get_texture_format_features(format)
+            .flags
+            .sample_count_supported(samples)
+    };
+    [16, 8, 4, 2]
+        .into_iter()
+        .filter(|&samples| samples <= wanted)
+        .find(|&samples| {
+            renders(render_state.target_format, samples) && renders(DEPTH_FORMAT, samples)
+        })
+        .unwrap_or(1)
+}
+
+/// The samples per pixel the 3D view was made with (see [`InstallOptions::surface_samples`]),
+/// or `None` before [`super::install`].
+pub fn samples(render_state: &RenderState) -> Option<u32> {
+    installed(render_state, |surface| surface.offscreen.samples())
 }
 
 /// The paint callback of one frame's 3D pass.
