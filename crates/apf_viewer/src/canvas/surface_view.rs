@@ -2,7 +2,8 @@
 //! drawn on the GPU by [`gpu_field::surface`], with the goal, the obstacles, the attractors and
 //! the critical points at their heights, and the run draped on the surface with the robot at
 //! the playback time (drawn over the picture, from the same camera). Dragging orbits, the wheel
-//! or a pinch zooms, a right or Shift drag pans, a double click resets the camera.
+//! or a pinch zooms, a right or Shift drag (or two fingers) pans, a double click resets the
+//! camera.
 
 use apf_core::DVec2;
 use apf_core::analysis::HeatScaling;
@@ -94,17 +95,22 @@ pub fn ui(ui: &mut egui::Ui, rect: Rect, ctx: &ViewerContext<'_>, commands: &mut
 /// The camera after this frame's gestures on the view.
 fn gestures(ui: &egui::Ui, response: &egui::Response, orbit: Orbit) -> Orbit {
     let mut next = orbit;
+    // Two fingers pinch to zoom and move together to pan, as on the 2D canvas; the first
+    // finger's drag, which the browser also reports, does not orbit meanwhile.
+    let two_fingers = ui
+        .input(|i| i.multi_touch())
+        .filter(|touch| response.rect.contains(touch.center_pos));
+    if let Some(touch) = two_fingers {
+        next.target = panned(orbit, touch.translation_delta);
+        next.zoom *= f64::from(touch.zoom_delta);
+        return next.clamped();
+    }
     if response.dragged() {
         let d = response.drag_delta();
         let pan =
             response.dragged_by(egui::PointerButton::Secondary) || ui.input(|i| i.modifiers.shift);
         if pan {
-            // Move the target along the ground, in the camera's frame.
-            let (sin, cos) = orbit.azimuth.to_radians().sin_cos();
-            let metres = 0.004 / orbit.zoom;
-            let right = DVec2::new(-sin, cos);
-            let back = DVec2::new(cos, sin);
-            next.target -= (f64::from(d.x) * right - f64::from(d.y) * back) * metres;
+            next.target = panned(orbit, d);
         } else {
             next.azimuth -= f64::from(d.x) * ORBIT_PER_POINT;
             next.elevation += f64::from(d.y) * 0.3;
@@ -121,6 +127,16 @@ fn gestures(ui: &egui::Ui, response: &egui::Response, orbit: Orbit) -> Orbit {
         };
     }
     next.clamped()
+}
+
+/// The camera's target moved along the ground by a drag of `delta` points, in the camera's
+/// frame (the ground follows the pointer).
+fn panned(orbit: Orbit, delta: egui::Vec2) -> DVec2 {
+    let (sin, cos) = orbit.azimuth.to_radians().sin_cos();
+    let metres = 0.004 / orbit.zoom;
+    let right = DVec2::new(-sin, cos);
+    let back = DVec2::new(cos, sin);
+    orbit.target - (f64::from(delta.x) * right - f64::from(delta.y) * back) * metres
 }
 
 /// The reset button and the clip height, in the view's top-left corner.

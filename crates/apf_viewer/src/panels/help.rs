@@ -45,6 +45,19 @@ const GESTURES: &[(&str, &str)] = &[
     ),
 ];
 
+/// The 3D view's gestures, as (gesture, effect).
+const SURFACE_GESTURES: &[(&str, &str)] = &[
+    ("Drag", "orbit the camera about the region"),
+    ("Wheel, or pinch", "zoom"),
+    ("Right or Shift+drag, two fingers", "pan along the ground"),
+    ("Double-click, or ⟲ Camera", "back to the first view"),
+    (
+        "clip at",
+        "cut the surface at that multiple of the colour scale's top (the peaks of the \
+         obstacles would dwarf the rest)",
+    ),
+];
+
 impl Panel for HelpWindow {
     fn title(&self) -> &'static str {
         "Help"
@@ -98,6 +111,20 @@ impl Panel for HelpWindow {
     }
 }
 
+/// A table of (gesture, effect).
+fn gestures(ui: &mut egui::Ui, id: &str, rows: &[(&str, &str)]) {
+    egui::Grid::new(id)
+        .num_columns(2)
+        .striped(true)
+        .show(ui, |ui| {
+            for (gesture, effect) in rows {
+                ui.strong(*gesture);
+                ui.add(egui::Label::new(*effect).wrap());
+                ui.end_row();
+            }
+        });
+}
+
 fn body(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
     ui.heading("What am I looking at?");
     for paragraph in INTRO {
@@ -105,16 +132,10 @@ fn body(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
     }
     ui.add_space(6.0);
     ui.heading("The canvas");
-    egui::Grid::new("help_gestures")
-        .num_columns(2)
-        .striped(true)
-        .show(ui, |ui| {
-            for (gesture, effect) in GESTURES {
-                ui.strong(*gesture);
-                ui.add(egui::Label::new(*effect).wrap());
-                ui.end_row();
-            }
-        });
+    gestures(ui, "help_gestures", GESTURES);
+    ui.add_space(6.0);
+    ui.heading("The 3D view (3D, 2D | 3D)");
+    gestures(ui, "help_surface_gestures", SURFACE_GESTURES);
     ui.add_space(6.0);
     ui.heading("Keyboard shortcuts");
     egui::Grid::new("help_shortcuts")

@@ -19,6 +19,8 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_setup};
 
+use crate::support::touch_frames;
+
 const SIZE: egui::Vec2 = egui::vec2(900.0, 600.0);
 
 /// The default scene's app with `settings` changed by `change`, on a wgpu device with the GPU
@@ -335,6 +337,41 @@ fn the_surface_is_multisampled_at_its_edges_and_nowhere_else() {
         on_edges * 10 >= changed.len() * 9,
         "{on_edges} of {}",
         changed.len()
+    );
+}
+
+#[test]
+fn two_fingers_zoom_and_pan_the_surface_without_orbiting_it() {
+    let mut harness = harness(|settings| settings.view_mode = ViewMode::Surface);
+    let c = harness
+        .state()
+        .canvas_transform()
+        .expect("drawn")
+        .rect
+        .center();
+    let before = harness.state().settings().orbit;
+    // The fingers spread (a pinch out) while they move right together; the first one, which
+    // also drives the pointer, moves left then right.
+    let frames: Vec<[egui::Pos2; 2]> = (0..8)
+        .map(|k| {
+            let (spread, shift) = (30.0 + 10.0 * k as f32, egui::vec2(8.0 * k as f32, 0.0));
+            [
+                c - egui::vec2(spread, 0.0) + shift,
+                c + egui::vec2(spread, 0.0) + shift,
+            ]
+        })
+        .collect();
+    touch_frames(&mut harness, &frames);
+    let after = harness.state().settings().orbit;
+    assert!(after.zoom > 1.5 * before.zoom, "{before:?} -> {after:?}");
+    assert!(
+        after.target.distance(before.target) > 0.01,
+        "panned: {before:?} -> {after:?}"
+    );
+    assert_eq!(
+        (after.azimuth, after.elevation),
+        (before.azimuth, before.elevation),
+        "not orbited"
     );
 }
 

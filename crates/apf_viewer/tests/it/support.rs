@@ -1,5 +1,5 @@
 //! What the viewer's kittest modules share: the app of a returning visitor, a harness around it,
-//! world-to-screen positions and a pointer drag.
+//! world-to-screen positions, a pointer drag and a two-finger gesture.
 
 use apf_core::DVec2;
 use apf_viewer::App;
@@ -54,4 +54,40 @@ pub fn drag(harness: &mut Harness<'_, App>, from: egui::Pos2, to: egui::Pos2) {
     }
     harness.drop_at(to);
     harness.run_steps(3);
+}
+
+/// Two touches on the canvas, each frame at the given positions, with the pointer events that
+/// eframe's web runner sends for the first finger (a press, moves, a release).
+pub fn touch_frames(harness: &mut Harness<'_, App>, frames: &[[egui::Pos2; 2]]) {
+    let device_id = egui::TouchDeviceId(1);
+    for (k, points) in frames.iter().enumerate() {
+        let primary = points[0];
+        harness.event(egui::Event::PointerMoved(primary));
+        if k == 0 || k + 1 == frames.len() {
+            harness.event(egui::Event::PointerButton {
+                pos: primary,
+                button: egui::PointerButton::Primary,
+                pressed: k == 0,
+                modifiers: egui::Modifiers::NONE,
+            });
+        }
+        let phase = if k == 0 {
+            egui::TouchPhase::Start
+        } else if k + 1 == frames.len() {
+            egui::TouchPhase::End
+        } else {
+            egui::TouchPhase::Move
+        };
+        for (finger, pos) in points.iter().enumerate() {
+            harness.event(egui::Event::Touch {
+                device_id,
+                id: egui::TouchId(finger as u64),
+                phase,
+                pos: *pos,
+                force: None,
+            });
+        }
+        harness.run_steps(1);
+    }
+    harness.run_steps(2);
 }

@@ -15,7 +15,7 @@ use egui::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
-use crate::support::{default_app, drag, harness_with, report, screen};
+use crate::support::{default_app, drag, harness_with, report, screen, touch_frames};
 
 const SIZE: egui::Vec2 = egui::vec2(1280.0, 800.0);
 
@@ -891,42 +891,6 @@ fn a_global_minimum_pulled_off_the_goal_is_explained() {
     assert_eq!(report(&harness).spurious_minima, 0);
     harness.get_by_label_contains("No spurious minimum");
     harness.get_by_label_contains("the global minimum of U_t has moved off the goal x_d");
-}
-
-/// Two touches on the canvas, each frame at the given positions, with the pointer events that
-/// eframe's web runner sends for the first finger (a press, moves, a release).
-fn touch_frames(harness: &mut Harness<'_, App>, frames: &[[egui::Pos2; 2]]) {
-    let device_id = egui::TouchDeviceId(1);
-    for (k, points) in frames.iter().enumerate() {
-        let primary = points[0];
-        harness.event(egui::Event::PointerMoved(primary));
-        if k == 0 || k + 1 == frames.len() {
-            harness.event(egui::Event::PointerButton {
-                pos: primary,
-                button: egui::PointerButton::Primary,
-                pressed: k == 0,
-                modifiers: egui::Modifiers::NONE,
-            });
-        }
-        let phase = if k == 0 {
-            egui::TouchPhase::Start
-        } else if k + 1 == frames.len() {
-            egui::TouchPhase::End
-        } else {
-            egui::TouchPhase::Move
-        };
-        for (finger, pos) in points.iter().enumerate() {
-            harness.event(egui::Event::Touch {
-                device_id,
-                id: egui::TouchId(finger as u64),
-                phase,
-                pos: *pos,
-                force: None,
-            });
-        }
-        harness.run_steps(1);
-    }
-    harness.run_steps(2);
 }
 
 #[test]
