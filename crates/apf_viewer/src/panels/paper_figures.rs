@@ -8,6 +8,7 @@ use super::Panel;
 use crate::command::{CommandQueue, DocumentCommand, IoCommand};
 use crate::context::ViewerContext;
 use crate::export::FigureFormat;
+use crate::math_text::MathLabel;
 
 /// The figures section.
 pub struct PaperFiguresPanel;
@@ -22,45 +23,43 @@ impl Panel for PaperFiguresPanel {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
-        ui.weak("Each regenerated from a preset, as `apf figure ID` does.");
-        egui::Grid::new("paper_figures")
-            .num_columns(2)
-            .striped(true)
-            .show(ui, |ui| {
-                for figure in FIGURES {
-                    let about = if figure.change.is_empty() {
-                        format!("{}\n\nThe paper: {}", figure.title, figure.paper_caption)
-                    } else {
-                        format!(
-                            "{}\n\nThe paper: {}\n\nHere: {}",
-                            figure.title, figure.paper_caption, figure.change
-                        )
-                    };
-                    ui.label(format!("Figure {}", figure.id))
-                        .on_hover_text(about);
-                    ui.horizontal(|ui| {
-                        for format in [FigureFormat::Svg, FigureFormat::Png] {
-                            let name = format.extension().to_uppercase();
-                            if ui
-                                .small_button(format!("⬇ {name}"))
-                                .on_hover_text(format!("Download figure {} as {name}", figure.id))
-                                .clicked()
-                            {
-                                commands.push(IoCommand::ExportPaperFigure(figure.id, format));
-                            }
-                        }
-                        if ui
-                            .small_button("Scene")
-                            .on_hover_text(format!("Open the preset {}", figure.preset))
-                            .clicked()
-                            && let Some(scene) = apf_core::presets::preset(figure.preset)
-                                .and_then(|p| p.scene().ok())
-                        {
-                            commands.push(DocumentCommand::Load(Box::new(scene)));
-                        }
-                    });
-                    ui.end_row();
+        ui.weak("Each regenerated from a preset, as `apf figure ID` does; hover for the paper's caption.");
+        for figure in FIGURES {
+            let about = if figure.change.is_empty() {
+                format!("{}\n\nThe paper: {}", figure.title, figure.paper_caption)
+            } else {
+                format!(
+                    "{}\n\nThe paper: {}\n\nHere: {}",
+                    figure.title, figure.paper_caption, figure.change
+                )
+            };
+            ui.add_space(2.0);
+            ui.horizontal(|ui| {
+                ui.strong(format!("Figure {}", figure.id))
+                    .on_hover_text(about.clone());
+                for format in [FigureFormat::Svg, FigureFormat::Png] {
+                    let name = format.extension().to_uppercase();
+                    if ui
+                        .small_button(format!("⬇ {name}"))
+                        .on_hover_text(format!("Download figure {} as {name}", figure.id))
+                        .clicked()
+                    {
+                        commands.push(IoCommand::ExportPaperFigure(figure.id, format));
+                    }
+                }
+                if ui
+                    .small_button("Scene")
+                    .on_hover_text(format!("Open the preset {}", figure.preset))
+                    .clicked()
+                    && let Some(scene) =
+                        apf_core::presets::preset(figure.preset).and_then(|p| p.scene().ok())
+                {
+                    commands.push(DocumentCommand::Load(Box::new(scene)));
                 }
             });
+            // What it shows, in view: a touch screen has no hover.
+            ui.add(MathLabel::new(figure.title).color(ui.visuals().weak_text_color()))
+                .on_hover_text(about);
+        }
     }
 }

@@ -1046,8 +1046,10 @@ fn the_figures_of_the_paper_download_what_apf_figure_writes() {
     harness.run_steps(3);
     harness.get_by_label("Figures of the paper").click();
     harness.run_steps(3);
+    // Each with what it shows in view (a touch screen has no hover for the caption).
     for figure in apf_figure::paper::FIGURES {
         harness.get_by_label(&format!("Figure {}", figure.id));
+        harness.get_by_label(figure.title);
     }
     // One click on figure 2a's SVG button writes the file `apf figure 2a --out F.svg` writes.
     let index = apf_figure::paper::FIGURES
