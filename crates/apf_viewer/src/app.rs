@@ -532,6 +532,7 @@ impl App {
             }
             UiCommand::DismissError => self.session.error = None,
             UiCommand::DismissNotice => self.session.notice = None,
+            UiCommand::ShowNotice(text) => self.session.notice = Some(text),
             UiCommand::Lesson(lesson) => self.settings.lesson = lesson.clamped(),
             UiCommand::SideSection { title, open } => {
                 self.settings.side_sections.insert(title.to_owned(), open);

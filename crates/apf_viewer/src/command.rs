@@ -118,6 +118,8 @@ pub enum UiCommand {
     DismissError,
     /// Hide the notice line.
     DismissNotice,
+    /// Show this in the notice line (what a loaded preset is, for instance).
+    ShowNotice(String),
     /// Open or close the lesson, at a step.
     Lesson(LessonState),
     /// Open or close a section of the side panel, by its title.

@@ -205,7 +205,11 @@ fn paint(
             Align2::CENTER_TOP,
             &format!("α̃ = {alpha_tilde:.4}"),
             font.clone(),
-            Color32::from_rgb(240, 100, 80),
+            themed(
+                visuals,
+                Color32::from_rgb(240, 100, 80),
+                Color32::from_rgb(185, 45, 25),
+            ),
         );
     }
     if let Some(value) = onset.value() {
@@ -246,7 +250,11 @@ fn paint(
         Align2::LEFT_TOP,
         onset.caption(),
         font.clone(),
-        Color32::from_rgb(190, 150, 255),
+        themed(
+            visuals,
+            Color32::from_rgb(190, 150, 255),
+            Color32::from_rgb(110, 60, 190),
+        ),
     );
     // The handle.
     let hx = x_of(value);
@@ -287,4 +295,9 @@ fn paint(
         tooltip.popup = tooltip.popup.align(egui::RectAlign::TOP_START);
         tooltip.show(|ui| ui.label(tip));
     }
+}
+
+/// `dark` on a dark theme, `light` on a light one: a caption's colour that reads on both.
+fn themed(visuals: &egui::Visuals, dark: Color32, light: Color32) -> Color32 {
+    if visuals.dark_mode { dark } else { light }
 }

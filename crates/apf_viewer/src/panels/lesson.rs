@@ -85,7 +85,7 @@ fn task_line(
         })
     });
     let (mark, color) = if done {
-        ("✔ Done: ", egui::Color32::from_rgb(90, 200, 120))
+        ("✔ Done: ", super::widgets::verdict_color(ui, Some(true)))
     } else {
         ("☐ Try it: ", ui.visuals().warn_fg_color)
     };

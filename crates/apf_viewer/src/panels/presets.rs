@@ -3,7 +3,7 @@
 use apf_core::presets::PRESETS;
 
 use super::Panel;
-use crate::command::{CommandQueue, DocumentCommand};
+use crate::command::{CommandQueue, DocumentCommand, UiCommand};
 use crate::context::ViewerContext;
 
 /// The presets section.
@@ -22,6 +22,11 @@ impl Panel for PresetsPanel {
                     && let Ok(scene) = preset.scene()
                 {
                     commands.push(DocumentCommand::Load(Box::new(scene)));
+                    // What it is, also where a touch screen shows it (it has no hover).
+                    commands.push(UiCommand::ShowNotice(format!(
+                        "Preset {label}: {}",
+                        preset.description
+                    )));
                 }
             }
         });

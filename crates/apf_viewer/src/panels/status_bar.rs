@@ -1,16 +1,10 @@
 //! The status bar: the cursor's position with U_t and |∇U_t| there, timings, the jobs under way,
 //! the work-budget warnings, and the error and notice lines.
 
-use egui::Color32;
-
 use super::Panel;
+use super::widgets::{MessageKind, message_color};
 use crate::command::{CommandQueue, UiCommand};
 use crate::context::ViewerContext;
-
-/// The colour of warnings.
-pub const WARNING: Color32 = Color32::from_rgb(240, 190, 80);
-/// The colour of errors.
-pub const ERROR: Color32 = Color32::from_rgb(255, 110, 100);
 
 /// The status bar.
 pub struct StatusBar;
@@ -93,23 +87,34 @@ impl Panel for StatusBar {
             busy_slot(ui, ctx, room);
         });
         budget_warnings(ui, ctx);
-        if let Some(error) = &ctx.session.error {
-            ui.horizontal(|ui| {
-                ui.colored_label(ERROR, format!("⚠ {error}"));
-                if ui.small_button("✖").on_hover_text("Dismiss").clicked() {
-                    commands.push(UiCommand::DismissError);
-                }
-            });
+        if let Some(error) = &ctx.session.error
+            && dismissible_line(ui, MessageKind::Error, format!("⚠ {error}"))
+        {
+            commands.push(UiCommand::DismissError);
         }
-        if let Some(notice) = &ctx.session.notice {
-            ui.horizontal(|ui| {
-                ui.colored_label(Color32::from_rgb(255, 210, 90), format!("ℹ {notice}"));
-                if ui.small_button("✖").on_hover_text("Dismiss").clicked() {
-                    commands.push(UiCommand::DismissNotice);
-                }
-            });
+        if let Some(notice) = &ctx.session.notice
+            && dismissible_line(ui, MessageKind::Notice, format!("ℹ {notice}"))
+        {
+            commands.push(UiCommand::DismissNotice);
         }
     }
+}
+
+/// A message with its dismiss button first, so that the button stays in view however long the
+/// message (it wraps, on a phone over several lines). Returns whether the button was clicked.
+fn dismissible_line(ui: &mut egui::Ui, kind: MessageKind, text: String) -> bool {
+    ui.horizontal(|ui| {
+        let dismissed = ui.small_button("✖").on_hover_text("Dismiss").clicked();
+        message(ui, kind, text);
+        dismissed
+    })
+    .inner
+}
+
+/// A message in its colour, wrapped to the width there is.
+fn message(ui: &mut egui::Ui, kind: MessageKind, text: impl Into<String>) {
+    let color = message_color(ui, kind);
+    ui.add(egui::Label::new(egui::RichText::new(text).color(color)).wrap());
 }
 
 /// A monospace text that never wraps inside (a narrow line moves it to the next row whole).
@@ -149,8 +154,9 @@ fn budget_warnings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
         return;
     };
     if !outputs.report.critical_points_complete && !outputs.searching() {
-        ui.colored_label(
-            WARNING,
+        message(
+            ui,
+            MessageKind::Warning,
             "⚠ the critical-point search ran out of its work budget: points may be missing",
         );
     }
@@ -163,8 +169,9 @@ fn budget_warnings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
         .map(|(i, _)| format!("x_a[{i}]"))
         .collect();
     if !incomplete.is_empty() {
-        ui.colored_label(
-            WARNING,
+        message(
+            ui,
+            MessageKind::Warning,
             format!(
                 "⚠ numeric onset not known (work budget spent) for {}",
                 incomplete.join(", ")

@@ -56,6 +56,29 @@ pub fn verdict_color(ui: &egui::Ui, verdict: Option<bool>) -> Color32 {
     }
 }
 
+/// What a message line of the status bar says.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MessageKind {
+    /// Something failed (an input refused, an export that could not be written).
+    Error,
+    /// A result may be incomplete (a work budget spent).
+    Warning,
+    /// Information (what a loaded preset is, an export written).
+    Notice,
+}
+
+/// The colour of a message of `kind` that reads on the current theme: dark enough on a light
+/// panel and light enough on a dark one.
+pub fn message_color(ui: &egui::Ui, kind: MessageKind) -> Color32 {
+    match (kind, ui.visuals().dark_mode) {
+        (MessageKind::Error, _) => verdict_color(ui, Some(false)),
+        (MessageKind::Warning, true) => Color32::from_rgb(240, 190, 80),
+        (MessageKind::Warning, false) => Color32::from_rgb(150, 90, 0),
+        (MessageKind::Notice, true) => Color32::from_rgb(140, 195, 255),
+        (MessageKind::Notice, false) => Color32::from_rgb(0, 85, 160),
+    }
+}
+
 /// Asks for another frame while the window `name` is still changing its rectangle. An egui
 /// window settles its size over a few frames, and without input (a touch screen before the
 /// first tap) nothing else asks for them: the window would stay half-drawn.

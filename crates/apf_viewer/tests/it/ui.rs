@@ -6,7 +6,7 @@ use apf_core::DVec2;
 use apf_core::presets::PRESETS;
 use apf_core::sim::Outcome;
 use apf_viewer::App;
-use apf_viewer::command::{DocumentCommand, JobCommand};
+use apf_viewer::command::{DocumentCommand, JobCommand, UiCommand};
 use apf_viewer::panels::alpha_slider;
 use apf_viewer::persistence::Stored;
 use apf_viewer::settings::Settings;
@@ -1147,4 +1147,37 @@ fn many_attractors_never_widen_the_side_panel() {
         play.min.x >= width - 400.0 && play.max.x <= width,
         "the panel stays in the window: the play button at {play:?}"
     );
+}
+
+#[test]
+fn a_preset_says_what_it_is_and_a_long_message_wraps_on_a_phone() {
+    let (width, height) = (390.0, 844.0);
+    let mut harness = harness_with(default_app(), egui::vec2(width, height), 3);
+    // The panel is a bottom sheet there; a preset from it.
+    harness
+        .state_mut()
+        .submit(UiCommand::ToggleSheet)
+        .expect("ui");
+    harness.run_steps(3);
+    let preset = PRESETS
+        .iter()
+        .find(|p| p.name == "crossing-obstacle")
+        .expect("a preset");
+    harness
+        .get_by_role_and_label(Role::Button, "crossing-obstacle")
+        .click();
+    harness.run_steps(3);
+    let notice = harness.state().session().notice.clone().expect("a notice");
+    assert!(notice.contains(preset.description), "{notice}");
+    // The message wraps to the screen and its dismiss button is in view.
+    let line = harness.get_by_label_contains("An obstacle crosses").rect();
+    assert!(line.right() <= width && line.height() > 30.0, "{line:?}");
+    let dismiss = harness.get_by_label("✖").rect();
+    assert!(
+        dismiss.right() <= width && dismiss.bottom() <= height,
+        "{dismiss:?}"
+    );
+    harness.get_by_label("✖").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().session().notice, None);
 }
