@@ -294,6 +294,11 @@ try {
     s = await state();
     const after3d = await canvasShot();
     check(Math.abs(s.frame.orbit.azimuth - orbitBefore) > 10 && after3d !== before3d, `a drag orbits the camera (azimuth ${orbitBefore.toFixed(0)}° → ${s.frame.orbit.azimuth.toFixed(0)}°) and the picture changes`);
+    // The pointer over the surface reads the field at the ground point under it.
+    await page.mouse.move(450, 420);
+    await frames(2);
+    const hover3d = (await state()).frame.hover;
+    check(Array.isArray(hover3d) && hover3d.every(Number.isFinite), `the pointer on the surface reads the point under it (${JSON.stringify(hover3d)})`);
     info(`orbiting the 3D view (256×256 mesh, heights ${s.frame.surface_heights}): frames ${orbitFrame.toFixed(0)} ms apart (${orbitDrawn} frames over 10 pointer steps of ${median(orbitTimes).toFixed(0)} ms, median), against ${gpuFrame.toFixed(0)} ms dragging in 2D: ${(orbitFrame / gpuFrame).toFixed(2)}×`);
     await page.evaluate(() => window.apf.set_view("split"));
     await frames(3);

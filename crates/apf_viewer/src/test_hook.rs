@@ -57,6 +57,7 @@ pub fn state_json(app: &App) -> String {
             "field_resolution": ctx.session.field_resolution(),
             "surface_heights": if ctx.session.surface_heights_cached { "texture" } else { "per vertex" },
             "surface_samples": ctx.session.surface_samples,
+            "hover": ctx.hover_world.map(|p| [p.x, p.y]),
             "camera": ctx.settings.view,
             "view": ctx.settings.view_mode.name(),
             "layers": crate::canvas::layers::LAYERS

@@ -108,19 +108,22 @@ pub fn ui(
     match ctx.settings.view_mode {
         ViewMode::Plane => plane(ui, rect, ctx, memory, commands),
         ViewMode::Surface => {
-            surface_view::ui(ui, rect, ctx, commands);
+            let hover_world = surface_view::ui(ui, rect, ctx, commands);
             // The plane's transform still sets the visible region (the isoline levels).
             CanvasOutput {
                 transform: transform_for(ctx, rect, commands),
-                hover_world: None,
+                hover_world,
                 dragging: false,
             }
         }
         ViewMode::Split => {
             let (left, right) = rect.split_left_right_at_fraction(0.5);
             let output = plane(ui, left.shrink2(vec2(1.0, 0.0)), ctx, memory, commands);
-            surface_view::ui(ui, right.shrink2(vec2(1.0, 0.0)), ctx, commands);
-            output
+            let on_surface = surface_view::ui(ui, right.shrink2(vec2(1.0, 0.0)), ctx, commands);
+            CanvasOutput {
+                hover_world: output.hover_world.or(on_surface),
+                ..output
+            }
         }
     }
 }

@@ -23,8 +23,15 @@ const ORBIT_PER_POINT: f64 = 0.4;
 /// The most path points drawn (the path is thinned to this many, evenly by tick).
 const PATH_POINTS: usize = 1500;
 
-/// The 3D view in `rect`: its picture, its markers and its camera's gestures.
-pub fn ui(ui: &mut egui::Ui, rect: Rect, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+/// The 3D view in `rect`: its picture, its markers and its camera's gestures. Returns the point
+/// of the ground under the pointer where it is over the surface (the status bar's x, U_t and
+/// |∇U_t| are for it).
+pub fn ui(
+    ui: &mut egui::Ui,
+    rect: Rect,
+    ctx: &ViewerContext<'_>,
+    commands: &mut CommandQueue,
+) -> Option<DVec2> {
     let response = ui.allocate_rect(rect, Sense::click_and_drag());
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "surface of U_t"));
     let painter = ui.painter_at(rect);
@@ -50,11 +57,9 @@ pub fn ui(ui: &mut egui::Ui, rect: Rect, ctx: &ViewerContext<'_>, commands: &mut
             FontId::proportional(15.0),
             Color32::from_gray(220),
         );
-        return;
+        return None;
     }
-    let Some(outputs) = ctx.outputs() else {
-        return;
-    };
+    let outputs = ctx.outputs()?;
     let orbit = gestures(ui, &response, ctx.settings.orbit);
     if orbit != ctx.settings.orbit {
         commands.push(ViewCommand::SetOrbit(orbit));
@@ -90,6 +95,11 @@ pub fn ui(ui: &mut egui::Ui, rect: Rect, ctx: &ViewerContext<'_>, commands: &mut
     marks.path(ctx, outputs);
     marks.scene(ctx, outputs);
     camera_controls(ui, rect, orbit, commands);
+    // Not while the camera turns under the pointer: the reading would only flicker.
+    response
+        .hover_pos()
+        .filter(|_| !response.dragged())
+        .and_then(|pos| marks.under(pos))
 }
 
 /// The camera after this frame's gestures on the view.
@@ -191,6 +201,14 @@ impl Marks<'_> {
         let z = self.camera.height_of(self.field.value(p)) + lift;
         self.camera
             .project(self.rect, Vec3::new(d.x as f32, d.y as f32, z))
+    }
+
+    /// The world point whose place on the surface is drawn at `pos`, if the surface is there.
+    fn under(&self, pos: egui::Pos2) -> Option<DVec2> {
+        let at = |x: f32, y: f32| self.center + DVec2::new(f64::from(x), f64::from(y));
+        let height = |x, y| self.camera.height_of(self.field.value(at(x, y)));
+        let picked = self.camera.pick(self.rect, pos, height)?;
+        Some(at(picked.x, picked.y))
     }
 
     /// The run draped on the surface, and the robot at the playback time.

@@ -9,7 +9,7 @@
 //! measures to their segments; a scene with more segments than the GPU holds is drawn on the
 //! CPU path.
 
-use apf_core::{Field, Scene};
+use apf_core::{DVec2, Field, Scene};
 use apf_viewer::App;
 use apf_viewer::canvas::gpu_field::{self, FieldPicture, InstallOptions, MAX_SEGMENTS};
 use apf_viewer::persistence::Stored;
@@ -376,6 +376,44 @@ fn two_fingers_zoom_and_pan_the_surface_without_orbiting_it() {
 }
 
 #[test]
+fn the_status_bar_reads_the_field_where_the_pointer_is_on_the_surface() {
+    let mut harness = harness(|settings| settings.view_mode = ViewMode::Surface);
+    let rect = harness.state().canvas_transform().expect("drawn").rect;
+    let hover = |harness: &mut Harness<'static, App>, pos: egui::Pos2| {
+        harness.hover_at(pos);
+        harness.run_steps(2);
+        let state: serde_json::Value =
+            serde_json::from_str(&apf_viewer::test_hook::state_json(harness.state()))
+                .expect("json");
+        state["frame"]["hover"]
+            .as_array()
+            .map(|xy| DVec2::new(xy[0].as_f64().expect("x"), xy[1].as_f64().expect("y")))
+    };
+    // The default camera looks at the middle of the region: the surface is there.
+    let region = harness
+        .state()
+        .derived()
+        .outputs()
+        .expect("computed")
+        .report
+        .region;
+    let middle = hover(&mut harness, rect.center()).expect("over the surface");
+    assert!(
+        region.contains(middle) && middle.distance(region.center()) < 0.5,
+        "{middle:?} in {region:?}"
+    );
+    harness.get_by_label_contains(&format!("{:+8.3}", middle.x));
+    // A little to the right on screen is elsewhere on the ground.
+    let beside = hover(&mut harness, rect.center() + egui::vec2(60.0, 0.0)).expect("surface");
+    assert!(beside.distance(middle) > 0.05, "{middle:?} {beside:?}");
+    // The sky above the surface reads nothing.
+    assert_eq!(
+        hover(&mut harness, rect.left_top() + egui::vec2(300.0, 40.0)),
+        None
+    );
+}
+
+#[test]
 fn the_surface_of_u_t_is_drawn_and_orbits() {
     let mut harness = harness(|settings| settings.view_mode = ViewMode::Surface);
     let (before, _) = pixels_of_canvas(&mut harness);
@@ -521,7 +559,7 @@ fn walls_and_polygons_are_packed_about_the_centre_within_the_caps() {
         high: 1.0,
         knee: 1.0,
     };
-    let center = apf_core::DVec2::new(1.0, 0.5);
+    let center = DVec2::new(1.0, 0.5);
     let picture = FieldPicture::new(&field, center, heat, &[]);
     // The disc and the attractor are Gaussian terms; the wall and the polygon are shapes over
     // one and six segments.

@@ -51,6 +51,57 @@ impl SurfaceCamera {
         ))
     }
 
+    /// The point of the surface under `pos` in `rect` (relative to the region's centre, with
+    /// its height), given the surface's height at each point of the ground: the first place
+    /// where the ray through `pos` passes from above the surface to below it, or `None` where
+    /// the ray misses it.
+    pub fn pick(
+        &self,
+        rect: egui::Rect,
+        pos: egui::Pos2,
+        surface_height: impl Fn(f32, f32) -> f32,
+    ) -> Option<Vec3> {
+        let ndc_x = 2.0 * (pos.x - rect.left()) / rect.width() - 1.0;
+        let ndc_y = 1.0 - 2.0 * (pos.y - rect.top()) / rect.height();
+        let inverse = self.view_projection.inverse();
+        let unproject = |depth: f32| {
+            let p = inverse * glam::Vec4::new(ndc_x, ndc_y, depth, 1.0);
+            (p.w.abs() > 1e-12).then(|| p.truncate() / p.w)
+        };
+        let (near, far) = (unproject(0.0)?, unproject(1.0)?);
+        let direction = far - near;
+        // Where the ray is over the region, below the clip height.
+        let [x0, y0, w, h] = self.grid;
+        let [low, top, scale, _] = self.height;
+        let highest = ((top - low) * scale).max(0.0);
+        let (t0, t1) = slab(
+            near,
+            direction,
+            Vec3::new(x0, y0, f32::NEG_INFINITY),
+            Vec3::new(x0 + w, y0 + h, highest + 1e-3 * w.max(h)),
+        )?;
+        let point = |t: f32| near + direction * t;
+        let above = |t: f32| {
+            let p = point(t);
+            p.z - surface_height(p.x, p.y)
+        };
+        let (mut before, mut was_above) = (t0, above(t0) > 0.0);
+        for k in 1..=PICK_STEPS {
+            let t = t0 + (t1 - t0) * k as f32 / PICK_STEPS as f32;
+            let is_above = above(t) > 0.0;
+            if was_above && !is_above {
+                let (mut a, mut b) = (before, t);
+                for _ in 0..30 {
+                    let mid = 0.5 * (a + b);
+                    if above(mid) > 0.0 { a = mid } else { b = mid }
+                }
+                return Some(point(0.5 * (a + b)));
+            }
+            (before, was_above) = (t, is_above);
+        }
+        None
+    }
+
     fn uniforms(&self) -> Vec<f32> {
         let light = Vec3::new(-0.4, -0.5, 1.0).normalize();
         let mut out: Vec<f32> = self.view_projection.to_cols_array().to_vec();
@@ -59,6 +110,29 @@ impl SurfaceCamera {
         out.extend([light.x, light.y, light.z, MESH_NODES as f32]);
         out
     }
+}
+
+/// The samples along a ray in [`SurfaceCamera::pick`]: about one per cell of the mesh across
+/// the region's diagonal, then a bisection.
+const PICK_STEPS: usize = 400;
+
+/// The part `(t0, t1)` of `origin + t·direction`, t in 0..=1, inside the box from `low` to
+/// `high`, or `None` if it misses the box.
+fn slab(origin: Vec3, direction: Vec3, low: Vec3, high: Vec3) -> Option<(f32, f32)> {
+    let (mut t0, mut t1) = (0.0f32, 1.0f32);
+    for axis in 0..3 {
+        let (o, d) = (origin[axis], direction[axis]);
+        if d.abs() < 1e-12 {
+            if o < low[axis] || o > high[axis] {
+                return None;
+            }
+            continue;
+        }
+        let (a, b) = ((low[axis] - o) / d, (high[axis] - o) / d);
+        t0 = t0.max(a.min(b));
+        t1 = t1.min(a.max(b));
+    }
+    (t0 < t1).then_some((t0, t1))
 }
 
 /// The narrowest canvas (width over height) the framing distance shows the whole region on;
@@ -487,6 +561,46 @@ mod tests {
                     .project(rect, corner)
                     .is_some_and(|p| rect.x_range().contains(p.x))
             })
+    }
+
+    #[test]
+    fn a_pick_finds_the_point_of_the_surface_drawn_under_the_pointer() {
+        let rect = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(900.0, 600.0));
+        // A bowl and a bump, clipped at U = 1.
+        let u = |x: f32, y: f32| 0.3 * (x * x + y * y) + 0.8 * (-8.0 * (x * x + y * y)).exp();
+        for (azimuth, elevation) in [(300.0, 35.0), (20.0, 60.0), (160.0, 15.0)] {
+            let camera = camera(
+                [2.5, 1.6],
+                (azimuth, elevation, 1.0),
+                [0.0, 0.0],
+                1.5,
+                (0.0, 1.0),
+            );
+            let height = |x: f32, y: f32| camera.height_of(f64::from(u(x, y)));
+            for (x, y) in [(0.0, 0.0), (0.6, -0.3), (-1.0, 0.5), (0.2, 0.7)] {
+                let on_surface = Vec3::new(x, y, height(x, y));
+                let drawn = camera.project(rect, on_surface).expect("in front");
+                let picked = camera.pick(rect, drawn, height).expect("on the surface");
+                // The point seen there: this one, unless a nearer part of the surface hides it,
+                // in which case the picked point is nearer and drawn at the same place.
+                let back = camera.project(rect, picked).expect("in front");
+                assert!(
+                    back.distance(drawn) < 0.5,
+                    "{azimuth} {elevation} {x} {y}: {back:?}"
+                );
+                assert!(
+                    (picked.z - height(picked.x, picked.y)).abs() < 1e-3,
+                    "on the surface: {picked:?}"
+                );
+            }
+            // The top of the bump hides from no camera: it is the point picked.
+            let top = Vec3::new(0.0, 0.0, height(0.0, 0.0));
+            let drawn = camera.project(rect, top).expect("in front");
+            let picked = camera.pick(rect, drawn, height).expect("on the surface");
+            assert!(picked.distance(top) < 0.01, "{picked:?}");
+            // Above the horizon there is no surface.
+            assert_eq!(camera.pick(rect, egui::pos2(450.0, 1.0), height), None);
+        }
     }
 
     #[test]
