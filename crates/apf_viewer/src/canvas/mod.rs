@@ -173,8 +173,8 @@ fn plane(
         });
     }
     overlays::section_line(&painter, ctx, &t);
-    overlays::lesson_halo(&painter, ctx, &t);
-    overlays::sweep_legend(&painter, ctx, &t);
+    let sweep_legend = overlays::sweep_legend(&painter, ctx, &t);
+    overlays::lesson_halo(&painter, ctx, &t, sweep_legend);
     interaction::context_menu(&response, ctx, memory, &t, commands);
     legend_button(ui, ctx, rect, commands);
     CanvasOutput {

@@ -15,11 +15,13 @@ pub const HALO: Color32 = Color32::from_rgb(190, 255, 0);
 const SECTION: Color32 = Color32::from_rgb(120, 255, 230);
 
 /// The legend of the sweep, in the canvas's top-left corner: the parameter, a colour bar from
-/// the first to the last value, and the progress.
-pub fn sweep_legend(painter: &Painter, ctx: &ViewerContext<'_>, t: &ViewTransform) {
-    let Some(job) = &ctx.derived.sweep else {
-        return;
-    };
+/// the first to the last value, and the progress. Returns where it was drawn.
+pub fn sweep_legend(
+    painter: &Painter,
+    ctx: &ViewerContext<'_>,
+    t: &ViewTransform,
+) -> Option<egui::Rect> {
+    let job = ctx.derived.sweep.as_ref()?;
     let origin = t.rect.left_top() + vec2(12.0, 12.0);
     let title = painter.layout_no_wrap(
         format!("sweep of {}", crate::sweep::parameter_label(&job.param)),
@@ -78,6 +80,7 @@ pub fn sweep_legend(painter: &Painter, ctx: &ViewerContext<'_>, t: &ViewTransfor
             job.total()
         ),
     );
+    Some(panel)
 }
 
 /// The free cross-section line, with its ends marked A and B.
@@ -114,7 +117,12 @@ fn outline(painter: &Painter, t: &ViewTransform, shape: &apf_core::Shape, r: f64
 }
 
 /// The halo on what the lesson's current step points at (nothing when the lesson is closed).
-pub fn lesson_halo(painter: &Painter, ctx: &ViewerContext<'_>, t: &ViewTransform) {
+pub fn lesson_halo(
+    painter: &Painter,
+    ctx: &ViewerContext<'_>,
+    t: &ViewTransform,
+    below: Option<egui::Rect>,
+) {
     let Some(highlight) = ctx.settings.lesson.highlight() else {
         return;
     };
@@ -184,13 +192,20 @@ pub fn lesson_halo(painter: &Painter, ctx: &ViewerContext<'_>, t: &ViewTransform
             painter.add(Shape::line(points, Stroke::new(7.0, HALO)));
         }
     }
-    painter.text(
-        t.rect.left_bottom() + vec2(12.0, -12.0),
-        Align2::LEFT_BOTTOM,
-        "lesson: the highlighted part is what this step explains",
+    // In the top-left corner, which the legend, the colour bar and the scale bar leave free
+    // (under the sweep's legend, `below`, when there is one), on a dark backing so that it
+    // reads over any colour of the heatmap.
+    let galley = painter.layout(
+        "lesson: the highlighted part is what this step explains".to_owned(),
         FontId::proportional(12.0),
         HALO,
+        0.5 * t.rect.width(),
     );
+    let top = below.map_or(t.rect.top(), |legend| legend.bottom());
+    let at = pos2(t.rect.left(), top) + vec2(12.0, 12.0);
+    let backing = egui::Rect::from_min_size(at, galley.size()).expand(4.0);
+    painter.rect_filled(backing, 4.0, Color32::from_black_alpha(170));
+    painter.galley(at, galley, HALO);
 }
 
 /// Whether `from` and `to` are far enough apart on screen (3 points) for a drawn section to count.
