@@ -60,12 +60,13 @@ pub fn ui(
         return None;
     }
     let outputs = ctx.outputs()?;
-    let orbit = gestures(ui, &response, ctx.settings.orbit);
+    let region = outputs.report.region;
+    let size = region.size();
+    let step = surface::metres_per_point([size.x, size.y], ctx.settings.orbit.zoom, rect);
+    let orbit = gestures(ui, &response, ctx.settings.orbit, step);
     if orbit != ctx.settings.orbit {
         commands.push(ViewCommand::SetOrbit(orbit));
     }
-    let region = outputs.report.region;
-    let size = region.size();
     let clamped = outputs.heat_scale(HeatScaling::Clamped);
     let top = clamped.low + (clamped.high - clamped.low) * orbit.clip;
     let camera = surface::camera(
@@ -102,8 +103,14 @@ pub fn ui(
         .and_then(|pos| marks.under(pos))
 }
 
-/// The camera after this frame's gestures on the view.
-fn gestures(ui: &egui::Ui, response: &egui::Response, orbit: Orbit) -> Orbit {
+/// The camera after this frame's gestures on the view, where a point of the view spans
+/// `metres_per_point` of ground at the point looked at.
+fn gestures(
+    ui: &egui::Ui,
+    response: &egui::Response,
+    orbit: Orbit,
+    metres_per_point: f64,
+) -> Orbit {
     let mut next = orbit;
     // Two fingers pinch to zoom and move together to pan, as on the 2D canvas; the first
     // finger's drag, which the browser also reports, does not orbit meanwhile.
@@ -111,7 +118,7 @@ fn gestures(ui: &egui::Ui, response: &egui::Response, orbit: Orbit) -> Orbit {
         .input(|i| i.multi_touch())
         .filter(|touch| response.rect.contains(touch.center_pos));
     if let Some(touch) = two_fingers {
-        next.target = panned(orbit, touch.translation_delta);
+        next.target = panned(orbit, touch.translation_delta, metres_per_point);
         next.zoom *= f64::from(touch.zoom_delta);
         return next.clamped();
     }
@@ -120,7 +127,7 @@ fn gestures(ui: &egui::Ui, response: &egui::Response, orbit: Orbit) -> Orbit {
         let pan =
             response.dragged_by(egui::PointerButton::Secondary) || ui.input(|i| i.modifiers.shift);
         if pan {
-            next.target = panned(orbit, d);
+            next.target = panned(orbit, d, metres_per_point);
         } else {
             next.azimuth -= f64::from(d.x) * ORBIT_PER_POINT;
             next.elevation += f64::from(d.y) * 0.3;
@@ -139,14 +146,16 @@ fn gestures(ui: &egui::Ui, response: &egui::Response, orbit: Orbit) -> Orbit {
     next.clamped()
 }
 
-/// The camera's target moved along the ground by a drag of `delta` points, in the camera's
-/// frame (the ground follows the pointer).
-fn panned(orbit: Orbit, delta: egui::Vec2) -> DVec2 {
+/// The camera's target moved along the ground by a drag of `delta` points, `metres_per_point`
+/// across and foreshortened by the elevation along the view, so that the ground follows the
+/// pointer: a drag down moves the target away from the camera and the ground down the view.
+fn panned(orbit: Orbit, delta: egui::Vec2, metres_per_point: f64) -> DVec2 {
     let (sin, cos) = orbit.azimuth.to_radians().sin_cos();
-    let metres = 0.004 / orbit.zoom;
     let right = DVec2::new(-sin, cos);
-    let back = DVec2::new(cos, sin);
-    orbit.target - (f64::from(delta.x) * right - f64::from(delta.y) * back) * metres
+    let towards_camera = DVec2::new(cos, sin);
+    let across = f64::from(delta.x) * metres_per_point;
+    let along = f64::from(delta.y) * metres_per_point / orbit.elevation.to_radians().sin().max(0.2);
+    orbit.target - right * across - towards_camera * along
 }
 
 /// The reset button and the clip height, in the view's top-left corner.

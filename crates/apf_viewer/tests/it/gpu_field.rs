@@ -343,35 +343,74 @@ fn the_surface_is_multisampled_at_its_edges_and_nowhere_else() {
 #[test]
 fn two_fingers_zoom_and_pan_the_surface_without_orbiting_it() {
     let mut harness = harness(|settings| settings.view_mode = ViewMode::Surface);
-    let c = harness
+    let rect = harness.state().canvas_transform().expect("drawn").rect;
+    let c = rect.center();
+    let size = harness
         .state()
-        .canvas_transform()
-        .expect("drawn")
-        .rect
-        .center();
+        .derived()
+        .outputs()
+        .expect("computed")
+        .report
+        .region
+        .size();
+    // Where the camera of `orbit` draws the ground at the point it looks at first.
     let before = harness.state().settings().orbit;
-    // The fingers spread (a pinch out) while they move right together; the first one, which
-    // also drives the pointer, moves left then right.
-    let frames: Vec<[egui::Pos2; 2]> = (0..8)
+    let drawn = |orbit: Orbit| {
+        let camera = gpu_field::surface::camera(
+            [size.x, size.y],
+            (orbit.azimuth, orbit.elevation, orbit.zoom),
+            [orbit.target.x, orbit.target.y],
+            rect.width() / rect.height(),
+            (0.0, 1.0),
+        );
+        let ground = before.target.as_vec2();
+        camera
+            .project(rect, glam::Vec3::new(ground.x, ground.y, 0.0))
+            .expect("in front")
+    };
+    // Two fingers move together 40 points right and 30 down: the ground follows them, and the
+    // first finger, which also drives the pointer, does not orbit the camera. (The last frame
+    // lifts them: the move counted is that of the frame before, six sevenths of the way.)
+    let moved: Vec<[egui::Pos2; 2]> = (0..8)
         .map(|k| {
-            let (spread, shift) = (30.0 + 10.0 * k as f32, egui::vec2(8.0 * k as f32, 0.0));
+            let shift = egui::vec2(40.0, 30.0) * (k as f32 / 7.0);
             [
-                c - egui::vec2(spread, 0.0) + shift,
-                c + egui::vec2(spread, 0.0) + shift,
+                c - egui::vec2(40.0, 0.0) + shift,
+                c + egui::vec2(40.0, 0.0) + shift,
             ]
         })
         .collect();
-    touch_frames(&mut harness, &frames);
-    let after = harness.state().settings().orbit;
-    assert!(after.zoom > 1.5 * before.zoom, "{before:?} -> {after:?}");
+    touch_frames(&mut harness, &moved);
+    let panned = harness.state().settings().orbit;
+    let followed = drawn(panned) - drawn(before);
+    let fingers = egui::vec2(40.0, 30.0) * (6.0 / 7.0);
     assert!(
-        after.target.distance(before.target) > 0.01,
-        "panned: {before:?} -> {after:?}"
+        (followed - fingers).length() < 0.15 * fingers.length(),
+        "the ground moved {followed:?} for fingers moved {fingers:?}"
     );
     assert_eq!(
-        (after.azimuth, after.elevation),
+        (panned.azimuth, panned.elevation),
         (before.azimuth, before.elevation),
         "not orbited"
+    );
+    assert!(
+        (panned.zoom - before.zoom).abs() < 1e-4,
+        "not zoomed: {panned:?}"
+    );
+    // Spread from 60 to 180 points apart (the last frame lifts them): 3 times closer.
+    let spread: Vec<[egui::Pos2; 2]> = (0..8)
+        .map(|k| {
+            let half = 30.0 + 10.0 * k as f32;
+            [c - egui::vec2(half, 0.0), c + egui::vec2(half, 0.0)]
+        })
+        .collect();
+    touch_frames(&mut harness, &spread);
+    let zoomed = harness.state().settings().orbit;
+    let ratio = zoomed.zoom / panned.zoom;
+    assert!((ratio - 3.0).abs() < 0.05, "zoomed {ratio}x");
+    assert_eq!(
+        (zoomed.azimuth, zoomed.elevation),
+        (panned.azimuth, panned.elevation)
     );
 }
 

@@ -135,6 +135,25 @@ fn slab(origin: Vec3, direction: Vec3, low: Vec3, high: Vec3) -> Option<(f32, f3
     (t0 < t1).then_some((t0, t1))
 }
 
+/// The camera's vertical field of view, in degrees.
+const FIELD_OF_VIEW_DEGREES: f32 = 30.0;
+
+/// How far the camera is from the point it looks at, for a region `extent` metres across on a
+/// canvas of `aspect`, `zoom` times closer than the framing distance.
+fn framing_distance(extent: f32, aspect: f32, zoom: f64) -> f32 {
+    let narrow = (FRAMING_ASPECT / aspect.max(0.1)).max(1.0);
+    2.4 * extent * narrow / zoom as f32
+}
+
+/// The metres one point of `rect` spans at the point the camera looks at, for a region of
+/// `size` metres seen at `zoom`: a pan's step, so that the ground follows the pointer.
+pub fn metres_per_point(size: [f64; 2], zoom: f64, rect: egui::Rect) -> f64 {
+    let extent = size[0].max(size[1]) as f32;
+    let height = rect.height().max(1.0);
+    let distance = framing_distance(extent, rect.width() / height, zoom);
+    f64::from(2.0 * distance * (0.5 * FIELD_OF_VIEW_DEGREES.to_radians()).tan() / height)
+}
+
 /// The narrowest canvas (width over height) the framing distance shows the whole region on;
 /// a narrower one, a phone held upright, moves the camera back in proportion, since the field
 /// of view is vertical.
@@ -158,12 +177,11 @@ pub fn camera(
         (azimuth as f32).to_radians(),
         (elevation as f32).to_radians(),
     );
-    let narrow = (FRAMING_ASPECT / aspect.max(0.1)).max(1.0);
-    let distance = 2.4 * extent * narrow / zoom as f32;
+    let distance = framing_distance(extent, aspect, zoom);
     let eye = look_at + distance * Vec3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin());
     let view = Mat4::look_at_rh(eye, look_at, Vec3::Z);
     let projection = Mat4::perspective_rh(
-        30f32.to_radians(),
+        FIELD_OF_VIEW_DEGREES.to_radians(),
         aspect.max(0.1),
         0.02 * distance,
         10.0 * distance,
