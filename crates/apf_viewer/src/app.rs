@@ -299,22 +299,26 @@ impl App {
             }
             DocumentCommand::Undo => {
                 self.document.undo();
+                self.session.notice = None;
             }
             DocumentCommand::Redo => {
                 self.document.redo();
+                self.session.notice = None;
             }
         }
         self.keep_indices_valid();
         Ok(())
     }
 
-    /// Loads a whole scene: one undo step, the view fitted, the playback reset.
+    /// Loads a whole scene: one undo step, the view fitted, the playback reset, and the error
+    /// and notice lines, which were about the scene before, cleared.
     fn load(&mut self, scene: Scene) -> Result<(), ViewerError> {
         self.document.load(scene)?;
         self.keep_indices_valid();
         self.apply_view(ViewCommand::Fit);
         self.session.playback = Default::default();
         self.session.error = None;
+        self.session.notice = None;
         Ok(())
     }
 

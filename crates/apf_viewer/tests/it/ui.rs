@@ -1180,4 +1180,28 @@ fn a_preset_says_what_it_is_and_a_long_message_wraps_on_a_phone() {
     harness.get_by_label("✖").click();
     harness.run_steps(2);
     assert_eq!(harness.state().session().notice, None);
+    // Another scene, or an undo back past the preset, ends what the line said about it.
+    let show = |harness: &mut Harness<'_, App>| {
+        let notice = UiCommand::ShowNotice("about the scene".to_owned());
+        harness.state_mut().submit(notice).expect("ui");
+    };
+    show(&mut harness);
+    harness
+        .state_mut()
+        .submit(DocumentCommand::Undo)
+        .expect("undo");
+    assert_eq!(harness.state().session().notice, None, "undone");
+    show(&mut harness);
+    harness
+        .state_mut()
+        .submit(DocumentCommand::Redo)
+        .expect("redo");
+    assert_eq!(harness.state().session().notice, None, "redone");
+    show(&mut harness);
+    let other = Box::new(apf_core::Scene::paper_default());
+    harness
+        .state_mut()
+        .submit(DocumentCommand::Load(other))
+        .expect("load");
+    assert_eq!(harness.state().session().notice, None, "another scene");
 }
