@@ -541,6 +541,11 @@ impl App {
             UiCommand::SideSection { title, open } => {
                 self.settings.side_sections.insert(title.to_owned(), open);
             }
+            UiCommand::PanelSize { panel, size } => {
+                if crate::settings::PANEL_SIZES.contains(&size) {
+                    self.settings.panel_sizes.insert(panel.to_owned(), size);
+                }
+            }
         }
     }
 
@@ -655,31 +660,53 @@ impl App {
             .frame(frame)
             .show(ui, |ui| StatusBar.ui(ui, &ctx, queue));
         let side = &mut self.panels.side;
-        if !narrow && width < UPRIGHT_MAX_WIDTH && height > width {
+        // Each placement starts at the size it was last resized to (a setting), else its own.
+        let start = |name: &str, default: f32| ctx.settings.panel_size(name).unwrap_or(default);
+        // (its name, the size it starts at, the size it is drawn at)
+        let shown = if !narrow && width < UPRIGHT_MAX_WIDTH && height > width {
             // A tablet held upright: a side panel would leave the canvas a tall narrow strip in
             // which the scene fits small, so the panel sits under the canvas, always shown.
-            egui::Panel::bottom("below")
+            let size = start("below", 0.42 * height);
+            let drawn = egui::Panel::bottom("below")
                 .frame(frame)
                 .resizable(true)
-                .default_size(0.42 * height)
+                .default_size(size)
                 .size_range((0.25 * height)..=(0.6 * height))
                 .show(ui, |ui| side.ui(ui, &ctx, queue));
+            Some(("below", size, drawn.response.rect.height()))
         } else if !narrow {
             // The canvas keeps at least 55 % of the width, so wide content cannot squeeze it.
-            egui::Panel::right("side")
+            let size = start("side", 380.0);
+            let drawn = egui::Panel::right("side")
                 .frame(frame)
                 .resizable(true)
-                .default_size(380.0)
+                .default_size(size)
                 .size_range(300.0..=(0.45 * width).max(300.0))
                 .show(ui, |ui| side.ui(ui, &ctx, queue));
+            Some(("side", size, drawn.response.rect.width()))
         } else if self.session.sheet_open {
             // On a phone the canvas comes first; the panel is a bottom sheet under it.
-            egui::Panel::bottom("sheet")
+            let size = start("sheet", 0.45 * height);
+            let drawn = egui::Panel::bottom("sheet")
                 .frame(frame)
                 .resizable(true)
-                .default_size(0.45 * height)
+                .default_size(size)
                 .size_range((0.2 * height)..=(0.6 * height))
                 .show(ui, |ui| side.ui(ui, &ctx, queue));
+            Some(("sheet", size, drawn.response.rect.height()))
+        } else {
+            None
+        };
+        // A resize is kept once the pointer lets go, so that the next visit starts there.
+        let pointer_down = ui.input(|i| i.pointer.any_down());
+        if let Some((name, size, drawn)) = shown
+            && !pointer_down
+            && (drawn - size).abs() > 1.0
+        {
+            queue.push(UiCommand::PanelSize {
+                panel: name,
+                size: drawn,
+            });
         }
         PasteWindow.ui(ui, &ctx, queue);
         HelpWindow.ui(ui, &ctx, queue);

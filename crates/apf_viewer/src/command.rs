@@ -122,6 +122,13 @@ pub enum UiCommand {
     ShowNotice(String),
     /// Open or close the lesson, at a step.
     Lesson(LessonState),
+    /// Remember the size a placement of the side panel was resized to.
+    PanelSize {
+        /// The placement: "side" (its width), "below" or "sheet" (their heights).
+        panel: &'static str,
+        /// Its size in points.
+        size: f32,
+    },
     /// Open or close a section of the side panel, by its title.
     SideSection {
         /// The section's title.

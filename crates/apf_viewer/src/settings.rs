@@ -221,6 +221,10 @@ pub struct Settings {
     /// open; the others are as their panel starts them (see [`Settings::section_open`]).
     #[serde(deserialize_with = "or_default")]
     pub side_sections: BTreeMap<String, bool>,
+    /// The sizes the side panel was resized to, in points, by placement (see
+    /// [`Settings::panel_size`]).
+    #[serde(deserialize_with = "or_default")]
+    pub panel_sizes: BTreeMap<String, f32>,
 }
 
 /// Reads a stored setting, or its default when the stored value does not fit.
@@ -256,9 +260,16 @@ impl Default for Settings {
             view_mode: ViewMode::default(),
             orbit: Orbit::default(),
             side_sections: BTreeMap::new(),
+            panel_sizes: BTreeMap::new(),
         }
     }
 }
+
+/// The placements of the side panel whose size is kept: beside the canvas ("side"), under it
+/// on an upright tablet ("below"), and the phone's bottom sheet ("sheet").
+pub const PANEL_PLACEMENTS: [&str; 3] = ["below", "sheet", "side"];
+/// The panel sizes kept, in points (each placement also clamps to its window).
+pub const PANEL_SIZES: std::ops::RangeInclusive<f32> = 50.0..=10_000.0;
 
 /// The most side-panel sections whose state is kept (there are about a dozen).
 pub const MAX_SIDE_SECTIONS: usize = 64;
@@ -266,6 +277,11 @@ pub const MAX_SIDE_SECTIONS: usize = 64;
 pub const MAX_SECTION_TITLE: usize = 80;
 
 impl Settings {
+    /// The size the side panel's `placement` was resized to, if it was.
+    pub fn panel_size(&self, placement: &str) -> Option<f32> {
+        self.panel_sizes.get(placement).copied()
+    }
+
     /// Whether the side panel's section `title` is open: as it was last opened or closed, or
     /// `default_open` if it never was.
     pub fn section_open(&self, title: &str, default_open: bool) -> bool {
@@ -309,6 +325,9 @@ impl Settings {
         while self.side_sections.len() > MAX_SIDE_SECTIONS {
             self.side_sections.pop_last();
         }
+        self.panel_sizes.retain(|name, size| {
+            PANEL_PLACEMENTS.contains(&name.as_str()) && PANEL_SIZES.contains(size)
+        });
         if self
             .section
             .is_some_and(|[a, b]| !(a.is_finite() && b.is_finite()))
@@ -322,6 +341,21 @@ impl Settings {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn stored_panel_sizes_are_kept_for_known_placements_within_bounds() {
+        let mut value = serde_json::to_value(Settings::default()).expect("json");
+        value["panel_sizes"] = serde_json::json!({
+            "side": 520.0, "sheet": 1e9, "below": -3.0, "elsewhere": 400.0
+        });
+        let settings = serde_json::from_value::<Settings>(value)
+            .expect("read")
+            .sanitized(1);
+        assert_eq!(settings.panel_size("side"), Some(520.0));
+        assert_eq!(settings.panel_size("sheet"), None, "too large");
+        assert_eq!(settings.panel_size("below"), None, "negative");
+        assert_eq!(settings.panel_size("elsewhere"), None, "no such placement");
+    }
 
     #[test]
     fn a_stored_section_state_is_kept_within_bounds() {

@@ -4,6 +4,7 @@
 
 use apf_core::analysis::AttractorReport;
 
+use super::widgets::themed;
 use crate::derived::OnsetView;
 use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, pos2, vec2};
 
@@ -295,9 +296,4 @@ fn paint(
         tooltip.popup = tooltip.popup.align(egui::RectAlign::TOP_START);
         tooltip.show(|ui| ui.label(tip));
     }
-}
-
-/// `dark` on a dark theme, `light` on a light one: a caption's colour that reads on both.
-fn themed(visuals: &egui::Visuals, dark: Color32, light: Color32) -> Color32 {
-    if visuals.dark_mode { dark } else { light }
 }

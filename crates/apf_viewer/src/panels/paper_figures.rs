@@ -23,7 +23,7 @@ impl Panel for PaperFiguresPanel {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
-        ui.weak("Each regenerated from a preset, as `apf figure ID` does; hover for the paper's caption.");
+        ui.weak("Each regenerated from a preset, as `apf figure ID` does.");
         for figure in FIGURES {
             let about = if figure.change.is_empty() {
                 format!("{}\n\nThe paper: {}", figure.title, figure.paper_caption)

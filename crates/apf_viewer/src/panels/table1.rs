@@ -154,9 +154,14 @@ fn per_attractor(ui: &mut egui::Ui, report: &apf_core::analysis::AnalysisReport)
         return;
     }
     // One column per attractor: with many, the grid scrolls sideways instead of widening the
-    // panel past the window.
+    // panel past the window, by its scroll bar or the wheel, not by dragging its content, so
+    // that a finger's vertical swipe over it still scrolls the panel.
     egui::ScrollArea::horizontal()
         .id_salt("per_attractor_checklist_scroll")
+        .scroll_source(egui::scroll_area::ScrollSource {
+            drag: egui::scroll_area::DragScroll::Never,
+            ..Default::default()
+        })
         .show(ui, |ui| per_attractor_grid(ui, attractors));
     if let Some(message) = super::alpha::interaction_message(report) {
         ui.colored_label(verdict_color(ui, Some(false)), message);

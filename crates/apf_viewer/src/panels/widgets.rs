@@ -70,13 +70,25 @@ pub enum MessageKind {
 /// The colour of a message of `kind` that reads on the current theme: dark enough on a light
 /// panel and light enough on a dark one.
 pub fn message_color(ui: &egui::Ui, kind: MessageKind) -> Color32 {
-    match (kind, ui.visuals().dark_mode) {
-        (MessageKind::Error, _) => verdict_color(ui, Some(false)),
-        (MessageKind::Warning, true) => Color32::from_rgb(240, 190, 80),
-        (MessageKind::Warning, false) => Color32::from_rgb(150, 90, 0),
-        (MessageKind::Notice, true) => Color32::from_rgb(140, 195, 255),
-        (MessageKind::Notice, false) => Color32::from_rgb(0, 85, 160),
+    let visuals = ui.visuals();
+    match kind {
+        MessageKind::Error => verdict_color(ui, Some(false)),
+        MessageKind::Warning => themed(
+            visuals,
+            Color32::from_rgb(240, 190, 80),
+            Color32::from_rgb(150, 90, 0),
+        ),
+        MessageKind::Notice => themed(
+            visuals,
+            Color32::from_rgb(140, 195, 255),
+            Color32::from_rgb(0, 85, 160),
+        ),
     }
+}
+
+/// `dark` on a dark theme, `light` on a light one: a colour that reads on both.
+pub fn themed(visuals: &egui::Visuals, dark: Color32, light: Color32) -> Color32 {
+    if visuals.dark_mode { dark } else { light }
 }
 
 /// Asks for another frame while the window `name` is still changing its rectangle. An egui

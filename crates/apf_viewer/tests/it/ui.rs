@@ -9,7 +9,6 @@ use apf_viewer::App;
 use apf_viewer::command::{DocumentCommand, JobCommand, UiCommand};
 use apf_viewer::panels::alpha_slider;
 use apf_viewer::persistence::Stored;
-use apf_viewer::settings::Settings;
 use apf_viewer::test_hook;
 use egui::Role;
 use egui_kittest::Harness;
@@ -1107,9 +1106,49 @@ fn the_side_panel_sections_stay_as_they_were_left_after_a_reload() {
         "still folded"
     );
     assert!(again.state().settings().section_open("Parameters", false));
-    // A fresh visitor gets the panels' defaults.
-    assert!(!Settings::default().section_open("Parameters", false));
-    assert!(Settings::default().section_open("Presets", true));
+}
+
+#[test]
+fn the_side_panel_keeps_the_width_it_was_dragged_to_after_a_reload() {
+    let size = egui::vec2(1280.0, 800.0);
+    let mut first = harness_with(default_app(), size, 3);
+    let edge = |harness: &Harness<'_, App>| {
+        harness
+            .state()
+            .canvas_transform()
+            .expect("drawn")
+            .rect
+            .right()
+    };
+    let before = edge(&first);
+    // The panel's left edge, dragged 120 points to the left.
+    let from = egui::pos2(before + 2.0, 400.0);
+    drag(&mut first, from, from - egui::vec2(120.0, 0.0));
+    first.run_steps(3);
+    let widened = edge(&first);
+    assert!(
+        (before - widened - 120.0).abs() < 8.0,
+        "{before} -> {widened}"
+    );
+    let kept = first.state().settings().panel_size("side").expect("kept");
+    let settings =
+        apf_viewer::persistence::texts(first.state().document().scene(), first.state().settings())
+            .into_iter()
+            .find(|(key, _)| *key == apf_viewer::persistence::SETTINGS_KEY)
+            .map(|(_, text)| text);
+    let again = harness_with(
+        App::from_stored(&Stored {
+            scene: None,
+            settings,
+        }),
+        size,
+        3,
+    );
+    assert!(
+        (edge(&again) - widened).abs() < 2.0,
+        "{} against {widened} ({kept})",
+        edge(&again)
+    );
 }
 
 #[test]

@@ -108,9 +108,10 @@ pub struct InstallOptions {
     /// Whether the 3D surface keeps its nodes' heights in a float texture, where the device can
     /// render one; otherwise (or where it cannot) every vertex evaluates the field every frame.
     pub cache_heights: bool,
-    /// The samples per pixel of the 3D view (multisample anti-aliasing of the surface's edges),
-    /// lowered to what the device renders: 4 by default, 1 on a software rasteriser, whose cost
-    /// follows the samples it fills ([`InstallOptions::for_renderer`]).
+    /// The samples per pixel of the 3D view (multisample anti-aliasing of the surface's edges):
+    /// 4 by default, 1 on a software rasteriser, whose cost follows the samples it fills
+    /// ([`InstallOptions::for_renderer`]). Any count from 4 up gives 4 where the device renders
+    /// it, anything else 1: wgpu guarantees no other count.
     pub surface_samples: u32,
 }
 
@@ -241,8 +242,9 @@ impl Shared {
 }
 
 /// A full-screen-style pass's pipeline: no vertex buffers, `vs` and `fs` entry points of the
-/// WGSL `source`, drawing into `format` with `blend`, with a depth test when `depth` is given.
-/// The one place the passes' pipelines are described.
+/// WGSL `source`, drawing into `format` with `blend`, with a depth test when `depth` is given,
+/// at `samples` per pixel (those of the pass's attachments). The one place the passes'
+/// pipelines are described.
 fn pipeline(
     device: &wgpu::Device,
     label: &str,

@@ -1,7 +1,8 @@
-//! An offscreen colour target (with a depth buffer when asked) that a pass renders into during
-//! the callback's prepare step, and the blit that draws it into egui's render pass over the
-//! callback's rect (`blit.wgsl`, linear filtering, premultiplied alpha). The 3D view needs it for
-//! its depth buffer; the 2D pass uses it on a software rasteriser to render at a lower
+//! An offscreen colour target (with a depth buffer when asked, and multisampled when asked,
+//! resolved at the end of the pass) that a pass renders into during the callback's prepare
+//! step, and the blit that draws it into egui's render pass over the callback's rect
+//! (`blit.wgsl`, linear filtering, premultiplied alpha). The 3D view needs it for its depth
+//! buffer and its samples; the 2D pass uses it on a software rasteriser to render at a lower
 //! resolution.
 
 use eframe::wgpu;

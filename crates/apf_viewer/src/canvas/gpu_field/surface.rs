@@ -53,14 +53,18 @@ impl SurfaceCamera {
 
     /// The point of the surface under `pos` in `rect` (relative to the region's centre, with
     /// its height), given the surface's height at each point of the ground: the first place
-    /// where the ray through `pos` passes from above the surface to below it, or `None` where
-    /// the ray misses it.
+    /// where the ray through `pos` crosses the surface (from above, or from below where the
+    /// underside shows: nothing is culled), or `None` where the ray misses it or `rect` is
+    /// empty.
     pub fn pick(
         &self,
         rect: egui::Rect,
         pos: egui::Pos2,
         surface_height: impl Fn(f32, f32) -> f32,
     ) -> Option<Vec3> {
+        if !(rect.width() > 0.0 && rect.height() > 0.0) {
+            return None;
+        }
         let ndc_x = 2.0 * (pos.x - rect.left()) / rect.width() - 1.0;
         let ndc_y = 1.0 - 2.0 * (pos.y - rect.top()) / rect.height();
         let inverse = self.view_projection.inverse();
@@ -70,14 +74,14 @@ impl SurfaceCamera {
         };
         let (near, far) = (unproject(0.0)?, unproject(1.0)?);
         let direction = far - near;
-        // Where the ray is over the region, below the clip height.
+        // Where the ray is over the region, between the floor and the clip height.
         let [x0, y0, w, h] = self.grid;
-        let [low, top, scale, _] = self.height;
+        let [low, top, scale, floor] = self.height;
         let highest = ((top - low) * scale).max(0.0);
         let (t0, t1) = slab(
             near,
             direction,
-            Vec3::new(x0, y0, f32::NEG_INFINITY),
+            Vec3::new(x0, y0, floor),
             Vec3::new(x0 + w, y0 + h, highest + 1e-3 * w.max(h)),
         )?;
         let point = |t: f32| near + direction * t;
@@ -89,11 +93,15 @@ impl SurfaceCamera {
         for k in 1..=PICK_STEPS {
             let t = t0 + (t1 - t0) * k as f32 / PICK_STEPS as f32;
             let is_above = above(t) > 0.0;
-            if was_above && !is_above {
+            if was_above != is_above {
                 let (mut a, mut b) = (before, t);
                 for _ in 0..30 {
                     let mid = 0.5 * (a + b);
-                    if above(mid) > 0.0 { a = mid } else { b = mid }
+                    if (above(mid) > 0.0) == was_above {
+                        a = mid;
+                    } else {
+                        b = mid;
+                    }
                 }
                 return Some(point(0.5 * (a + b)));
             }
@@ -112,8 +120,9 @@ impl SurfaceCamera {
     }
 }
 
-/// The samples along a ray in [`SurfaceCamera::pick`]: about one per cell of the mesh across
-/// the region's diagonal, then a bisection.
+/// The samples along a ray in [`SurfaceCamera::pick`], between where it enters and leaves the
+/// box over the region from the floor to the clip height (at most about one per cell of the
+/// mesh across the region's diagonal), then a bisection.
 const PICK_STEPS: usize = 400;
 
 /// The part `(t0, t1)` of `origin + t·direction`, t in 0..=1, inside the box from `low` to
@@ -441,23 +450,23 @@ fn surface_pipeline(
     )
 }
 
-/// The most samples per pixel, up to `wanted`, that the device renders both the colour target
-/// and the depth buffer at (every device renders one).
+/// The samples per pixel for `wanted`: 4 where at least 4 are wanted and the device renders
+/// both the colour target and the depth buffer at 4, else 1. wgpu validates other counts
+/// against the device's guaranteed ones (1 and 4) unless it has adapter-specific format
+/// features, so no other count is offered.
 fn supported_samples(render_state: &RenderState, wanted: u32) -> u32 {
-    let renders = |format, samples| {
+    let renders = |format| {
         render_state
             .adapter
             .get_texture_format_features(format)
             .flags
-            .sample_count_supported(samples)
+            .sample_count_supported(4)
     };
-    [16, 8, 4, 2]
-        .into_iter()
-        .filter(|&samples| samples <= wanted)
-        .find(|&samples| {
-            renders(render_state.target_format, samples) && renders(DEPTH_FORMAT, samples)
-        })
-        .unwrap_or(1)
+    if wanted >= 4 && renders(render_state.target_format) && renders(DEPTH_FORMAT) {
+        4
+    } else {
+        1
+    }
 }
 
 /// The samples per pixel the 3D view was made with (see [`InstallOptions::surface_samples`]),
@@ -610,14 +619,37 @@ mod tests {
                     (picked.z - height(picked.x, picked.y)).abs() < 1e-3,
                     "on the surface: {picked:?}"
                 );
+                // And it is the nearest such point: no nearer than the camera sees.
+                let depth = |p: Vec3| (camera.view_projection * p.extend(1.0)).w;
+                assert!(
+                    depth(picked) <= depth(on_surface) + 1e-4,
+                    "{picked:?} {on_surface:?}"
+                );
+            }
+            // Just behind the bump, seen from the default camera, the bump is what is drawn:
+            // the pick is on the bump, nearer than the hidden point.
+            if (azimuth, elevation) == (300.0, 35.0) {
+                let (sin, cos) = 300f32.to_radians().sin_cos();
+                let (x, y) = (-0.12 * cos, -0.12 * sin);
+                let hidden = Vec3::new(x, y, height(x, y));
+                let drawn = camera.project(rect, hidden).expect("in front");
+                let picked = camera.pick(rect, drawn, height).expect("on the surface");
+                let depth = |p: Vec3| (camera.view_projection * p.extend(1.0)).w;
+                assert!(
+                    depth(picked) < depth(hidden) - 0.01,
+                    "{picked:?} {hidden:?}"
+                );
+                assert!(picked.truncate().length() < 0.12, "on the bump: {picked:?}");
             }
             // The top of the bump hides from no camera: it is the point picked.
             let top = Vec3::new(0.0, 0.0, height(0.0, 0.0));
             let drawn = camera.project(rect, top).expect("in front");
             let picked = camera.pick(rect, drawn, height).expect("on the surface");
             assert!(picked.distance(top) < 0.01, "{picked:?}");
-            // Above the horizon there is no surface.
+            // Above the horizon there is no surface, and an empty canvas has none.
             assert_eq!(camera.pick(rect, egui::pos2(450.0, 1.0), height), None);
+            let empty = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::Vec2::ZERO);
+            assert_eq!(camera.pick(empty, egui::Pos2::ZERO, height), None);
         }
     }
 
