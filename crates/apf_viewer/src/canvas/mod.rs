@@ -175,6 +175,14 @@ fn plane(
     overlays::section_line(&painter, ctx, &t);
     let sweep_legend = overlays::sweep_legend(&painter, ctx, &t);
     overlays::lesson_halo(&painter, ctx, &t, sweep_legend);
+    // The split view's pointer, while it is on the surface's half (last frame's reading).
+    if ctx.settings.view_mode == ViewMode::Split
+        && !response.hovered()
+        && let Some(p) = ctx.hover_world
+        && t.rect.contains(t.to_screen(p))
+    {
+        overlays::linked_pointer(&painter, t.to_screen(p));
+    }
     interaction::context_menu(&response, ctx, memory, &t, commands);
     legend_button(ui, ctx, rect, commands);
     CanvasOutput {

@@ -102,6 +102,14 @@ pub fn section_line(painter: &Painter, ctx: &ViewerContext<'_>, t: &ViewTransfor
     }
 }
 
+/// Where the pointer is in the other half of the split view: a white ring with a dark rim and
+/// a dot, so that a point read in one view is found in the other.
+pub fn linked_pointer(painter: &Painter, at: Pos2) {
+    painter.circle_stroke(at, 7.0, Stroke::new(4.0, Color32::from_black_alpha(200)));
+    painter.circle_stroke(at, 7.0, Stroke::new(2.0, Color32::WHITE));
+    painter.circle_filled(at, 1.5, Color32::WHITE);
+}
+
 fn ring(painter: &Painter, center: Pos2, radius: f32) {
     painter.circle_stroke(center, radius, Stroke::new(5.0, HALO));
 }

@@ -16,7 +16,7 @@ use super::gpu_field::surface::{self, SurfaceCamera};
 use super::style;
 use crate::command::{CommandQueue, ViewCommand};
 use crate::context::ViewerContext;
-use crate::settings::Orbit;
+use crate::settings::{Orbit, ViewMode};
 
 /// Degrees of azimuth per point dragged sideways.
 const ORBIT_PER_POINT: f64 = 0.4;
@@ -95,6 +95,13 @@ pub fn ui(
     };
     marks.path(ctx, outputs);
     marks.scene(ctx, outputs);
+    // The split view's pointer, while it is on the plane's half (last frame's reading).
+    if ctx.settings.view_mode == ViewMode::Split
+        && !response.hovered()
+        && let Some(at) = ctx.hover_world.and_then(|p| marks.on_surface(p, 0.0))
+    {
+        super::overlays::linked_pointer(&painter, at);
+    }
     camera_controls(ui, rect, orbit, commands);
     // Not while the camera turns under the pointer: the reading would only flicker.
     response

@@ -453,6 +453,97 @@ fn the_status_bar_reads_the_field_where_the_pointer_is_on_the_surface() {
 }
 
 #[test]
+fn in_the_split_view_each_half_shows_where_the_pointer_is_in_the_other() {
+    let mut harness = harness(|settings| settings.view_mode = ViewMode::Split);
+    let plane = harness.state().canvas_transform().expect("drawn");
+    let full = plane.rect;
+    // The pointer over the side panel, then on the surface's half.
+    let away = egui::pos2(SIZE.x - 40.0, full.center().y);
+    harness.hover_at(away);
+    harness.run_steps(3);
+    let (without, [width, _]) = pixels_of_canvas(&mut harness);
+    let on_surface = egui::pos2(
+        full.right() + 0.5 * (full.right() - full.left()),
+        full.center().y,
+    );
+    harness.hover_at(on_surface);
+    harness.run_steps(3);
+    let (with, _) = pixels_of_canvas(&mut harness);
+    let state: serde_json::Value =
+        serde_json::from_str(&apf_viewer::test_hook::state_json(harness.state())).expect("json");
+    let hover = state["frame"]["hover"]
+        .as_array()
+        .expect("read on the surface");
+    let p = DVec2::new(hover[0].as_f64().expect("x"), hover[1].as_f64().expect("y"));
+    // The plane's half changed only about the point read, where the marker is.
+    let at = harness
+        .state()
+        .canvas_transform()
+        .expect("drawn")
+        .to_screen(p);
+    let ppp = harness.ctx.pixels_per_point();
+    let mut near = 0;
+    for (i, (a, b)) in with.iter().zip(&without).enumerate() {
+        let x = (i % width) as f32 / ppp + full.left();
+        let y = (i / width) as f32 / ppp + full.top();
+        if x < full.right() && channel_difference(*a, *b) > 64 {
+            let d = egui::pos2(x, y).distance(at);
+            assert!(
+                d < 14.0,
+                "a change at ({x}, {y}), {d} from the marker at {at:?}"
+            );
+            near += 1;
+        }
+    }
+    assert!(near > 20, "the marker is drawn: {near} pixels");
+    // The pointer on the plane: the surface's half changes in one small place, the marker.
+    let surface_half = |harness: &mut Harness<'static, App>| {
+        let image = harness.render().expect("rendered");
+        let ppp = harness.ctx.pixels_per_point();
+        let (x0, x1) = (
+            (full.right() + 4.0) * ppp,
+            (2.0 * full.right() - full.left()) * ppp,
+        );
+        let (y0, y1) = ((full.top() + 40.0) * ppp, full.bottom() * ppp);
+        let mut pixels = Vec::new();
+        for y in y0 as u32..y1 as u32 {
+            for x in x0 as u32..x1 as u32 {
+                pixels.push((
+                    egui::pos2(x as f32, y as f32) / ppp,
+                    image.get_pixel(x, y).0,
+                ));
+            }
+        }
+        pixels
+    };
+    harness.hover_at(away);
+    harness.run_steps(3);
+    let without = surface_half(&mut harness);
+    harness.hover_at(full.center() + egui::vec2(30.0, 0.0));
+    harness.run_steps(3);
+    let with = surface_half(&mut harness);
+    let changed: Vec<egui::Pos2> = with
+        .iter()
+        .zip(&without)
+        .filter(|((_, a), (_, b))| channel_difference(*a, *b) > 64)
+        .map(|((p, _), _)| *p)
+        .collect();
+    assert!(
+        changed.len() > 20,
+        "the marker is drawn on the surface: {}",
+        changed.len()
+    );
+    let centre = changed
+        .iter()
+        .fold(egui::Vec2::ZERO, |sum, p| sum + p.to_vec2())
+        / changed.len() as f32;
+    assert!(
+        changed.iter().all(|p| p.distance(centre.to_pos2()) < 14.0),
+        "one small marker about {centre:?}"
+    );
+}
+
+#[test]
 fn the_surface_of_u_t_is_drawn_and_orbits() {
     let mut harness = harness(|settings| settings.view_mode = ViewMode::Surface);
     let (before, _) = pixels_of_canvas(&mut harness);
