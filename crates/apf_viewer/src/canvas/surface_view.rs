@@ -95,6 +95,9 @@ pub fn ui(
     };
     marks.path(ctx, outputs);
     marks.scene(ctx, outputs);
+    if super::layers::heatmap_shown(ctx) {
+        super::layers::colour_bar(&painter, rect, &heat);
+    }
     // The split view's pointer, while it is on the plane's half (last frame's reading).
     if ctx.settings.view_mode == ViewMode::Split
         && !response.hovered()

@@ -222,9 +222,7 @@ pub fn paint(p: &mut Painting<'_>) {
         let scale = p.outputs.heat_scale(p.ctx.settings.heat_scale);
         colorbar::paint(p.painter, p.t.rect, &scale, &metrics)
     });
-    // The lesson writes its line in the bottom-left corner: the scale bar goes above it.
-    let lifted = p.ctx.settings.lesson.highlight().is_some();
-    let scale_bar = scale_bar::paint(p.painter, p.t, &metrics, lifted);
+    let scale_bar = scale_bar::paint(p.painter, p.t, &metrics);
     let rects = KeyRects {
         legend,
         colorbar,

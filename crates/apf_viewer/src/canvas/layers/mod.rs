@@ -25,6 +25,7 @@ mod sweep_family;
 
 use std::collections::BTreeMap;
 
+use apf_core::analysis::HeatScale;
 use apf_core::edit::Element;
 use apf_figure::style::Symbol;
 use serde::{Deserialize, Serialize};
@@ -60,6 +61,12 @@ impl LayerView<'_> {
 /// Whether the heatmap is drawn under the layers in this frame.
 pub fn heatmap_shown(ctx: &ViewerContext<'_>) -> bool {
     ctx.settings.layers.is_shown("heatmap") && ctx.derived.grid.is_some()
+}
+
+/// The colour bar of `scale` in the bottom-right corner of `rect`, sized as the plane's: the 3D
+/// view's key to the surface's colours.
+pub fn colour_bar(painter: &egui::Painter, rect: egui::Rect, scale: &HeatScale) -> egui::Rect {
+    colorbar::paint(painter, rect, scale, &legend::KeyMetrics::for_canvas(rect))
 }
 
 /// What a layer's paint function gets.

@@ -12,14 +12,14 @@ pub fn length(t: &ViewTransform) -> Option<f64> {
     apf_figure::ticks::nice_length(f64::from(t.rect.width()) / 5.0 / t.scale)
 }
 
-/// Paints the scale bar; `lifted` leaves the canvas's bottom line free (the lesson's caption).
-/// Returns its box (`None` for a degenerate view).
-pub fn paint(painter: &Painter, t: &ViewTransform, m: &KeyMetrics, lifted: bool) -> Option<Rect> {
+/// Paints the scale bar in the bottom-left corner. Returns its box (`None` for a degenerate
+/// view).
+pub fn paint(painter: &Painter, t: &ViewTransform, m: &KeyMetrics) -> Option<Rect> {
     let metres = length(t)?;
     let pixels = t.length(metres);
     let label = format!("{} m", apf_figure::ticks::tick_label(metres, metres));
     let text = m.font + 3.0;
-    let bottom = t.rect.bottom() - 2.0 * m.margin - if lifted { 20.0 } else { 0.0 };
+    let bottom = t.rect.bottom() - 2.0 * m.margin;
     let inner = Rect::from_min_max(
         pos2(t.rect.left() + 2.0 * m.margin, bottom - text - 6.0),
         pos2(t.rect.left() + 2.0 * m.margin + pixels, bottom),
