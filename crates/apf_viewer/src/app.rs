@@ -659,54 +659,60 @@ impl App {
         egui::Panel::bottom("status")
             .frame(frame)
             .show(ui, |ui| StatusBar.ui(ui, &ctx, queue));
-        let side = &mut self.panels.side;
-        // Each placement starts at the size it was last resized to (a setting), else its own.
-        let start = |name: &str, default: f32| ctx.settings.panel_size(name).unwrap_or(default);
-        // (its name, the size it starts at, the size it is drawn at)
-        let shown = if !narrow && width < UPRIGHT_MAX_WIDTH && height > width {
+        // Where the side panel goes: (its placement, the panel, its default size and range,
+        // whether its size is a width).
+        let placement = if !narrow && width < UPRIGHT_MAX_WIDTH && height > width {
             // A tablet held upright: a side panel would leave the canvas a tall narrow strip in
             // which the scene fits small, so the panel sits under the canvas, always shown.
-            let size = start("below", 0.42 * height);
-            let drawn = egui::Panel::bottom("below")
-                .frame(frame)
-                .resizable(true)
-                .default_size(size)
-                .size_range((0.25 * height)..=(0.6 * height))
-                .show(ui, |ui| side.ui(ui, &ctx, queue));
-            Some(("below", size, drawn.response.rect.height()))
+            let range = (0.25 * height)..=(0.6 * height);
+            Some((
+                "below",
+                egui::Panel::bottom("below"),
+                0.42 * height,
+                range,
+                false,
+            ))
         } else if !narrow {
             // The canvas keeps at least 55 % of the width, so wide content cannot squeeze it.
-            let size = start("side", 380.0);
-            let drawn = egui::Panel::right("side")
-                .frame(frame)
-                .resizable(true)
-                .default_size(size)
-                .size_range(300.0..=(0.45 * width).max(300.0))
-                .show(ui, |ui| side.ui(ui, &ctx, queue));
-            Some(("side", size, drawn.response.rect.width()))
+            let range = 300.0..=(0.45 * width).max(300.0);
+            Some(("side", egui::Panel::right("side"), 380.0, range, true))
         } else if self.session.sheet_open {
             // On a phone the canvas comes first; the panel is a bottom sheet under it.
-            let size = start("sheet", 0.45 * height);
-            let drawn = egui::Panel::bottom("sheet")
-                .frame(frame)
-                .resizable(true)
-                .default_size(size)
-                .size_range((0.2 * height)..=(0.6 * height))
-                .show(ui, |ui| side.ui(ui, &ctx, queue));
-            Some(("sheet", size, drawn.response.rect.height()))
+            let range = (0.2 * height)..=(0.6 * height);
+            Some((
+                "sheet",
+                egui::Panel::bottom("sheet"),
+                0.45 * height,
+                range,
+                false,
+            ))
         } else {
             None
         };
-        // A resize is kept once the pointer lets go, so that the next visit starts there.
-        let pointer_down = ui.input(|i| i.pointer.any_down());
-        if let Some((name, size, drawn)) = shown
-            && !pointer_down
-            && (drawn - size).abs() > 1.0
-        {
-            queue.push(UiCommand::PanelSize {
-                panel: name,
-                size: drawn,
-            });
+        if let Some((name, panel, default, range, across)) = placement {
+            // It starts at the size it was last resized to (a setting), else its default.
+            let size = ctx.settings.panel_size(name).unwrap_or(default);
+            let side = &mut self.panels.side;
+            let drawn = panel
+                .frame(frame)
+                .resizable(true)
+                .default_size(size)
+                .size_range(range)
+                .show(ui, |ui| side.ui(ui, &ctx, queue))
+                .response
+                .rect;
+            let drawn = if across {
+                drawn.width()
+            } else {
+                drawn.height()
+            };
+            // A resize is kept once the pointer lets go, so that the next visit starts there.
+            if !ui.input(|i| i.pointer.any_down()) && (drawn - size).abs() > 1.0 {
+                queue.push(UiCommand::PanelSize {
+                    panel: name,
+                    size: drawn,
+                });
+            }
         }
         PasteWindow.ui(ui, &ctx, queue);
         HelpWindow.ui(ui, &ctx, queue);

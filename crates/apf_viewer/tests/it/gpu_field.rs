@@ -19,7 +19,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_setup};
 
-use crate::support::touch_frames;
+use crate::support::{report, spreading_fingers, touch_frames};
 
 const SIZE: egui::Vec2 = egui::vec2(900.0, 600.0);
 
@@ -345,14 +345,7 @@ fn two_fingers_zoom_and_pan_the_surface_without_orbiting_it() {
     let mut harness = harness(|settings| settings.view_mode = ViewMode::Surface);
     let rect = harness.state().canvas_transform().expect("drawn").rect;
     let c = rect.center();
-    let size = harness
-        .state()
-        .derived()
-        .outputs()
-        .expect("computed")
-        .report
-        .region
-        .size();
+    let size = report(&harness).region.size();
     // Where the camera of `orbit` draws the ground at the point it looks at first.
     let before = harness.state().settings().orbit;
     let drawn = |orbit: Orbit| {
@@ -398,13 +391,7 @@ fn two_fingers_zoom_and_pan_the_surface_without_orbiting_it() {
         "not zoomed: {panned:?}"
     );
     // Spread from 60 to 180 points apart (the last frame lifts them): 3 times closer.
-    let spread: Vec<[egui::Pos2; 2]> = (0..8)
-        .map(|k| {
-            let half = 30.0 + 10.0 * k as f32;
-            [c - egui::vec2(half, 0.0), c + egui::vec2(half, 0.0)]
-        })
-        .collect();
-    touch_frames(&mut harness, &spread);
+    touch_frames(&mut harness, &spreading_fingers(c));
     let zoomed = harness.state().settings().orbit;
     let ratio = zoomed.zoom / panned.zoom;
     assert!((ratio - 3.0).abs() < 0.05, "zoomed {ratio}x");
@@ -429,13 +416,7 @@ fn the_status_bar_reads_the_field_where_the_pointer_is_on_the_surface() {
             .map(|xy| DVec2::new(xy[0].as_f64().expect("x"), xy[1].as_f64().expect("y")))
     };
     // The default camera looks at the middle of the region: the surface is there.
-    let region = harness
-        .state()
-        .derived()
-        .outputs()
-        .expect("computed")
-        .report
-        .region;
+    let region = report(&harness).region;
     let middle = hover(&mut harness, rect.center()).expect("over the surface");
     assert!(
         region.contains(middle) && middle.distance(region.center()) < 0.5,

@@ -91,3 +91,14 @@ pub fn touch_frames(harness: &mut Harness<'_, App>, frames: &[[egui::Pos2; 2]]) 
     }
     harness.run_steps(2);
 }
+
+/// The frames of two fingers spreading apart about `center`, from 60 to 200 points apart in 8
+/// frames (the last one lifts them, so the pinch counted ends 180 apart: a zoom of 3).
+pub fn spreading_fingers(center: egui::Pos2) -> Vec<[egui::Pos2; 2]> {
+    (0..8)
+        .map(|k| {
+            let half = egui::vec2(30.0 + 10.0 * k as f32, 0.0);
+            [center - half, center + half]
+        })
+        .collect()
+}

@@ -14,7 +14,9 @@ use egui::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
-use crate::support::{default_app, drag, harness_with, report, screen, touch_frames};
+use crate::support::{
+    default_app, drag, harness_with, report, screen, spreading_fingers, touch_frames,
+};
 
 const SIZE: egui::Vec2 = egui::vec2(1280.0, 800.0);
 
@@ -911,13 +913,7 @@ fn a_pinch_zooms_and_two_fingers_pan_without_moving_the_scene() {
         .canvas_transform()
         .expect("drawn")
         .to_world(c);
-    let spread: Vec<[egui::Pos2; 2]> = (0..8)
-        .map(|k| {
-            let d = 30.0 + 10.0 * k as f32;
-            [c - egui::vec2(d, 0.0), c + egui::vec2(d, 0.0)]
-        })
-        .collect();
-    touch_frames(&mut harness, &spread);
+    touch_frames(&mut harness, &spreading_fingers(c));
     let zoomed = harness.state().settings().view;
     assert!(
         zoomed.scale > 1.5 * view.scale,
@@ -1224,23 +1220,15 @@ fn a_preset_says_what_it_is_and_a_long_message_wraps_on_a_phone() {
         let notice = UiCommand::ShowNotice("about the scene".to_owned());
         harness.state_mut().submit(notice).expect("ui");
     };
-    show(&mut harness);
-    harness
-        .state_mut()
-        .submit(DocumentCommand::Undo)
-        .expect("undo");
-    assert_eq!(harness.state().session().notice, None, "undone");
-    show(&mut harness);
-    harness
-        .state_mut()
-        .submit(DocumentCommand::Redo)
-        .expect("redo");
-    assert_eq!(harness.state().session().notice, None, "redone");
-    show(&mut harness);
     let other = Box::new(apf_core::Scene::paper_default());
-    harness
-        .state_mut()
-        .submit(DocumentCommand::Load(other))
-        .expect("load");
-    assert_eq!(harness.state().session().notice, None, "another scene");
+    for command in [
+        DocumentCommand::Undo,
+        DocumentCommand::Redo,
+        DocumentCommand::Load(other),
+    ] {
+        show(&mut harness);
+        let name = format!("{command:?}");
+        harness.state_mut().submit(command).expect("applied");
+        assert_eq!(harness.state().session().notice, None, "after {name}");
+    }
 }
