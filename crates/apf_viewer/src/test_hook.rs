@@ -2,20 +2,35 @@
 //! test reads them through `web::WebHandle`; native tests call them directly. They only read the
 //! app's public state.
 
+use apf_figure::style::Symbol;
+
 use crate::App;
+use crate::settings::ViewMode;
 
 /// The state as the test hook's JSON: `{"scene", "analysis", "simulation", "frame", "playback",
 /// "lesson", "sweep", "legend", "heat_scale"}`. `legend` lists the names the canvas legend
-/// shows (empty before the first canvas frame or with the legend hidden); `heat_scale` is the
+/// shows, the 3D view's in the 3D view (empty before the first canvas frame or with the legend
+/// hidden); `heat_scale` is the
 /// heatmap's `{scaling, low, high}`.
 pub fn state_json(app: &App) -> String {
     let ctx = app.context();
     let outputs = ctx.outputs();
+    let legend_shown = |rect| {
+        ctx.settings.layers.is_shown("legend")
+            && crate::canvas::layers::legend::expanded(ctx.session, rect)
+    };
     let legend: Vec<&str> = match (outputs, ctx.transform) {
-        (Some(outputs), Some(t))
-            if ctx.settings.layers.is_shown("legend")
-                && crate::canvas::layers::legend::expanded(ctx.session, t.rect) =>
+        // The 3D view lists what it drew in its last frame.
+        (Some(_), Some(t))
+            if ctx.settings.view_mode == ViewMode::Surface && legend_shown(t.rect) =>
         {
+            app.egui_ctx()
+                .and_then(crate::canvas::surface_drawn_last_frame)
+                .map_or_else(Vec::new, |drawn| {
+                    drawn.to_vec().into_iter().map(Symbol::name).collect()
+                })
+        }
+        (Some(outputs), Some(t)) if legend_shown(t.rect) => {
             crate::canvas::layers::legend_names(&crate::canvas::layers::LayerView {
                 ctx: &ctx,
                 outputs,

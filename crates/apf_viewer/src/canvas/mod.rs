@@ -9,11 +9,13 @@ pub mod interaction;
 pub mod layers;
 mod overlays;
 pub mod style;
+mod surface_marks;
 mod surface_view;
 mod transform;
 
 pub use colormap::{family as family_color, viridis};
 pub use overlays::HALO as LESSON_HALO;
+pub use surface_marks::{DrawnSymbols, drawn_last_frame as surface_drawn_last_frame};
 pub use transform::ViewTransform;
 
 use apf_core::DVec2;

@@ -1,27 +1,22 @@
 //! The 3D view: the surface of U_t over the scene's region (the paper's Figures 2, 3 and 7),
-//! drawn on the GPU by [`gpu_field::surface`], with the goal, the obstacles, the attractors and
-//! the critical points at their heights, and the run draped on the surface with the robot at
-//! the playback time (drawn over the picture, from the same camera). Dragging orbits, the wheel
+//! drawn on the GPU by [`gpu_field::surface`], with the scene's marks over it from the same
+//! camera ([`surface_marks`]), its colour bar and the legend of what it drew. Dragging orbits, the wheel
 //! or a pinch zooms, a right or Shift drag (or two fingers) pans, a double click resets the
 //! camera.
 
 use apf_core::DVec2;
 use apf_core::analysis::HeatScaling;
-use apf_figure::style::Symbol;
-use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, vec2};
-use glam::Vec3;
+use egui::{Align2, Color32, FontId, Rect, Sense, vec2};
 
 use super::gpu_field::FieldPicture;
-use super::gpu_field::surface::{self, SurfaceCamera};
-use super::style;
+use super::gpu_field::surface;
+use super::surface_marks::{self, DrawnSymbols, Marks};
 use crate::command::{CommandQueue, ViewCommand};
 use crate::context::ViewerContext;
 use crate::settings::{Orbit, ViewMode};
 
 /// Degrees of azimuth per point dragged sideways.
 const ORBIT_PER_POINT: f64 = 0.4;
-/// The most path points drawn (the path is thinned to this many, evenly by tick).
-const PATH_POINTS: usize = 1500;
 
 /// The 3D view in `rect`: its picture, its markers and its camera's gestures. Returns the point
 /// of the ground under the pointer where it is over the surface (the status bar's x, U_t and
@@ -83,21 +78,33 @@ pub fn ui(
         .map_or(&[][..], |grid| &grid.levels[..]);
     let heat = outputs.heat_scale(ctx.settings.heat_scale);
     let mut picture = FieldPicture::new(&outputs.field, region.center(), heat, levels);
-    picture.isolines = ctx.settings.layers.is_shown("isolines");
+    let isolines = ctx.settings.layers.is_shown("isolines");
+    picture.isolines = isolines;
     picture.resolution = ctx.session.field_resolution();
     surface::paint(&painter, rect, picture, camera, background);
-    let marks = Marks {
+    let mut marks = Marks {
         painter: &painter,
         rect,
         camera: &camera,
         center: region.center(),
         field: &outputs.field,
+        drawn: DrawnSymbols::default(),
     };
+    marks.isolines(isolines);
+    marks.obstacles(ctx, outputs);
     marks.path(ctx, outputs);
-    marks.scene(ctx, outputs);
+    marks.markers(ctx, outputs);
     if super::layers::heatmap_shown(ctx) {
         super::layers::colour_bar(&painter, rect, &heat);
     }
+    // In the split view the plane beside it has the legend, of the same symbols.
+    let legend_shown =
+        ctx.settings.view_mode == ViewMode::Surface && ctx.settings.layers.is_shown("legend");
+    if legend_shown {
+        super::layers::legend::paint_at_right(&painter, ctx.session, rect, &marks.drawn.to_vec());
+        super::legend_button(ui, ctx, rect, commands);
+    }
+    surface_marks::record(ui.ctx(), marks.drawn);
     // The split view's pointer, while it is on the plane's half (last frame's reading).
     if ctx.settings.view_mode == ViewMode::Split
         && !response.hovered()
@@ -202,98 +209,4 @@ fn camera_controls(ui: &mut egui::Ui, rect: Rect, orbit: Orbit, commands: &mut C
             commands.push(ViewCommand::SetOrbit(Orbit { clip, ..orbit }));
         }
     });
-}
-
-/// What the markers are drawn with.
-struct Marks<'a> {
-    painter: &'a egui::Painter,
-    rect: Rect,
-    camera: &'a SurfaceCamera,
-    center: DVec2,
-    field: &'a apf_core::Field,
-}
-
-impl Marks<'_> {
-    /// Where the surface shows the world point `p`, lifted by `lift` metres.
-    fn on_surface(&self, p: DVec2, lift: f32) -> Option<egui::Pos2> {
-        let d = p - self.center;
-        let z = self.camera.height_of(self.field.value(p)) + lift;
-        self.camera
-            .project(self.rect, Vec3::new(d.x as f32, d.y as f32, z))
-    }
-
-    /// The world point whose place on the surface is drawn at `pos`, if the surface is there.
-    fn under(&self, pos: egui::Pos2) -> Option<DVec2> {
-        let at = |x: f32, y: f32| self.center + DVec2::new(f64::from(x), f64::from(y));
-        let height = |x, y| self.camera.height_of(self.field.value(at(x, y)));
-        let picked = self.camera.pick(self.rect, pos, height)?;
-        Some(at(picked.x, picked.y))
-    }
-
-    /// The run draped on the surface, and the robot at the playback time.
-    fn path(&self, ctx: &ViewerContext<'_>, outputs: &crate::derived::SceneOutputs) {
-        if !ctx.settings.layers.is_shown("robot") {
-            return;
-        }
-        let run = outputs.simulation(ctx.settings.model);
-        let step = (run.ticks.len() / PATH_POINTS).max(1);
-        let lift = 0.004 * self.camera.grid[2].max(self.camera.grid[3]);
-        let points: Vec<egui::Pos2> = run
-            .ticks
-            .iter()
-            .step_by(step)
-            .chain(run.ticks.last())
-            .filter_map(|tick| self.on_surface(tick.position, lift))
-            .collect();
-        style::line(self.painter, &points, Symbol::UnicyclePath.style(), true);
-        if let Some(tick) = run.tick_at(ctx.session.playback.time)
-            && let Some(at) = self.on_surface(tick.position, lift)
-        {
-            let robot = Symbol::Robot.style();
-            self.painter.circle(
-                at,
-                6.0,
-                style::color(robot.fill.unwrap_or(robot.stroke)),
-                Stroke::NONE,
-            );
-        }
-    }
-
-    /// The goal, the obstacles, the attractors and the critical points at their heights.
-    fn scene(&self, ctx: &ViewerContext<'_>, outputs: &crate::derived::SceneOutputs) {
-        let scene = ctx.shown_scene();
-        let along = vec2(1.0, 0.0);
-        let mark = |p: DVec2, symbol: Symbol, label: Option<String>| {
-            if let Some(at) = self.on_surface(p, 0.0) {
-                style::marker(self.painter, at, symbol.style(), along);
-                if let Some(label) = label {
-                    super::layers::shapes::label(
-                        self.painter,
-                        at + vec2(8.0, -8.0),
-                        Align2::LEFT_BOTTOM,
-                        &label,
-                    );
-                }
-            }
-        };
-        mark(scene.goal.position, Symbol::Goal, Some("x_d".to_owned()));
-        mark(scene.robot.start, Symbol::Start, Some("x_s".to_owned()));
-        for (k, obstacle) in scene.obstacles.iter().enumerate() {
-            mark(obstacle.position(), Symbol::Maximum, Some(format!("o{k}")));
-        }
-        for (k, attractor) in scene.attractors.iter().enumerate() {
-            mark(attractor.position, Symbol::Attractor, Some(format!("a{k}")));
-        }
-        if ctx.settings.layers.is_shown("critical_points") {
-            let report = &outputs.report;
-            for point in &report.critical_points {
-                let global = report.global_minimum == Some(point.position);
-                mark(
-                    point.position,
-                    Symbol::critical_point(point.kind, global),
-                    None,
-                );
-            }
-        }
-    }
 }

@@ -10,6 +10,7 @@
 //! CPU path.
 
 use apf_core::{DVec2, Field, Scene};
+use apf_figure::style::Symbol;
 use apf_viewer::App;
 use apf_viewer::canvas::gpu_field::{self, FieldPicture, InstallOptions, MAX_SEGMENTS};
 use apf_viewer::persistence::Stored;
@@ -725,4 +726,102 @@ fn a_scene_past_the_caps_is_drawn_on_the_cpu_path() {
     assert_eq!(differing, 0);
     // And the status bar says why.
     harness.get_by_label("CPU field");
+}
+
+/// The names the 3D view's legend lists, through the test hook.
+fn surface_legend(harness: &Harness<'static, App>) -> Vec<String> {
+    let state: serde_json::Value =
+        serde_json::from_str(&apf_viewer::test_hook::state_json(harness.state())).expect("json");
+    serde_json::from_value(state["legend"].clone()).expect("a list of names")
+}
+
+/// Whether `mask` (rows of `width`) is set `(dx, dy)` away from its index `k` (unset off it).
+fn darkened_at(mask: &[bool], width: usize, k: usize, dx: isize, dy: isize) -> bool {
+    let (x, y) = ((k % width) as isize + dx, (k / width) as isize + dy);
+    x >= 0
+        && (x as usize) < width
+        && y >= 0
+        && mask
+            .get(y as usize * width + x as usize)
+            .copied()
+            .unwrap_or(false)
+}
+
+/// The names of `symbols`.
+fn names(symbols: &[Symbol]) -> Vec<String> {
+    symbols.iter().map(|s| s.name().to_owned()).collect()
+}
+
+#[test]
+fn the_surface_legend_lists_exactly_the_symbols_drawn() {
+    let with = |change: fn(&mut Settings)| {
+        let mut harness = harness(|settings| {
+            settings.view_mode = ViewMode::Surface;
+            change(settings);
+        });
+        // The view is narrower than a compact canvas: the legend opens from its button.
+        if let Some(button) = harness.query_by_label("☰ Legend") {
+            button.click();
+            harness.run_steps(3);
+        }
+        let legend = surface_legend(&harness);
+        let (pixels, [width, _]) = pixels_of_canvas(&mut harness);
+        (legend, pixels, width)
+    };
+    let (legend, shown, width) = with(|_| {});
+    use Symbol::*;
+    let drawn = [
+        Goal,
+        Start,
+        Obstacle,
+        ObstacleActiveRegion,
+        Attractor,
+        UnicyclePath,
+        Robot,
+        Isoline,
+        GlobalMinimum,
+        Saddle,
+        Maximum,
+    ];
+    assert_eq!(legend, names(&drawn));
+
+    // The obstacle's body is drawn on the surface in its own fill, and goes with its layer.
+    let (legend, hidden, _) = with(|s| s.layers = s.layers.clone().with("obstacles", false));
+    let without: Vec<Symbol> = drawn
+        .into_iter()
+        .filter(|s| !matches!(s, Obstacle | ObstacleActiveRegion))
+        .collect();
+    assert_eq!(legend, names(&without));
+    // Its fill is a dark grey, nearly opaque: a patch of the lit surface turns dark under it
+    // (a patch, not the thin dark edges of a label's lettering).
+    let darkened: Vec<bool> = shown
+        .iter()
+        .zip(&hidden)
+        .map(|(a, b)| a[..3].iter().all(|c| *c < 70) && b[..3].iter().any(|c| *c > 90))
+        .collect();
+    let patch = (0..darkened.len())
+        .filter(|k| (-2..=2).all(|dy| (-2..=2).all(|dx| darkened_at(&darkened, width, *k, dx, dy))))
+        .count();
+    assert!(patch > 60, "{patch} pixels inside the body");
+
+    // The path is the chosen model's.
+    let (legend, _, _) = with(|s| s.model = apf_core::sim::Model::Point);
+    assert!(
+        legend.contains(&HolonomicPath.name().to_owned()),
+        "{legend:?}"
+    );
+    assert!(
+        !legend.contains(&UnicyclePath.name().to_owned()),
+        "{legend:?}"
+    );
+
+    // Without the legend's layer the view shows no legend, and its top-right corner changes.
+    let (legend, unlabelled, _) = with(|s| s.layers = s.layers.clone().with("legend", false));
+    assert!(legend.is_empty());
+    let changed = shown
+        .iter()
+        .zip(&unlabelled)
+        .filter(|(a, b)| channel_difference(**a, **b) > 24)
+        .count();
+    assert!(changed > 2000, "{changed} pixels differ");
 }

@@ -158,6 +158,21 @@ fn legend_box(
     Some(outer)
 }
 
+/// The legend of `symbols` in the top-right corner of a view of `rect`, where the legend is
+/// expanded there (see [`expanded`]): the 3D view's legend, whose top-left corner holds the
+/// camera's controls. Returns where it was drawn.
+pub fn paint_at_right(
+    painter: &Painter,
+    session: &crate::session::Session,
+    rect: Rect,
+    symbols: &[Symbol],
+) -> Option<Rect> {
+    let metrics = KeyMetrics::for_canvas(rect);
+    expanded(session, rect)
+        .then(|| legend_box(painter, rect, symbols, &[], false, &metrics))
+        .flatten()
+}
+
 /// Where the key's parts were drawn in the last frame, in egui points (for the tests).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct KeyRects {

@@ -38,6 +38,7 @@ use crate::derived::SceneOutputs;
 pub(crate) use heatmap::HeatTexture;
 pub use legend::{COMPACT_WIDTH, KeyRects, key_rects};
 pub use mesh_cache::{MeshCache, MeshCaches, MeshKey};
+pub use robot::path_symbol;
 
 /// What a layer reads to know what it shows: the frame's context, the outputs drawn and the
 /// transform. Enough to list a layer's symbols without painting it (the legend, the test hook).

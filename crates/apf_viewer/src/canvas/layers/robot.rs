@@ -12,7 +12,7 @@ use super::{LayerView, Painting};
 use crate::canvas::style;
 
 /// The symbol of the path of `model`.
-fn path_symbol(model: Model) -> Symbol {
+pub fn path_symbol(model: Model) -> Symbol {
     match model {
         Model::Unicycle => Symbol::UnicyclePath,
         Model::Point => Symbol::HolonomicPath,

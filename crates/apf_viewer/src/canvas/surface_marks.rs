@@ -1,0 +1,258 @@
+//! What the 3D view draws over the surface, from the same camera: the run draped on it with the
+//! robot at the playback time, the obstacles' bodies and active regions draped on it, the goal,
+//! the start, the attractors and the critical points at their heights, each where its layer is
+//! shown, and the symbols that were drawn, for the view's legend.
+
+use apf_core::DVec2;
+use apf_figure::style::Symbol;
+use egui::{Align2, Rect, Stroke, vec2};
+use glam::Vec3;
+
+use super::gpu_field::surface::SurfaceCamera;
+use super::layers::shapes::label;
+use super::style;
+use crate::context::ViewerContext;
+use crate::derived::SceneOutputs;
+
+/// The most path points drawn (the path is thinned to this many, evenly by tick).
+const PATH_POINTS: usize = 1500;
+/// The points per full turn of a draped outline.
+const OUTLINE_POINTS: usize = 96;
+
+/// A set of the style table's symbols, each once: what a view drew, which its legend lists.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct DrawnSymbols(u32);
+
+// One bit per symbol.
+const _: () = assert!(Symbol::ALL.len() <= 32);
+
+impl DrawnSymbols {
+    /// The set with `symbol` in it.
+    fn insert(&mut self, symbol: Symbol) {
+        self.0 |= 1 << symbol as u32;
+    }
+
+    /// The symbols, in the style table's order (the legends' order).
+    pub fn to_vec(self) -> Vec<Symbol> {
+        Symbol::ALL
+            .into_iter()
+            .filter(|symbol| self.0 & (1 << *symbol as u32) != 0)
+            .collect()
+    }
+}
+
+fn drawn_id() -> egui::Id {
+    egui::Id::NULL.with("apf_surface_drawn_symbols")
+}
+
+/// Keeps `drawn`, this frame's symbols of the 3D view, for [`drawn_last_frame`].
+pub fn record(ctx: &egui::Context, drawn: DrawnSymbols) {
+    ctx.data_mut(|d| d.insert_temp(drawn_id(), drawn));
+}
+
+/// The symbols the 3D view drew in its last frame (what its legend lists); `None` before it
+/// was first drawn.
+pub fn drawn_last_frame(ctx: &egui::Context) -> Option<DrawnSymbols> {
+    ctx.data(|d| d.get_temp::<DrawnSymbols>(drawn_id()))
+}
+
+/// What the marks are drawn with, and what has been drawn so far.
+pub struct Marks<'a> {
+    /// The view's painter, clipped to it.
+    pub painter: &'a egui::Painter,
+    /// The view.
+    pub rect: Rect,
+    /// The camera of this frame's picture.
+    pub camera: &'a SurfaceCamera,
+    /// The region's centre, the origin of the surface's coordinates.
+    pub center: DVec2,
+    /// The field the surface shows.
+    pub field: &'a apf_core::Field,
+    /// The symbols drawn so far (inside the view).
+    pub drawn: DrawnSymbols,
+}
+
+impl Marks<'_> {
+    /// Where the surface shows the world point `p`, lifted by `lift` metres.
+    pub fn on_surface(&self, p: DVec2, lift: f32) -> Option<egui::Pos2> {
+        let d = p - self.center;
+        let z = self.camera.height_of(self.field.value(p)) + lift;
+        self.camera
+            .project(self.rect, Vec3::new(d.x as f32, d.y as f32, z))
+    }
+
+    /// The world point whose place on the surface is drawn at `pos`, if the surface is there.
+    pub fn under(&self, pos: egui::Pos2) -> Option<DVec2> {
+        let at = |x: f32, y: f32| self.center + DVec2::new(f64::from(x), f64::from(y));
+        let height = |x, y| self.camera.height_of(self.field.value(at(x, y)));
+        let picked = self.camera.pick(self.rect, pos, height)?;
+        Some(at(picked.x, picked.y))
+    }
+
+    /// Notes `symbol` as drawn when any of `points` lies in the view.
+    fn note(&mut self, symbol: Symbol, points: &[egui::Pos2]) {
+        if points.iter().any(|p| self.rect.contains(*p)) {
+            self.drawn.insert(symbol);
+        }
+    }
+
+    /// The marker of `symbol` at `p` on the surface, with its `label` beside it.
+    fn mark(&mut self, p: DVec2, symbol: Symbol, label_text: Option<&str>) {
+        let Some(at) = self.on_surface(p, 0.0) else {
+            return;
+        };
+        style::marker(self.painter, at, symbol.style(), vec2(1.0, 0.0));
+        if let Some(text) = label_text {
+            label(
+                self.painter,
+                at + vec2(8.0, -8.0),
+                Align2::LEFT_BOTTOM,
+                text,
+            );
+        }
+        self.note(symbol, &[at]);
+    }
+
+    /// The run of the chosen model draped on the surface, and the robot at the playback time.
+    pub fn path(&mut self, ctx: &ViewerContext<'_>, outputs: &SceneOutputs) {
+        if !ctx.settings.layers.is_shown("robot") {
+            return;
+        }
+        let model = ctx.settings.model;
+        let run = outputs.simulation(model);
+        let step = (run.ticks.len() / PATH_POINTS).max(1);
+        let lift = 0.004 * self.camera.grid[2].max(self.camera.grid[3]);
+        let points: Vec<egui::Pos2> = run
+            .ticks
+            .iter()
+            .step_by(step)
+            .chain(run.ticks.last())
+            .filter_map(|tick| self.on_surface(tick.position, lift))
+            .collect();
+        let symbol = super::layers::path_symbol(model);
+        style::line(self.painter, &points, symbol.style(), true);
+        self.note(symbol, &points);
+        if let Some(tick) = run.tick_at(ctx.session.playback.time)
+            && let Some(at) = self.on_surface(tick.position, lift)
+        {
+            let robot = Symbol::Robot.style();
+            self.painter.circle(
+                at,
+                6.0,
+                style::color(robot.fill.unwrap_or(robot.stroke)),
+                Stroke::NONE,
+            );
+            self.note(Symbol::Robot, &[at]);
+        }
+    }
+
+    /// The closed outline of the set within `r` of `shape`'s core, draped on the surface.
+    fn draped_outline(&self, shape: &apf_core::Shape, r: f64) -> Vec<egui::Pos2> {
+        shape
+            .outline(r, OUTLINE_POINTS)
+            .into_iter()
+            .filter_map(|p| self.on_surface(p, 0.0))
+            .collect()
+    }
+
+    /// Each obstacle's body, filled, and its active region R_o* (eq. 3), draped on the surface
+    /// (where the surface is clipped, on its cut), as `apf render --view 3d` draws them.
+    /// Nothing when the obstacles' layer is hidden.
+    pub fn obstacles(&mut self, ctx: &ViewerContext<'_>, outputs: &SceneOutputs) {
+        if !ctx.settings.layers.is_shown("obstacles") {
+            return;
+        }
+        let scene = ctx.shown_scene();
+        for (k, (obstacle, report)) in scene
+            .obstacles
+            .iter()
+            .zip(&outputs.report.obstacles)
+            .enumerate()
+        {
+            if let Some(active) = report.active_radius {
+                let mut ring = self.draped_outline(&obstacle.shape, active);
+                ring.extend(ring.first().copied());
+                let symbol = Symbol::ObstacleActiveRegion;
+                style::line(self.painter, &ring, symbol.style(), true);
+                self.note(symbol, &ring);
+            }
+            let body = self.draped_outline(&obstacle.shape, obstacle.radius);
+            self.painter
+                .extend(style::region_shapes(&body, Symbol::Obstacle.style()));
+            self.note(Symbol::Obstacle, &body);
+            if let Some(at) = self.on_surface(obstacle.position(), 0.0) {
+                label(
+                    self.painter,
+                    at + vec2(8.0, -8.0),
+                    Align2::LEFT_BOTTOM,
+                    &format!("o{k}"),
+                );
+            }
+        }
+    }
+
+    /// The attractors, the goal, the start and the critical points at their heights, where
+    /// their layers are shown.
+    pub fn markers(&mut self, ctx: &ViewerContext<'_>, outputs: &SceneOutputs) {
+        let layers = &ctx.settings.layers;
+        let scene = ctx.shown_scene();
+        if layers.is_shown("attractors") {
+            for (k, attractor) in scene.attractors.iter().enumerate() {
+                self.mark(
+                    attractor.position,
+                    Symbol::Attractor,
+                    Some(&format!("a{k}")),
+                );
+            }
+        }
+        if layers.is_shown("goal_start") {
+            self.mark(scene.goal.position, Symbol::Goal, Some("x_d"));
+            self.mark(scene.robot.start, Symbol::Start, Some("x_s"));
+        }
+        if layers.is_shown("critical_points") {
+            let report = &outputs.report;
+            for point in &report.critical_points {
+                let global = report.global_minimum == Some(point.position);
+                self.mark(
+                    point.position,
+                    Symbol::critical_point(point.kind, global),
+                    None,
+                );
+            }
+        }
+    }
+
+    /// Notes the isolines as drawn, when the picture drew them.
+    pub fn isolines(&mut self, drawn: bool) {
+        if drawn {
+            self.drawn.insert(Symbol::Isoline);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_drawn_symbols_come_out_once_each_in_the_tables_order() {
+        let mut drawn = DrawnSymbols::default();
+        assert!(drawn.to_vec().is_empty());
+        for symbol in [
+            Symbol::Saddle,
+            Symbol::Goal,
+            Symbol::Saddle,
+            Symbol::Degenerate,
+        ] {
+            drawn.insert(symbol);
+        }
+        assert_eq!(
+            drawn.to_vec(),
+            [Symbol::Goal, Symbol::Saddle, Symbol::Degenerate]
+        );
+        for symbol in Symbol::ALL {
+            drawn.insert(symbol);
+        }
+        assert_eq!(drawn.to_vec(), Symbol::ALL);
+    }
+}
