@@ -100,7 +100,8 @@ enum Command {
     Presets,
     /// Print one preset scene as JSON.
     Preset {
-        /// The preset's name (see `apf presets`).
+        /// The preset's name (see `apf presets`), or a paper preset's short name as the
+        /// viewer's button shows it (`test1` for `paper-test1`).
         name: String,
     },
     /// Time each step of a full refresh of the paper scene (or a preset) and print JSON
@@ -118,7 +119,8 @@ enum Command {
         /// Repetitions; the median is reported.
         #[arg(long, default_value_t = 15)]
         repeat: usize,
-        /// The preset to refresh instead of the paper scene (see `apf presets`).
+        /// The preset to refresh instead of the paper scene (see `apf presets`; a paper
+        /// preset's short name works too).
         #[arg(long)]
         preset: Option<String>,
     },

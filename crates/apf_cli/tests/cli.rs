@@ -178,6 +178,11 @@ fn presets_list_and_print() {
     }
     let unknown = apf(&["preset", "nope"]);
     assert_eq!(unknown.status.code(), Some(2));
+    // The short name on the viewer's button is the same preset.
+    assert_eq!(
+        stdout_json(&apf(&["preset", "test1"])),
+        stdout_json(&apf(&["preset", "paper-test1"]))
+    );
 }
 
 #[test]

@@ -65,12 +65,21 @@ pub const PRESETS: &[Preset] = &[
     ),
 ];
 
-/// The preset called `name`.
+/// The preset called `name`: by its name or, for the paper's, by its short name (the viewer's
+/// button: `test1` for `paper-test1`).
 pub fn preset(name: &str) -> Option<&'static Preset> {
-    PRESETS.iter().find(|p| p.name == name)
+    PRESETS
+        .iter()
+        .find(|p| p.name == name || p.short_name() == name)
 }
 
 impl Preset {
+    /// The name without its `paper-` prefix: what the viewer's button shows, and another name
+    /// `apf preset` answers to.
+    pub fn short_name(&self) -> &'static str {
+        self.name.strip_prefix("paper-").unwrap_or(self.name)
+    }
+
     /// The parsed scene. Every preset is valid (a test checks it), so this only fails if the
     /// compiled-in file is broken.
     pub fn scene(&self) -> Result<Scene, crate::SceneError> {
@@ -90,5 +99,16 @@ mod tests {
         }
         assert_eq!(preset("paper-test1").map(|p| p.name), Some("paper-test1"));
         assert_eq!(preset("nope"), None);
+        // The short names are names too, of one preset each.
+        assert_eq!(preset("test1").map(|p| p.name), Some("paper-test1"));
+        assert_eq!(
+            preset("room-with-a-door").map(|p| p.name),
+            Some("room-with-a-door")
+        );
+        for p in PRESETS {
+            assert_eq!(preset(p.short_name()), Some(p), "{}", p.name);
+            let taken = PRESETS.iter().filter(|q| q.name == p.short_name()).count();
+            assert!(taken == usize::from(p.short_name() == p.name), "{}", p.name);
+        }
     }
 }

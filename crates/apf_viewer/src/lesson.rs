@@ -97,7 +97,7 @@ pub const LESSON: &[LessonStep] = &[
         explanation: "The goal x_d is the bottom of a quadratic bowl; σ sets how steep it is. Alone, −∇U_d points straight at the goal from everywhere.",
         highlight: Highlight::Goal,
         task: Some(Task::LoadPreset("paper-test1")),
-        instruction: "Load the preset paper-test1 to start from the paper's layout.",
+        instruction: "Load the preset test1 (paper-test1) to start from the paper's layout.",
     },
     LessonStep {
         title: "3–4. The obstacle",
@@ -169,7 +169,7 @@ pub const LESSON: &[LessonStep] = &[
         explanation: "The robot tracks −∇U_t. With the attractor at (0.64, −0.46) it passes the obstacle on the attractor's side.",
         highlight: Highlight::Path,
         task: Some(Task::PassOnAttractorSide),
-        instruction: "Keep paper-test1 (or try y_s = 0.10, 0.15): the path must reach the goal on the attractor's side.",
+        instruction: "Keep test1 (or try test1-ys010 and test1-ys015, y_s = 0.10 and 0.15): the path must reach the goal on the attractor's side.",
     },
     LessonStep {
         title: "Test 2: without the attractor",
@@ -177,7 +177,7 @@ pub const LESSON: &[LessonStep] = &[
         explanation: "Remove the attractor and the same start passes on the other side, with a sharper swerve.",
         highlight: Highlight::Path,
         task: Some(Task::RemoveAttractors),
-        instruction: "Select the attractor and press Delete (or load paper-test2).",
+        instruction: "Select the attractor and press Delete (or load the preset test2).",
     },
     LessonStep {
         title: "Test 3: the intensity",
@@ -185,7 +185,7 @@ pub const LESSON: &[LessonStep] = &[
         explanation: "Lower intensities still guide the robot to the attractor's side; near α̃ the path bends hardest near x̃.",
         highlight: Highlight::AlphaBand,
         task: Some(Task::SetAlphaRatio(0.4)),
-        instruction: "Load paper-test1 again and set α_a to 0.4 α̃ with the slider.",
+        instruction: "Load test1 again and set α_a to 0.4 α̃ with the slider.",
     },
 ];
 

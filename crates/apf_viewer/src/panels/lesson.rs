@@ -96,9 +96,10 @@ fn task_line(
         Task::SetAlphaRatio(_) | Task::PassOnAttractorSide => Some("paper-test1"),
         Task::RaiseAlphaAboveBound | Task::LowerAlphaBelowBound => None,
     };
-    if let Some(name) = preset
-        && ui.button(format!("Load {name}")).clicked()
-        && let Some(scene) = apf_core::presets::preset(name).and_then(|p| p.scene().ok())
+    // Named as its button in the Presets section is.
+    if let Some(preset) = preset.and_then(apf_core::presets::preset)
+        && ui.button(format!("Load {}", preset.short_name())).clicked()
+        && let Ok(scene) = preset.scene()
     {
         commands.push(DocumentCommand::Load(Box::new(scene)));
     }

@@ -1,4 +1,4 @@
-//! One button per preset of `apf presets`.
+//! One button per preset of `apf presets`, by its short name (which `apf preset` also takes).
 
 use apf_core::presets::PRESETS;
 
@@ -17,16 +17,18 @@ impl Panel for PresetsPanel {
     fn ui(&mut self, ui: &mut egui::Ui, _ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
         ui.horizontal_wrapped(|ui| {
             for preset in PRESETS {
-                let label = preset.name.trim_start_matches("paper-");
-                if ui.button(label).on_hover_text(preset.description).clicked()
+                let label = preset.short_name();
+                let about = if label == preset.name {
+                    format!("{label}: {}", preset.description)
+                } else {
+                    format!("{label} ({}): {}", preset.name, preset.description)
+                };
+                if ui.button(label).on_hover_text(&about).clicked()
                     && let Ok(scene) = preset.scene()
                 {
                     commands.push(DocumentCommand::Load(Box::new(scene)));
                     // What it is, also where a touch screen shows it (it has no hover).
-                    commands.push(UiCommand::ShowNotice(format!(
-                        "Preset {label}: {}",
-                        preset.description
-                    )));
+                    commands.push(UiCommand::ShowNotice(format!("Preset {about}")));
                 }
             }
         });

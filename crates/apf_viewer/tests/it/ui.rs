@@ -38,7 +38,7 @@ fn scene(harness: &Harness<'_, App>) -> apf_core::Scene {
 }
 
 fn load_preset(harness: &mut Harness<'_, App>, name: &str) {
-    let label = name.trim_start_matches("paper-");
+    let label = apf_core::presets::preset(name).expect("preset").short_name();
     harness.get_by_role_and_label(Role::Button, label).click();
     harness.run_steps(3);
     assert_eq!(
@@ -238,10 +238,10 @@ fn the_lesson_steps_through_and_ticks_its_tasks() {
     let mut harness = harness(default_app());
     harness.get_by_label("Lesson: Table 1 step by step").click();
     harness.run_steps(3);
-    // Step 1 asks to load paper-test1; the default scene is that scene but for the heading.
+    // Step 1 asks to load test1; the default scene is that scene but for the heading.
     harness.get_by_label("Step 1 of 12");
     harness
-        .get_by_role_and_label(Role::Button, "Load paper-test1")
+        .get_by_role_and_label(Role::Button, "Load test1")
         .click();
     harness.run_steps(3);
     assert!(
@@ -1203,7 +1203,10 @@ fn a_preset_says_what_it_is_and_a_long_message_wraps_on_a_phone() {
         .click();
     harness.run_steps(3);
     let notice = harness.state().session().notice.clone().expect("a notice");
-    assert!(notice.contains(preset.description), "{notice}");
+    assert_eq!(
+        notice,
+        format!("Preset crossing-obstacle: {}", preset.description)
+    );
     // The message wraps to the screen and its dismiss button is in view.
     let line = harness.get_by_label_contains("An obstacle crosses").rect();
     assert!(line.right() <= width && line.height() > 30.0, "{line:?}");
