@@ -590,7 +590,7 @@ fn render_overlays_a_sweep_family_as_in_figure_12a() {
     let stderr = String::from_utf8_lossy(&bad.stderr);
     assert_eq!(
         stderr.trim_end(),
-        "apf: --sweep attractors.7.alpha_ratio: index 7 is out of range: `attractors` has 1 entries"
+        "apf: --sweep attractors.7.alpha_ratio: index 7 is out of range: `attractors` has 1 entry, index 0"
     );
     // The failed render left the earlier figure as it was.
     assert_eq!(std::fs::read_to_string(&svg_path).expect("svg"), svg);

@@ -205,9 +205,10 @@ pub fn apply_parameter(scene: &Scene, path: &str, value: f64) -> Result<Scene, S
             let index: usize = last
                 .parse()
                 .map_err(|_| bad(format!("`{last}` is not a list index")))?;
+            let len = items.len();
             let slot = items
                 .get_mut(index)
-                .ok_or_else(|| bad(format!("index {index} is out of range")))?;
+                .ok_or_else(|| bad(out_of_range(index, len, &format!("`{walked}`"))))?;
             if !slot.is_number() {
                 return Err(bad(format!("element {index} is not a number")));
             }
@@ -218,13 +219,35 @@ pub fn apply_parameter(scene: &Scene, path: &str, value: f64) -> Result<Scene, S
     let text = json.to_string();
     match Scene::from_json(&text) {
         Ok(out) => Ok(out),
-        Err(SceneError::Syntax { field, message }) => Err(bad(format!("{field}: {message}"))),
+        // The position is in the JSON written here, not in anything the caller wrote.
+        Err(SceneError::Syntax { field, message }) => {
+            let message = without_position(&message);
+            Err(bad(if field == path {
+                message.to_owned()
+            } else {
+                format!("{field}: {message}")
+            }))
+        }
         Err(error) => Err(SweepError::Scene {
             path: path.to_owned(),
             value,
             error,
         }),
     }
+}
+
+/// `message` without serde_json's ` at line L column C` at its end.
+fn without_position(message: &str) -> &str {
+    message
+        .rsplit_once(" at line ")
+        .filter(|(_, at)| {
+            at.split_once(" column ").is_some_and(|(line, column)| {
+                [line, column]
+                    .iter()
+                    .all(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()))
+            })
+        })
+        .map_or(message, |(before, _)| before)
 }
 
 fn validated(scene: Scene, path: &str, value: f64) -> Result<Scene, SweepError> {
@@ -259,10 +282,20 @@ fn step<'v>(
                 .map_err(|_| format!("`{key}` is not a list index for {place}"))?;
             items
                 .get_mut(index)
-                .ok_or_else(|| format!("index {index} is out of range: {place} has {len} entries"))
+                .ok_or_else(|| out_of_range(index, len, &place))
         }
         _ => Err(format!("{place} has no fields")),
     }
+}
+
+/// Why `index` is out of the range of `place`, a list of `len` entries.
+fn out_of_range(index: usize, len: usize, place: &str) -> String {
+    let entries = match len {
+        0 => "is empty".to_owned(),
+        1 => "has 1 entry, index 0".to_owned(),
+        _ => format!("has {len} entries, indices 0 to {}", len - 1),
+    };
+    format!("index {index} is out of range: {place} {entries}")
 }
 
 /// The measures of one run of a sweep.
@@ -390,7 +423,39 @@ mod tests {
         );
         assert_eq!(
             message("obstacles.3.gamma"),
-            "parameter obstacles.3.gamma: index 3 is out of range: `obstacles` has 1 entries"
+            "parameter obstacles.3.gamma: index 3 is out of range: `obstacles` has 1 entry, index 0"
+        );
+        let mut two_attractors = scene.clone();
+        two_attractors.attractors.push(scene.attractors[0].clone());
+        assert_eq!(
+            apply_parameter(&two_attractors, "attractors.2.alpha", 1.0)
+                .expect_err("bad")
+                .to_string(),
+            "parameter attractors.2.alpha: index 2 is out of range: `attractors` has 2 entries, \
+             indices 0 to 1"
+        );
+        let mut none = scene.clone();
+        none.attractors.clear();
+        assert_eq!(
+            apply_parameter(&none, "attractors.0.alpha", 1.0)
+                .expect_err("bad")
+                .to_string(),
+            "parameter attractors.0.alpha: index 0 is out of range: `attractors` is empty"
+        );
+        assert_eq!(
+            message("robot.start.2"),
+            "parameter robot.start.2: index 2 is out of range: `robot.start` has 2 entries, \
+             indices 0 to 1"
+        );
+        // An unknown last field is named once, without a place in JSON the caller never saw.
+        assert_eq!(
+            message("robot.nope").split(", expected").next(),
+            Some("parameter robot.nope: unknown field `nope`")
+        );
+        assert!(
+            !message("robot.nope").contains(" at line "),
+            "{}",
+            message("robot.nope")
         );
         assert!(
             message("goal").contains("has no fields") || message("goal").contains("not a number"),
@@ -398,8 +463,7 @@ mod tests {
             message("goal")
         );
         assert!(
-            message("goal.colour")
-                .starts_with("parameter goal.colour: goal.colour: unknown field `colour`"),
+            message("goal.colour").starts_with("parameter goal.colour: unknown field `colour`"),
             "{}",
             message("goal.colour")
         );

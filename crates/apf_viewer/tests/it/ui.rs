@@ -38,7 +38,9 @@ fn scene(harness: &Harness<'_, App>) -> apf_core::Scene {
 }
 
 fn load_preset(harness: &mut Harness<'_, App>, name: &str) {
-    let label = apf_core::presets::preset(name).expect("preset").short_name();
+    let label = apf_core::presets::preset(name)
+        .expect("preset")
+        .short_name();
     harness.get_by_role_and_label(Role::Button, label).click();
     harness.run_steps(3);
     assert_eq!(
