@@ -139,8 +139,8 @@ impl fmt::Display for CliError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::Io { path, message } => write!(f, "{path}: {message}"),
-            Self::Scene { path, error } if path.is_empty() => write!(f, "{error}"),
-            Self::Scene { path, error } => write!(f, "{path}: {error}"),
+            Self::Scene { path, error } if path.is_empty() => write!(f, "{}", plain(error)),
+            Self::Scene { path, error } => write!(f, "{path}: {}", plain(error)),
             Self::UnknownPreset(name) => {
                 write!(f, "unknown preset `{name}`; `apf presets` lists them")
             }
@@ -152,6 +152,19 @@ impl fmt::Display for CliError {
                 "interrupted: {finished} of {total} runs finished and written"
             ),
         }
+    }
+}
+
+/// A scene error with its JSON syntax in plain words (as the viewer says it), after the field
+/// it is in; the rest as the core wrote it.
+fn plain(error: &SceneError) -> String {
+    match error {
+        SceneError::Syntax { field, message } => match apf_core::text::plain_json_syntax(message) {
+            Some(words) if field == "scene" => words,
+            Some(words) => format!("{field}: {words}"),
+            None => error.to_string(),
+        },
+        _ => error.to_string(),
     }
 }
 

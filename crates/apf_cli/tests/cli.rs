@@ -237,7 +237,7 @@ fn bad_input_is_one_line_naming_file_and_field() {
         (
             "broken.json",
             r#"{"goal": {"position": [0, 0]"#,
-            "goal: EOF while parsing an object",
+            "goal: the text ends too early; is it cut short? (line 1, column 28)",
         ),
         (
             "nogoal.json",

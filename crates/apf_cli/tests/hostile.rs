@@ -173,6 +173,21 @@ fn the_error_line_cannot_be_broken() {
         &run(&["analyze", array.to_str().expect("utf-8")]),
         "scene: must be a JSON object, got an array",
     );
+    // Arrays that serde cannot read as a scene either are refused for their shape too.
+    for (name, text) in [
+        ("numbers.json", "[1, 2]"),
+        ("empty_list.json", "[]"),
+        ("number.json", "7"),
+    ] {
+        let file = write(dir, name, text);
+        let output = run(&["analyze", file.to_str().expect("utf-8")]);
+        assert_refused(&output, "scene: must be a JSON object, got ");
+    }
+    let number = write(dir, "goal_number.json", r#"{"goal": 5}"#);
+    assert_refused(
+        &run(&["analyze", number.to_str().expect("utf-8")]),
+        "goal: must be a JSON object, got a number",
+    );
     let part = write(dir, "part.json", r#"{"goal": [[1, 2], 0.5]}"#);
     assert_refused(
         &run(&["analyze", part.to_str().expect("utf-8")]),

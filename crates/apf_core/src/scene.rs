@@ -741,7 +741,15 @@ impl Scene {
         }
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let mut deserializer = serde_json::Deserializer::from_str(text);
-        let scene: Self = serde_path_to_error::deserialize(&mut deserializer).map_err(|error| {
+        let typed: Result<Self, _> = serde_path_to_error::deserialize(&mut deserializer);
+        // Well-formed JSON of the wrong shape (`[1, 2]`) is refused for its shape: serde's
+        // words for it ("expected struct Goal") name no field of the file.
+        if typed.is_err()
+            && let Ok(value) = serde_json::from_str::<serde_json::Value>(text)
+        {
+            check_objects(&value)?;
+        }
+        let scene = typed.map_err(|error| {
             // serde_path_to_error writes `?` for a segment it could not name (e.g. at EOF).
             let path = error.path().to_string().replace(".?", "").replace('?', "");
             let field = if path == "." || path.is_empty() {

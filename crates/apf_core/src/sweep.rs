@@ -221,7 +221,7 @@ pub fn apply_parameter(scene: &Scene, path: &str, value: f64) -> Result<Scene, S
         Ok(out) => Ok(out),
         // The position is in the JSON written here, not in anything the caller wrote.
         Err(SceneError::Syntax { field, message }) => {
-            let message = without_position(&message);
+            let (message, _) = crate::text::split_json_place(&message);
             Err(bad(if field == path {
                 message.to_owned()
             } else {
@@ -234,20 +234,6 @@ pub fn apply_parameter(scene: &Scene, path: &str, value: f64) -> Result<Scene, S
             error,
         }),
     }
-}
-
-/// `message` without serde_json's ` at line L column C` at its end.
-fn without_position(message: &str) -> &str {
-    message
-        .rsplit_once(" at line ")
-        .filter(|(_, at)| {
-            at.split_once(" column ").is_some_and(|(line, column)| {
-                [line, column]
-                    .iter()
-                    .all(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()))
-            })
-        })
-        .map_or(message, |(before, _)| before)
 }
 
 fn validated(scene: Scene, path: &str, value: f64) -> Result<Scene, SweepError> {

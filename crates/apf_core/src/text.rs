@@ -1,5 +1,6 @@
-//! Text for messages: numbers that read well at any magnitude, and echoed user text that can never
-//! break the one-line error (control characters escaped, long names cut).
+//! Text for messages: numbers that read well at any magnitude, echoed user text that can never
+//! break the one-line error (control characters escaped, long names cut), and serde_json's
+//! syntax messages in plain words (the CLI and the viewer both say them so).
 
 use std::fmt;
 
@@ -66,6 +67,47 @@ pub fn sanitize_message(message: &str) -> String {
     sanitize(&out, MAX_MESSAGE_CHARS)
 }
 
+/// A serde_json message split from its place: `("expected value", Some((1, 1)))` for
+/// `expected value at line 1 column 1`; the whole message and `None` when it names no place.
+pub fn split_json_place(message: &str) -> (&str, Option<(u64, u64)>) {
+    let place = message.rsplit_once(" at line ").and_then(|(what, at)| {
+        let (line, column) = at.split_once(" column ")?;
+        Some((what, (line.parse().ok()?, column.parse().ok()?)))
+    });
+    match place {
+        Some((what, place)) => (what, Some(place)),
+        None => (message, None),
+    }
+}
+
+/// serde_json's syntax messages ("expected value at line 1 column 1") in plain words, with
+/// the place (`the text is not JSON (a scene file starts with {) (line 1, column 1)`); `None`
+/// for a message that is not about JSON syntax (a schema error such as a missing field).
+pub fn plain_json_syntax(message: &str) -> Option<String> {
+    let (what, place) = split_json_place(message);
+    let words = match what {
+        "expected value" => "the text is not JSON (a scene file starts with {)",
+        "EOF while parsing a value"
+        | "EOF while parsing an object"
+        | "EOF while parsing a list"
+        | "EOF while parsing a string" => "the text ends too early; is it cut short?",
+        "trailing characters" => "there is more text after the scene's closing }",
+        "key must be a string" => "a name is not in double quotes",
+        "expected `,` or `}`" => "a comma or a closing } is missing",
+        "expected `,` or `]`" => "a comma or a closing ] is missing",
+        "expected `:`" => "a colon after a name is missing",
+        "invalid number" | "expected ident" => "a value is misspelt",
+        "control character (\\u0000-\\u001F) found while parsing a string" => {
+            "a string holds a line break or a control character"
+        }
+        _ => return None,
+    };
+    Some(match place {
+        Some((line, column)) => format!("{words} (line {line}, column {column})"),
+        None => words.to_owned(),
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -95,5 +137,37 @@ mod tests {
         let message = sanitize_message(&long);
         assert!(message.chars().count() < 200, "{}", message.len());
         assert!(message.contains("kkk…`, expected `goal`"), "{message}");
+    }
+
+    #[test]
+    fn json_syntax_reads_as_plain_words_with_its_place() {
+        assert_eq!(
+            plain_json_syntax("expected value at line 1 column 1").as_deref(),
+            Some("the text is not JSON (a scene file starts with {) (line 1, column 1)")
+        );
+        assert_eq!(
+            plain_json_syntax("EOF while parsing an object at line 3 column 0").as_deref(),
+            Some("the text ends too early; is it cut short? (line 3, column 0)")
+        );
+        assert_eq!(
+            plain_json_syntax("trailing characters").as_deref(),
+            Some("there is more text after the scene's closing }")
+        );
+        // A schema error is not about syntax: it keeps its own words.
+        assert_eq!(
+            plain_json_syntax("missing field `goal` at line 1 column 2"),
+            None
+        );
+        assert_eq!(
+            split_json_place("unknown field `x`, expected `goal` at line 1 column 341"),
+            ("unknown field `x`, expected `goal`", Some((1, 341)))
+        );
+        // Only a place with both numbers is one.
+        let odd = "a key `at line one column 2`";
+        assert_eq!(split_json_place(odd), (odd, None));
+        assert_eq!(
+            split_json_place("x at line 2 column"),
+            ("x at line 2 column", None)
+        );
     }
 }

@@ -4,6 +4,7 @@
 
 use apf_core::SceneError;
 use apf_core::edit::EditError;
+use apf_core::text::plain_json_syntax;
 
 /// Why a command could not be carried out.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -57,7 +58,9 @@ impl LinkProblem {
     pub fn of_scene_error(error: SceneError) -> Self {
         match &error {
             SceneError::TooLarge { .. } => Self::TooLarge,
-            SceneError::Syntax { message, .. } if plain_syntax(message).is_some() => Self::Garbled,
+            SceneError::Syntax { message, .. } if plain_json_syntax(message).is_some() => {
+                Self::Garbled
+            }
             _ => Self::Invalid(error),
         }
     }
@@ -67,43 +70,13 @@ impl LinkProblem {
 /// (they name the field and the problem).
 fn plain(error: &SceneError) -> String {
     match error {
-        SceneError::Syntax { field, message } => match plain_syntax(message) {
+        SceneError::Syntax { field, message } => match plain_json_syntax(message) {
             Some(words) if field == "scene" => words,
             Some(words) => format!("{words}, in {field}"),
             None => error.to_string(),
         },
         _ => error.to_string(),
     }
-}
-
-/// serde_json's syntax messages ("expected value at line 1 column 1") in plain words, with
-/// the place; `None` for a message that is not about JSON syntax.
-fn plain_syntax(message: &str) -> Option<String> {
-    let (what, place) = match message.rsplit_once(" at line ") {
-        Some((what, place)) => (what, Some(place.replacen(" column ", ", column ", 1))),
-        None => (message, None),
-    };
-    let words = match what {
-        "expected value" => "the text is not JSON (a scene file starts with {)",
-        "EOF while parsing a value"
-        | "EOF while parsing an object"
-        | "EOF while parsing a list"
-        | "EOF while parsing a string" => "the text ends too early; is it cut short?",
-        "trailing characters" => "there is more text after the scene's closing }",
-        "key must be a string" => "a name is not in double quotes",
-        "expected `,` or `}`" => "a comma or a closing } is missing",
-        "expected `,` or `]`" => "a comma or a closing ] is missing",
-        "expected `:`" => "a colon after a name is missing",
-        "invalid number" | "expected ident" => "a value is misspelt",
-        "control character (\\u0000-\\u001F) found while parsing a string" => {
-            "a string holds a line break or a control character"
-        }
-        _ => return None,
-    };
-    Some(match place {
-        Some(place) => format!("{words} (line {place})"),
-        None => words.to_owned(),
-    })
 }
 
 #[cfg(test)]
