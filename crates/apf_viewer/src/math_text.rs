@@ -207,6 +207,7 @@ pub struct MathLabel {
     font: Option<FontId>,
     color: Option<Color32>,
     strong: bool,
+    wrap_width: Option<f32>,
 }
 
 impl MathLabel {
@@ -218,7 +219,15 @@ impl MathLabel {
             font: None,
             color: None,
             strong: false,
+            wrap_width: None,
         }
+    }
+
+    /// Wrapped at `width` points (or the available width, if less) instead of the available
+    /// width; `f32::INFINITY` keeps it on one line, for a number that must not break.
+    pub fn wrap_at(mut self, width: f32) -> Self {
+        self.wrap_width = Some(width);
+        self
     }
 
     /// In the strong text colour (a heading), unless a colour is given.
@@ -257,9 +266,15 @@ impl Widget for MathLabel {
                 ui.visuals().text_color()
             }
         });
-        let job = self
-            .text
-            .layout_job(&font, color, ui.available_width().max(40.0));
+        let available = ui.available_width().max(40.0);
+        let wrap_width =
+            self.wrap_width.map_or(
+                available,
+                |w| {
+                    if w.is_finite() { w.min(available) } else { w }
+                },
+            );
+        let job = self.text.layout_job(&font, color, wrap_width);
         let galley = ui.fonts_mut(|f| f.layout_job(job));
         let (rect, response) = ui.allocate_exact_size(galley.size(), Sense::hover());
         // Screen readers (and the UI tests) get the text as written, accents included.

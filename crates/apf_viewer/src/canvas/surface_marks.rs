@@ -113,7 +113,7 @@ impl Marks<'_> {
         self.note(symbol, &[at]);
     }
 
-    /// The run of the chosen model draped on the surface, and the robot at the playback time.
+    /// The run of the chosen model draped on the surface.
     pub fn path(&mut self, ctx: &ViewerContext<'_>, outputs: &SceneOutputs) {
         if !ctx.settings.layers.is_shown("robot") {
             return;
@@ -121,7 +121,7 @@ impl Marks<'_> {
         let model = ctx.settings.model;
         let run = outputs.simulation(model);
         let step = (run.ticks.len() / PATH_POINTS).max(1);
-        let lift = 0.004 * self.camera.grid[2].max(self.camera.grid[3]);
+        let lift = self.path_lift();
         let points: Vec<egui::Pos2> = run
             .ticks
             .iter()
@@ -132,18 +132,47 @@ impl Marks<'_> {
         let symbol = super::layers::path_symbol(model);
         style::line(self.painter, &points, symbol.style(), true);
         self.note(symbol, &points);
-        if let Some(tick) = run.tick_at(ctx.session.playback.time)
-            && let Some(at) = self.on_surface(tick.position, lift)
-        {
-            let robot = Symbol::Robot.style();
-            self.painter.circle(
-                at,
-                6.0,
-                style::color(robot.fill.unwrap_or(robot.stroke)),
-                Stroke::NONE,
-            );
-            self.note(Symbol::Robot, &[at]);
+    }
+
+    /// How far the run is lifted above the surface, so that it is not hidden in it.
+    fn path_lift(&self) -> f32 {
+        0.004 * self.camera.grid[2].max(self.camera.grid[3])
+    }
+
+    /// The robot at the playback time, over everything else (it is what moves): its footprint
+    /// draped on the surface and its heading, as on the plane, with a solid dot that reads at
+    /// any distance (the footprint is a few points across when the camera is far).
+    pub fn robot(&mut self, ctx: &ViewerContext<'_>, outputs: &SceneOutputs) {
+        if !ctx.settings.layers.is_shown("robot") {
+            return;
         }
+        let run = outputs.simulation(ctx.settings.model);
+        let Some(tick) = run.tick_at(ctx.session.playback.time) else {
+            return;
+        };
+        let (lift, radius) = (self.path_lift(), ctx.scene().robot.radius);
+        let Some(at) = self.on_surface(tick.position, lift) else {
+            return;
+        };
+        let robot = Symbol::Robot.style();
+        let footprint: Vec<egui::Pos2> = apf_core::Shape::Disc(tick.position)
+            .outline(radius, OUTLINE_POINTS / 2)
+            .into_iter()
+            .filter_map(|p| self.on_surface(p, lift))
+            .collect();
+        self.painter.extend(style::region_shapes(&footprint, robot));
+        let nose = tick.position + radius * DVec2::new(tick.heading.cos(), tick.heading.sin());
+        if let Some(nose) = self.on_surface(nose, lift) {
+            self.painter
+                .line_segment([at, nose], Stroke::new(2.5, style::color(robot.stroke)));
+        }
+        self.painter.circle(
+            at,
+            5.0,
+            style::color(robot.stroke),
+            Stroke::new(1.5, egui::Color32::WHITE),
+        );
+        self.note(Symbol::Robot, &[at]);
     }
 
     /// The closed outline of the set within `r` of `shape`'s core, draped on the surface.

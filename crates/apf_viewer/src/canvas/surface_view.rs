@@ -94,6 +94,7 @@ pub fn ui(
     marks.obstacles(ctx, outputs);
     marks.path(ctx, outputs);
     marks.markers(ctx, outputs);
+    marks.robot(ctx, outputs);
     if super::layers::heatmap_shown(ctx) {
         super::layers::colour_bar(&painter, rect, &heat);
     }

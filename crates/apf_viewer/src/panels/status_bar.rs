@@ -111,10 +111,17 @@ fn dismissible_line(ui: &mut egui::Ui, kind: MessageKind, text: String) -> bool 
     .inner
 }
 
-/// A message in its colour, wrapped to the width there is.
+/// A message in its colour, wrapped to the width there is. A notice is our own text and may
+/// hold the paper's notation (a preset's "1.5 α̃"), so it is math text; an error echoes what the
+/// user typed (a key such as `x_s`), which is shown as typed.
 fn message(ui: &mut egui::Ui, kind: MessageKind, text: impl Into<String>) {
     let color = message_color(ui, kind);
-    ui.add(egui::Label::new(egui::RichText::new(text).color(color)).wrap());
+    let text = text.into();
+    if kind == MessageKind::Notice {
+        ui.add(crate::math_text::MathLabel::new(&text).color(color));
+    } else {
+        ui.add(egui::Label::new(egui::RichText::new(text).color(color)).wrap());
+    }
 }
 
 /// A monospace text that never wraps inside (a narrow line moves it to the next row whole).

@@ -168,6 +168,9 @@ fn per_attractor(ui: &mut egui::Ui, report: &apf_core::analysis::AnalysisReport)
     }
 }
 
+/// The widest a check's name in the grid's first column is before it wraps, in points.
+const LABEL_WIDTH: f32 = 150.0;
+
 /// The grid of [`per_attractor`].
 fn per_attractor_grid(ui: &mut egui::Ui, attractors: &[AttractorReport]) {
     egui::Grid::new("per_attractor_checklist")
@@ -179,15 +182,18 @@ fn per_attractor_grid(ui: &mut egui::Ui, attractors: &[AttractorReport]) {
             }
             ui.end_row();
             for (label, cell) in ROWS {
-                ui.add(MathLabel::new(label));
+                ui.add(MathLabel::new(label).wrap_at(LABEL_WIDTH));
                 for attractor in attractors {
                     let (verdict, text) = cell(attractor);
                     let color = verdict_color(ui, verdict);
-                    ui.add(match verdict {
+                    // A value stays on one line: a number broken after its point misreads.
+                    let value = match verdict {
                         Some(true) => MathLabel::new(&format!("✔ {text}")).color(color),
+                        Some(false) if text == "fails" => MathLabel::new("✖ fails").color(color),
                         Some(false) => MathLabel::new(&format!("✖ {text} (fails)")).color(color),
                         None => MathLabel::new(&text),
-                    });
+                    };
+                    ui.add(value.wrap_at(f32::INFINITY));
                 }
                 ui.end_row();
             }

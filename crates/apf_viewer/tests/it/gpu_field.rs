@@ -825,3 +825,39 @@ fn the_surface_legend_lists_exactly_the_symbols_drawn() {
         .count();
     assert!(changed > 2000, "{changed} pixels differ");
 }
+
+#[test]
+fn the_robot_stands_out_on_the_surface_during_playback() {
+    let mut harness = harness(|settings| settings.view_mode = ViewMode::Surface);
+    let at = |harness: &mut Harness<'static, App>, time: f64| {
+        harness
+            .state_mut()
+            .submit(apf_viewer::command::PlaybackCommand::Seek(time))
+            .expect("seek");
+        harness.run_steps(3);
+        pixels_of_canvas(harness)
+    };
+    let (early, [width, _]) = at(&mut harness, 2.0);
+    let (late, _) = at(&mut harness, 12.0);
+    // The robot moved: where it was and where it is now, pixels change strongly (its solid
+    // dot, white ring and footprint), in two places a few points across.
+    let changed: Vec<usize> = (0..early.len())
+        .filter(|k| channel_difference(early[*k], late[*k]) > 80)
+        .collect();
+    assert!(
+        changed.len() > 120,
+        "{} pixels changed strongly",
+        changed.len()
+    );
+    let spread = |k: &usize| ((k % width) as f32, (k / width) as f32);
+    let (xs, ys): (Vec<f32>, Vec<f32>) = changed.iter().map(spread).unzip();
+    let extent = |v: &[f32]| {
+        v.iter().fold(f32::MIN, |a, b| a.max(*b)) - v.iter().fold(f32::MAX, |a, b| a.min(*b))
+    };
+    assert!(
+        extent(&xs) < 0.8 * width as f32 && extent(&ys) < 400.0,
+        "only where the robot was and is: {} × {} pixels",
+        extent(&xs),
+        extent(&ys)
+    );
+}

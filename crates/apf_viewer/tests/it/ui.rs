@@ -1187,6 +1187,30 @@ fn many_attractors_never_widen_the_side_panel() {
 }
 
 #[test]
+fn the_per_attractor_checklist_keeps_each_number_on_one_line() {
+    let width = 1280.0;
+    let mut harness = harness_with(default_app(), egui::vec2(width, 2400.0), 3);
+    let attractor = report(&harness).attractors[0].clone();
+    harness.run_steps(3);
+    let row_height = harness.get_by_label("a0").rect().height();
+    for text in [
+        format!(
+            "✔ {:.4} > {:.4}",
+            attractor.x_prime, attractor.condition_18_limit
+        ),
+        format!("✔ {:.3} α̃", attractor.alpha_ratio.expect("a ratio")),
+        "✔ holds".to_owned(),
+    ] {
+        let cell = harness.get_by_label(&text).rect();
+        // Before, the cells wrapped to the column's width: "2." above "5986" above "> 0.6298".
+        assert!(
+            cell.height() < 1.5 * row_height && cell.right() <= width,
+            "{text}: {cell:?}, a line is {row_height}"
+        );
+    }
+}
+
+#[test]
 fn a_preset_says_what_it_is_and_a_long_message_wraps_on_a_phone() {
     let (width, height) = (390.0, 844.0);
     let mut harness = harness_with(default_app(), egui::vec2(width, height), 3);
