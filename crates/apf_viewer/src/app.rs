@@ -205,6 +205,7 @@ impl App {
             frame: &self.frame,
             transform: self.canvas_transform(),
             hover_world: self.canvas_output.and_then(|out| out.hover_world),
+            canvas_mode: self.canvas_output.map(|out| out.mode),
         }
     }
 
@@ -645,6 +646,7 @@ impl App {
             frame: &self.frame,
             transform: self.canvas_output.map(|out| out.transform),
             hover_world: self.canvas_output.and_then(|out| out.hover_world),
+            canvas_mode: self.canvas_output.map(|out| out.mode),
         };
         for command in shortcuts::commands(ui.ctx(), &ctx) {
             queue.push(command);

@@ -28,6 +28,8 @@ pub struct ViewerContext<'a> {
     pub transform: Option<ViewTransform>,
     /// The cursor's world position over the canvas, in metres.
     pub hover_world: Option<DVec2>,
+    /// The view mode the canvas was last drawn in (`None` before its first frame).
+    pub canvas_mode: Option<crate::settings::ViewMode>,
 }
 
 impl<'a> ViewerContext<'a> {

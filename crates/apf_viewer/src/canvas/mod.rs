@@ -70,6 +70,8 @@ pub struct CanvasOutput {
     pub hover_world: Option<DVec2>,
     /// Whether a drag on the canvas is under way.
     pub dragging: bool,
+    /// The view mode it was drawn in.
+    pub mode: ViewMode,
 }
 
 /// The transform for `view` in `rect`, fitting the scene when the view asks for it (the fit is
@@ -84,7 +86,7 @@ fn transform_for(
         return ViewTransform {
             rect,
             center: view.center,
-            scale: view.scale,
+            scale: rescaled_for_mode(ctx, view, rect, commands),
         };
     }
     let region = ctx
@@ -96,6 +98,29 @@ fn transform_for(
         scale: fit.scale,
     }));
     fit
+}
+
+/// The scale of `view` in the plane's `rect` of this frame: when the view mode changed and with
+/// it the plane's width (the split view halves it), scaled by the widths' ratio so that the
+/// same extent stays in view, and queued; otherwise the view's own.
+fn rescaled_for_mode(
+    ctx: &ViewerContext<'_>,
+    view: View,
+    rect: egui::Rect,
+    commands: &mut CommandQueue,
+) -> f64 {
+    match (ctx.transform, ctx.canvas_mode) {
+        (Some(last), Some(mode))
+            if mode != ctx.settings.view_mode
+                && last.rect.width() > 1.0
+                && (last.rect.width() - rect.width()).abs() > 1.0 =>
+        {
+            let scale = view.scale * f64::from(rect.width() / last.rect.width());
+            commands.push(ViewCommand::SetView(View { scale, ..view }));
+            scale
+        }
+        _ => view.scale,
+    }
 }
 
 /// Draws the canvas in the whole of `ui`, as the view mode says (the plane, the surface, or the
@@ -116,6 +141,7 @@ pub fn ui(
                 transform: transform_for(ctx, rect, commands),
                 hover_world,
                 dragging: false,
+                mode: ViewMode::Surface,
             }
         }
         ViewMode::Split => {
@@ -124,6 +150,7 @@ pub fn ui(
             let on_surface = surface_view::ui(ui, right.shrink2(vec2(1.0, 0.0)), ctx, commands);
             CanvasOutput {
                 hover_world: output.hover_world.or(on_surface),
+                mode: ViewMode::Split,
                 ..output
             }
         }
@@ -191,6 +218,7 @@ fn plane(
         transform: t,
         hover_world: response.hover_pos().map(|p| t.to_world(p)),
         dragging: memory.drag.is_some(),
+        mode: ViewMode::Plane,
     }
 }
 

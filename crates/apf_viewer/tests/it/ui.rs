@@ -1211,6 +1211,43 @@ fn the_per_attractor_checklist_keeps_each_number_on_one_line() {
 }
 
 #[test]
+fn the_split_view_keeps_the_plane_s_extent_in_its_half_and_back() {
+    let mut harness = harness_with(default_app(), egui::vec2(1280.0, 800.0), 3);
+    let visible = |harness: &Harness<'_, App>| {
+        let t = harness.state().canvas_transform().expect("drawn");
+        (t.visible_region(), t.scale)
+    };
+    let (full, scale) = visible(&harness);
+    let mut switch = |mode| {
+        harness
+            .state_mut()
+            .submit(apf_viewer::command::ViewCommand::SetViewMode(mode))
+            .expect("a view command");
+        harness.run_steps(3);
+        visible(&harness)
+    };
+    // The plane's half shows what the whole canvas showed across (it was cut to its middle,
+    // with the start and the goal outside it).
+    let (half, _) = switch(apf_viewer::settings::ViewMode::Split);
+    let width = |r: &apf_core::scene::Region| r.max.x - r.min.x;
+    assert!(
+        (width(&half) / width(&full) - 1.0).abs() < 0.02
+            && (half.min.x - full.min.x).abs() < 0.02 * width(&full),
+        "{half:?} against {full:?}"
+    );
+    // Back in the plane, the view is the one it left.
+    let (back, back_scale) = switch(apf_viewer::settings::ViewMode::Plane);
+    assert!(
+        (back_scale / scale - 1.0).abs() < 0.01,
+        "{back_scale} against {scale}"
+    );
+    assert!(
+        (back.min.x - full.min.x).abs() < 0.02 * width(&full),
+        "{back:?}"
+    );
+}
+
+#[test]
 fn a_preset_says_what_it_is_and_a_long_message_wraps_on_a_phone() {
     let (width, height) = (390.0, 844.0);
     let mut harness = harness_with(default_app(), egui::vec2(width, height), 3);
