@@ -22,6 +22,8 @@ pub enum Action {
     Fit,
     /// Open or close the help window.
     ToggleHelp,
+    /// Close the help window, else the paste window, else clear the selection.
+    Close,
 }
 
 impl Action {
@@ -36,6 +38,17 @@ impl Action {
             Self::TogglePlay => Some(PlaybackCommand::TogglePlay.into()),
             Self::Fit => Some(ViewCommand::Fit.into()),
             Self::ToggleHelp => Some(UiCommand::ToggleHelp.into()),
+            Self::Close => {
+                if ctx.session.help_open {
+                    Some(UiCommand::CloseHelp.into())
+                } else if ctx.session.paste.is_some() {
+                    Some(UiCommand::TogglePaste.into())
+                } else {
+                    ctx.session
+                        .selection
+                        .map(|_| ViewCommand::Select(None).into())
+                }
+            }
         }
     }
 }
@@ -94,8 +107,15 @@ pub const HELP: Shortcut = Shortcut {
     description: "Open or close this help",
 };
 
+/// Close: Escape.
+pub const CLOSE: Shortcut = Shortcut {
+    keys: &[KeyboardShortcut::new(Modifiers::NONE, Key::Escape)],
+    action: Action::Close,
+    description: "Close this help or the paste window, or clear the selection",
+};
+
 /// Every shortcut, in the order they are matched (Ctrl+Shift+Z before Ctrl+Z).
-pub const SHORTCUTS: [Shortcut; 6] = [REDO, UNDO, DELETE, PLAY, FIT, HELP];
+pub const SHORTCUTS: [Shortcut; 7] = [REDO, UNDO, DELETE, PLAY, FIT, HELP, CLOSE];
 
 /// The commands of this frame's shortcuts (none while a text field has the keyboard).
 pub fn commands(egui_ctx: &egui::Context, ctx: &ViewerContext<'_>) -> Vec<Command> {

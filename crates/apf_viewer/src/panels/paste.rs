@@ -22,9 +22,14 @@ impl Panel for PasteWindow {
         };
         let mut edited = text.to_owned();
         let mut open = true;
+        // Below the toolbar, in the middle: egui's first place for a window is its top-left
+        // corner, over the toolbar's first buttons.
+        let screen = ui.ctx().content_rect();
         let shown = egui::Window::new(self.title())
             .open(&mut open)
-            .default_width(420.0)
+            .default_width(420.0_f32.min(screen.width() - 16.0))
+            .pivot(egui::Align2::CENTER_TOP)
+            .default_pos(screen.center_top() + egui::vec2(0.0, 56.0))
             .show(ui.ctx(), |ui| {
                 ui.label("Paste a scene file (the schema of `apf preset`), then load it.");
                 egui::ScrollArea::vertical()

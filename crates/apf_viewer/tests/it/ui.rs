@@ -765,6 +765,11 @@ fn the_first_visit_explains_the_picture_and_help_comes_back_with_the_question_ma
     first.key_press(egui::Key::Questionmark);
     first.run_steps(2);
     assert!(!first.state().session().help_open, "? closes it");
+    first.key_press(egui::Key::Questionmark);
+    first.run_steps(2);
+    first.key_press(egui::Key::Escape);
+    first.run_steps(2);
+    assert!(!first.state().session().help_open, "so does Escape");
     // A returning visitor is not greeted again.
     let texts =
         apf_viewer::persistence::texts(first.state().document().scene(), first.state().settings());
@@ -1245,6 +1250,42 @@ fn the_split_view_keeps_the_plane_s_extent_in_its_half_and_back() {
         (back.min.x - full.min.x).abs() < 0.02 * width(&full),
         "{back:?}"
     );
+}
+
+#[test]
+fn the_paste_window_opens_below_the_toolbar_and_escape_closes_it() {
+    let mut harness = harness(default_app());
+    let toolbar = harness.get_by_role_and_label(Role::Button, "⛶ Fit").rect();
+    harness
+        .state_mut()
+        .submit(UiCommand::TogglePaste)
+        .expect("ui");
+    harness.run_steps(6);
+    // The window's title bar, its top.
+    let window = harness.get_by_label("Paste scene JSON").rect();
+    // It covered the toolbar's first buttons, where egui puts a new window.
+    assert!(
+        window.top() > toolbar.bottom(),
+        "{window:?} below {toolbar:?}"
+    );
+    harness.key_press(egui::Key::Escape);
+    harness.run_steps(2);
+    assert!(
+        harness.state().session().paste.is_none(),
+        "Escape closes it"
+    );
+    // With no window open, Escape clears the selection.
+    harness
+        .state_mut()
+        .submit(apf_viewer::command::ViewCommand::Select(Some(
+            apf_viewer::session::Selection::Obstacle(0),
+        )))
+        .expect("select");
+    harness.run_steps(2);
+    assert!(harness.state().session().selection.is_some());
+    harness.key_press(egui::Key::Escape);
+    harness.run_steps(2);
+    assert!(harness.state().session().selection.is_none());
 }
 
 #[test]
