@@ -189,6 +189,27 @@ pub fn with_alpha(scene: &Scene, index: usize, alpha: f64) -> Result<Scene, Edit
     Ok(settle(scene, edited)?)
 }
 
+/// The scene with attractor `index` at intensity `ratio` α̃ (eq. 20), kept in the form the
+/// scene gives it: `alpha_ratio` itself, exactly, when the attractor is given that way, else
+/// the absolute α it makes. Needs α̃ to exist.
+pub fn with_alpha_ratio(scene: &Scene, index: usize, ratio: f64) -> Result<Scene, EditError> {
+    let name = || Element::Attractor(index).field_name();
+    let mut edited = scene.clone();
+    let attractor = edited
+        .attractors
+        .get_mut(index)
+        .ok_or_else(|| EditError::NoSuchElement(name()))?;
+    let x_prime = attractor.position.distance(scene.goal.position);
+    let bound = SaddleBound::new(scene.goal.sigma, x_prime, attractor.gamma)
+        .ok_or_else(|| EditError::NoBound(name()))?;
+    if attractor.alpha_ratio.is_some() {
+        attractor.alpha_ratio = Some(ratio);
+    } else {
+        attractor.alpha = Some(ratio * bound.alpha_tilde);
+    }
+    Ok(settle(scene, edited)?)
+}
+
 /// The scene with attractor `index` holding `hold`, at the intensity it has now: the same U_t,
 /// only what later moves keep changes. Holding α/α̃ needs α̃ to exist.
 pub fn holding(scene: &Scene, index: usize, hold: AlphaHold) -> Result<Scene, EditError> {
@@ -392,6 +413,25 @@ mod tests {
         let edited = with_alpha(&scene, 0, 0.5 * alpha_tilde).expect("valid");
         assert!((edited.attractors[0].alpha_ratio.expect("ratio") - 0.5).abs() < 1e-12);
         assert!(with_alpha(&scene, 3, 0.1).is_err());
+        // A ratio set as a ratio is kept exactly; an attractor given by α gets the α it makes.
+        let edited = with_alpha_ratio(&scene, 0, 1.412).expect("valid");
+        assert_eq!(edited.attractors[0].alpha_ratio, Some(1.412));
+        let absolute = holding(&scene, 0, AlphaHold::Alpha).expect("valid");
+        let edited = with_alpha_ratio(&absolute, 0, 0.5).expect("valid");
+        let alpha = edited.attractors[0].alpha.expect("absolute");
+        assert!((alpha - 0.5 * alpha_tilde).abs() < 1e-12, "{alpha}");
+        assert_eq!(edited.attractors[0].alpha_ratio, None);
+        assert!(with_alpha_ratio(&scene, 3, 0.5).is_err());
+        let near = moved(
+            &absolute,
+            Element::Attractor(0),
+            scene.goal.position + DVec2::new(0.0, 0.05),
+        )
+        .expect("valid");
+        assert!(matches!(
+            with_alpha_ratio(&near, 0, 0.5),
+            Err(EditError::NoBound(_))
+        ));
         // Near the goal there is no α̃: the new attractor gets 0.8 σ x'² / 2.
         let at = scene.goal.position + DVec2::new(0.0, 0.2);
         let added = add_attractor(&scene, at).expect("valid");

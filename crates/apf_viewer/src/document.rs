@@ -19,6 +19,8 @@ pub enum DocumentEdit {
     HeadingTowards(DVec2),
     /// Set attractor `index`'s absolute intensity α_a.
     SetAlpha(usize, f64),
+    /// Set attractor `index`'s intensity as a multiple of its α̃ (eq. 20).
+    SetAlphaRatio(usize, f64),
     /// Make attractor `index` hold its α_a or its α/α̃ through later moves.
     Hold(usize, edit::AlphaHold),
     /// Add an obstacle of a kind (a disc, a wall, a polygon) centred at a world point.
@@ -78,6 +80,9 @@ impl Document {
             DocumentEdit::Move(element, to) => edit::moved(scene, *element, *to)?,
             DocumentEdit::HeadingTowards(to) => edit::heading_towards(scene, *to)?,
             DocumentEdit::SetAlpha(index, alpha) => edit::with_alpha(scene, *index, *alpha)?,
+            DocumentEdit::SetAlphaRatio(index, ratio) => {
+                edit::with_alpha_ratio(scene, *index, *ratio)?
+            }
             DocumentEdit::Hold(index, hold) => edit::holding(scene, *index, *hold)?,
             DocumentEdit::AddObstacle(at, kind) => edit::add_obstacle(scene, *at, *kind)?,
             DocumentEdit::InsertVertex(index, at) => edit::insert_vertex(scene, *index, *at)?,

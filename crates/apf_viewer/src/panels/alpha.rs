@@ -132,9 +132,13 @@ fn attractor_row(
             .as_ref()
             .and_then(|job| job.progress(index)),
     };
-    if let Some((alpha, id)) = alpha_slider::ui(ui, report, index, onset) {
+    if let Some((value, id)) = alpha_slider::ui(ui, report, index, onset) {
+        let edit = match value {
+            alpha_slider::SliderValue::Alpha(alpha) => DocumentEdit::SetAlpha(index, alpha),
+            alpha_slider::SliderValue::Ratio(ratio) => DocumentEdit::SetAlphaRatio(index, ratio),
+        };
         commands.push(DocumentCommand::Edit {
-            edit: DocumentEdit::SetAlpha(index, alpha),
+            edit,
             group: Some(EditGroup(id.value())),
         });
     }

@@ -67,14 +67,58 @@ pub fn label(index: usize) -> String {
     }
 }
 
-/// Shows the slider for attractor `index`. Returns the new α and the slider's id when the user
-/// changed it.
+/// What the user set on the slider.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SliderValue {
+    /// An absolute α: asked for by a screen reader (exactly), or from the pointer or the keys
+    /// where there is no α̃ (rounded as below).
+    Alpha(f64),
+    /// α/α̃, from the pointer or the keys, rounded to the decimals that one point of the track
+    /// resolves: a position on screen holds no more digits than that, and a stored
+    /// `1.4117647409439087` would be only the single-precision pointer's rounding.
+    Ratio(f64),
+}
+
+impl SliderValue {
+    /// The α it stands for, given the attractor's α̃.
+    pub fn alpha(self, alpha_tilde: Option<f64>) -> f64 {
+        match (self, alpha_tilde) {
+            (Self::Alpha(alpha), _) => alpha,
+            (Self::Ratio(ratio), Some(bound)) => ratio * bound,
+            // Not made without α̃ (see `snapped`).
+            (Self::Ratio(ratio), None) => ratio,
+        }
+    }
+}
+
+/// `alpha` as the pointer or the keys set it on a track where a point spans `per_point` of α:
+/// α/α̃ rounded to the decimals of a point's share of α̃ where α̃ exists, else α to those of
+/// `per_point`.
+fn snapped(alpha: f64, per_point: f64, alpha_tilde: Option<f64>) -> SliderValue {
+    match alpha_tilde.filter(|bound| *bound > 0.0) {
+        Some(bound) => SliderValue::Ratio(rounded(alpha / bound, per_point / bound)),
+        None => SliderValue::Alpha(rounded(alpha, per_point)),
+    }
+}
+
+/// `value` rounded to the fewest decimals whose last digit is finer than `resolution`.
+fn rounded(value: f64, resolution: f64) -> f64 {
+    if !(resolution.is_finite() && resolution > 0.0) {
+        return value;
+    }
+    let decimals = (-resolution.log10()).ceil().clamp(0.0, 12.0) as i32;
+    let factor = 10f64.powi(decimals);
+    (value * factor).round() / factor
+}
+
+/// Shows the slider for attractor `index`. Returns what the user set and the slider's id when
+/// the user changed it.
 pub fn ui(
     ui: &mut egui::Ui,
     report: &AttractorReport,
     index: usize,
     onset: OnsetMark,
-) -> Option<(f64, egui::Id)> {
+) -> Option<(SliderValue, egui::Id)> {
     let max = range_max(report, onset.value());
     let width = ui.available_width().clamp(180.0, 420.0);
     let (rect, response) = ui.allocate_exact_size(vec2(width, 52.0), Sense::click_and_drag());
@@ -83,11 +127,11 @@ pub fn ui(
         pos2(rect.right() - 8.0, rect.top() + 20.0),
     );
     let scale = Scale { track, max };
-    let changed = input(ui, &response, &scale, report.alpha);
-    let value = changed.unwrap_or(report.alpha);
+    let changed = input(ui, &response, &scale, report);
+    let value = changed.map_or(report.alpha, |v| v.alpha(report.alpha_tilde));
     accessibility(ui, &response, index, value, max);
     paint(ui, &response, rect, &scale, report, value, onset);
-    changed.map(|alpha| (alpha, response.id))
+    changed.map(|value| (value, response.id))
 }
 
 /// The track on screen and the α at its right end.
@@ -106,17 +150,24 @@ impl Scale {
     }
 }
 
-/// The α the user set this frame with the pointer, the arrow keys or a screen reader, if any.
-fn input(ui: &egui::Ui, response: &egui::Response, scale: &Scale, current: f64) -> Option<f64> {
+/// What the user set this frame with the pointer, the arrow keys or a screen reader, if any.
+fn input(
+    ui: &egui::Ui,
+    response: &egui::Response,
+    scale: &Scale,
+    report: &AttractorReport,
+) -> Option<SliderValue> {
     let max = scale.max;
     let id = response.id;
-    let mut value = current;
+    let per_point = max / f64::from(scale.track.width().max(1.0));
+    let snap = |alpha: f64| snapped(alpha, per_point, report.alpha_tilde);
+    let mut value = report.alpha;
     let mut changed = None;
     if let Some(p) = response.interact_pointer_pos() {
-        let v = scale.a_of(p.x);
-        if (v - value).abs() > 0.0 {
+        let v = snap(scale.a_of(p.x));
+        if (v.alpha(report.alpha_tilde) - value).abs() > 0.0 {
             changed = Some(v);
-            value = v;
+            value = v.alpha(report.alpha_tilde);
         }
     }
     // Keyboard and screen-reader control, as egui's own slider offers.
@@ -130,8 +181,9 @@ fn input(ui: &egui::Ui, response: &egui::Response, scale: &Scale, current: f64) 
         });
         let steps = right as f64 - left as f64;
         if steps != 0.0 {
-            value = (value + steps * step).clamp(0.0, max);
-            changed = Some(value);
+            let v = snap((value + steps * step).clamp(0.0, max));
+            value = v.alpha(report.alpha_tilde);
+            changed = Some(v);
         }
     }
     let requested = ui.input(|input| {
@@ -146,7 +198,7 @@ fn input(ui: &egui::Ui, response: &egui::Response, scale: &Scale, current: f64) 
     });
     if let Some(v) = requested.filter(|v| v.is_finite()) {
         value = v.max(0.0);
-        changed = Some(value);
+        changed = Some(SliderValue::Alpha(value));
     }
     let increments = ui.input(|input| {
         use egui::accesskit::Action;
@@ -154,8 +206,7 @@ fn input(ui: &egui::Ui, response: &egui::Response, scale: &Scale, current: f64) 
             - input.num_accesskit_action_requests(id, Action::Decrement) as f64
     });
     if increments != 0.0 {
-        value = (value + increments * step).clamp(0.0, max);
-        changed = Some(value);
+        changed = Some(snap((value + increments * step).clamp(0.0, max)));
     }
     changed
 }
@@ -295,5 +346,34 @@ fn paint(
         let mut tooltip = egui::Tooltip::for_enabled(response);
         tooltip.popup = tooltip.popup.align(egui::RectAlign::TOP_START);
         tooltip.show(|ui| ui.label(tip));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_pointer_value_keeps_the_digits_a_point_resolves() {
+        // A point of a 340-point track of 2 α̃ is 0.0059 α̃: three decimals of the ratio.
+        let bound = 0.3326;
+        let per_point = 2.0 * bound / 340.0;
+        let from_pointer = f64::from(0.705_882_4_f32) * 2.0 * bound;
+        assert_eq!(
+            snapped(from_pointer, per_point, Some(bound)),
+            SliderValue::Ratio(1.412)
+        );
+        // Without α̃, α itself: a point is 0.00196 of α here, so three decimals too.
+        assert_eq!(
+            snapped(0.471_123_4, per_point, None),
+            SliderValue::Alpha(0.471)
+        );
+        // The α a ratio stands for.
+        assert!((SliderValue::Ratio(1.5).alpha(Some(bound)) - 1.5 * bound).abs() < 1e-15);
+        assert_eq!(SliderValue::Alpha(0.2).alpha(Some(bound)), 0.2);
+        // A degenerate resolution leaves the value as it is.
+        assert_eq!(rounded(0.123_456_7, 0.0), 0.123_456_7);
+        assert_eq!(rounded(0.123_456_7, f64::NAN), 0.123_456_7);
+        assert_eq!(rounded(7.6, 3.0), 8.0);
     }
 }

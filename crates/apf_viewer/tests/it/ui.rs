@@ -1289,6 +1289,30 @@ fn the_paste_window_opens_below_the_toolbar_and_escape_closes_it() {
 }
 
 #[test]
+fn dragging_the_alpha_slider_stores_the_digits_the_track_resolves() {
+    let mut harness = harness(default_app());
+    let slider = harness
+        .get_by_role_and_label(Role::Slider, alpha_slider::LABEL)
+        .rect();
+    // From 0.8 α̃ to about 1.4 α̃ (the track spans 2 α̃).
+    let at = |fraction: f32| {
+        egui::pos2(
+            slider.left() + 8.0 + fraction * (slider.width() - 16.0),
+            slider.top() + 13.0,
+        )
+    };
+    drag(&mut harness, at(0.4), at(0.7058));
+    let ratio = scene(&harness).attractors[0]
+        .alpha_ratio
+        .expect("the default attractor holds α/α̃");
+    // Three decimals, the ratio's digits that a point of the track resolves; before, the
+    // pointer's single precision left `1.4117647409439087`.
+    assert!((ratio - 1.41).abs() < 0.02, "{ratio}");
+    assert_eq!((ratio * 1000.0).round() / 1000.0, ratio, "{ratio}");
+    assert!(ratio.to_string().len() <= 5, "{ratio}");
+}
+
+#[test]
 fn a_preset_says_what_it_is_and_a_long_message_wraps_on_a_phone() {
     let (width, height) = (390.0, 844.0);
     let mut harness = harness_with(default_app(), egui::vec2(width, height), 3);
