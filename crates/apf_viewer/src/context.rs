@@ -72,10 +72,12 @@ impl<'a> ViewerContext<'a> {
         self.outputs().map_or(0.0, SceneOutputs::start_heading)
     }
 
-    /// The world point at the centre of the canvas (the goal before the first canvas frame).
+    /// The world point at the centre of the canvas, with the digits a point resolves (the goal
+    /// before the first canvas frame): where the toolbar adds an element.
     pub fn view_center(&self) -> DVec2 {
-        self.transform
-            .map_or(self.scene().goal.position, |t| t.to_world(t.rect.center()))
+        self.transform.map_or(self.scene().goal.position, |t| {
+            t.resolved(t.to_world(t.rect.center()))
+        })
     }
 
     /// The end time of the run shown.

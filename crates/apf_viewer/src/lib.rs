@@ -36,6 +36,7 @@ pub mod panels;
 pub mod persistence;
 mod platform;
 pub mod playback;
+pub mod resolution;
 pub mod session;
 pub mod settings;
 pub mod share;

@@ -157,8 +157,10 @@ pub fn handle(
                         // time), moved by as much where the document places it.
                         Handle::Element(element) => DocumentEdit::Move(
                             element,
-                            to + element.position(ctx.scene()).unwrap_or(DVec2::ZERO)
-                                - element.position(ctx.shown_scene()).unwrap_or(DVec2::ZERO),
+                            t.resolved(
+                                to + element.position(ctx.scene()).unwrap_or(DVec2::ZERO)
+                                    - element.position(ctx.shown_scene()).unwrap_or(DVec2::ZERO),
+                            ),
                         ),
                         Handle::Heading => DocumentEdit::HeadingTowards(to),
                     };
@@ -231,9 +233,11 @@ pub fn context_menu(
     t: &ViewTransform,
     commands: &mut CommandQueue,
 ) {
-    let at = memory
-        .menu_at
-        .unwrap_or_else(|| t.to_world(t.rect.center()));
+    let at = t.resolved(
+        memory
+            .menu_at
+            .unwrap_or_else(|| t.to_world(t.rect.center())),
+    );
     let selection = ctx.session.selection;
     let on = memory.menu_on;
     response.context_menu(|ui| {

@@ -40,7 +40,13 @@ impl ViewTransform {
         )
     }
 
-    /// Screen → world.
+    /// The world point `p` with the digits a screen point resolves at this scale (see
+    /// [`crate::resolution`]): where an element dragged or added on the canvas is put.
+    pub fn resolved(&self, p: DVec2) -> DVec2 {
+        crate::resolution::rounded_point(p, 1.0 / self.scale)
+    }
+
+    /// Screen → world: the world point drawn at screen point `p`.
     pub fn to_world(&self, p: Pos2) -> DVec2 {
         let c = self.rect.center();
         DVec2::new(

@@ -6,6 +6,7 @@ use apf_core::analysis::AttractorReport;
 
 use super::widgets::themed;
 use crate::derived::OnsetView;
+use crate::resolution::rounded;
 use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, pos2, vec2};
 
 /// The accessible label of the slider; tests find it by this label and the slider role.
@@ -99,16 +100,6 @@ fn snapped(alpha: f64, per_point: f64, alpha_tilde: Option<f64>) -> SliderValue 
         Some(bound) => SliderValue::Ratio(rounded(alpha / bound, per_point / bound)),
         None => SliderValue::Alpha(rounded(alpha, per_point)),
     }
-}
-
-/// `value` rounded to the fewest decimals whose last digit is finer than `resolution`.
-fn rounded(value: f64, resolution: f64) -> f64 {
-    if !(resolution.is_finite() && resolution > 0.0) {
-        return value;
-    }
-    let decimals = (-resolution.log10()).ceil().clamp(0.0, 12.0) as i32;
-    let factor = 10f64.powi(decimals);
-    (value * factor).round() / factor
 }
 
 /// Shows the slider for attractor `index`. Returns what the user set and the slider's id when
@@ -371,9 +362,5 @@ mod tests {
         // The α a ratio stands for.
         assert!((SliderValue::Ratio(1.5).alpha(Some(bound)) - 1.5 * bound).abs() < 1e-15);
         assert_eq!(SliderValue::Alpha(0.2).alpha(Some(bound)), 0.2);
-        // A degenerate resolution leaves the value as it is.
-        assert_eq!(rounded(0.123_456_7, 0.0), 0.123_456_7);
-        assert_eq!(rounded(0.123_456_7, f64::NAN), 0.123_456_7);
-        assert_eq!(rounded(7.6, 3.0), 8.0);
     }
 }

@@ -143,6 +143,13 @@ fn dragging_the_attractor_changes_the_analysis() {
         moved.distance(to) < 0.02,
         "the attractor followed the mouse: {moved:?}"
     );
+    // At the default scale a point is a few millimetres: the position keeps three decimals,
+    // not the digits of the pointer's single precision.
+    let scale = harness.state().canvas_transform().expect("drawn").scale;
+    assert!((100.0..1000.0).contains(&scale), "{scale} points per metre");
+    for c in [moved.x, moved.y] {
+        assert_eq!((c * 1000.0).round() / 1000.0, c, "{moved:?}");
+    }
     assert!((after.attractors[0].x_prime - before.attractors[0].x_prime).abs() > 1e-3);
     assert_ne!(
         after.attractors[0].alpha_tilde,
