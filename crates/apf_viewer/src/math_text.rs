@@ -223,8 +223,9 @@ impl MathLabel {
         }
     }
 
-    /// Wrapped at `width` points (or the available width, if less) instead of the available
-    /// width; `f32::INFINITY` keeps it on one line, for a number that must not break.
+    /// Wrapped at `width` points, whatever the width available (a column of a grid that
+    /// scrolls sideways has no width of its own to wrap at); `f32::INFINITY` keeps it on one
+    /// line, for a number that must not break.
     pub fn wrap_at(mut self, width: f32) -> Self {
         self.wrap_width = Some(width);
         self
@@ -266,14 +267,9 @@ impl Widget for MathLabel {
                 ui.visuals().text_color()
             }
         });
-        let available = ui.available_width().max(40.0);
-        let wrap_width =
-            self.wrap_width.map_or(
-                available,
-                |w| {
-                    if w.is_finite() { w.min(available) } else { w }
-                },
-            );
+        let wrap_width = self
+            .wrap_width
+            .unwrap_or_else(|| ui.available_width().max(40.0));
         let job = self.text.layout_job(&font, color, wrap_width);
         let galley = ui.fonts_mut(|f| f.layout_job(job));
         let (rect, response) = ui.allocate_exact_size(galley.size(), Sense::hover());

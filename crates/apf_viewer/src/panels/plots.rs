@@ -6,7 +6,10 @@
 use apf_core::analysis::CriticalKind;
 use apf_core::analysis::cross_section::AxisProfile;
 use egui::Color32;
-use egui_plot::{Corner, Legend, Line, LineStyle, Plot, PlotPoints, Points, VLine};
+use egui_plot::{
+    AxisHints, Corner, GridInput, GridMark, Legend, Line, LineStyle, Plot, PlotPoints, Points,
+    VLine,
+};
 
 use super::Panel;
 use super::widgets::notation;
@@ -22,11 +25,80 @@ type NamedSeries = (&'static str, Vec<f64>);
 /// The anchor name of the bifurcation plot (see [`crate::anchors`]).
 pub const BIFURCATION_ANCHOR: &str = "bifurcation_plot";
 
+/// `plot` with tick labels wherever they fit, from this many points apart (fading in up to the
+/// range's end). egui_plot's defaults (60–80 points across, 20–30 up) suit a wide window: in a
+/// 340-point side panel they left one label on a y axis and none, or faint ones, on an x axis.
+/// The y axis gets steps of 1, 2 or 5 × 10ᵏ (see [`nice_y_grid`]).
+pub fn readable_ticks(plot: Plot<'_>) -> Plot<'_> {
+    plot.custom_x_axes(vec![AxisHints::new_x().label_spacing(36.0..=52.0)])
+        .custom_y_axes(vec![
+            AxisHints::new_y().label_spacing(14.0..=Y_LABEL_POINTS),
+        ])
+        .y_grid_spacer(nice_y_grid)
+        .y_axis_formatter(|mark, _| y_tick_label(mark))
+}
+
+/// A y tick's label with the decimals its step needs: one for 0.5 and 0.2, two for 0.05.
+/// egui_plot's own rounds the step's decimals, fit for its steps of ten: 0.5 gave none, so the
+/// ticks at 0.5 and −0.5 read "0" and "-0".
+fn y_tick_label(mark: GridMark) -> String {
+    let decimals = if mark.step_size > 0.0 && mark.step_size.is_finite() {
+        (-mark.step_size.log10() - 1e-9).ceil().clamp(0.0, 12.0) as usize
+    } else {
+        0
+    };
+    // No "-0.0" for a tick at zero.
+    let value = if mark.value.abs() < mark.step_size * 1e-6 {
+        0.0
+    } else {
+        mark.value
+    };
+    format!("{value:.decimals$}")
+}
+
+/// How far apart, in points, y tick labels are drawn at full strength.
+const Y_LABEL_POINTS: f32 = 20.0;
+/// egui_plot's finest grid spacing, in points: what `GridInput::base_step_size` spans.
+const GRID_MIN_POINTS: f64 = 8.0;
+
+/// Grid lines and labels at the smallest step of 1, 2 or 5 × 10ᵏ that leaves
+/// [`Y_LABEL_POINTS`] between labels. egui_plot's own grid steps by powers of ten only, so a
+/// low plot of 2.2–2.7 got 0.1 (too close to label) or 1 (one label).
+fn nice_y_grid(input: GridInput) -> Vec<GridMark> {
+    let (low, high) = input.bounds;
+    let least = input.base_step_size * f64::from(Y_LABEL_POINTS) / GRID_MIN_POINTS;
+    if !(least.is_finite() && least > 0.0 && low.is_finite() && high.is_finite()) {
+        return Vec::new();
+    }
+    let step = nice_step_at_least(least);
+    let (first, last) = ((low / step).ceil(), (high / step).floor());
+    let count = last - first;
+    if !count.is_finite() || count >= 1000.0 {
+        return Vec::new();
+    }
+    (0..=count as i64)
+        .map(|k| GridMark {
+            value: (first + k as f64) * step,
+            step_size: step,
+        })
+        .collect()
+}
+
+/// The smallest 1, 2 or 5 × 10ᵏ at least `least` (positive and finite).
+fn nice_step_at_least(least: f64) -> f64 {
+    let power = 10f64.powf(least.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * power)
+        .find(|step| *step >= least * (1.0 - 1e-12))
+        .unwrap_or(10.0 * power)
+}
+
 /// A plot of this panel: the wheel scrolls the panel (not the plot), the legend sits in
 /// `corner` on a see-through background, and `reset` (the panel's "Reset the plots" button)
 /// brings back the automatic bounds of a plot that was panned or zoomed away.
 fn plot(id: &'static str, corner: Corner, reset: bool) -> Plot<'static> {
-    let plot = Plot::new(id)
+    let plot = readable_ticks(Plot::new(id))
         .allow_scroll(false)
         .legend(Legend::default().position(corner).background_alpha(0.55));
     if reset { plot.reset() } else { plot }
@@ -285,5 +357,50 @@ fn bifurcation_plot(
             index,
             ratio * alpha_tilde,
         )));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_y_grid_steps_by_one_two_or_five_and_leaves_room_for_labels() {
+        assert_eq!(nice_step_at_least(0.13), 0.2);
+        assert_eq!(nice_step_at_least(0.2), 0.2);
+        assert_eq!(nice_step_at_least(3.1), 5.0);
+        assert_eq!(nice_step_at_least(6.0), 10.0);
+        // 2.2–2.7 m over 80 points: a grid step of 8 points is 0.05, a label needs 0.125.
+        let marks = nice_y_grid(GridInput {
+            bounds: (2.2, 2.7),
+            base_step_size: 0.5 / 80.0 * 8.0,
+        });
+        let values: Vec<f64> = marks.iter().map(|m| m.value).collect();
+        assert_eq!(values.len(), 3, "{values:?}");
+        assert!(
+            (values[0] - 2.2).abs() < 1e-9 && (values[2] - 2.6).abs() < 1e-9,
+            "{values:?}"
+        );
+        assert!(marks.iter().all(|m| (m.step_size - 0.2).abs() < 1e-12));
+        let label = |value, step_size| y_tick_label(GridMark { value, step_size });
+        assert_eq!(label(-0.5, 0.5), "-0.5");
+        assert_eq!(label(1e-17, 0.5), "0.0");
+        assert_eq!(label(2.64, 0.02), "2.64");
+        assert_eq!(label(20.0, 10.0), "20");
+        assert_eq!(label(0.1, 0.1), "0.1");
+        // Degenerate input draws no grid.
+        for (bounds, base) in [
+            ((0.0, 1.0), 0.0),
+            ((f64::NAN, 1.0), 0.1),
+            ((0.0, 1e300), 1e-300),
+        ] {
+            assert!(
+                nice_y_grid(GridInput {
+                    bounds,
+                    base_step_size: base
+                })
+                .is_empty()
+            );
+        }
     }
 }

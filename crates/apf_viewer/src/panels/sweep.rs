@@ -237,7 +237,7 @@ fn results(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, job: &SweepJob) {
     ];
     for (name, points, labels) in measures {
         ui.label(format!("{name} against {param}"));
-        let mut plot = Plot::new(("sweep_plot", name))
+        let mut plot = super::plots::readable_ticks(Plot::new(("sweep_plot", name)))
             .height(PLOT_HEIGHT)
             .x_axis_label(param.clone())
             .allow_drag(false)
@@ -251,9 +251,12 @@ fn results(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, job: &SweepJob) {
                 .y_grid_spacer(move |_| {
                     present
                         .iter()
+                        // A step of two categories: egui_plot shows a label at full strength
+                        // once its step spans 20 points, which one category does not in a
+                        // plot this low.
                         .map(|&value| egui_plot::GridMark {
                             value,
-                            step_size: 1.0,
+                            step_size: 2.0,
                         })
                         .collect()
                 })
