@@ -333,9 +333,14 @@ fn paint(
                  first spurious minimum.",
             );
         }
-        // Above the slider, not over the captions and the status line under it.
+        // Beside the panel, over the canvas's edge: above, it hid the α readout (which changes
+        // as the slider moves), below, the captions and the status line. Where there is no room
+        // beside it (a phone's sheet), above.
         let mut tooltip = egui::Tooltip::for_enabled(response);
-        tooltip.popup = tooltip.popup.align(egui::RectAlign::TOP_START);
+        tooltip.popup = tooltip
+            .popup
+            .align(egui::RectAlign::LEFT_START)
+            .align_alternatives(&[egui::RectAlign::TOP_START]);
         tooltip.show(|ui| ui.label(tip));
     }
 }

@@ -1,14 +1,15 @@
 //! "Figures of the paper": every figure of the paper that is made of data, as `apf figure list`
 //! gives them, one click each to download it (the same bytes as `apf figure ID --out FILE`) or
-//! to open the preset it is drawn from.
+//! to open the preset it is drawn from, in the view it is drawn in.
 
-use apf_figure::paper::FIGURES;
+use apf_figure::paper::{FIGURES, FigureKind};
 
 use super::Panel;
-use crate::command::{CommandQueue, DocumentCommand, IoCommand};
+use crate::command::{CommandQueue, DocumentCommand, IoCommand, ViewCommand};
 use crate::context::ViewerContext;
 use crate::export::FigureFormat;
 use crate::math_text::MathLabel;
+use crate::settings::ViewMode;
 
 /// The figures section.
 pub struct PaperFiguresPanel;
@@ -22,7 +23,7 @@ impl Panel for PaperFiguresPanel {
         false
     }
 
-    fn ui(&mut self, ui: &mut egui::Ui, _ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
         ui.weak("Each regenerated from a preset, as `apf figure ID` does.");
         for figure in FIGURES {
             let about = if figure.change.is_empty() {
@@ -47,14 +48,29 @@ impl Panel for PaperFiguresPanel {
                         commands.push(IoCommand::ExportPaperFigure(figure.id, format));
                     }
                 }
+                // In the view the figure is drawn in: a surface in 3D, a scene figure in 2D (the
+                // split view shows both and stays); a line plot's curves are in the Plots.
+                let mode = match (figure.kind, ctx.settings.view_mode) {
+                    (FigureKind::Surface, ViewMode::Plane) => Some(ViewMode::Surface),
+                    (FigureKind::Scene, ViewMode::Surface) => Some(ViewMode::Plane),
+                    _ => None,
+                };
+                let hint = match mode {
+                    Some(ViewMode::Surface) => " in the 3D view",
+                    Some(_) => " in the 2D view",
+                    None => "",
+                };
                 if ui
                     .small_button("Scene")
-                    .on_hover_text(format!("Open the preset {}", figure.preset))
+                    .on_hover_text(format!("Open the preset {}{hint}", figure.preset))
                     .clicked()
                     && let Some(scene) =
                         apf_core::presets::preset(figure.preset).and_then(|p| p.scene().ok())
                 {
                     commands.push(DocumentCommand::Load(Box::new(scene)));
+                    if let Some(mode) = mode {
+                        commands.push(ViewCommand::SetViewMode(mode));
+                    }
                 }
             });
             // What it shows, in view: a touch screen has no hover.

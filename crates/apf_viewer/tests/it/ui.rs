@@ -1079,6 +1079,28 @@ fn the_figures_of_the_paper_download_what_apf_figure_writes() {
         harness.state().session().last_export,
         Some(("figure-2a.svg".to_owned(), cli.bytes.len()))
     );
+    // Its scene opens in the view the figure is drawn in: figure 2b's surface in 3D, then
+    // figure 4's scene back in 2D.
+    use apf_viewer::settings::ViewMode;
+    for (id, mode) in [("2b", ViewMode::Surface), ("4", ViewMode::Plane)] {
+        let index = apf_figure::paper::FIGURES
+            .iter()
+            .position(|f| f.id == id)
+            .expect("a figure");
+        harness
+            .get_all_by_label("Scene")
+            .nth(index)
+            .expect("a button per figure")
+            .click();
+        harness.run_steps(3);
+        assert_eq!(harness.state().settings().view_mode, mode, "figure {id}");
+        let preset =
+            apf_core::presets::preset(apf_figure::paper::FIGURES[index].preset).expect("a preset");
+        assert_eq!(
+            harness.state().document().scene(),
+            &preset.scene().expect("valid")
+        );
+    }
 }
 
 #[test]
@@ -1319,6 +1341,43 @@ fn dragging_the_alpha_slider_stores_the_digits_the_track_resolves() {
     assert!((ratio - 1.41).abs() < 0.02, "{ratio}");
     assert_eq!((ratio * 1000.0).round() / 1000.0, ratio, "{ratio}");
     assert!(ratio.to_string().len() <= 5, "{ratio}");
+}
+
+#[test]
+fn the_alpha_slider_s_tooltip_leaves_its_readout_in_view() {
+    let mut harness = harness(default_app());
+    let slider = harness
+        .get_by_role_and_label(Role::Slider, alpha_slider::LABEL)
+        .rect();
+    harness.hover_at(slider.center());
+    harness.run_steps(6);
+    // The tooltip's text (the tooltip's own node has no rect).
+    let tooltip = harness
+        .query_all_by_role(Role::Tooltip)
+        .find_map(|t| {
+            t.query_all_by_role(Role::Label).find(|l| {
+                l.value()
+                    .is_some_and(|v| v.contains("the depth of the local attractor"))
+            })
+        })
+        .expect("the slider's tooltip")
+        .rect();
+    // The readout above the slider and the captions below it change as it moves: the tip
+    // covers neither, nor the slider.
+    let readout = harness.get_by_label_contains("α/α̃ = ").rect();
+    let keeps = harness
+        .get_by_label_contains("Moving x_a or x_d keeps")
+        .rect();
+    for (name, rect) in [
+        ("readout", readout),
+        ("slider", slider),
+        ("captions", keeps),
+    ] {
+        assert!(
+            !tooltip.intersects(rect),
+            "the tooltip {tooltip:?} covers the {name} {rect:?}"
+        );
+    }
 }
 
 #[test]
