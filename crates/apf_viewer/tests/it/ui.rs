@@ -1319,12 +1319,17 @@ fn the_paste_window_opens_below_the_toolbar_and_escape_closes_it() {
     assert!(harness.state().session().selection.is_none());
 }
 
+/// Where the first attractor's α slider is.
+fn alpha_slider_rect(harness: &Harness<'_, App>) -> egui::Rect {
+    harness
+        .get_by_role_and_label(Role::Slider, alpha_slider::LABEL)
+        .rect()
+}
+
 #[test]
 fn dragging_the_alpha_slider_stores_the_digits_the_track_resolves() {
     let mut harness = harness(default_app());
-    let slider = harness
-        .get_by_role_and_label(Role::Slider, alpha_slider::LABEL)
-        .rect();
+    let slider = alpha_slider_rect(&harness);
     // From 0.8 α̃ to about 1.4 α̃ (the track spans 2 α̃).
     let at = |fraction: f32| {
         egui::pos2(
@@ -1346,9 +1351,7 @@ fn dragging_the_alpha_slider_stores_the_digits_the_track_resolves() {
 #[test]
 fn the_alpha_slider_s_tooltip_leaves_its_readout_in_view() {
     let mut harness = harness(default_app());
-    let slider = harness
-        .get_by_role_and_label(Role::Slider, alpha_slider::LABEL)
-        .rect();
+    let slider = alpha_slider_rect(&harness);
     harness.hover_at(slider.center());
     harness.run_steps(6);
     // The tooltip's text (the tooltip's own node has no rect).
