@@ -59,10 +59,12 @@ impl Panel for AlphaSection {
             }
         }
         let highlighted = ctx.settings.lesson.highlight() == Some(Highlight::AlphaBand);
+        // The frame's stroke is always there, clear when not highlighted, so that the halo
+        // does not widen the panel (by 6 points, moving the canvas) as the lesson reaches it.
         let stroke = if highlighted {
             egui::Stroke::new(3.0, crate::canvas::LESSON_HALO)
         } else {
-            egui::Stroke::NONE
+            egui::Stroke::new(3.0, egui::Color32::TRANSPARENT)
         };
         egui::Frame::new()
             .stroke(stroke)

@@ -1384,6 +1384,35 @@ fn the_alpha_slider_s_tooltip_leaves_its_readout_in_view() {
 }
 
 #[test]
+fn the_lesson_s_halo_round_the_slider_moves_nothing() {
+    use apf_viewer::lesson::{Highlight, LESSON, LessonState};
+    let mut harness = harness(default_app());
+    let at_step = |harness: &mut Harness<'static, App>, step: usize| {
+        harness
+            .state_mut()
+            .submit(UiCommand::Lesson(LessonState { open: true, step }))
+            .expect("ui");
+        harness.run_steps(4);
+        (
+            alpha_slider_rect(harness),
+            harness.state().canvas_transform().expect("drawn").rect,
+        )
+    };
+    let band = LESSON
+        .iter()
+        .position(|s| s.highlight == Highlight::AlphaBand)
+        .expect("a step on the slider");
+    let other = LESSON
+        .iter()
+        .position(|s| s.highlight != Highlight::AlphaBand)
+        .expect("a step elsewhere");
+    let before = at_step(&mut harness, other);
+    let halo = at_step(&mut harness, band);
+    // The halo moved the slider 3 points in and down (in Chromium it widened the panel too).
+    assert_eq!(before, halo);
+}
+
+#[test]
 fn a_preset_says_what_it_is_and_a_long_message_wraps_on_a_phone() {
     let (width, height) = (390.0, 844.0);
     let mut harness = harness_with(default_app(), egui::vec2(width, height), 3);
