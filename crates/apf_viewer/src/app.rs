@@ -82,7 +82,7 @@ impl App {
         }
         if let Some(fragment) = fragment.filter(|f| share::has_scene(f)) {
             app.run(Command::Ui(UiCommand::DismissError));
-            app.load_fragment(&fragment);
+            app.load_fragment(&fragment, stored.scene.is_none());
         }
         platform::watch_hash(&app.inbox, &cc.egui_ctx);
         #[cfg(target_arch = "wasm32")]
@@ -229,11 +229,16 @@ impl App {
     }
 
     /// Loads the scene of a share-link fragment; on failure shows the message and keeps the
-    /// scene.
-    fn load_fragment(&mut self, fragment: &str) {
+    /// scene, which on a `first_visit` is the paper's, not one of the user's.
+    pub fn load_fragment(&mut self, fragment: &str, first_visit: bool) {
         let result = share::scene_from_fragment(fragment).and_then(|scene| self.load(scene));
         if let Err(error) = result {
-            self.session.error = Some(error);
+            self.session.error = Some(match error {
+                ViewerError::ShareLink(problem) if first_visit => {
+                    ViewerError::ShareLinkOnFirstVisit(problem)
+                }
+                error => error,
+            });
         }
     }
 

@@ -18,6 +18,10 @@ pub enum ViewerError {
     /// A `#scene=` share link cannot be read.
     #[error("This link does not hold a scene: {0}. Your scene is unchanged.")]
     ShareLink(LinkProblem),
+    /// A `#scene=` share link cannot be read on a first visit, when there is no scene of the
+    /// user's to keep.
+    #[error("This link does not hold a scene: {0}. The paper's scene is shown instead.")]
+    ShareLinkOnFirstVisit(LinkProblem),
     /// A sweep cannot start or stopped at a member.
     #[error("The sweep could not run: {0}.")]
     Sweep(String),

@@ -1413,6 +1413,32 @@ fn the_lesson_s_halo_round_the_slider_moves_nothing() {
 }
 
 #[test]
+fn a_bad_link_says_which_scene_is_shown() {
+    let bad = "#scene=!!!";
+    // A first visit has no scene of its own: the paper's is shown.
+    let mut first = App::from_stored(&Stored::default());
+    first.load_fragment(bad, true);
+    let error = first.session().error.clone().expect("an error").to_string();
+    assert!(
+        error.starts_with("This link does not hold a scene: ")
+            && error.ends_with("The paper's scene is shown instead."),
+        "{error}"
+    );
+    assert_eq!(first.document().scene(), &apf_core::Scene::paper_default());
+    // A returning visitor keeps the scene they had.
+    let mut scene = apf_core::Scene::paper_default();
+    scene.goal.position.x += 0.5;
+    let mut again = App::from_stored(&Stored {
+        scene: Some(scene.to_json()),
+        settings: None,
+    });
+    again.load_fragment(bad, false);
+    let error = again.session().error.clone().expect("an error").to_string();
+    assert!(error.ends_with("Your scene is unchanged."), "{error}");
+    assert_eq!(again.document().scene(), &scene);
+}
+
+#[test]
 fn a_preset_says_what_it_is_and_a_long_message_wraps_on_a_phone() {
     let (width, height) = (390.0, 844.0);
     let mut harness = harness_with(default_app(), egui::vec2(width, height), 3);
