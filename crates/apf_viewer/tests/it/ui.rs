@@ -1489,3 +1489,60 @@ fn a_preset_says_what_it_is_and_a_long_message_wraps_on_a_phone() {
         assert_eq!(harness.state().session().notice, None, "after {name}");
     }
 }
+
+/// The vertices egui tessellates for a frame after the scene is replaced by `scene`, as typed
+/// values replace it: the view stays.
+fn vertices_after_replacing(harness: &mut Harness<'_, App>, scene: apf_core::Scene) -> usize {
+    harness
+        .state_mut()
+        .submit(DocumentCommand::edit(
+            apf_viewer::document::DocumentEdit::Replace(Box::new(scene)),
+        ))
+        .expect("a valid scene");
+    harness.run_steps(10);
+    frame_vertices(harness)
+}
+
+/// The vertices egui tessellates for the last frame.
+fn frame_vertices(harness: &Harness<'_, App>) -> usize {
+    let primitives = harness.ctx.tessellate(harness.output().shapes.clone(), 1.0);
+    primitives
+        .iter()
+        .map(|p| match &p.primitive {
+            egui::epaint::Primitive::Mesh(mesh) => mesh.vertices.len(),
+            egui::epaint::Primitive::Callback(_) => 0,
+        })
+        .sum()
+}
+
+#[test]
+fn a_scene_far_past_the_view_draws_only_what_is_on_screen() {
+    // Typed values refit nothing: the goal 10 km away at the default zoom, and an attractor
+    // at 100 α̃. The streamlines then run millions of points off screen, and their arrow heads
+    // made a mesh of 7.1 M vertices, a 290 MB buffer that wgpu refused with a panic.
+    let mut scene = apf_core::Scene::paper_default();
+    scene.attractors[0].alpha_ratio = Some(100.0);
+    scene.goal.position.x = 1e4;
+    let mut harness = harness(default_app());
+    let vertices = vertices_after_replacing(&mut harness, scene);
+    assert!(vertices < 300_000, "{vertices} vertices in the frame");
+    // An obstacle at 1000 m/s (the most validation takes) runs 300 km in the run's 300 s: its
+    // dashed trajectory is drawn only where it crosses the canvas.
+    let mut fast = apf_core::Scene::paper_default();
+    fast.obstacles[0].motion = Some(apf_core::motion::Motion::Velocity(DVec2::new(1e3, 0.0)));
+    let vertices = vertices_after_replacing(&mut harness, fast);
+    assert!(
+        vertices < 300_000,
+        "{vertices} vertices with the fast obstacle"
+    );
+    assert!(
+        !harness
+            .state()
+            .derived()
+            .streams
+            .as_ref()
+            .expect("traced")
+            .lines
+            .is_empty()
+    );
+}

@@ -6,7 +6,7 @@ use apf_core::analysis::AttractorReport;
 use apf_figure::style::Symbol;
 use egui::{Align2, vec2};
 
-use super::shapes::{label, on_screen, segment_on_screen};
+use super::shapes::{label, on_screen, segment_on_screen, visible_segment};
 use super::{LayerView, Painting};
 use crate::canvas::style;
 
@@ -52,7 +52,11 @@ pub fn paint(p: &mut Painting<'_>) {
     for a in &p.outputs.report.attractors {
         let (end, x_tilde) = axis(goal, a);
         let (g, e) = (p.t.to_screen(goal), p.t.to_screen(end));
-        style::line(p.painter, &[g, e], Symbol::AttractorAxis.style(), heatmap);
+        let axis_style = Symbol::AttractorAxis.style();
+        let period = axis_style.dash.map_or(0.0, |dash| dash.on + dash.off);
+        if let Some(shown) = visible_segment(p.t, g, e, period) {
+            style::line(p.painter, &shown, axis_style, heatmap);
+        }
         if let Some(x_tilde) = x_tilde {
             let c = p.t.to_screen(x_tilde);
             let along = (e - g).normalized();

@@ -3,7 +3,7 @@
 use apf_figure::style::Symbol;
 
 use super::mesh_cache::MeshKey;
-use super::shapes::{any_on_screen, polyline};
+use super::shapes::{any_on_screen, polyline, visible_runs};
 use super::{LayerView, Painting};
 use crate::canvas::style;
 
@@ -31,6 +31,9 @@ pub fn paint(p: &mut Painting<'_>) {
     let t = p.t;
     p.meshes.holonomic.paint(p.painter, key, || {
         let points = polyline(t, run.ticks.iter().map(|k| k.position));
-        style::line_shapes(&points, Symbol::HolonomicPath.style(), true)
+        visible_runs(t, &points)
+            .iter()
+            .flat_map(|run| style::line_shapes(run, Symbol::HolonomicPath.style(), true))
+            .collect()
     });
 }

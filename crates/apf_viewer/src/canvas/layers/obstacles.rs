@@ -9,7 +9,9 @@ use egui::{Align2, Color32, Stroke, vec2};
 use apf_core::Shape;
 
 use super::mesh_cache::MeshKey;
-use super::shapes::{any_on_screen, circle_on_screen, circle_points, element_symbols, label};
+use super::shapes::{
+    any_on_screen, circle_on_screen, circle_points, element_symbols, label, visible_runs,
+};
 use super::{LayerView, Painting};
 use crate::canvas::ViewTransform;
 use crate::canvas::style;
@@ -88,7 +90,12 @@ fn trajectories(p: &LayerView<'_>) -> Vec<egui::Shape> {
                     p.t.to_screen(field.obstacle_position(i, t))
                 })
                 .collect();
-            egui::Shape::dashed_line(&points, stroke, 5.0, 5.0)
+            // Only what crosses the canvas: an obstacle at 1000 m/s runs hundreds of
+            // kilometres, millions of dashes, off it.
+            visible_runs(p.t, &points)
+                .into_iter()
+                .flat_map(|run| egui::Shape::dashed_line(&run, stroke, 5.0, 5.0))
+                .collect::<Vec<_>>()
         })
         .collect()
 }

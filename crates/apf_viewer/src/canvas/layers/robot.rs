@@ -7,7 +7,7 @@ use apf_figure::style::Symbol;
 use egui::vec2;
 
 use super::mesh_cache::MeshKey;
-use super::shapes::{any_on_screen, on_screen, polyline};
+use super::shapes::{any_on_screen, on_screen, polyline, visible_runs};
 use super::{LayerView, Painting};
 use crate::canvas::style;
 
@@ -48,7 +48,10 @@ pub fn paint(p: &mut Painting<'_>) {
     let t = p.t;
     p.meshes.path.paint(p.painter, key, || {
         let points = polyline(t, run.ticks.iter().map(|k| k.position));
-        style::line_shapes(&points, path_symbol(model).style(), true)
+        visible_runs(t, &points)
+            .iter()
+            .flat_map(|run| style::line_shapes(run, path_symbol(model).style(), true))
+            .collect()
     });
     let Some(tick) = run.tick_at(p.ctx.session.playback.time) else {
         return;

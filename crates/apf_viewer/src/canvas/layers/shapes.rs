@@ -208,9 +208,13 @@ pub fn shown(flags: impl IntoIterator<Item = (Symbol, bool)>) -> Vec<Symbol> {
 
 /// Whether the segment from `a` to `b` (metres) crosses the canvas.
 pub fn segment_on_screen(t: &ViewTransform, a: DVec2, b: DVec2) -> bool {
-    let (a, b) = (t.to_screen(a), t.to_screen(b));
-    let rect = t.rect;
-    // Clip in the segment's parameter against each side (Liang–Barsky).
+    clipped_segment(t.to_screen(a), t.to_screen(b), t.rect).is_some()
+}
+
+/// The part of the screen segment from `a` to `b` inside `rect` (Liang–Barsky), or `None`
+/// where it misses it.
+fn clipped_segment(a: Pos2, b: Pos2, rect: egui::Rect) -> Option<(Pos2, Pos2)> {
+    // Clip in the segment's parameter against each side.
     let (mut low, mut high) = (0.0f32, 1.0f32);
     let d = b - a;
     for (p, q) in [
@@ -221,7 +225,7 @@ pub fn segment_on_screen(t: &ViewTransform, a: DVec2, b: DVec2) -> bool {
     ] {
         if p == 0.0 {
             if q < 0.0 {
-                return false;
+                return None;
             }
         } else {
             let r = q / p;
@@ -232,7 +236,87 @@ pub fn segment_on_screen(t: &ViewTransform, a: DVec2, b: DVec2) -> bool {
             }
         }
     }
-    low <= high
+    // Ends inside stay exact, so that the segments of a polyline join where it does not leave.
+    let start = if low > 0.0 { a + d * low } else { a };
+    let end = if high < 1.0 { a + d * high } else { b };
+    (low <= high).then_some((start, end))
+}
+
+/// How far past the canvas, in points, a clipped polyline still runs: its casing and
+/// feathering at the edge are drawn whole.
+const CLIP_MARGIN: f32 = 16.0;
+
+/// The parts of the screen polyline `points` that cross the canvas (grown by [`CLIP_MARGIN`]),
+/// each cut where the line leaves and enters: what is drawn of a line that runs far off
+/// screen. A streamline towards a goal 10 km away is millions of points long on screen at the
+/// default zoom, and its arrow heads every 70 points made a 290 MB vertex buffer, past what
+/// wgpu allows, and a panic.
+pub fn visible_runs(t: &ViewTransform, points: &[Pos2]) -> Vec<Vec<Pos2>> {
+    let rect = t.rect.expand(CLIP_MARGIN);
+    let mut runs = Vec::new();
+    let mut run: Vec<Pos2> = Vec::new();
+    for pair in points.windows(2) {
+        match clipped_segment(pair[0], pair[1], rect) {
+            Some((a, b)) => {
+                if run.last() != Some(&a) {
+                    if run.len() >= 2 {
+                        runs.push(std::mem::take(&mut run));
+                    }
+                    run = vec![a];
+                }
+                run.push(b);
+            }
+            None => {
+                if run.len() >= 2 {
+                    runs.push(std::mem::take(&mut run));
+                }
+                run.clear();
+            }
+        }
+    }
+    if run.len() >= 2 {
+        runs.push(run);
+    }
+    runs
+}
+
+/// The part of the screen segment from `a` to `b` that crosses the canvas (grown by
+/// [`CLIP_MARGIN`]), its start moved back to a whole number of `period` points from `a`, so that
+/// a dashed line keeps its dashes where they were; `None` where it misses the canvas. A dashed
+/// x' axis from a goal 10 km away was 350 000 dashes a frame.
+pub fn visible_segment(t: &ViewTransform, a: Pos2, b: Pos2, period: f32) -> Option<[Pos2; 2]> {
+    let (start, end) = clipped_segment(a, b, t.rect.expand(CLIP_MARGIN))?;
+    let along = start - a;
+    let length = along.length();
+    if period <= 0.0 || length == 0.0 {
+        return Some([start, end]);
+    }
+    let whole = (length / period).floor() * period;
+    Some([a + along * (whole / length), end])
+}
+
+/// The most points a layer of many lines (the streamlines, a sweep's family) draws in all:
+/// past it each run is thinned evenly, so that no scene asks egui for a mesh larger than a
+/// GPU buffer can hold (six vertices a segment, feathered: about 14 MB here).
+pub const LAYER_POINTS: usize = 120_000;
+
+/// `runs` thinned evenly, each keeping its ends, to at most about [`LAYER_POINTS`] in all.
+pub fn within_layer_budget(runs: Vec<Vec<Pos2>>) -> Vec<Vec<Pos2>> {
+    let total: usize = runs.iter().map(Vec::len).sum();
+    if total <= LAYER_POINTS {
+        return runs;
+    }
+    let stride = total.div_ceil(LAYER_POINTS);
+    runs.into_iter()
+        .map(|run| {
+            let last = run[run.len() - 1];
+            let mut thinned: Vec<Pos2> = run.into_iter().step_by(stride).collect();
+            if thinned.last() != Some(&last) {
+                thinned.push(last);
+            }
+            thinned
+        })
+        .collect()
 }
 
 /// A short text label beside a marker: white on a thin dark shadow, so that it reads on every
@@ -260,13 +344,88 @@ pub fn label(painter: &Painter, at: Pos2, align: Align2, text: &str) {
 mod tests {
     use super::*;
 
-    #[test]
-    fn a_long_path_is_drawn_with_at_most_a_point_per_pixel_and_keeps_its_ends() {
-        let t = ViewTransform {
+    /// An 800 × 600 canvas at 100 points per metre, the origin in its middle.
+    fn canvas_800_by_600() -> ViewTransform {
+        ViewTransform {
             rect: egui::Rect::from_min_size(pos2(0.0, 0.0), vec2(800.0, 600.0)),
             center: DVec2::ZERO,
             scale: 100.0,
-        };
+        }
+    }
+
+    #[test]
+    fn a_polyline_is_cut_to_its_runs_across_the_canvas() {
+        let t = canvas_800_by_600();
+        let m = CLIP_MARGIN;
+        // In, far out to the right, back in, then out below: two runs, cut at the grown edge.
+        let points = [
+            pos2(100.0, 100.0),
+            pos2(300.0, 100.0),
+            pos2(1e7, 100.0),
+            pos2(1e7, 300.0),
+            pos2(300.0, 300.0),
+            pos2(300.0, 1e7),
+        ];
+        let runs = visible_runs(&t, &points);
+        assert_eq!(
+            runs,
+            vec![
+                vec![
+                    pos2(100.0, 100.0),
+                    pos2(300.0, 100.0),
+                    pos2(800.0 + m, 100.0)
+                ],
+                vec![
+                    pos2(800.0 + m, 300.0),
+                    pos2(300.0, 300.0),
+                    pos2(300.0, 600.0 + m)
+                ],
+            ]
+        );
+        // A line wholly inside is one run, as it was; one wholly outside, none.
+        let inside = [pos2(10.0, 10.0), pos2(20.0, 30.0), pos2(40.0, 5.0)];
+        assert_eq!(visible_runs(&t, &inside), vec![inside.to_vec()]);
+        assert!(visible_runs(&t, &[pos2(-500.0, -500.0), pos2(-400.0, 1e6)]).is_empty());
+        assert!(visible_runs(&t, &[pos2(10.0, 10.0)]).is_empty());
+        // A dashed segment keeps its phase: its start moves back to a whole number of periods.
+        let [start, end] =
+            visible_segment(&t, pos2(-1000.0, 200.0), pos2(400.0, 200.0), 10.0).expect("crosses");
+        assert_eq!((start, end), (pos2(-20.0, 200.0), pos2(400.0, 200.0)));
+        assert_eq!(
+            visible_segment(&t, pos2(10.0, 10.0), pos2(20.0, 10.0), 10.0),
+            Some([pos2(10.0, 10.0), pos2(20.0, 10.0)])
+        );
+        assert_eq!(
+            visible_segment(&t, pos2(-1e6, -10.0), pos2(1e6, -1e3), 10.0),
+            None
+        );
+        // A segment that only crosses the canvas is kept, cut at both ends.
+        assert_eq!(
+            visible_runs(&t, &[pos2(-1e6, 200.0), pos2(1e6, 200.0)]),
+            vec![vec![pos2(-m, 200.0), pos2(800.0 + m, 200.0)]]
+        );
+    }
+
+    #[test]
+    fn many_lines_are_thinned_to_the_layer_s_budget_keeping_their_ends() {
+        let line =
+            |y: f32, n: usize| -> Vec<Pos2> { (0..n).map(|k| pos2(k as f32 * 0.01, y)).collect() };
+        let small = vec![line(0.0, 10), line(1.0, 20)];
+        assert_eq!(within_layer_budget(small.clone()), small);
+        let runs: Vec<Vec<Pos2>> = (0..60).map(|k| line(k as f32, 20_000)).collect();
+        let thinned = within_layer_budget(runs.clone());
+        assert_eq!(thinned.len(), 60);
+        let total: usize = thinned.iter().map(Vec::len).sum();
+        assert!(total <= LAYER_POINTS + 60, "{total}");
+        for (before, after) in runs.iter().zip(&thinned) {
+            assert_eq!(after.first(), before.first());
+            assert_eq!(after.last(), before.last());
+        }
+    }
+
+    #[test]
+    fn a_long_path_is_drawn_with_at_most_a_point_per_pixel_and_keeps_its_ends() {
+        let t = canvas_800_by_600();
         // Two million ticks along 4 m of a wave: 400 px across on screen.
         let n = 2_000_000;
         let wave = |k: usize| {

@@ -4,7 +4,7 @@
 use apf_figure::style::Symbol;
 
 use super::mesh_cache::MeshKey;
-use super::shapes::{any_on_screen, arrow_head_shape, polyline};
+use super::shapes::{any_on_screen, arrow_head_shape, polyline, visible_runs, within_layer_budget};
 use super::{LayerView, Painting};
 use crate::canvas::style;
 
@@ -48,12 +48,13 @@ fn shapes(
 ) -> Vec<egui::Shape> {
     let streamline = Symbol::Streamline.style();
     let head = style::color(streamline.stroke_over(heatmap));
+    let runs = streams
+        .lines
+        .iter()
+        .flat_map(|line| visible_runs(t, &polyline(t, line.points.iter().copied())))
+        .collect();
     let mut shapes = Vec::new();
-    for line in &streams.lines {
-        let points = polyline(t, line.points.iter().copied());
-        if points.len() < 2 {
-            continue;
-        }
+    for points in within_layer_budget(runs) {
         shapes.extend(style::line_shapes(&points, streamline, heatmap));
         for (tip, direction) in every_arc_length(&points, ARROW_SPACING) {
             shapes.push(arrow_head_shape(tip, direction, 6.0, head));
