@@ -2,7 +2,7 @@
 
 use apf_figure::style::Symbol;
 
-use super::shapes::polyline;
+use super::shapes::{polyline, within_layer_budget};
 use super::{LayerView, Painting};
 use crate::canvas::style;
 
@@ -38,15 +38,21 @@ pub fn paint(p: &mut Painting<'_>) {
         return;
     };
     let isoline = Symbol::Isoline.style();
-    for isoline_at_level in &grid.isolines {
-        for line in &isoline_at_level.polylines {
+    let lines = grid.isolines.iter().flat_map(|level| &level.polylines);
+    let runs = lines
+        .map(|line| {
             let mut points = polyline(p.t, line.points.iter().copied());
             if line.closed
                 && let Some(&first) = points.first()
             {
                 points.push(first);
             }
-            style::line(p.painter, &points, isoline, heatmap);
-        }
+            points
+        })
+        .collect();
+    // The grid covers the view, so the lines are on screen; a field that folds on itself in
+    // every cell still keeps to the layer's budget.
+    for points in within_layer_budget(runs) {
+        style::line(p.painter, &points, isoline, heatmap);
     }
 }

@@ -309,7 +309,9 @@ pub fn within_layer_budget(runs: Vec<Vec<Pos2>>) -> Vec<Vec<Pos2>> {
     let stride = total.div_ceil(LAYER_POINTS);
     runs.into_iter()
         .map(|run| {
-            let last = run[run.len() - 1];
+            let Some(&last) = run.last() else {
+                return run;
+            };
             let mut thinned: Vec<Pos2> = run.into_iter().step_by(stride).collect();
             if thinned.last() != Some(&last) {
                 thinned.push(last);
@@ -410,13 +412,15 @@ mod tests {
     fn many_lines_are_thinned_to_the_layer_s_budget_keeping_their_ends() {
         let line =
             |y: f32, n: usize| -> Vec<Pos2> { (0..n).map(|k| pos2(k as f32 * 0.01, y)).collect() };
-        let small = vec![line(0.0, 10), line(1.0, 20)];
+        let small = vec![line(0.0, 10), line(1.0, 20), Vec::new()];
         assert_eq!(within_layer_budget(small.clone()), small);
-        let runs: Vec<Vec<Pos2>> = (0..60).map(|k| line(k as f32, 20_000)).collect();
+        let mut runs: Vec<Vec<Pos2>> = (0..60).map(|k| line(k as f32, 20_000)).collect();
+        runs.push(Vec::new());
         let thinned = within_layer_budget(runs.clone());
-        assert_eq!(thinned.len(), 60);
+        assert_eq!(thinned.len(), 61);
         let total: usize = thinned.iter().map(Vec::len).sum();
         assert!(total <= LAYER_POINTS + 60, "{total}");
+        assert!(thinned[60].is_empty());
         for (before, after) in runs.iter().zip(&thinned) {
             assert_eq!(after.first(), before.first());
             assert_eq!(after.last(), before.last());
