@@ -21,8 +21,34 @@ pub fn nice_ticks(lo: f64, hi: f64, target: usize) -> Vec<f64> {
     (first..=last).map(|k| k as f64 * step).collect()
 }
 
-/// A tick label without needless digits.
+/// Labels of values this large are in exponent form (`2.4e7`): their digits would run
+/// together on a colour bar (`15237000 24000000` …).
+const EXPONENT_FROM: f64 = 1e5;
+
+/// `value` in exponent form with `digits` significant digits and no needless zeros: `2.4e7`,
+/// `3e5`, `-1.52e6`.
+fn exponent_label(value: f64, digits: usize) -> String {
+    let text = format!("{:.*e}", digits.saturating_sub(1), value);
+    match text.split_once('e') {
+        Some((mantissa, exponent)) if mantissa.contains('.') => {
+            let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
+            format!("{mantissa}e{exponent}")
+        }
+        _ => text,
+    }
+}
+
+/// A tick label without needless digits; from [`EXPONENT_FROM`] on, in exponent form with the
+/// digits `step` resolves (at most four).
 pub fn tick_label(value: f64, step: f64) -> String {
+    if value.abs() >= EXPONENT_FROM && value.is_finite() {
+        let digits = if step > 0.0 && step.is_finite() {
+            (value.abs().log10().floor() - step.log10().floor() + 1.0).clamp(1.0, 4.0) as usize
+        } else {
+            4
+        };
+        return exponent_label(value, digits);
+    }
     let decimals = if step >= 1.0 {
         0
     } else {
@@ -108,6 +134,9 @@ fn significant_label(value: f64) -> String {
     if value == 0.0 || !value.is_finite() {
         return "0".to_owned();
     }
+    if value.abs() >= EXPONENT_FROM {
+        return exponent_label(value, 2);
+    }
     let decimals = (1 - value.abs().log10().floor() as i32).max(0) as usize;
     let text = format!("{value:.decimals$}");
     let text = if text.contains('.') {
@@ -134,6 +163,20 @@ pub fn nice_length(target: f64) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn large_labels_are_in_exponent_form() {
+        assert_eq!(significant_label(24_123_456.0), "2.4e7");
+        assert_eq!(significant_label(300_000.0), "3e5");
+        assert_eq!(significant_label(99_999.0), "1e5", "rounded first");
+        assert_eq!(significant_label(12_345.0), "12000");
+        assert_eq!(significant_label(46.0), "46");
+        assert_eq!(tick_label(15_237_123.0, 1e5), "1.52e7");
+        assert_eq!(tick_label(15_237_123.0, 1e2), "1.524e7");
+        assert_eq!(tick_label(-2e6, 5e5), "-2e6");
+        assert_eq!(tick_label(10_000.0, 1000.0), "10000");
+        assert_eq!(tick_label(2e5, f64::NAN), "2e5");
+    }
 
     #[test]
     fn ticks_are_nice() {
