@@ -90,23 +90,23 @@ impl Derived {
     /// work ([`scene_outputs::WORK_PER_FRAME`]). Returns whether anything was computed.
     pub fn update_scene(&mut self, document: &Document, time: f64) -> bool {
         let revision = document.revision();
-        if let Some(outputs) = self.scene.as_mut().filter(|s| s.revision == revision) {
+        if self.scene.as_ref().is_some_and(|s| s.revision == revision) {
+            self.remember_onsets();
+            let Some(outputs) = self.scene.as_mut() else {
+                return false;
+            };
             let moved = outputs.show_time(document.scene(), time);
+            if moved {
+                // Moving obstacles: the onset is of the field at the new time.
+                self.onset = Some(OnsetJob::new(outputs));
+            }
             if !outputs.has_work() {
                 return moved;
             }
             outputs.advance(scene_outputs::WORK_PER_FRAME);
             return true;
         }
-        if let Some(previous) = &self.scene {
-            let count = previous.report.attractors.len();
-            self.last_onsets.resize(count, None);
-            for (last, report) in self.last_onsets.iter_mut().zip(&previous.report.attractors) {
-                if report.numeric_alpha_onset.is_some() {
-                    *last = report.numeric_alpha_onset;
-                }
-            }
-        }
+        self.remember_onsets();
         self.scene = SceneOutputs::new(document.scene(), revision);
         if let Some(outputs) = self.scene.as_mut() {
             outputs.show_time(document.scene(), time);
@@ -263,12 +263,26 @@ impl Derived {
         self.onset.as_ref().is_none_or(OnsetJob::is_done)
     }
 
-    /// Copies the finished onsets into the report of the same revision.
+    /// Keeps the onsets known so far, shown as stale while the next ones are searched.
+    fn remember_onsets(&mut self) {
+        let Some(outputs) = &self.scene else {
+            return;
+        };
+        let count = outputs.report.attractors.len();
+        self.last_onsets.resize(count, None);
+        for (last, report) in self.last_onsets.iter_mut().zip(&outputs.report.attractors) {
+            if report.numeric_alpha_onset.is_some() {
+                *last = report.numeric_alpha_onset;
+            }
+        }
+    }
+
+    /// Copies the finished onsets into the report of the same revision and time.
     fn apply_onsets(&mut self) {
         let (Some(outputs), Some(job)) = (self.scene.as_mut(), self.onset.as_ref()) else {
             return;
         };
-        if job.revision != outputs.revision {
+        if job.revision != outputs.revision || job.time != outputs.shown_time {
             return;
         }
         for (report, result) in outputs.report.attractors.iter_mut().zip(&job.results) {
@@ -310,6 +324,47 @@ mod tests {
         );
         assert_eq!(onset, report.attractors[0].numeric_alpha_onset);
         assert!(onset.is_some_and(|a| a > 0.0));
+    }
+
+    #[test]
+    fn with_moving_obstacles_the_onset_is_of_the_field_at_the_time_shown() {
+        let scene = apf_core::presets::preset("crossing-obstacle")
+            .and_then(|p| p.scene().ok())
+            .expect("a preset");
+        let document = Document::new(scene.clone());
+        let mut derived = Derived::default();
+        let onset_at = |derived: &mut Derived, time: f64| {
+            derived.update_scene(&document, time);
+            let mut frames = 0;
+            // The analysis and the runs finish first, then the onset.
+            while !derived.onset_done() || derived.outputs().is_some_and(SceneOutputs::has_work) {
+                derived.update_scene(&document, time);
+                derived.run_jobs(false, || false);
+                frames += 1;
+                assert!(frames < 2000, "the onset at {time} s finishes");
+            }
+            derived
+                .outputs()
+                .and_then(|s| s.report.attractors[0].numeric_alpha_onset)
+        };
+        let at_start = onset_at(&mut derived, 0.0);
+        let later = onset_at(&mut derived, 20.0);
+        // Each is the core's onset of the field frozen then; they differ, as the obstacle moved
+        // (before, the onset of t = 0 stayed on at 20 s, beside a spurious minimum it missed).
+        for (time, onset) in [(0.0, at_start), (20.0, later)] {
+            let frozen = scene.frozen_at(time).expect("valid");
+            let field = apf_core::Field::new(&frozen).expect("valid");
+            let report = apf_core::analysis::report::analyze_field(
+                &frozen,
+                &field,
+                apf_core::analysis::AnalysisOptions::default(),
+            );
+            assert_eq!(
+                onset, report.attractors[0].numeric_alpha_onset,
+                "at {time} s"
+            );
+        }
+        assert_ne!(at_start, later);
     }
 
     #[test]

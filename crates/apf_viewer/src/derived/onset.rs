@@ -1,5 +1,5 @@
-//! The numeric onsets of one revision, one critical-point search per step, attractor after
-//! attractor, through [`apf_core::analysis::onset_search::OnsetSearch`].
+//! The numeric onsets of one revision at the time shown, one critical-point search per step,
+//! attractor after attractor, through [`apf_core::analysis::onset_search::OnsetSearch`].
 
 use apf_core::Field;
 use apf_core::analysis::OnsetOptions;
@@ -23,6 +23,8 @@ pub struct OnsetResult {
 pub struct OnsetJob {
     /// The revision searched.
     pub revision: u64,
+    /// The time its field is frozen at (moving obstacles): the onset is of that field.
+    pub time: f64,
     field: Field,
     region: Region,
     references: Vec<Option<f64>>,
@@ -43,6 +45,7 @@ impl OnsetJob {
             .collect();
         Self {
             revision: outputs.revision,
+            time: outputs.shown_time,
             field: outputs.field.clone(),
             region: outputs.report.region,
             results: vec![None; references.len()],

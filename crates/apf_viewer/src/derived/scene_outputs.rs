@@ -118,18 +118,8 @@ impl SceneOutputs {
         };
         self.field = self.moving_field.frozen_at(t);
         let (report, search) = analysis_of(&scene, &self.field);
-        let onsets: Vec<_> = self
-            .report
-            .attractors
-            .iter()
-            .map(|a| (a.numeric_alpha_onset, a.numeric_onset_incomplete))
-            .collect();
+        // Without numeric onsets: those of the field at `t` come from a new `OnsetJob`.
         self.report = report;
-        // The numeric onsets stay those of the revision (see `OnsetJob`).
-        for (a, (onset, incomplete)) in self.report.attractors.iter_mut().zip(onsets) {
-            a.numeric_alpha_onset = onset;
-            a.numeric_onset_incomplete = incomplete;
-        }
         self.search = Some(search);
         self.scene = scene;
         self.shown_time = t;
