@@ -541,6 +541,7 @@ impl App {
                 self.settings.intro_seen = true;
             }
             UiCommand::DismissError => self.session.error = None,
+            UiCommand::RefuseTyped(why) => self.session.error = Some(ViewerError::Typed(why)),
             UiCommand::DismissNotice => self.session.notice = None,
             UiCommand::ShowNotice(text) => self.session.notice = Some(text),
             UiCommand::Lesson(lesson) => self.settings.lesson = lesson.clamped(),
@@ -720,6 +721,10 @@ impl App {
                     size: drawn,
                 });
             }
+        }
+        // A value typed into a field of the panel and refused there: the one-line error.
+        if let Some(why) = crate::panels::widgets::take_typed_refusal(ui.ctx()) {
+            queue.push(UiCommand::RefuseTyped(why));
         }
         PasteWindow.ui(ui, &ctx, queue);
         HelpWindow.ui(ui, &ctx, queue);

@@ -116,6 +116,8 @@ pub enum UiCommand {
     CloseHelp,
     /// Hide the error line.
     DismissError,
+    /// Say in the error line that a typed value was refused: the field and why.
+    RefuseTyped(String),
     /// Hide the notice line.
     DismissNotice,
     /// Show this in the notice line (what a loaded preset is, for instance).

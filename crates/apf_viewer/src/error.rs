@@ -9,6 +9,9 @@ use apf_core::text::plain_json_syntax;
 /// Why a command could not be carried out.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ViewerError {
+    /// A value typed into a field is not a number the field takes.
+    #[error("That value was not taken: {0}. The field keeps its value.")]
+    Typed(String),
     /// An edit would make the scene invalid.
     #[error("That change was not made: {0}.")]
     Edit(#[from] EditError),

@@ -10,7 +10,10 @@ pub fn notation(text: &str) -> String {
 }
 
 /// A labelled number with its tooltip; the value can be dragged or typed exactly. Returns the
-/// new value and the widget's response when the user changed it.
+/// new value and the widget's response when the user changed it. A typed value is taken when
+/// the field is left (Enter, Tab or a click elsewhere); one that is not a finite number in
+/// `range` is refused, the value kept, and the refusal left for [`take_typed_refusal`], which
+/// the side panel turns into its one-line error (egui would clamp it, or drop it, silently).
 pub fn number(
     ui: &mut egui::Ui,
     label: &str,
@@ -20,6 +23,7 @@ pub fn number(
     range: RangeInclusive<f64>,
 ) -> Option<(f64, egui::Response)> {
     let mut edited = value;
+    let refused = std::cell::RefCell::new(None);
     let response = ui
         .horizontal(|ui| {
             let name = ui
@@ -28,14 +32,65 @@ pub fn number(
             ui.add(
                 egui::DragValue::new(&mut edited)
                     .speed(speed)
-                    .range(range)
-                    .max_decimals(6),
+                    .range(range.clone())
+                    .max_decimals(6)
+                    .update_while_editing(false)
+                    .custom_parser(|text| {
+                        typed_number(text, &range)
+                            .map_err(|why| *refused.borrow_mut() = Some(why))
+                            .ok()
+                    }),
             )
             .labelled_by(name.id)
             .on_hover_text(tooltip)
         })
         .inner;
+    if let Some(why) = refused.into_inner() {
+        let field = label.split_whitespace().next().unwrap_or(label).to_owned();
+        ui.data_mut(|d| d.insert_temp(refusal_id(), format!("{field}: {why}")));
+    }
     response.changed().then_some((edited, response))
+}
+
+fn refusal_id() -> egui::Id {
+    egui::Id::NULL.with("apf_typed_refusal")
+}
+
+/// The refusal of a value typed into a [`number`] this frame, if any: the field and why.
+pub fn take_typed_refusal(ctx: &egui::Context) -> Option<String> {
+    ctx.data_mut(|d| d.remove_temp::<String>(refusal_id()))
+}
+
+/// The number typed as `text`, as egui reads it (spaces ignored, `−` a minus), if it is a
+/// finite number within `range`; else why not, in words.
+fn typed_number(text: &str, range: &RangeInclusive<f64>) -> Result<f64, String> {
+    use apf_core::text::{Num, sanitize};
+    let cleaned: String = text
+        .chars()
+        .filter(|c| !c.is_whitespace())
+        .map(|c| if c == '−' { '-' } else { c })
+        .collect();
+    if cleaned.is_empty() {
+        return Err("empty; type a number".to_owned());
+    }
+    let value: f64 = cleaned.parse().map_err(|_| {
+        format!(
+            "`{}` is not a number (write e.g. 0.25 or 1e-3)",
+            sanitize(text.trim(), 24)
+        )
+    })?;
+    if !value.is_finite() {
+        return Err(format!("must be a finite number, got {}", Num(value)));
+    }
+    if !range.contains(&value) {
+        return Err(format!(
+            "must be between {} and {}, got {}",
+            Num(*range.start()),
+            Num(*range.end()),
+            Num(value)
+        ));
+    }
+    Ok(value)
 }
 
 /// The undo group of a widget: the edits it makes during one press are one step.
@@ -100,5 +155,46 @@ pub fn repaint_until_settled(ctx: &egui::Context, name: &'static str, rect: egui
     ctx.data_mut(|d| d.insert_temp(id, rect));
     if before != Some(rect) {
         ctx.request_repaint();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_typed_number_is_taken_only_when_finite_and_in_range() {
+        let range = 1e-6..=1000.0;
+        assert_eq!(typed_number(" 0.25 ", &range), Ok(0.25));
+        assert_eq!(typed_number("1e2", &range), Ok(100.0));
+        assert_eq!(typed_number("1 000", &range), Ok(1000.0));
+        assert_eq!(typed_number("−1", &(-5.0..=5.0)), Ok(-1.0));
+        assert_eq!(
+            typed_number("-1", &range),
+            Err("must be between 1e-6 and 1000, got -1".to_owned())
+        );
+        assert_eq!(
+            typed_number("1e400", &range),
+            Err("must be a finite number, got inf".to_owned())
+        );
+        for nan in ["NaN", "inf", "-infinity"] {
+            assert!(
+                typed_number(nan, &range)
+                    .expect_err(nan)
+                    .starts_with("must be a finite")
+            );
+        }
+        assert_eq!(
+            typed_number("1.3 m", &range),
+            Err("`1.3 m` is not a number (write e.g. 0.25 or 1e-3)".to_owned())
+        );
+        assert!(typed_number("2,5", &range).is_err());
+        assert_eq!(
+            typed_number("", &range),
+            Err("empty; type a number".to_owned())
+        );
+        // Echoed text is cut and its control characters escaped.
+        let long = typed_number(&format!("x\n{}", "9".repeat(100)), &range).expect_err("long");
+        assert!(long.len() < 120 && !long.contains('\n'), "{long}");
     }
 }

@@ -33,6 +33,16 @@ fn harness(app: App) -> Harness<'static, App> {
     harness_with(app, SIZE, 3)
 }
 
+/// The error line's text, if one is shown.
+fn error_line(harness: &Harness<'_, App>) -> Option<String> {
+    harness
+        .state()
+        .session()
+        .error
+        .as_ref()
+        .map(ToString::to_string)
+}
+
 fn scene(harness: &Harness<'_, App>) -> apf_core::Scene {
     harness.state().document().scene().clone()
 }
@@ -444,12 +454,7 @@ fn the_figure_12a_button_sweeps_test_3_and_plots_its_measures() {
         .click();
     harness.run_steps(2);
     assert_eq!(
-        harness
-            .state()
-            .session()
-            .error
-            .as_ref()
-            .map(ToString::to_string),
+        error_line(&harness),
         Some(
             "The sweep could not run: parameter robot.strat.1: `robot` has no field `strat`."
                 .to_owned()
@@ -1436,6 +1441,54 @@ fn a_bad_link_says_which_scene_is_shown() {
     let error = again.session().error.clone().expect("an error").to_string();
     assert!(error.ends_with("Your scene is unchanged."), "{error}");
     assert_eq!(again.document().scene(), &scene);
+}
+
+#[test]
+fn a_typed_value_out_of_range_or_not_a_number_is_refused_in_one_line() {
+    let tall = egui::vec2(1280.0, 2400.0);
+    let mut harness = harness_with(default_app(), tall, 3);
+    harness.get_by_label("Parameters").click();
+    harness.run_steps(3);
+    let sigma = scene(&harness).goal.sigma;
+    let type_into = |harness: &mut Harness<'static, App>, text: &str| {
+        harness
+            .get_by_role_and_label(Role::SpinButton, "σ  (1)")
+            .click();
+        harness.run_steps(2);
+        harness
+            .get_by_role_and_label(Role::SpinButton, "σ  (1)")
+            .type_text(text);
+        harness.run_steps(1);
+        harness.key_press(egui::Key::Enter);
+        harness.run_steps(3);
+    };
+    // egui clamped -1 to 10⁻⁶ (ten spurious minima followed) and took NaN as the top.
+    for (typed, why) in [
+        ("-1", "σ: must be between 1e-6 and 1000, got -1"),
+        ("NaN", "σ: must be a finite number, got NaN"),
+        (
+            "1.3 m",
+            "σ: `1.3 m` is not a number (write e.g. 0.25 or 1e-3)",
+        ),
+    ] {
+        type_into(&mut harness, typed);
+        assert_eq!(scene(&harness).goal.sigma, sigma, "{typed} kept σ");
+        assert_eq!(
+            harness
+                .state()
+                .session()
+                .error
+                .as_ref()
+                .map(ToString::to_string),
+            Some(format!(
+                "That value was not taken: {why}. The field keeps its value."
+            )),
+            "{typed}"
+        );
+    }
+    // A number in range is taken.
+    type_into(&mut harness, "0.8");
+    assert_eq!(scene(&harness).goal.sigma, 0.8);
 }
 
 #[test]
