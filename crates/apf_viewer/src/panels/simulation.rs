@@ -5,7 +5,7 @@ use apf_core::sim::{Model, Outcome};
 use egui::{Color32, RichText};
 
 use super::Panel;
-use super::widgets::{group as undo_group, number};
+use super::widgets::{checked_number, group as undo_group, number};
 use crate::command::{CommandQueue, DocumentCommand, PlaybackCommand};
 use crate::context::ViewerContext;
 use crate::document::DocumentEdit;
@@ -219,12 +219,7 @@ fn robot(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue
         }
         if let Some(range) = robot.sensing_range {
             let mut edited = range;
-            let r = ui.add(
-                egui::DragValue::new(&mut edited)
-                    .speed(0.01)
-                    .range(0.01..=100.0)
-                    .suffix(" m"),
-            );
+            let r = checked_number(ui, &mut edited, "sensing range", 0.01..=100.0, 0.01, " m");
             if r.changed() && edited != range {
                 robot.sensing_range = Some(edited);
                 group = undo_group(&r);
@@ -262,7 +257,7 @@ fn robot(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue
         match robot.heading {
             Some(h) => {
                 let mut degrees = h.to_degrees();
-                let r = ui.add(egui::DragValue::new(&mut degrees).speed(1.0).suffix("°"));
+                let r = checked_number(ui, &mut degrees, "start heading", -1e4..=1e4, 1.0, "°");
                 if r.changed() {
                     robot.heading = Some(degrees.to_radians());
                     group = undo_group(&r);

@@ -7,7 +7,7 @@ use apf_core::sim::{Outcome, Side};
 use egui_plot::{Plot, Points};
 
 use super::Panel;
-use super::widgets::notation;
+use super::widgets::{checked_number, notation};
 use crate::canvas::family_color;
 use crate::command::{CommandQueue, DocumentCommand, IoCommand, JobCommand};
 use crate::context::ViewerContext;
@@ -167,19 +167,9 @@ fn settings_form(
     });
     ui.horizontal(|ui| {
         let name = ui.label("from");
-        ui.add(
-            egui::DragValue::new(&mut settings.from)
-                .speed(0.01)
-                .range(-1e6..=1e6),
-        )
-        .labelled_by(name.id);
+        checked_number(ui, &mut settings.from, "from", -1e6..=1e6, 0.01, "").labelled_by(name.id);
         let name = ui.label("to");
-        ui.add(
-            egui::DragValue::new(&mut settings.to)
-                .speed(0.01)
-                .range(-1e6..=1e6),
-        )
-        .labelled_by(name.id);
+        checked_number(ui, &mut settings.to, "to", -1e6..=1e6, 0.01, "").labelled_by(name.id);
         let name = ui.label("runs");
         ui.add(egui::DragValue::new(&mut settings.count).range(1..=crate::sweep::MAX_RUNS))
             .labelled_by(name.id);

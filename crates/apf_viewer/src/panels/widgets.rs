@@ -9,11 +9,9 @@ pub fn notation(text: &str) -> String {
     text.replace('\u{303}', "\u{2dc}")
 }
 
-/// A labelled number with its tooltip; the value can be dragged or typed exactly. Returns the
-/// new value and the widget's response when the user changed it. A typed value is taken when
-/// the field is left (Enter, Tab or a click elsewhere); one that is not a finite number in
-/// `range` is refused, the value kept, and the refusal left for [`take_typed_refusal`], which
-/// the side panel turns into its one-line error (egui would clamp it, or drop it, silently).
+/// A labelled number with its tooltip; the value can be dragged or typed exactly (see
+/// [`checked_number`]). Returns the new value and the widget's response when the user changed
+/// it.
 pub fn number(
     ui: &mut egui::Ui,
     label: &str,
@@ -23,33 +21,52 @@ pub fn number(
     range: RangeInclusive<f64>,
 ) -> Option<(f64, egui::Response)> {
     let mut edited = value;
-    let refused = std::cell::RefCell::new(None);
+    let field = label.split_whitespace().next().unwrap_or(label);
     let response = ui
         .horizontal(|ui| {
             let name = ui
                 .add(crate::math_text::MathLabel::new(label))
                 .on_hover_text(tooltip);
-            ui.add(
-                egui::DragValue::new(&mut edited)
-                    .speed(speed)
-                    .range(range.clone())
-                    .max_decimals(6)
-                    .update_while_editing(false)
-                    .custom_parser(|text| {
-                        typed_number(text, &range)
-                            .map_err(|why| *refused.borrow_mut() = Some(why))
-                            .ok()
-                    }),
-            )
-            .labelled_by(name.id)
-            .on_hover_text(tooltip)
+            checked_number(ui, &mut edited, field, range, speed, "")
+                .labelled_by(name.id)
+                .on_hover_text(tooltip)
         })
         .inner;
+    response.changed().then_some((edited, response))
+}
+
+/// A number field for `value` that can be dragged (by `speed` a point) or typed, shown with
+/// `suffix`. A typed value is taken when the field is left (Enter, Tab or a click elsewhere);
+/// one that is not a finite number in `range` is refused, the value kept, and the refusal,
+/// named by `field`, left for [`take_typed_refusal`], which the app turns into its one-line
+/// error: egui's own field clamps it (σ = −1 became 10⁻⁶) or drops it (`abc`) silently.
+pub fn checked_number(
+    ui: &mut egui::Ui,
+    value: &mut f64,
+    field: &str,
+    range: RangeInclusive<f64>,
+    speed: f64,
+    suffix: &str,
+) -> egui::Response {
+    let refused = std::cell::RefCell::new(None);
+    let response = ui.add(
+        egui::DragValue::new(value)
+            .speed(speed)
+            .range(range.clone())
+            .max_decimals(6)
+            .suffix(suffix)
+            .update_while_editing(false)
+            .custom_parser(|text| {
+                let text = text.strip_suffix(suffix.trim()).unwrap_or(text);
+                typed_number(text, &range)
+                    .map_err(|why| *refused.borrow_mut() = Some(why))
+                    .ok()
+            }),
+    );
     if let Some(why) = refused.into_inner() {
-        let field = label.split_whitespace().next().unwrap_or(label).to_owned();
         ui.data_mut(|d| d.insert_temp(refusal_id(), format!("{field}: {why}")));
     }
-    response.changed().then_some((edited, response))
+    response
 }
 
 fn refusal_id() -> egui::Id {
