@@ -124,9 +124,14 @@ pub fn commands(egui_ctx: &egui::Context, ctx: &ViewerContext<'_>) -> Vec<Comman
     }
     // A focused button takes Space and Enter itself (egui clicks it): no second action then.
     let focused = egui_ctx.memory(|m| m.focused().is_some());
+    // An open menu or popup takes Escape itself (it closes).
+    let popup_open = egui::Popup::is_any_open(egui_ctx);
     let mut commands = Vec::new();
     for shortcut in SHORTCUTS {
         if focused && shortcut.action == Action::TogglePlay {
+            continue;
+        }
+        if popup_open && shortcut.action == Action::Close {
             continue;
         }
         let pressed =

@@ -1492,6 +1492,29 @@ fn a_typed_value_out_of_range_or_not_a_number_is_refused_in_one_line() {
 }
 
 #[test]
+fn escape_closes_an_open_menu_first() {
+    let mut harness = harness(default_app());
+    harness
+        .get_by_role_and_label(Role::Button, "Layers")
+        .click();
+    harness.run_steps(3);
+    let open = |harness: &Harness<'_, App>| egui::Popup::is_any_open(&harness.ctx);
+    assert!(open(&harness), "the Layers menu opened");
+    harness
+        .state_mut()
+        .submit(apf_viewer::command::ViewCommand::Select(Some(
+            apf_viewer::session::Selection::Obstacle(0),
+        )))
+        .expect("select");
+    harness.run_steps(2);
+    // Escape closes the menu, and only that: the selection stays.
+    harness.key_press(egui::Key::Escape);
+    harness.run_steps(3);
+    assert!(!open(&harness), "Escape closed the menu");
+    assert!(harness.state().session().selection.is_some());
+}
+
+#[test]
 fn a_preset_says_what_it_is_and_a_long_message_wraps_on_a_phone() {
     let (width, height) = (390.0, 844.0);
     let mut harness = harness_with(default_app(), egui::vec2(width, height), 3);
