@@ -251,24 +251,31 @@ pub fn context_menu(
                 ui.close();
             }
         }
-        let polygon = |i: usize| {
-            ctx.scene()
-                .obstacles
-                .get(i)
-                .is_some_and(|o| matches!(o.shape, apf_core::Shape::Polygon(_)))
+        // A polygon's vertex count; 0 for any other obstacle.
+        let vertices = |i: usize| match ctx.scene().obstacles.get(i).map(|o| &o.shape) {
+            Some(apf_core::Shape::Polygon(points)) => points.len(),
+            _ => 0,
         };
+        let polygon = |i: usize| vertices(i) > 0;
+        // (label, edit, whether it can be made)
         let vertex_item = match on {
             Some(Element::Obstacle(i)) if polygon(i) => Some((
                 "Add a vertex here".to_owned(),
                 DocumentEdit::InsertVertex(i, at),
+                true,
             )),
-            Some(element @ Element::ObstaclePoint(i, k)) if polygon(i) => {
-                Some((format!("Delete vertex {k}"), DocumentEdit::Remove(element)))
-            }
+            Some(element @ Element::ObstaclePoint(i, k)) if polygon(i) => Some((
+                format!("Delete vertex {k}"),
+                DocumentEdit::Remove(element),
+                vertices(i) > 3,
+            )),
             _ => None,
         };
-        if let Some((label, edit)) = vertex_item
-            && ui.button(label).clicked()
+        if let Some((label, edit, possible)) = vertex_item
+            && ui
+                .add_enabled(possible, egui::Button::new(label))
+                .on_disabled_hover_text("A polygon keeps at least 3 vertices")
+                .clicked()
         {
             commands.push(DocumentCommand::edit(edit));
             ui.close();

@@ -1515,6 +1515,61 @@ fn escape_closes_an_open_menu_first() {
 }
 
 #[test]
+fn a_triangle_s_vertex_cannot_be_deleted_from_the_menu() {
+    let mut scene = apf_core::Scene::paper_default();
+    let square =
+        [(1.0, -0.9), (1.4, -0.9), (1.4, -0.5), (1.0, -0.5)].map(|(x, y)| DVec2::new(x, y));
+    scene.obstacles.push(apf_core::Obstacle {
+        shape: apf_core::Shape::Polygon(square.to_vec()),
+        radius: 0.0,
+        ..scene.obstacles[0].clone()
+    });
+    let app = App::from_stored(&Stored {
+        scene: Some(scene.to_json()),
+        settings: Some(r#"{"intro_seen": true}"#.to_owned()),
+    });
+    let mut harness = harness(app);
+    let right_click = |harness: &mut Harness<'static, App>, at: DVec2| {
+        let pos = screen(harness, at);
+        harness.hover_at(pos);
+        for pressed in [true, false] {
+            harness.event(egui::Event::PointerButton {
+                pos,
+                button: egui::PointerButton::Secondary,
+                pressed,
+                modifiers: egui::Modifiers::NONE,
+            });
+        }
+        harness.run_steps(3);
+    };
+    let delete_enabled = |harness: &Harness<'static, App>| {
+        use egui_kittest::kittest::NodeT as _;
+        !harness
+            .get_by_role_and_label(Role::Button, "Delete vertex 0")
+            .accesskit_node()
+            .is_disabled()
+    };
+    right_click(&mut harness, square[0]);
+    assert!(delete_enabled(&harness), "a square can lose a vertex");
+    harness
+        .get_by_role_and_label(Role::Button, "Delete vertex 0")
+        .click();
+    harness.run_steps(3);
+    let polygon =
+        |harness: &Harness<'static, App>| match &harness.state().document().scene().obstacles[1]
+            .shape
+        {
+            apf_core::Shape::Polygon(points) => points.clone(),
+            shape => panic!("{shape:?}"),
+        };
+    assert_eq!(polygon(&harness).len(), 3);
+    // A triangle's menu offers the item disabled, saying why, instead of an error afterwards.
+    let vertex = polygon(&harness)[0];
+    right_click(&mut harness, vertex);
+    assert!(!delete_enabled(&harness), "a triangle keeps its vertices");
+}
+
+#[test]
 fn a_preset_says_what_it_is_and_a_long_message_wraps_on_a_phone() {
     let (width, height) = (390.0, 844.0);
     let mut harness = harness_with(default_app(), egui::vec2(width, height), 3);
