@@ -7,6 +7,7 @@ use apf_core::analysis::AttractorReport;
 use super::widgets::themed;
 use crate::derived::OnsetView;
 use crate::resolution::rounded;
+use apf_core::text::Num;
 use egui::{Align2, Color32, FontId, Rect, Sense, Stroke, pos2, vec2};
 
 /// The accessible label of the slider; tests find it by this label and the slider role.
@@ -34,19 +35,30 @@ impl OnsetMark {
     pub fn caption(&self) -> String {
         let searching = match self.progress {
             Some((steps, Some([low, high]))) => {
-                format!("searching: in [{low:.4}, {high:.4}] after {steps} searches")
+                // Significant digits: a bracket of 10⁻⁶ read "[0.0000, 0.0000]".
+                let (low, high) = (Num(significant(low)), Num(significant(high)));
+                format!("searching: in [{low}, {high}] after {steps} searches")
             }
             Some((steps, None)) => format!("searching: {steps} searches"),
             None => "waiting for the pointer to rest".to_owned(),
         };
         match self.view {
             OnsetView::Known(v) => format!("▼ numeric onset {v:.4}"),
-            OnsetView::Stale(v) => format!("▽ onset {v:.4} before the last change; {searching}"),
+            OnsetView::Stale(v) => format!("▽ onset {v:.4} before the change; {searching}"),
             OnsetView::Pending => format!("numeric onset {searching}"),
             OnsetView::Unknown => "numeric onset not known: the search ran out of work".to_owned(),
             OnsetView::None => "no numeric onset up to 8 × the reference α".to_owned(),
         }
     }
+}
+
+/// `value` to four significant digits.
+fn significant(value: f64) -> f64 {
+    if value == 0.0 || !value.is_finite() {
+        return value;
+    }
+    let scale = 10f64.powi(3 - value.abs().log10().floor() as i32);
+    (value * scale).round() / scale
 }
 
 /// The slider's upper end for this attractor: room above α̃ (or the reference α) and above
@@ -288,16 +300,20 @@ fn paint(
         };
         painter.add(egui::Shape::convex_polygon(triangle, fill, outline));
     }
-    painter.text(
+    // One line, cut with "…" at the slider's right edge: a long one ran out of the panel.
+    let caption_color = themed(
+        visuals,
+        Color32::from_rgb(190, 150, 255),
+        Color32::from_rgb(110, 60, 190),
+    );
+    let mut job =
+        egui::text::LayoutJob::simple_singleline(onset.caption(), font.clone(), caption_color);
+    job.wrap = egui::text::TextWrapping::truncate_at_width(rect.right() - track.left());
+    let galley = painter.layout_job(job);
+    painter.galley(
         pos2(track.left(), track.bottom() + 18.0),
-        Align2::LEFT_TOP,
-        onset.caption(),
-        font.clone(),
-        themed(
-            visuals,
-            Color32::from_rgb(190, 150, 255),
-            Color32::from_rgb(110, 60, 190),
-        ),
+        galley,
+        caption_color,
     );
     // The handle.
     let hx = x_of(value);
@@ -348,6 +364,26 @@ fn paint(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_onset_caption_gives_a_tiny_bracket_in_significant_digits() {
+        let mark = OnsetMark {
+            view: OnsetView::Stale(0.3325),
+            progress: Some((3, Some([1.234_44e-6, 2.5e-6]))),
+        };
+        assert_eq!(
+            mark.caption(),
+            "▽ onset 0.3325 before the change; searching: in [1.234e-6, 2.5e-6] after 3 searches"
+        );
+        let mark = OnsetMark {
+            view: OnsetView::Pending,
+            progress: Some((2, Some([0.812_345, 0.9]))),
+        };
+        assert_eq!(
+            mark.caption(),
+            "numeric onset searching: in [0.8123, 0.9] after 2 searches"
+        );
+    }
 
     #[test]
     fn a_pointer_value_keeps_the_digits_a_point_resolves() {
