@@ -7,7 +7,7 @@ use apf_core::edit::{Element, ObstacleKind};
 use egui::{Pos2, Response};
 
 use super::{CanvasMemory, HEADING_ARROW, Tool, ViewTransform, overlays};
-use crate::command::{CommandQueue, DocumentCommand, ViewCommand};
+use crate::command::{CommandQueue, DocumentCommand, UiCommand, ViewCommand};
 use crate::context::ViewerContext;
 use crate::document::DocumentEdit;
 use crate::history::EditGroup;
@@ -187,6 +187,15 @@ pub fn handle(
         }
     }
     if response.drag_stopped() {
+        // A section drawn: its plot is opened (it is in the Plots section), and the Section
+        // tool has done its one job, so that the next drag moves what it grabs again.
+        if matches!(memory.drag, Some(Drag::Section { .. })) && ctx.settings.section.is_some() {
+            commands.push(UiCommand::SideSection {
+                title: crate::panels::PLOTS_TITLE,
+                open: true,
+            });
+            commands.push(ViewCommand::SetTool(Tool::Move));
+        }
         memory.drag = None;
     }
     if response.clicked()

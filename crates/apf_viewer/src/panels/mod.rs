@@ -10,6 +10,7 @@ mod paper_figures;
 mod parameters;
 mod paste;
 mod plots;
+pub use plots::TITLE as PLOTS_TITLE;
 mod presets;
 mod scene_io;
 mod simulation;

@@ -116,12 +116,15 @@ fn line(name: &str, xs: &[f64], ys: &[f64]) -> Line<'static> {
     Line::new(name.to_owned(), PlotPoints::from(points))
 }
 
+/// The section's title, by which the canvas opens it when a cross-section is drawn.
+pub const TITLE: &str = "Plots: cross-section, bifurcation, time";
+
 /// The plots section.
 pub struct PlotsPanel;
 
 impl Panel for PlotsPanel {
     fn title(&self) -> &'static str {
-        "Plots: cross-section, bifurcation, time"
+        TITLE
     }
 
     fn default_open(&self) -> bool {
@@ -148,6 +151,10 @@ impl Panel for PlotsPanel {
             .small_button("⟲ Reset the plots")
             .on_hover_text("Bring back the whole of every plot (after a drag or a zoom; a double-click resets one plot)")
             .clicked();
+        // A section drawn on the canvas is plotted first, where the opened section shows it.
+        if plots.section.is_some() {
+            section_plot(ui, plots, commands, reset);
+        }
         match &plots.axis {
             Some(profile) => axis_plots(ui, index, profile, reset),
             None => {
@@ -155,7 +162,9 @@ impl Panel for PlotsPanel {
             }
         }
         bifurcation_plot(ui, ctx, outputs, index, commands, reset);
-        section_plot(ui, plots, commands, reset);
+        if plots.section.is_none() {
+            section_plot(ui, plots, commands, reset);
+        }
         time_plots(ui, ctx, outputs, plots, reset);
     }
 }

@@ -360,11 +360,12 @@ fn the_plots_open_and_clicking_the_bifurcation_diagram_sets_alpha() {
 #[test]
 fn shift_drag_draws_a_cross_section_and_its_plot() {
     let mut harness = tall_harness(default_app());
-    harness
-        .get_by_label("Plots: cross-section, bifurcation, time")
-        .click();
-    harness.run_steps(3);
-    harness.get_by_label_contains("Draw a cross-section on the canvas");
+    // The Plots section starts folded.
+    assert!(
+        harness
+            .query_by_label_contains("Draw a cross-section on the canvas")
+            .is_none()
+    );
     let (a, b) = (
         screen(&harness, DVec2::new(0.3, 0.6)),
         screen(&harness, DVec2::new(2.2, -0.6)),
@@ -399,7 +400,44 @@ fn shift_drag_draws_a_cross_section_and_its_plot() {
         view,
         "Shift+drag does not pan"
     );
-    harness.get_by_label_contains("U_t along the section A (0.30, 0.60)");
+    // The plot is in view: the Plots section opened, with the section's plot first.
+    let section = harness
+        .get_by_label_contains("U_t along the section A (0.30, 0.60)")
+        .rect();
+    let axis = harness
+        .get_by_label_contains("Attractor 0: along x'")
+        .rect();
+    assert!(section.top() < axis.top(), "{section:?} above {axis:?}");
+}
+
+#[test]
+fn the_section_tool_draws_one_section_then_lets_drags_move_things_again() {
+    let mut harness = tall_harness(default_app());
+    harness
+        .get_by_role_and_label(Role::Button, "📏 Section")
+        .click();
+    harness.run_steps(2);
+    let (a, b) = (
+        screen(&harness, DVec2::new(0.3, 0.6)),
+        screen(&harness, DVec2::new(2.2, -0.6)),
+    );
+    drag(&mut harness, a, b);
+    assert!(harness.state().settings().section.is_some());
+    assert_eq!(
+        harness.state().session().tool,
+        apf_viewer::canvas::Tool::Move,
+        "one section, then the tool is off"
+    );
+    // A drag on the goal moves it, not a second section.
+    let goal = scene(&harness).goal.position;
+    let section = harness.state().settings().section;
+    let (from, to) = (
+        screen(&harness, goal),
+        screen(&harness, goal + DVec2::new(0.0, 0.3)),
+    );
+    drag(&mut harness, from, to);
+    assert!((scene(&harness).goal.position - goal).length() > 0.2);
+    assert_eq!(harness.state().settings().section, section);
 }
 
 #[test]
