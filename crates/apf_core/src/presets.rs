@@ -92,6 +92,24 @@ mod tests {
     use super::*;
 
     #[test]
+    fn every_preset_s_numeric_onset_is_known_within_the_default_budget() {
+        // A preset a teacher opens should not say "the search ran out of work": the L-shaped
+        // polygon's took 100–200 M term evaluations, past the old budget of 100 M.
+        for p in PRESETS {
+            let scene = p.scene().expect("valid");
+            let field = crate::Field::new(&scene).expect("valid");
+            let report = crate::analysis::report::analyze_field(
+                &scene,
+                &field,
+                crate::analysis::AnalysisOptions::default(),
+            );
+            for (k, a) in report.attractors.iter().enumerate() {
+                assert!(!a.numeric_onset_incomplete, "{} attractor {k}", p.name);
+            }
+        }
+    }
+
+    #[test]
     fn presets_parse_and_are_sorted() {
         assert!(PRESETS.windows(2).all(|w| w[0].name < w[1].name));
         for p in PRESETS {

@@ -28,8 +28,9 @@ pub struct OnsetOptions {
     pub max_work: u64,
 }
 
-/// The default [`OnsetOptions::max_work`] for one attractor: 100 M term evaluations.
-pub const DEFAULT_ONSET_WORK: u64 = 100_000_000;
+/// The default [`OnsetOptions::max_work`] for one attractor: 250 M term evaluations (the
+/// L-shaped polygon preset's onset takes between 100 and 200 M).
+pub const DEFAULT_ONSET_WORK: u64 = 250_000_000;
 
 impl Default for OnsetOptions {
     fn default() -> Self {
