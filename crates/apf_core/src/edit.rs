@@ -249,6 +249,50 @@ pub enum ObstacleKind {
     Polygon,
 }
 
+impl ObstacleKind {
+    /// How far from its centre a new obstacle of this kind reaches, with a margin: what
+    /// [`free_spot`] keeps clear.
+    pub fn reach(self) -> f64 {
+        match self {
+            Self::Disc => 0.25,
+            Self::Wall => 0.6,
+            Self::Polygon => 0.35,
+        }
+    }
+}
+
+/// The point nearest `near` where an element reaching `reach` metres about it touches no
+/// obstacle's body, nor the goal or the start: where the toolbar adds an obstacle, so that a
+/// new wall does not land across the obstacle at the view's centre. Candidates lie on rings of
+/// `reach` / 2 about `near`, twelve rings out; `near` itself when none is free (or `reach` is
+/// not a positive finite number).
+pub fn free_spot(scene: &Scene, near: DVec2, reach: f64) -> DVec2 {
+    if !(reach.is_finite() && reach > 0.0) {
+        return near;
+    }
+    let free = |p: DVec2| {
+        scene
+            .obstacles
+            .iter()
+            .all(|o| o.shape.distance(p) - o.radius >= reach)
+            && p.distance(scene.goal.position) >= reach
+            && p.distance(scene.robot.start) >= reach
+    };
+    let step = 0.5 * reach;
+    std::iter::once(near)
+        .chain((1..=12).flat_map(|ring| {
+            // Six more candidates a ring, starting straight below, in a fixed order.
+            let count = 6 * ring;
+            (0..count).map(move |k| {
+                let angle =
+                    -std::f64::consts::FRAC_PI_2 + std::f64::consts::TAU * k as f64 / count as f64;
+                near + f64::from(ring) * step * DVec2::new(angle.cos(), angle.sin())
+            })
+        }))
+        .find(|p| free(*p))
+        .unwrap_or(near)
+}
+
 /// β_o of a new wall or polygon.
 pub const NEW_SHAPE_BETA: f64 = 1.0;
 /// γ_o of a new wall or polygon, in 1/m²: the active region reaches about 0.5 m.
@@ -404,6 +448,36 @@ mod tests {
         // A move that keeps α̃ keeps the ratio.
         let nudged = moved(&scene, Element::Attractor(0), DVec2::new(0.6, -0.5)).expect("valid");
         assert_eq!(nudged.attractors[0].alpha_ratio, Some(0.8));
+    }
+
+    #[test]
+    fn a_new_obstacle_goes_to_the_free_spot_nearest_where_it_was_asked() {
+        let scene = Scene::paper_default();
+        let obstacle = scene.obstacles[0].position();
+        // On the obstacle: moved off it, clear of its body, and no farther than it must.
+        for kind in [
+            ObstacleKind::Disc,
+            ObstacleKind::Wall,
+            ObstacleKind::Polygon,
+        ] {
+            let reach = kind.reach();
+            let at = free_spot(&scene, obstacle, reach);
+            let clearance = scene.obstacles[0].shape.distance(at) - scene.obstacles[0].radius;
+            assert!(clearance >= reach, "{kind:?} at {at:?}: {clearance}");
+            assert!(
+                at.distance(obstacle) <= reach + scene.obstacles[0].radius + reach,
+                "{at:?}"
+            );
+        }
+        // A free spot is kept as it is; a degenerate reach changes nothing.
+        let open = DVec2::new(1.5, 1.5);
+        assert_eq!(free_spot(&scene, open, 0.3), open);
+        assert_eq!(free_spot(&scene, obstacle, f64::NAN), obstacle);
+        // Deterministic.
+        assert_eq!(
+            free_spot(&scene, obstacle, 0.6),
+            free_spot(&scene, obstacle, 0.6)
+        );
     }
 
     #[test]

@@ -145,14 +145,26 @@ fn scene_buttons(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut Comm
             apf_core::Scene::paper_default(),
         )));
     }
-    let at = ctx.view_center();
+    // Near the view's centre, where nothing is in the way (the context menu adds exactly where
+    // it was opened).
+    let at = |kind: ObstacleKind| {
+        ctx.transform.map_or(ctx.view_center(), |t| {
+            t.resolved(apf_core::edit::free_spot(
+                ctx.scene(),
+                ctx.view_center(),
+                kind.reach(),
+            ))
+        })
+    };
     if ui
         .button("+ Obstacle")
-        .on_hover_text("Add a disc obstacle at the view centre (or right-click the canvas)")
+        .on_hover_text(
+            "Add a disc obstacle near the view centre, clear of the others (or right-click the canvas)",
+        )
         .clicked()
     {
         commands.push(DocumentCommand::edit(DocumentEdit::AddObstacle(
-            at,
+            at(ObstacleKind::Disc),
             ObstacleKind::Disc,
         )));
     }
@@ -160,17 +172,17 @@ fn scene_buttons(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut Comm
         for (label, hint, kind) in [
             (
                 "Wall",
-                "A wall 1 m long at the view centre; drag its ends to place it",
+                "A wall 1 m long near the view centre, clear of the others; drag its ends to place it",
                 ObstacleKind::Wall,
             ),
             (
                 "Polygon",
-                "A square at the view centre; drag its vertices, right-click an edge to add one",
+                "A square near the view centre, clear of the others; drag its vertices, right-click an edge to add one",
                 ObstacleKind::Polygon,
             ),
         ] {
             if ui.button(label).on_hover_text(hint).clicked() {
-                commands.push(DocumentCommand::edit(DocumentEdit::AddObstacle(at, kind)));
+                commands.push(DocumentCommand::edit(DocumentEdit::AddObstacle(at(kind), kind)));
                 ui.close();
             }
         }
@@ -182,7 +194,9 @@ fn scene_buttons(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut Comm
         .on_hover_text("Add a local attractor at the view centre (or right-click the canvas)")
         .clicked()
     {
-        commands.push(DocumentCommand::edit(DocumentEdit::AddAttractor(at)));
+        commands.push(DocumentCommand::edit(DocumentEdit::AddAttractor(
+            ctx.view_center(),
+        )));
     }
     let selection = ctx.session.selection;
     if ui

@@ -1608,6 +1608,30 @@ fn a_triangle_s_vertex_cannot_be_deleted_from_the_menu() {
 }
 
 #[test]
+fn the_toolbar_adds_a_wall_and_a_polygon_clear_of_the_obstacle_in_view() {
+    let mut harness = harness(default_app());
+    // The view's centre is 0.16 m from the paper's obstacle: a wall put there crossed it.
+    let center = harness.state().context().view_center();
+    let obstacle = scene(&harness).obstacles[0].clone();
+    assert!(obstacle.shape.distance(center) < 0.3, "{center:?}");
+    for kind in ["Wall", "Polygon"] {
+        harness
+            .get_by_role_and_label(Role::Button, "+ Shape")
+            .click();
+        harness.run_steps(2);
+        harness.get_by_role_and_label(Role::Button, kind).click();
+        harness.run_steps(3);
+        let added = scene(&harness).obstacles.last().cloned().expect("added");
+        // The gap between the two bodies (the obstacle is a disc).
+        let clearance = added.shape.distance(obstacle.position()) - added.radius - obstacle.radius;
+        assert!(
+            clearance > 0.0,
+            "the {kind} touches the obstacle: {clearance}"
+        );
+    }
+}
+
+#[test]
 fn a_preset_says_what_it_is_and_a_long_message_wraps_on_a_phone() {
     let (width, height) = (390.0, 844.0);
     let mut harness = harness_with(default_app(), egui::vec2(width, height), 3);
