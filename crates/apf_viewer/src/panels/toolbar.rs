@@ -30,6 +30,9 @@ impl Panel for Toolbar {
 
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
         ui.horizontal_wrapped(|ui| {
+            // Buttons a little closer than egui's 8 points: at 1280 points the row is full, and
+            // a longer label ("Heatmap: clamped", "Isolines: 100") wrapped it, moving the canvas.
+            ui.spacing_mut().item_spacing.x = 5.0;
             ui.strong("APF Lab");
             if self.narrow {
                 let open = ctx.session.sheet_open;

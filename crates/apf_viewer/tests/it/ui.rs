@@ -1632,6 +1632,37 @@ fn the_toolbar_adds_a_wall_and_a_polygon_clear_of_the_obstacle_in_view() {
 }
 
 #[test]
+fn the_toolbar_keeps_to_one_row_at_1280_whatever_its_menus_say() {
+    let mut harness = harness_with(default_app(), egui::vec2(1280.0, 800.0), 3);
+    let canvas_top = |harness: &Harness<'_, App>| {
+        harness
+            .state()
+            .canvas_transform()
+            .expect("drawn")
+            .rect
+            .top()
+    };
+    let one_row = canvas_top(&harness);
+    for (scaling, isolines) in [
+        (apf_core::analysis::HeatScaling::Clamped, 24),
+        (apf_core::analysis::HeatScaling::Clamped, 100),
+        (apf_core::analysis::HeatScaling::Log, 100),
+    ] {
+        let mut settings = harness.state().settings().clone();
+        settings.heat_scale = scaling;
+        settings.isoline_count = isolines;
+        harness.state_mut().submit(settings).expect("valid");
+        harness.run_steps(3);
+        // A longer label wrapped the toolbar and moved the canvas down a row.
+        assert_eq!(
+            canvas_top(&harness),
+            one_row,
+            "{scaling:?}, {isolines} isolines"
+        );
+    }
+}
+
+#[test]
 fn a_preset_says_what_it_is_and_a_long_message_wraps_on_a_phone() {
     let (width, height) = (390.0, 844.0);
     let mut harness = harness_with(default_app(), egui::vec2(width, height), 3);
