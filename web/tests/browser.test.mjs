@@ -221,6 +221,15 @@ try {
     await frames(6);
     const after = (await state()).analysis.attractors[0].alpha;
     check(after > before, `ArrowRight on the exposed α_a slider raises α_a (${before} → ${after})`);
+    // And the next ones too: the mirror keeps the focus on the slider as the panel changes
+    // (a reordered element lost it, so only the first press worked).
+    for (let k = 0; k < 2; k++) {
+      await page.keyboard.press("ArrowRight");
+      await frames(6);
+    }
+    const third = (await state()).analysis.attractors[0].alpha;
+    const focused = await page.evaluate(() => document.activeElement?.getAttribute("aria-label"));
+    check(third > after && focused === "α_a", `two more presses raise it again (${after} → ${third}), the focus still on the slider (${focused})`);
     await page.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test1"));
     await frames(3);
   }

@@ -214,8 +214,19 @@ impl Mirror {
         }
         if mirrored != self.order {
             // Appending moves an element that is already there: this lays them out in order.
+            // A moved element loses the focus, so a screen reader's second arrow key on a
+            // slider went to the page: the focus goes back to the element that had it.
+            let focused = self
+                .document
+                .active_element()
+                .filter(|element| self.container.contains(Some(element)));
             for id in &mirrored {
                 let _ = self.container.append_child(&self.entries[id].element);
+            }
+            if let Some(element) = focused.and_then(|e| e.dyn_into::<web_sys::HtmlElement>().ok())
+                && self.document.active_element().as_ref() != Some(element.as_ref())
+            {
+                let _ = element.focus();
             }
             self.order = mirrored;
         }
