@@ -403,16 +403,36 @@ impl App {
                     },
                 };
                 let layers = self.settings.layers.figure_layers();
+                // In the 3D view, the surface figure from its camera and at its clip height.
                 // The figure's colours are the canvas's: the same scaling and the same values.
                 let heat_scale = export::canvas_heat_scale(&self.context());
-                let figure = export::figure(
-                    scene,
-                    layers,
-                    self.settings.export_size,
-                    family,
-                    heat_scale,
-                    format,
-                )?;
+                let surface = (self.settings.view_mode == crate::settings::ViewMode::Surface)
+                    .then(|| self.derived.outputs())
+                    .flatten()
+                    .map(|outputs| {
+                        let clamped = outputs.heat_scale(apf_core::analysis::HeatScaling::Clamped);
+                        let clip =
+                            clamped.low + (clamped.high - clamped.low) * self.settings.orbit.clip;
+                        (export::figure_camera(&self.settings.orbit), clip)
+                    });
+                let figure = match surface {
+                    Some(view) => export::surface_figure(
+                        scene,
+                        layers,
+                        self.settings.export_size,
+                        family,
+                        (view, heat_scale),
+                        format,
+                    )?,
+                    None => export::figure(
+                        scene,
+                        layers,
+                        self.settings.export_size,
+                        family,
+                        heat_scale,
+                        format,
+                    )?,
+                };
                 self.deliver_figure(figure)?;
                 if let Some(why) = left_out {
                     self.session.notice = Some(format!("The figure leaves the sweep out: {why}."));

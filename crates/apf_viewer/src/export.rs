@@ -107,6 +107,43 @@ pub fn figure(
     })
 }
 
+/// The 3D view's camera as the surface figure's: the figure's azimuth is MATLAB's (0 looks
+/// along +y from the −y side), the view's the direction of the eye from the target (0 along
+/// +x), so the figure's is the view's plus 90°; the elevation is the same.
+pub fn figure_camera(orbit: &crate::settings::Orbit) -> apf_figure::Camera {
+    apf_figure::Camera {
+        azimuth: (orbit.azimuth + 90.0).rem_euclid(360.0),
+        elevation: orbit.elevation,
+    }
+}
+
+/// The surface figure of `scene` (`apf render --view 3d`) from `camera`, clipped at `clip` (the
+/// 3D view's height, in U_t), with the same layers, family and heat scale as [`figure`].
+pub fn surface_figure(
+    scene: &Scene,
+    layers: apf_figure::Layers,
+    size: [u32; 2],
+    family: Option<apf_figure::PathFamily>,
+    ((camera, clip), heat_scale): ((apf_figure::Camera, f64), apf_figure::HeatmapScale),
+    format: FigureFormat,
+) -> Result<FigureExport, ViewerError> {
+    let options = apf_figure::SurfaceFigure {
+        width: size[0],
+        height: size[1],
+        layers,
+        camera,
+        clip: apf_figure::SurfaceClip::At(clip),
+        family,
+        heat_scale,
+        ..apf_figure::SurfaceFigure::default()
+    };
+    Ok(FigureExport {
+        name: format!("apf-surface.{}", format.extension()),
+        svg: apf_figure::surface_svg(scene, &options)?,
+        format,
+    })
+}
+
 /// Figure `id` of the paper, regenerated as `apf figure ID` does (the same SVG; natively the
 /// same PNG).
 pub fn paper_figure(id: &str, format: FigureFormat) -> Result<FigureExport, ViewerError> {
@@ -141,6 +178,34 @@ pub fn sweep_csv(param: &str, rows: &[apf_core::sweep::SweepRow]) -> ExportFile 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_figure_s_camera_looks_from_where_the_3d_view_s_eye_is() {
+        for azimuth in [0.0, 45.0, 300.0, 359.0] {
+            let orbit = crate::settings::Orbit {
+                azimuth,
+                elevation: 35.0,
+                ..crate::settings::Orbit::default()
+            };
+            let camera = figure_camera(&orbit);
+            // The view's eye lies along (cos az, sin az) from its target; the figure's viewer
+            // along its toward_viewer().
+            let eye = apf_core::DVec2::new(azimuth.to_radians().cos(), azimuth.to_radians().sin());
+            let toward = camera.toward_viewer();
+            let toward = apf_core::DVec2::new(toward.x, toward.y).normalize();
+            assert!(
+                (eye - toward).length() < 1e-9,
+                "{azimuth}: {eye:?} against {toward:?}"
+            );
+            assert_eq!(camera.elevation, 35.0);
+            assert!((0.0..360.0).contains(&camera.azimuth));
+        }
+        // The view's first camera is close to the figure's default.
+        assert_eq!(
+            figure_camera(&crate::settings::Orbit::default()).azimuth,
+            30.0
+        );
+    }
 
     /// `apf render --layers heatmap,isolines,path,critical --size 800x600` with `heat_scale`.
     fn cli_figure(scene: &Scene, heat_scale: apf_figure::HeatmapScale) -> String {

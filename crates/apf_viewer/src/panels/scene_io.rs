@@ -40,14 +40,15 @@ impl Panel for SceneIoPanel {
             }
         });
         ui.horizontal_wrapped(|ui| {
-            let svg = ui.button("⬇ Figure SVG").on_hover_text(
-                "The figure of `apf render`: axes in metres, colorbar, legend; the visible layers",
-            );
+            let about = "The figure of `apf render`: axes in metres, colorbar, legend; the visible \
+                         layers. In the 3D view, the surface of `apf render --view 3d` from its \
+                         camera and at its clip height";
+            let svg = ui.button("⬇ Figure SVG").on_hover_text(about);
             crate::anchors::record(ui, "export_svg", &svg);
             if svg.clicked() {
                 commands.push(IoCommand::ExportFigure(FigureFormat::Svg));
             }
-            let png = ui.button("⬇ Figure PNG");
+            let png = ui.button("⬇ Figure PNG").on_hover_text(about);
             crate::anchors::record(ui, "export_png", &png);
             if png.clicked() {
                 commands.push(IoCommand::ExportFigure(FigureFormat::Png));

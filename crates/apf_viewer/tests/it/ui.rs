@@ -1663,6 +1663,36 @@ fn the_toolbar_keeps_to_one_row_at_1280_whatever_its_menus_say() {
 }
 
 #[test]
+fn in_the_3d_view_the_figure_export_is_the_surface_figure() {
+    let folder = export_dir("surface_figure");
+    let dir = folder.path().to_path_buf();
+    let mut harness = harness(default_app().with_export_dir(dir.clone()));
+    for (mode, name) in [
+        (apf_viewer::settings::ViewMode::Plane, "apf-figure.svg"),
+        (apf_viewer::settings::ViewMode::Surface, "apf-surface.svg"),
+    ] {
+        harness
+            .state_mut()
+            .submit(apf_viewer::command::ViewCommand::SetViewMode(mode))
+            .expect("a view command");
+        harness.run_steps(3);
+        harness
+            .state_mut()
+            .submit(apf_viewer::command::IoCommand::ExportFigure(
+                apf_viewer::export::FigureFormat::Svg,
+            ))
+            .expect("exported");
+        let svg = std::fs::read_to_string(dir.join(name)).expect("written");
+        // The surface figure drapes its marks over the mesh; the plane figure has no mesh.
+        assert_eq!(
+            svg.contains(r#"<g id="over-surface">"#),
+            mode == apf_viewer::settings::ViewMode::Surface,
+            "{name}"
+        );
+    }
+}
+
+#[test]
 fn a_preset_says_what_it_is_and_a_long_message_wraps_on_a_phone() {
     let (width, height) = (390.0, 844.0);
     let mut harness = harness_with(default_app(), egui::vec2(width, height), 3);
