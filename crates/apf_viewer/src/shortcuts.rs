@@ -117,9 +117,10 @@ pub const CLOSE: Shortcut = Shortcut {
 /// Every shortcut, in the order they are matched (Ctrl+Shift+Z before Ctrl+Z).
 pub const SHORTCUTS: [Shortcut; 7] = [REDO, UNDO, DELETE, PLAY, FIT, HELP, CLOSE];
 
-/// The commands of this frame's shortcuts (none while a text field has the keyboard).
+/// The commands of this frame's shortcuts (none while a text field has the keyboard; another
+/// focused widget, such as the α slider after a drag, leaves Ctrl+Z and the rest to them).
 pub fn commands(egui_ctx: &egui::Context, ctx: &ViewerContext<'_>) -> Vec<Command> {
-    if egui_ctx.egui_wants_keyboard_input() {
+    if egui_ctx.text_edit_focused() {
         return Vec::new();
     }
     // A focused button takes Space and Enter itself (egui clicks it): no second action then.

@@ -1693,6 +1693,28 @@ fn in_the_3d_view_the_figure_export_is_the_surface_figure() {
 }
 
 #[test]
+fn ctrl_z_undoes_while_the_slider_has_the_keyboard_s_focus() {
+    let mut harness = harness(default_app());
+    let before = scene(&harness).attractors[0].alpha_ratio;
+    // A keyboard user tabs to the slider and moves it with an arrow key.
+    harness
+        .get_by_role_and_label(Role::Slider, alpha_slider::LABEL)
+        .focus();
+    harness.run_steps(2);
+    harness.key_press(egui::Key::ArrowRight);
+    harness.run_steps(3);
+    assert_ne!(scene(&harness).attractors[0].alpha_ratio, before);
+    assert!(
+        harness.ctx.memory(|m| m.focused().is_some()),
+        "the slider keeps the focus"
+    );
+    // Any focused widget kept every shortcut from working, Ctrl+Z included.
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(3);
+    assert_eq!(scene(&harness).attractors[0].alpha_ratio, before);
+}
+
+#[test]
 fn a_preset_says_what_it_is_and_a_long_message_wraps_on_a_phone() {
     let (width, height) = (390.0, 844.0);
     let mut harness = harness_with(default_app(), egui::vec2(width, height), 3);
