@@ -240,8 +240,10 @@ fn legend_button(
         .pivot(egui::Align2::RIGHT_TOP)
         .fixed_pos(rect.right_top() + vec2(-6.0, 6.0))
         .show(ui.ctx(), |ui| {
+            // On one line: pinned by its right edge, the area would wrap a new label to the
+            // few points left of it ("✖" above "Legend").
             let button = ui
-                .button(label)
+                .add(egui::Button::new(label).wrap_mode(egui::TextWrapMode::Extend))
                 .on_hover_text("The names of the symbols on the canvas");
             crate::anchors::record(ui, "legend_button", &button);
             if button.clicked() {

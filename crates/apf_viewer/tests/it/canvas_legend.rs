@@ -339,6 +339,26 @@ fn the_key_keeps_to_the_corners_and_is_compact_on_a_phone() {
     }
 }
 
+#[test]
+fn the_phone_s_legend_button_stays_on_one_line_open_or_folded() {
+    let mut harness = harness_of_size(egui::vec2(390.0, 844.0));
+    let folded = harness
+        .get_by_role_and_label(Role::Button, "☰ Legend")
+        .rect();
+    harness
+        .get_by_role_and_label(Role::Button, "☰ Legend")
+        .click();
+    harness.run_steps(3);
+    let open = harness
+        .get_by_role_and_label(Role::Button, "✖ Legend")
+        .rect();
+    // Pinned by its right edge, the button wrapped its new label: "✖" above "Legend".
+    assert!(
+        open.height() < 1.3 * folded.height(),
+        "{open:?} against {folded:?}"
+    );
+}
+
 /// Hovers `p` (world metres) and lets the tooltip appear; the text of the tooltip that holds
 /// `name`.
 fn tooltip_at(harness: &mut Harness<'_, App>, p: apf_core::DVec2, name: &str) -> String {
