@@ -156,11 +156,11 @@ impl fmt::Display for CliError {
 }
 
 /// A scene error with its JSON syntax in plain words (as the viewer says it), after the field
-/// it is in; the rest as the core wrote it.
+/// it is in (`scene` for the top level: every scene message of the CLI names one); the rest as
+/// the core wrote it.
 fn plain(error: &SceneError) -> String {
     match error {
         SceneError::Syntax { field, message } => match apf_core::text::plain_json_syntax(message) {
-            Some(words) if field == "scene" => words,
             Some(words) => format!("{field}: {words}"),
             None => error.to_string(),
         },

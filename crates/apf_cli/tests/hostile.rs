@@ -183,6 +183,22 @@ fn the_error_line_cannot_be_broken() {
         let output = run(&["analyze", file.to_str().expect("utf-8")]);
         assert_refused(&output, "scene: must be a JSON object, got ");
     }
+    // JSON syntax in plain words, after the field (the top level's is `scene`) and the place.
+    for (name, text, expected) in [
+        (
+            "empty.json",
+            "",
+            "scene: the text ends too early; is it cut short? (line 1, column 0)",
+        ),
+        (
+            "newline.json",
+            "{\"goal\": {\"position\": [0, 0]}, \"a\nb\": 1}",
+            "scene: a string holds a line break or a control character (line 2, column 0)",
+        ),
+    ] {
+        let file = write(dir, name, text);
+        assert_refused(&run(&["analyze", file.to_str().expect("utf-8")]), expected);
+    }
     let number = write(dir, "goal_number.json", r#"{"goal": 5}"#);
     assert_refused(
         &run(&["analyze", number.to_str().expect("utf-8")]),

@@ -250,13 +250,25 @@ pub enum ObstacleKind {
 }
 
 impl ObstacleKind {
-    /// How far from its centre a new obstacle of this kind reaches, with a margin: what
-    /// [`free_spot`] keeps clear.
-    pub fn reach(self) -> f64 {
+    /// How far from its centre a new obstacle of this kind added to `scene` reaches, with a
+    /// margin of 0.1 m: what [`free_spot`] keeps clear. A disc is a copy of the scene's last
+    /// disc (see [`add_obstacle`]), so it reaches that disc's radius.
+    pub fn reach(self, scene: &Scene) -> f64 {
+        let margin = 0.1;
         match self {
-            Self::Disc => 0.25,
-            Self::Wall => 0.6,
-            Self::Polygon => 0.35,
+            Self::Disc => {
+                let radius = scene
+                    .obstacles
+                    .iter()
+                    .rev()
+                    .find(|o| o.shape.is_disc())
+                    .map_or(crate::paper::OBSTACLE_RADIUS, |o| o.radius);
+                radius + margin
+            }
+            // Half its 1 m length.
+            Self::Wall => 0.5 + margin,
+            // Half the diagonal of its 0.4 m square.
+            Self::Polygon => 0.2 * std::f64::consts::SQRT_2 + margin,
         }
     }
 }
@@ -460,7 +472,7 @@ mod tests {
             ObstacleKind::Wall,
             ObstacleKind::Polygon,
         ] {
-            let reach = kind.reach();
+            let reach = kind.reach(&scene);
             let at = free_spot(&scene, obstacle, reach);
             let clearance = scene.obstacles[0].shape.distance(at) - scene.obstacles[0].radius;
             assert!(clearance >= reach, "{kind:?} at {at:?}: {clearance}");
@@ -473,11 +485,11 @@ mod tests {
         let open = DVec2::new(1.5, 1.5);
         assert_eq!(free_spot(&scene, open, 0.3), open);
         assert_eq!(free_spot(&scene, obstacle, f64::NAN), obstacle);
-        // Deterministic.
-        assert_eq!(
-            free_spot(&scene, obstacle, 0.6),
-            free_spot(&scene, obstacle, 0.6)
-        );
+        // A new disc copies the last one: its reach grows with that disc's radius.
+        let mut big = scene.clone();
+        big.obstacles[0].radius = 0.5;
+        assert!((ObstacleKind::Disc.reach(&big) - 0.6).abs() < 1e-12);
+        assert!(ObstacleKind::Disc.reach(&scene) < 0.3);
     }
 
     #[test]

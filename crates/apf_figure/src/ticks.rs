@@ -38,7 +38,7 @@ fn exponent_label(value: f64, digits: usize) -> String {
     }
 }
 
-/// A tick label without needless digits; from [`EXPONENT_FROM`] on, in exponent form with the
+/// A tick label without needless digits; from 10⁵ on, in exponent form with the
 /// digits `step` resolves (at most four).
 pub fn tick_label(value: f64, step: f64) -> String {
     if value.abs() >= EXPONENT_FROM && value.is_finite() {
@@ -119,8 +119,8 @@ pub fn heat_ticks(
     out
 }
 
-/// `value` rounded to `digits` significant digits (0 stays 0).
-fn significant(value: f64, digits: i32) -> f64 {
+/// `value` rounded to `digits` significant digits (0 and non-finite values stay as they are).
+pub fn significant(value: f64, digits: i32) -> f64 {
     if value == 0.0 || !value.is_finite() {
         return value;
     }

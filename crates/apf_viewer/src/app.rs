@@ -410,10 +410,9 @@ impl App {
                     .then(|| self.derived.outputs())
                     .flatten()
                     .map(|outputs| {
+                        let orbit = &self.settings.orbit;
                         let clamped = outputs.heat_scale(apf_core::analysis::HeatScaling::Clamped);
-                        let clip =
-                            clamped.low + (clamped.high - clamped.low) * self.settings.orbit.clip;
-                        (export::figure_camera(&self.settings.orbit), clip)
+                        (export::figure_camera(orbit), orbit.clip_height(&clamped))
                     });
                 let figure = match surface {
                     Some(view) => export::surface_figure(

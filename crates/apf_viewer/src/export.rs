@@ -188,8 +188,8 @@ mod tests {
                 ..crate::settings::Orbit::default()
             };
             let camera = figure_camera(&orbit);
-            // The view's eye lies along (cos az, sin az) from its target; the figure's viewer
-            // along its toward_viewer().
+            // The view's eye lies along (cos az, sin az) from its target (as
+            // `gpu_field::surface::camera` places it); the figure's viewer along toward_viewer().
             let eye = apf_core::DVec2::new(azimuth.to_radians().cos(), azimuth.to_radians().sin());
             let toward = camera.toward_viewer();
             let toward = apf_core::DVec2::new(toward.x, toward.y).normalize();
@@ -200,7 +200,7 @@ mod tests {
             assert_eq!(camera.elevation, 35.0);
             assert!((0.0..360.0).contains(&camera.azimuth));
         }
-        // The view's first camera is close to the figure's default.
+        // The view's first camera, at 300°, is the figure's 30° (its default is 20°).
         assert_eq!(
             figure_camera(&crate::settings::Orbit::default()).azimuth,
             30.0

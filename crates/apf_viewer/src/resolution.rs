@@ -12,7 +12,8 @@ pub fn rounded(value: f64, resolution: f64) -> f64 {
     }
     let decimals = (-resolution.log10()).ceil().clamp(0.0, 12.0) as i32;
     let factor = 10f64.powi(decimals);
-    (value * factor).round() / factor
+    // + 0.0: no "-0.0" in the scene's JSON for a value that rounds to zero from below.
+    (value * factor).round() / factor + 0.0
 }
 
 /// The point `p` with each coordinate [`rounded`] to `resolution`.
@@ -32,7 +33,7 @@ mod tests {
             DVec2::new(0.642, -0.461)
         );
         assert_eq!(rounded(7.6, 3.0), 8.0);
-        assert_eq!(rounded(-0.000_4, 0.001), -0.0);
+        assert_eq!(rounded(-0.000_4, 0.001).to_bits(), 0.0f64.to_bits());
         // A degenerate resolution leaves the value as it is.
         assert_eq!(rounded(0.123_456_7, 0.0), 0.123_456_7);
         assert_eq!(rounded(0.123_456_7, f64::NAN), 0.123_456_7);

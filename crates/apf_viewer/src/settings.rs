@@ -131,6 +131,12 @@ impl Default for Orbit {
 }
 
 impl Orbit {
+    /// The value of U_t the surface is cut at: `clip` times the span of the `clamped` heat
+    /// scale (the scene's, clamped) above its low end.
+    pub fn clip_height(&self, clamped: &apf_core::analysis::HeatScale) -> f64 {
+        clamped.low + (clamped.high - clamped.low) * self.clip
+    }
+
     /// The camera with every value inside its range (a stored or dragged value may not be).
     pub fn clamped(self) -> Self {
         let finite = |v: f64, default: f64| if v.is_finite() { v } else { default };

@@ -42,6 +42,8 @@ pub enum Drag {
     Section {
         /// Where the drag started, in metres.
         from: DVec2,
+        /// Whether the drag has drawn a section long enough to see.
+        drawn: bool,
     },
 }
 
@@ -143,6 +145,7 @@ pub fn handle(
             }
             None if drawing => Drag::Section {
                 from: t.to_world(origin),
+                drawn: false,
             },
             None => Drag::Pan,
         });
@@ -174,12 +177,13 @@ pub fn handle(
                 let d = response.drag_delta();
                 t.center -= DVec2::new(f64::from(d.x), -f64::from(d.y)) / t.scale;
             }
-            Some(Drag::Section { from }) => {
+            Some(Drag::Section { from, .. }) => {
                 if let Some(p) = response.interact_pointer_pos() {
                     // The old section stays until the new one is long enough to see.
                     let to = t.to_world(p);
                     if overlays::is_drawn_section(&t, from, to) {
                         commands.push(ViewCommand::SetSection(Some([from, to])));
+                        memory.drag = Some(Drag::Section { from, drawn: true });
                     }
                 }
             }
@@ -189,7 +193,7 @@ pub fn handle(
     if response.drag_stopped() {
         // A section drawn: its plot is opened (it is in the Plots section), and the Section
         // tool has done its one job, so that the next drag moves what it grabs again.
-        if matches!(memory.drag, Some(Drag::Section { .. })) && ctx.settings.section.is_some() {
+        if matches!(memory.drag, Some(Drag::Section { drawn: true, .. })) {
             commands.push(UiCommand::SideSection {
                 title: crate::panels::PLOTS_TITLE,
                 open: true,

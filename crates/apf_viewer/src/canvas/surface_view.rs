@@ -63,7 +63,7 @@ pub fn ui(
         commands.push(ViewCommand::SetOrbit(orbit));
     }
     let clamped = outputs.heat_scale(HeatScaling::Clamped);
-    let top = clamped.low + (clamped.high - clamped.low) * orbit.clip;
+    let top = orbit.clip_height(&clamped);
     let camera = surface::camera(
         [size.x, size.y],
         (orbit.azimuth, orbit.elevation, orbit.zoom),

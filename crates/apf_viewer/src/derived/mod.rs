@@ -96,8 +96,12 @@ impl Derived {
                 return false;
             };
             let moved = outputs.show_time(document.scene(), time);
+            // Moving obstacles: the onset is of the field at the time shown, searched once the
+            // time rests (during playback each frame has a new one, and a search per frame
+            // would only be thrown away).
             if moved {
-                // Moving obstacles: the onset is of the field at the new time.
+                self.onset = None;
+            } else if self.onset.is_none() {
                 self.onset = Some(OnsetJob::new(outputs));
             }
             if !outputs.has_work() {
@@ -258,9 +262,14 @@ impl Derived {
         }
     }
 
-    /// Whether every onset of the revision shown is known.
+    /// Whether every onset of the revision and time shown is known (not while the timeline
+    /// moves moving obstacles: the search waits for it to rest).
     pub fn onset_done(&self) -> bool {
-        self.onset.as_ref().is_none_or(OnsetJob::is_done)
+        match (&self.onset, &self.scene) {
+            (Some(job), Some(outputs)) => job.time == outputs.shown_time && job.is_done(),
+            (None, Some(_)) => false,
+            (_, None) => true,
+        }
     }
 
     /// Keeps the onsets known so far, shown as stale while the next ones are searched.

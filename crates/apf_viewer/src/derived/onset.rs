@@ -35,7 +35,7 @@ pub struct OnsetJob {
 }
 
 impl OnsetJob {
-    /// The job for the outputs of a revision.
+    /// The job for the outputs of a revision at the time they show.
     pub fn new(outputs: &SceneOutputs) -> Self {
         let references: Vec<Option<f64>> = outputs
             .report

@@ -107,8 +107,9 @@ impl SceneOutputs {
 
     /// Shows the field of `document` (the scene of this revision) at time `t`: for a scene with
     /// moving obstacles, the frozen scene, its field and its analysis (the critical points
-    /// searched anew) at `t`; the runs and the heat scales stay. Returns whether anything
-    /// changed (never for a still scene).
+    /// searched anew) at `t`, without numeric onsets (an `OnsetJob` of that time finds them);
+    /// the runs and the heat scales stay. Returns whether anything changed (never for a still
+    /// scene).
     pub fn show_time(&mut self, document: &Scene, t: f64) -> bool {
         if !self.moving_field.is_dynamic() || t == self.shown_time || !t.is_finite() {
             return false;

@@ -36,7 +36,8 @@ impl OnsetMark {
         let searching = match self.progress {
             Some((steps, Some([low, high]))) => {
                 // Significant digits: a bracket of 10⁻⁶ read "[0.0000, 0.0000]".
-                let (low, high) = (Num(significant(low)), Num(significant(high)));
+                let four = |v| Num(apf_figure::ticks::significant(v, 4));
+                let (low, high) = (four(low), four(high));
                 format!("searching: in [{low}, {high}] after {steps} searches")
             }
             Some((steps, None)) => format!("searching: {steps} searches"),
@@ -50,15 +51,6 @@ impl OnsetMark {
             OnsetView::None => "no numeric onset up to 8 × the reference α".to_owned(),
         }
     }
-}
-
-/// `value` to four significant digits.
-fn significant(value: f64) -> f64 {
-    if value == 0.0 || !value.is_finite() {
-        return value;
-    }
-    let scale = 10f64.powi(3 - value.abs().log10().floor() as i32);
-    (value * scale).round() / scale
 }
 
 /// The slider's upper end for this attractor: room above α̃ (or the reference α) and above

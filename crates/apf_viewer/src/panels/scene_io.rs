@@ -42,7 +42,8 @@ impl Panel for SceneIoPanel {
         ui.horizontal_wrapped(|ui| {
             let about = "The figure of `apf render`: axes in metres, colorbar, legend; the visible \
                          layers. In the 3D view, the surface of `apf render --view 3d` from its \
-                         camera and at its clip height";
+                         azimuth and elevation and at its clip height (the whole region, \
+                         whatever the zoom)";
             let svg = ui.button("⬇ Figure SVG").on_hover_text(about);
             crate::anchors::record(ui, "export_svg", &svg);
             if svg.clicked() {

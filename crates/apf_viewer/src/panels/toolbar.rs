@@ -155,7 +155,7 @@ fn scene_buttons(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut Comm
             t.resolved(apf_core::edit::free_spot(
                 ctx.scene(),
                 ctx.view_center(),
-                kind.reach(),
+                kind.reach(ctx.scene()),
             ))
         })
     };

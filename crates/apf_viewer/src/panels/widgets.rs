@@ -21,7 +21,8 @@ pub fn number(
     range: RangeInclusive<f64>,
 ) -> Option<(f64, egui::Response)> {
     let mut edited = value;
-    let field = label.split_whitespace().next().unwrap_or(label);
+    // The label without its equation's number: "σ" of "σ  (1)", "max time" as it is.
+    let field = label.split("  (").next().unwrap_or(label).trim();
     let response = ui
         .horizontal(|ui| {
             let name = ui
@@ -73,7 +74,8 @@ fn refusal_id() -> egui::Id {
     egui::Id::NULL.with("apf_typed_refusal")
 }
 
-/// The refusal of a value typed into a [`number`] this frame, if any: the field and why.
+/// The refusal of a value typed into a [`checked_number`] (or a [`number`]) this frame, if any:
+/// the field and why.
 pub fn take_typed_refusal(ctx: &egui::Context) -> Option<String> {
     ctx.data_mut(|d| d.remove_temp::<String>(refusal_id()))
 }

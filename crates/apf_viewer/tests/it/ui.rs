@@ -1512,12 +1512,7 @@ fn a_typed_value_out_of_range_or_not_a_number_is_refused_in_one_line() {
         type_into(&mut harness, typed);
         assert_eq!(scene(&harness).goal.sigma, sigma, "{typed} kept σ");
         assert_eq!(
-            harness
-                .state()
-                .session()
-                .error
-                .as_ref()
-                .map(ToString::to_string),
+            error_line(&harness),
             Some(format!(
                 "That value was not taken: {why}. The field keeps its value."
             )),

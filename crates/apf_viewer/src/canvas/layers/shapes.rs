@@ -300,13 +300,29 @@ pub fn visible_segment(t: &ViewTransform, a: Pos2, b: Pos2, period: f32) -> Opti
 /// GPU buffer can hold (six vertices a segment, feathered: about 14 MB here).
 pub const LAYER_POINTS: usize = 120_000;
 
-/// `runs` thinned evenly, each keeping its ends, to at most about [`LAYER_POINTS`] in all.
-pub fn within_layer_budget(runs: Vec<Vec<Pos2>>) -> Vec<Vec<Pos2>> {
-    let total: usize = runs.iter().map(Vec::len).sum();
-    if total <= LAYER_POINTS {
+/// `runs` thinned evenly, each keeping its ends, to at most about [`LAYER_POINTS`] in all; so
+/// many runs that their ends alone pass it (a field folding into a loop in every cell) keep
+/// every k-th run whole and leave the others empty, so that the runs stay in step with
+/// whatever the caller keeps beside them (a sweep member's colour).
+pub fn within_layer_budget(mut runs: Vec<Vec<Pos2>>) -> Vec<Vec<Pos2>> {
+    let points = |runs: &[Vec<Pos2>]| runs.iter().map(Vec::len).sum::<usize>();
+    if points(&runs) <= LAYER_POINTS {
         return runs;
     }
-    let stride = total.div_ceil(LAYER_POINTS);
+    // Each run kept keeps its two ends: their share is at most half the budget.
+    let ends = 2 * runs.len();
+    if ends > LAYER_POINTS / 2 {
+        let every = ends.div_ceil(LAYER_POINTS / 2);
+        for (k, run) in runs.iter_mut().enumerate() {
+            if k % every != 0 {
+                run.clear();
+            }
+        }
+    }
+    let stride = points(&runs).div_ceil(LAYER_POINTS);
+    if stride <= 1 {
+        return runs;
+    }
     runs.into_iter()
         .map(|run| {
             let Some(&last) = run.last() else {
@@ -425,6 +441,14 @@ mod tests {
             assert_eq!(after.first(), before.first());
             assert_eq!(after.last(), before.last());
         }
+        // A hundred thousand small loops: their ends alone pass the budget, so some are left
+        // out whole, the count of runs staying the same.
+        let loops: Vec<Vec<Pos2>> = (0..100_000).map(|k| line(k as f32, 3)).collect();
+        let kept = within_layer_budget(loops);
+        assert_eq!(kept.len(), 100_000);
+        let total: usize = kept.iter().map(Vec::len).sum();
+        assert!(total <= LAYER_POINTS, "{total}");
+        assert!(kept.iter().filter(|run| !run.is_empty()).count() > 10_000);
     }
 
     #[test]
