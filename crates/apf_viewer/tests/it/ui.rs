@@ -357,6 +357,9 @@ fn the_plots_open_and_clicking_the_bifurcation_diagram_sets_alpha() {
     );
 }
 
+/// The ends of the cross-section the tests draw, in metres.
+const SECTION: [DVec2; 2] = [DVec2::new(0.3, 0.6), DVec2::new(2.2, -0.6)];
+
 #[test]
 fn shift_drag_draws_a_cross_section_and_its_plot() {
     let mut harness = tall_harness(default_app());
@@ -366,10 +369,7 @@ fn shift_drag_draws_a_cross_section_and_its_plot() {
             .query_by_label_contains("Draw a cross-section on the canvas")
             .is_none()
     );
-    let (a, b) = (
-        screen(&harness, DVec2::new(0.3, 0.6)),
-        screen(&harness, DVec2::new(2.2, -0.6)),
-    );
+    let [a, b] = SECTION.map(|p| screen(&harness, p));
     let view = harness.state().settings().view;
     harness.event(egui::Event::ModifiersChanged(egui::Modifiers::SHIFT));
     harness.hover_at(a);
@@ -393,8 +393,8 @@ fn shift_drag_draws_a_cross_section_and_its_plot() {
         .settings()
         .section
         .expect("a section was drawn");
-    assert!(from.distance(DVec2::new(0.3, 0.6)) < 0.02, "{from:?}");
-    assert!(to.distance(DVec2::new(2.2, -0.6)) < 0.02, "{to:?}");
+    assert!(from.distance(SECTION[0]) < 0.02, "{from:?}");
+    assert!(to.distance(SECTION[1]) < 0.02, "{to:?}");
     assert_eq!(
         harness.state().settings().view,
         view,
@@ -417,10 +417,7 @@ fn the_section_tool_draws_one_section_then_lets_drags_move_things_again() {
         .get_by_role_and_label(Role::Button, "📏 Section")
         .click();
     harness.run_steps(2);
-    let (a, b) = (
-        screen(&harness, DVec2::new(0.3, 0.6)),
-        screen(&harness, DVec2::new(2.2, -0.6)),
-    );
+    let [a, b] = SECTION.map(|p| screen(&harness, p));
     drag(&mut harness, a, b);
     assert!(harness.state().settings().section.is_some());
     assert_eq!(
