@@ -82,3 +82,39 @@ fn odd_scenes_never_give_nan() {
         }
     }
 }
+
+#[test]
+fn a_goal_within_the_robots_reach_of_a_body_is_reported_and_never_reached() {
+    let mut scene = preset("paper-test1");
+    // A second obstacle, so that the list has an order to keep.
+    let mut second = scene.obstacles[0].clone();
+    second.shape = apf_core::Shape::Disc(DVec2::new(1.25, 0.35));
+    scene.obstacles.push(second);
+    // 0.17 m above the first's centre and 0.18 m below the second's: the bodies' radius
+    // (0.135 m) plus the robot's (0.105 m) is 0.24 m, so both overlap a robot at the goal.
+    scene.goal.position = DVec2::new(1.25, 0.17);
+    assert_eq!(
+        scene.obstacles_overlapping_robot_at(scene.goal.position),
+        [0, 1]
+    );
+    let report = apf_tests::analyze_without_onset(&scene);
+    assert_eq!(report.goal_blocked_by, [0, 1]);
+    assert!(report.start_blocked_by.is_empty());
+    assert_ne!(run(&scene, Model::Unicycle).outcome, Outcome::Reached);
+    // Just outside the first's reach and the second moved away: clear.
+    scene.obstacles.pop();
+    scene.goal.position = DVec2::new(1.25, 0.241);
+    assert!(
+        scene
+            .obstacles_overlapping_robot_at(scene.goal.position)
+            .is_empty()
+    );
+    // The start on the first obstacle: the run's collision test agrees at t = 0.
+    scene.robot.start = DVec2::new(1.25, -0.2);
+    assert_eq!(
+        apf_tests::analyze_without_onset(&scene).start_blocked_by,
+        [0]
+    );
+    let sim = run(&scene, Model::Unicycle);
+    assert_eq!((sim.outcome, sim.steps), (Outcome::Collision, 0));
+}

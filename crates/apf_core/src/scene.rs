@@ -1109,6 +1109,18 @@ impl Scene {
         (terms * copies).max(1.0)
     }
 
+    /// The obstacles (indices, ascending) whose body, where the scene places it, comes closer
+    /// to `p` than the robot's radius: a robot centred at `p` would overlap them, as the run's
+    /// collision test counts it. Empty when `p` is clear.
+    pub fn obstacles_overlapping_robot_at(&self, p: DVec2) -> Vec<usize> {
+        self.obstacles
+            .iter()
+            .enumerate()
+            .filter(|(_, o)| o.gap(p) < self.robot.radius)
+            .map(|(index, _)| index)
+            .collect()
+    }
+
     /// Whether some obstacle moves (and with it the field, U_t(x, t)).
     pub fn is_dynamic(&self) -> bool {
         self.obstacles.iter().any(|o| o.motion.is_some())

@@ -87,6 +87,7 @@ impl Panel for StatusBar {
             busy_slot(ui, ctx, room);
         });
         budget_warnings(ui, ctx);
+        blocked_warnings(ui, ctx);
         if let Some(error) = &ctx.session.error
             && dismissible_line(ui, MessageKind::Error, format!("⚠ {error}"))
         {
@@ -154,6 +155,45 @@ fn busy_slot(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, width: f32) {
             }
         },
     );
+}
+
+/// Says so when the robot, at the goal or at its start, would overlap an obstacle's body
+/// ([`apf_core::analysis::AnalysisReport::goal_blocked_by`]): no run can then reach the goal, or
+/// every run ends at once.
+fn blocked_warnings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
+    let Some(outputs) = ctx.outputs() else {
+        return;
+    };
+    let report = &outputs.report;
+    if let Some(names) = obstacle_names(&report.goal_blocked_by) {
+        message(
+            ui,
+            MessageKind::Warning,
+            format!(
+                "⚠ a robot at the goal x_d would overlap {names}: no run can reach it, and the \
+                 lowest minimum of U_t moves off x_d"
+            ),
+        );
+    }
+    if let Some(names) = obstacle_names(&report.start_blocked_by) {
+        message(
+            ui,
+            MessageKind::Warning,
+            format!(
+                "⚠ the robot at its start overlaps {names}: the run ends in a collision at once"
+            ),
+        );
+    }
+}
+
+/// "o1's body" or "the bodies of o0 and o2", as the canvas labels obstacles; `None` for none.
+fn obstacle_names(indices: &[usize]) -> Option<String> {
+    let names: Vec<String> = indices.iter().map(|i| format!("o{i}")).collect();
+    match names.as_slice() {
+        [] => None,
+        [one] => Some(format!("{one}'s body")),
+        [first @ .., last] => Some(format!("the bodies of {} and {last}", first.join(", "))),
+    }
 }
 
 fn budget_warnings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {

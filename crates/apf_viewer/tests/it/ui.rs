@@ -949,6 +949,32 @@ fn a_global_minimum_pulled_off_the_goal_is_explained() {
 }
 
 #[test]
+fn a_goal_or_a_start_inside_an_obstacle_is_said_in_the_status_bar() {
+    let mut harness = harness(default_app());
+    harness.run_steps(3);
+    assert!(
+        harness
+            .query_by_label_contains("a robot at the goal")
+            .is_none()
+    );
+    let mut scene = scene(&harness);
+    // The paper's obstacle is at (1.25, 0); the goal 0.2 m from its centre is within its
+    // radius (0.135 m) plus the robot's (0.105 m).
+    scene.goal.position = DVec2::new(1.25, 0.2);
+    scene.robot.start = scene.obstacles[0].position();
+    harness
+        .state_mut()
+        .submit(DocumentCommand::Load(Box::new(scene)))
+        .expect("valid");
+    harness.run_steps(3);
+    let report = report(&harness);
+    assert_eq!(report.goal_blocked_by, [0]);
+    assert_eq!(report.start_blocked_by, [0]);
+    harness.get_by_label_contains("a robot at the goal x_d would overlap o0's body");
+    harness.get_by_label_contains("the robot at its start overlaps o0's body");
+}
+
+#[test]
 fn a_pinch_zooms_and_two_fingers_pan_without_moving_the_scene() {
     let mut harness = Harness::builder()
         .with_size(egui::vec2(390.0, 844.0))
