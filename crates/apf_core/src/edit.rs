@@ -382,14 +382,24 @@ pub fn add_attractor(scene: &Scene, at: DVec2) -> Result<Scene, EditError> {
     Ok(settle(scene, edited)?)
 }
 
-/// The scene without `element`: an obstacle, an attractor, or a polygon's vertex (while the
-/// polygon keeps at least 3); the start and the goal cannot be removed.
+/// The scene without `element`: an obstacle (an attractor attached to it is let go, where the
+/// scene places it), an attractor, or a polygon's vertex (while the polygon keeps at least 3);
+/// the start and the goal cannot be removed.
 pub fn removed(scene: &Scene, element: Element) -> Result<Scene, EditError> {
     let mut edited = scene.clone();
     let missing = || EditError::NoSuchElement(element.field_name());
     match element {
         Element::Obstacle(i) if i < edited.obstacles.len() => {
             edited.obstacles.remove(i);
+            // An attractor that rode on obstacle i stays where the scene places it, still; those
+            // on later obstacles follow their obstacle's new index.
+            for attractor in &mut edited.attractors {
+                attractor.attached_to = match attractor.attached_to {
+                    Some(k) if k == i => None,
+                    Some(k) if k > i => Some(k - 1),
+                    other => other,
+                };
+            }
         }
         Element::Attractor(i) if i < edited.attractors.len() => {
             edited.attractors.remove(i);
@@ -460,6 +470,39 @@ mod tests {
         // A move that keeps α̃ keeps the ratio.
         let nudged = moved(&scene, Element::Attractor(0), DVec2::new(0.6, -0.5)).expect("valid");
         assert_eq!(nudged.attractors[0].alpha_ratio, Some(0.8));
+    }
+
+    #[test]
+    fn removing_an_obstacle_lets_go_of_its_attractors_and_renumbers_the_others() {
+        let mut scene = crate::presets::preset("crossing-obstacle")
+            .expect("a preset")
+            .scene()
+            .expect("valid");
+        assert_eq!(scene.attractors[0].attached_to, Some(0));
+        // Before it, a still disc; a second attractor on the moving obstacle, now index 1.
+        scene
+            .obstacles
+            .insert(0, Obstacle::disc(DVec2::new(-1.0, 2.0)));
+        let mut second = scene.attractors[0].clone();
+        second.position += DVec2::new(0.0, 0.3);
+        scene.attractors.push(second);
+        for attractor in &mut scene.attractors {
+            attractor.attached_to = Some(1);
+        }
+        scene.validate().expect("valid");
+        let without_disc = removed(&scene, Element::Obstacle(0)).expect("valid");
+        let links: Vec<_> = without_disc
+            .attractors
+            .iter()
+            .map(|a| a.attached_to)
+            .collect();
+        assert_eq!(links, [Some(0), Some(0)]);
+        let without_mover = removed(&without_disc, Element::Obstacle(0)).expect("valid");
+        assert!(without_mover.obstacles.is_empty());
+        for (kept, was) in without_mover.attractors.iter().zip(&scene.attractors) {
+            assert_eq!(kept.attached_to, None);
+            assert_eq!(kept.position, was.position);
+        }
     }
 
     #[test]

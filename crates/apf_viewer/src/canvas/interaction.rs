@@ -253,6 +253,11 @@ pub fn context_menu(
     );
     let selection = ctx.session.selection;
     let on = memory.menu_on;
+    // A drag on the canvas is not a click, which is what closes the menu by itself: without
+    // this the menu stayed over the canvas, offering edits at a place the drag had left.
+    if response.drag_started() {
+        egui::Popup::close_id(&response.ctx, egui::Popup::default_response_id(response));
+    }
     response.context_menu(|ui| {
         for (label, kind) in [
             ("Add obstacle here", ObstacleKind::Disc),

@@ -31,25 +31,48 @@ impl OnsetMark {
         }
     }
 
-    /// The line under the track that says what the mark is, or why there is none.
+    /// The line under the track that says what the mark is, or why there is none: short, as it
+    /// must fit under the track of a narrow panel ([`OnsetMark::progress_text`] has the rest).
     pub fn caption(&self) -> String {
         let searching = match self.progress {
-            Some((steps, Some([low, high]))) => {
+            Some((_, Some([low, high]))) => {
                 // Significant digits: a bracket of 10⁻⁶ read "[0.0000, 0.0000]".
                 let four = |v| Num(apf_figure::ticks::significant(v, 4));
-                let (low, high) = (four(low), four(high));
-                format!("searching: in [{low}, {high}] after {steps} searches")
+                format!("in [{}, {}]", four(low), four(high))
             }
-            Some((steps, None)) => format!("searching: {steps} searches"),
-            None => "waiting for the pointer to rest".to_owned(),
+            Some(_) => "searching".to_owned(),
+            None => "waits for a rest".to_owned(),
         };
         match self.view {
             OnsetView::Known(v) => format!("▼ numeric onset {v:.4}"),
-            OnsetView::Stale(v) => format!("▽ onset {v:.4} before the change; {searching}"),
-            OnsetView::Pending => format!("numeric onset {searching}"),
+            OnsetView::Stale(v) => format!("▽ onset was {v:.4}; now {searching}"),
+            OnsetView::Pending => format!("numeric onset: {searching}"),
             OnsetView::Unknown => "numeric onset not known: the search ran out of work".to_owned(),
             OnsetView::None => "no numeric onset up to 8 × the reference α".to_owned(),
         }
+    }
+
+    /// The search under way, in full, for the slider's tooltip; `None` when none is.
+    pub fn progress_text(&self) -> Option<String> {
+        if !matches!(self.view, OnsetView::Stale(_) | OnsetView::Pending) {
+            return None;
+        }
+        let before = match self.view {
+            OnsetView::Stale(v) => format!("Before the last change the onset was {v:.4}. "),
+            _ => String::new(),
+        };
+        Some(match self.progress {
+            Some((steps, Some([low, high]))) => format!(
+                "{before}The search for the changed scene has it in [{}, {}] after {steps} \
+                 searches.",
+                Num(apf_figure::ticks::significant(low, 6)),
+                Num(apf_figure::ticks::significant(high, 6))
+            ),
+            Some((steps, None)) => {
+                format!("{before}The search for the changed scene has made {steps} searches.")
+            }
+            None => format!("{before}The search starts when the pointer rests."),
+        })
     }
 }
 
@@ -341,6 +364,10 @@ fn paint(
                  first spurious minimum.",
             );
         }
+        if let Some(progress) = onset.progress_text() {
+            tip.push(' ');
+            tip.push_str(&progress);
+        }
         // Beside the panel, over the canvas's edge: above, it hid the α readout (which changes
         // as the slider moves), below, the captions and the status line. Where there is no room
         // beside it (a phone's sheet), above.
@@ -365,16 +392,25 @@ mod tests {
         };
         assert_eq!(
             mark.caption(),
-            "▽ onset 0.3325 before the change; searching: in [1.234e-6, 2.5e-6] after 3 searches"
+            "▽ onset was 0.3325; now in [1.234e-6, 2.5e-6]"
+        );
+        assert_eq!(
+            mark.progress_text().as_deref(),
+            Some(
+                "Before the last change the onset was 0.3325. The search for the changed scene \
+                 has it in [1.23444e-6, 2.5e-6] after 3 searches."
+            )
         );
         let mark = OnsetMark {
             view: OnsetView::Pending,
             progress: Some((2, Some([0.812_345, 0.9]))),
         };
-        assert_eq!(
-            mark.caption(),
-            "numeric onset searching: in [0.8123, 0.9] after 2 searches"
-        );
+        assert_eq!(mark.caption(), "numeric onset: in [0.8123, 0.9]");
+        let known = OnsetMark {
+            view: OnsetView::Known(0.3325),
+            progress: None,
+        };
+        assert_eq!(known.progress_text(), None);
     }
 
     #[test]

@@ -1623,6 +1623,12 @@ fn a_triangle_s_vertex_cannot_be_deleted_from_the_menu() {
     let vertex = polygon(&harness)[0];
     right_click(&mut harness, vertex);
     assert!(!delete_enabled(&harness), "a triangle keeps its vertices");
+    // A drag elsewhere on the canvas (here the goal's) closes the menu, as a click would.
+    let goal = harness.state().document().scene().goal.position;
+    let from = screen(&harness, goal);
+    drag(&mut harness, from, from + egui::vec2(20.0, 0.0));
+    assert!(harness.query_by_label("Delete vertex 0").is_none());
+    assert_ne!(harness.state().document().scene().goal.position, goal);
 }
 
 #[test]
