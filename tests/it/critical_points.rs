@@ -178,3 +178,69 @@ fn poincare_hopf_holds_on_random_scenes() {
         "{totals:?}"
     );
 }
+
+/// The L-shaped polygon preset without its attractor: the goal pulls the robot into the
+/// polygon's concave corner, onto the crease where its two edges there are equally near.
+fn l_shape_without_attractor() -> Scene {
+    let mut scene = apf_tests::preset("polygon-l-shape");
+    scene.attractors.clear();
+    scene
+}
+
+#[test]
+fn the_minimum_on_a_concave_corner_s_crease_is_found_and_is_one() {
+    let scene = l_shape_without_attractor();
+    let field = Field::new(&scene).expect("valid");
+    let found = search(&scene);
+    // Counted, it makes Poincaré–Hopf hold, which failed while the search missed it.
+    assert!(found.trustworthy(), "{:?}", found.points);
+    let on_crease: Vec<_> = found.points.iter().filter(|p| p.crease.is_some()).collect();
+    assert_eq!(on_crease.len(), 1, "{on_crease:?}");
+    let point = on_crease[0];
+    assert_eq!(point.kind, CriticalKind::Minimum);
+    assert_eq!(point.eigenvalues, None);
+    assert_eq!(found.spurious_minima, 1);
+    assert_ne!(found.global_minimum, Some(point.position));
+    // Independently: U_t is lower there than anywhere on small circles around it, and ∇U_t
+    // does not vanish nearby (a kink, not a smooth minimum).
+    for radius in [1e-2, 1e-3, 1e-4] {
+        for k in 0..72 {
+            let angle = f64::from(k) * std::f64::consts::TAU / 72.0;
+            let q = point.position + radius * DVec2::from_angle(angle);
+            assert!(
+                field.value(q) > point.potential,
+                "r {radius}, angle {angle}"
+            );
+        }
+        let slope = field
+            .gradient(point.position + DVec2::splat(radius))
+            .length();
+        assert!(slope > 0.1, "r {radius}: |∇U| {slope}");
+    }
+    // And the robot stops there.
+    let sim = apf_tests::run(&scene, apf_core::sim::Model::Point);
+    assert_eq!(sim.outcome, apf_core::sim::Outcome::Stuck);
+    assert!(
+        sim.final_position.distance(point.position) < 0.03,
+        "{:?}",
+        sim.final_position
+    );
+}
+
+#[test]
+fn an_attractor_that_first_removes_the_corner_s_minimum_has_its_onset_where_it_makes_its_own() {
+    let scene = apf_tests::preset("polygon-l-shape");
+    let report = apf_core::analysis::analyze(&scene, Default::default()).expect("valid");
+    let onset = report.attractors[0].numeric_alpha_onset.expect("an onset");
+    let spurious = |alpha: f64| {
+        let mut scene = scene.clone();
+        scene.attractors[0].alpha_ratio = None;
+        scene.attractors[0].alpha = Some(alpha);
+        search(&scene).spurious_minima
+    };
+    // At α = 0 the corner traps (above); a weak attractor keeps a minimum near it, a stronger one
+    // pulls the robot out of the corner, and just past the onset it makes its own.
+    assert_eq!(spurious(0.1 * onset), 1);
+    assert_eq!(spurious(0.99 * onset), 0);
+    assert_eq!(spurious(1.01 * onset), 1);
+}

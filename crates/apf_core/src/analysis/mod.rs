@@ -15,7 +15,7 @@ pub mod streamlines;
 pub mod table1;
 
 pub use critical_points::{
-    CriticalKind, CriticalPoint, CriticalPoints, SearchOptions, find_critical_points,
+    Crease, CriticalKind, CriticalPoint, CriticalPoints, SearchOptions, find_critical_points,
 };
 pub use grid::Grid;
 pub use heat_scale::{HeatScale, HeatScaling};

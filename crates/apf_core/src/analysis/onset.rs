@@ -1,5 +1,5 @@
 //! The numeric onset: the smallest α_a at which the full field, obstacles included, has a
-//! spurious minimum that it does not have without this attractor. The closed form α̃ (eq. 20)
+//! spurious minimum that it has neither without this attractor nor at any lower α_a. The closed form α̃ (eq. 20)
 //! assumes U_o ≈ 0 near the attractor; this measures how far that holds.
 
 use crate::field::Field;
@@ -44,7 +44,9 @@ impl Default for OnsetOptions {
 }
 
 /// The smallest α for attractor `index` at which `field` has more spurious minima in `region`
-/// than it has with that attractor switched off (α = 0); the other attractors keep their α.
+/// than it has with that attractor switched off (α = 0) and at every lower α tried: where the
+/// attractor makes a minimum of its own, even after taking away one that an obstacle made. The
+/// other attractors keep their α.
 ///
 /// `reference_alpha` scales the search: pass α̃ when it exists. Otherwise the scale is
 /// σ x'_a² / 2, the goal potential at the attractor. The ladder of trial values runs from 0.02 to

@@ -51,7 +51,11 @@ pub struct OnsetSearch {
     incomplete: bool,
     /// The grids of the field without the attractor, reused by every step.
     split: SplitGradients,
-    baseline: usize,
+    /// The fewest minima seen so far: with the attractor off, then at each lower trial α. An
+    /// attractor can first take a minimum away (one that an obstacle made, where it pulls the
+    /// robot off it) and only make its own higher up; the onset is where the count rises above
+    /// this floor, not above the count at α = 0.
+    floor: usize,
     low: f64,
     phase: Phase,
     steps: usize,
@@ -114,7 +118,7 @@ impl OnsetSearch {
             work_left: options.max_work,
             incomplete: false,
             split: SplitGradients::new(local_index),
-            baseline: 0,
+            floor: 0,
             low: 0.0,
             steps: 0,
             phase: if search_region.is_some() {
@@ -154,7 +158,7 @@ impl OnsetSearch {
         match self.phase {
             Phase::Baseline => match self.minima(0.0) {
                 Some(count) => {
-                    self.baseline = count;
+                    self.floor = count;
                     self.phase = Phase::Ladder(0);
                 }
                 None => self.give_up(),
@@ -164,10 +168,11 @@ impl OnsetSearch {
                 Some(ratio) => {
                     let alpha = ratio * self.reference;
                     match self.minima(alpha) {
-                        Some(count) if count > self.baseline => {
+                        Some(count) if count > self.floor => {
                             self.phase = Phase::Bisect { high: alpha };
                         }
-                        Some(_) => {
+                        Some(count) => {
+                            self.floor = count;
                             self.low = alpha;
                             self.phase = Phase::Ladder(rung + 1);
                         }
@@ -179,10 +184,13 @@ impl OnsetSearch {
                 if high - self.low > self.options.relative_tolerance * high {
                     let mid = 0.5 * (self.low + high);
                     match self.minima(mid) {
-                        Some(count) if count > self.baseline => {
+                        Some(count) if count > self.floor => {
                             self.phase = Phase::Bisect { high: mid };
                         }
-                        Some(_) => self.low = mid,
+                        Some(count) => {
+                            self.floor = count;
+                            self.low = mid;
+                        }
                         None => self.give_up(),
                     }
                 } else {
@@ -270,8 +278,8 @@ mod tests {
 
     /// The onset found independently of [`OnsetSearch`]: full critical-point searches of the
     /// whole field over the whole region (no window, no reused grids, no ladder), scanning α in
-    /// steps of `step` from 0 until a trial has more minima than α = 0, then bisecting that
-    /// step down to `tolerance` relative. Returns the upper end of the final bracket.
+    /// steps of `step` from 0 until a trial has more minima than every lower one, then bisecting
+    /// that step down to `tolerance` relative. Returns the upper end of the final bracket.
     fn reference_onset(field: &Field, region: Region, step: f64, tolerance: f64) -> f64 {
         let minima = |alpha: f64| {
             let found = find_critical_points(
@@ -285,17 +293,23 @@ mod tests {
             );
             found.count(CriticalKind::Minimum)
         };
-        let baseline = minima(0.0);
+        let mut floor = minima(0.0);
         let mut high = (1..=200)
             .map(|k| f64::from(k) * step)
-            .find(|&alpha| minima(alpha) > baseline)
+            .find(|&alpha| {
+                let count = minima(alpha);
+                floor = floor.min(count);
+                count > floor
+            })
             .expect("a spurious minimum below 200 steps");
         let mut low = high - step;
         while high - low > tolerance * high {
             let mid = 0.5 * (low + high);
-            if minima(mid) > baseline {
+            let count = minima(mid);
+            if count > floor {
                 high = mid;
             } else {
+                floor = count;
                 low = mid;
             }
         }

@@ -34,6 +34,15 @@ impl Hessian {
         }
     }
 
+    /// Every entry times `s`.
+    pub fn scaled(&self, s: f64) -> Self {
+        Self {
+            xx: s * self.xx,
+            xy: s * self.xy,
+            yy: s * self.yy,
+        }
+    }
+
     /// The determinant.
     pub fn determinant(&self) -> f64 {
         self.xx * self.yy - self.xy * self.xy

@@ -519,6 +519,35 @@ impl Field {
         sample
     }
 
+    /// [`Field::sample_counting`] with obstacle `index`'s Gaussian measuring the distance to
+    /// `core` instead of to its own shape (a polygon's edge, as a [`Shape::Wall`], for the
+    /// smooth side of a crease of its distance). `index` must be an obstacle's.
+    pub fn sample_with_core_counting(
+        &self,
+        p: DVec2,
+        index: usize,
+        core: &Shape,
+        terms: &mut usize,
+    ) -> FieldSample {
+        let mut sample = self.sample_counting(p, terms);
+        let term = &self.obstacles[index];
+        // Exactly when the sum took the obstacle in, so that taking it out again is exact.
+        if p.distance_squared(term.gaussian.center) <= self.cutoffs_sq[index] {
+            let own = term.sample(p);
+            let replaced = ObstacleTerm {
+                gaussian: term.gaussian,
+                shape: core.clone(),
+                radius: term.radius,
+                reach_sq: term.reach_sq,
+            }
+            .sample(p);
+            sample.value += replaced.value - own.value;
+            sample.gradient += replaced.gradient - own.gradient;
+            sample.hessian = sample.hessian + replaced.hessian + own.hessian.scaled(-1.0);
+        }
+        sample
+    }
+
     /// The cost of one evaluation that computed `evaluated` Gaussians, before the extra cost of
     /// polygons ([`ObstacleTerm::extra_cost`]) (see
     /// [`Field::value_counting`]).

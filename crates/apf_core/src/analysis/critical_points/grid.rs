@@ -43,6 +43,11 @@ impl SearchGrid {
                 )
     }
 
+    /// The larger side of a cell.
+    pub(super) fn cell_size(self) -> f64 {
+        (self.size.x / (self.nx - 1) as f64).max(self.size.y / (self.ny - 1) as f64)
+    }
+
     /// Every node, row by row.
     pub(super) fn nodes(self) -> impl Iterator<Item = DVec2> {
         (0..self.ny).flat_map(move |j| (0..self.nx).map(move |i| self.node(i, j)))
@@ -161,9 +166,10 @@ fn split_gradients(
 
 /// Step 2: the seeds of the solver: the inner nodes where |∇U|² is a discrete local minimum,
 /// then the centres of the cells where ∇U may vanish, both in row-major order.
-pub(super) fn seeds(grid: SearchGrid, g: &impl Fn(usize, usize) -> DVec2) -> Vec<DVec2> {
+pub(super) fn seeds(grid: SearchGrid, g: &impl Fn(usize, usize) -> DVec2) -> Seeds {
     let (nx, ny) = (grid.nx, grid.ny);
     let mut seeds = Vec::new();
+    let mut windings = Vec::new();
     for j in 1..ny - 1 {
         for i in 1..nx - 1 {
             let m = g(i, j).length_squared();
@@ -178,17 +184,42 @@ pub(super) fn seeds(grid: SearchGrid, g: &impl Fn(usize, usize) -> DVec2) -> Vec
     for j in 0..ny - 1 {
         for i in 0..nx - 1 {
             let corners = [g(i, j), g(i + 1, j), g(i + 1, j + 1), g(i, j + 1)];
-            if may_vanish(corners) {
-                seeds.push(0.5 * (grid.node(i, j) + grid.node(i + 1, j + 1)));
+            let center = 0.5 * (grid.node(i, j) + grid.node(i + 1, j + 1));
+            match vanishing(corners) {
+                Vanishing::No => {}
+                Vanishing::Crossing => seeds.push(center),
+                Vanishing::Winding => {
+                    seeds.push(center);
+                    windings.push(center);
+                }
             }
         }
     }
-    seeds
+    Seeds { seeds, windings }
+}
+
+/// The starting points of step 2, and the cells around which ∇U winds.
+pub(super) struct Seeds {
+    /// Where to start a solve of ∇U = 0, in row-major order.
+    pub(super) seeds: Vec<DVec2>,
+    /// The centres of the cells with a non-zero index, in row-major order: each holds a critical
+    /// point, smooth or on a crease.
+    pub(super) windings: Vec<DVec2>,
+}
+
+/// Whether ∇U may vanish in a cell, and why.
+enum Vanishing {
+    /// Neither below.
+    No,
+    /// Both components change sign in the cell, with no winding.
+    Crossing,
+    /// ∇U winds around the cell.
+    Winding,
 }
 
 /// Whether ∇U may vanish in the cell with these corner gradients: it winds around the cell, or
 /// both components change sign (their zero lines cross).
-fn may_vanish(corners: [DVec2; 4]) -> bool {
+fn vanishing(corners: [DVec2; 4]) -> Vanishing {
     // Most cells have every corner's ∇U strictly on one side of an axis: then ∇U cannot wind and
     // a component keeps its sign, so the cell is skipped without trigonometry.
     let one_sided = corners.iter().all(|v| v.x > 0.0)
@@ -196,13 +227,19 @@ fn may_vanish(corners: [DVec2; 4]) -> bool {
         || corners.iter().all(|v| v.y > 0.0)
         || corners.iter().all(|v| v.y < 0.0);
     if one_sided {
-        return false;
+        return Vanishing::No;
     }
     let changes = |f: fn(DVec2) -> f64| {
         let values = corners.map(f);
         values.iter().any(|v| *v <= 0.0) && values.iter().any(|v| *v >= 0.0)
     };
-    winding_number(corners) != 0 || (changes(|v| v.x) && changes(|v| v.y))
+    if winding_number(corners) != 0 {
+        Vanishing::Winding
+    } else if changes(|v| v.x) && changes(|v| v.y) {
+        Vanishing::Crossing
+    } else {
+        Vanishing::No
+    }
 }
 
 /// The winding number of ∇U along the border of the grid, counter-clockwise.

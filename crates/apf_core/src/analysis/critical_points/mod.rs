@@ -8,17 +8,20 @@
 //!    components of ∇U change sign;
 //! 3. descends U_t from each saddle along both unstable directions, which finds the minima that a
 //!    saddle-node bifurcation creates next to it, however close the pair is;
-//! 4. classifies by the Hessian's eigenvalues, deduplicates and sorts;
+//! 4. classifies by the Hessian's eigenvalues, deduplicates, adds the points on a crease of a
+//!    polygon's distance (where ∇U_t jumps instead of vanishing: [`Crease`]) and sorts;
 //! 5. checks Poincaré–Hopf and, if it fails, searches again on a finer grid.
 //!
 //! The work is counted in term evaluations (one Gaussian or the goal at one point) against
 //! [`SearchOptions::max_work`], so that any scene finishes in bounded time; a search that runs out
 //! says so ([`CriticalPoints::complete`]). Counting, not timing, keeps the result deterministic.
 
+mod crease;
 mod grid;
 mod search;
 mod solver;
 
+pub use crease::Crease;
 pub use search::CriticalPointSearch;
 
 use glam::DVec2;
@@ -42,17 +45,22 @@ pub enum CriticalKind {
     Degenerate,
 }
 
-/// A point where ∇U_t = 0.
+/// A point where ∇U_t = 0, or, on a crease of a polygon's distance, where 0 lies between the
+/// one-sided gradients ([`Crease`]).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct CriticalPoint {
-    /// Its type.
+    /// Its type: by the Hessian, or on a crease by the curvature along it.
     pub kind: CriticalKind,
     /// Its position, in metres.
     pub position: DVec2,
     /// U_t there.
     pub potential: f64,
-    /// The Hessian's eigenvalues, ascending.
-    pub eigenvalues: [f64; 2],
+    /// The Hessian's eigenvalues, ascending; `None` on a crease, where U_t has no Hessian.
+    pub eigenvalues: Option<[f64; 2]>,
+    /// For a point on a crease, which one and how it lies there; `None` (left out) for a
+    /// smooth critical point.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub crease: Option<Crease>,
 }
 
 /// The result of [`find_critical_points`].
@@ -258,7 +266,8 @@ fn classify_all(field: &Field, positions: &[DVec2], solver: &Solver) -> Vec<Crit
                 kind,
                 position,
                 potential: sample.value,
-                eigenvalues,
+                eigenvalues: Some(eigenvalues),
+                crease: None,
             }
         })
         .collect()

@@ -5,7 +5,10 @@
 
 use glam::DVec2;
 
-use super::grid::{Sampled, SearchGrid, boundary_winding, sample_gradients, sample_more, seeds};
+use super::crease::crease_points;
+use super::grid::{
+    Sampled, SearchGrid, Seeds, boundary_winding, sample_gradients, sample_more, seeds,
+};
 use super::solver::{Solver, Work};
 use super::{
     CriticalKind, CriticalPoints, SearchOptions, SplitGradients, classify_all, dedupe, summarize,
@@ -44,6 +47,7 @@ enum Stage {
     Solving {
         boundary_index: i64,
         seeds: Vec<DVec2>,
+        windings: Vec<DVec2>,
         next: usize,
         found: Vec<DVec2>,
     },
@@ -51,6 +55,7 @@ enum Stage {
     /// previous rounds found).
     Descending {
         boundary_index: i64,
+        windings: Vec<DVec2>,
         found: Vec<DVec2>,
         saddles_done: usize,
         round: Vec<DVec2>,
@@ -235,6 +240,7 @@ impl GridPass {
                 Stage::Solving {
                     boundary_index,
                     seeds,
+                    windings,
                     next,
                     found,
                 } => {
@@ -249,6 +255,7 @@ impl GridPass {
                     }
                     self.stage = Stage::Descending {
                         boundary_index: *boundary_index,
+                        windings: std::mem::take(windings),
                         found: std::mem::take(found),
                         saddles_done: 0,
                         round: Vec::new(),
@@ -264,15 +271,20 @@ impl GridPass {
                     };
                     let Stage::Descending {
                         boundary_index,
+                        windings,
                         found,
                         ..
                     } = &mut self.stage
                     else {
                         unreachable!("descending");
                     };
-                    let complete = !work.exhausted() && !capped;
                     let found = std::mem::take(found);
-                    let points = classify_all(field, &dedupe(found, solver.merge_distance), solver);
+                    let mut points =
+                        classify_all(field, &dedupe(found, solver.merge_distance), solver);
+                    let cell = self.grid.cell_size();
+                    let on_creases = crease_points(field, solver, windings, &points, cell);
+                    points.extend(on_creases);
+                    let complete = !work.exhausted() && !capped;
                     return PassState::Finished(summarize(points, *boundary_index, complete));
                 }
             }
@@ -283,11 +295,12 @@ impl GridPass {
     fn solving(&self, gradients: &[DVec2]) -> Stage {
         let nx = self.grid.nx;
         let g = |i: usize, j: usize| gradients[j * nx + i];
-        let seeds = seeds(self.grid, &g);
+        let Seeds { seeds, windings } = seeds(self.grid, &g);
         Stage::Solving {
             boundary_index: boundary_winding(self.grid.nx, self.grid.ny, &g),
             found: Vec::with_capacity(seeds.len()),
             seeds,
+            windings,
             next: 0,
         }
     }

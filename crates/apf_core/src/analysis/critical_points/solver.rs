@@ -90,6 +90,11 @@ impl<'a> Solver<'a> {
         }
     }
 
+    /// The region searched.
+    pub(super) fn region(&self) -> Region {
+        self.region
+    }
+
     /// Levenberg–Marquardt on ∇U = 0 from `seed`. `None` if it does not converge inside the region.
     pub(super) fn stationary_point(&self, seed: DVec2) -> Option<DVec2> {
         let mut p = seed;

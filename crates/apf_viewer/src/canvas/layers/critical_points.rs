@@ -55,14 +55,75 @@ pub fn paint(p: &mut Painting<'_>) {
         }
     }
     if let Some(point) = hovered {
-        let kind = describe(report, &point);
-        p.tooltip(format!(
-            "{kind}\nx = ({:.4}, {:.4}) m\nU_t = {:.5}\nHessian eigenvalues {:.3}, {:.3}",
-            point.position.x,
-            point.position.y,
-            point.potential,
-            point.eigenvalues[0],
-            point.eigenvalues[1]
-        ));
+        p.tooltip(tooltip(report, &point));
+    }
+}
+
+/// What the tooltip says of a point: its kind, place and U_t, and what classified it (the
+/// Hessian, or on a crease the curvature along it).
+fn tooltip(report: &AnalysisReport, point: &CriticalPoint) -> String {
+    let kind = describe(report, point);
+    let place = format!(
+        "x = ({:.4}, {:.4}) m\nU_t = {:.5}",
+        point.position.x, point.position.y, point.potential
+    );
+    match (point.crease, point.eigenvalues) {
+        (Some(crease), _) => format!(
+            "{kind} on a crease of o{}: its edges {} and {} are equally near, so ∇U_t jumps \
+             there instead of vanishing\n{place}\ncurvature along the crease {:.3}, jump of \
+             ∇U_t across it {:.3}",
+            crease.obstacle,
+            crease.edges[0],
+            crease.edges[1],
+            crease.curvature_along,
+            crease.slope_jump
+        ),
+        (None, Some([low, high])) => {
+            format!("{kind}\n{place}\nHessian eigenvalues {low:.3}, {high:.3}")
+        }
+        (None, None) => format!("{kind}\n{place}"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use apf_core::DVec2;
+    use apf_core::analysis::Crease;
+
+    use super::*;
+
+    #[test]
+    fn a_point_on_a_crease_says_so_instead_of_giving_eigenvalues() {
+        let report = report_without_minima();
+        let mut point = CriticalPoint {
+            kind: CriticalKind::Minimum,
+            position: DVec2::new(1.0, -0.25),
+            potential: 0.5,
+            eigenvalues: Some([1.0, 2.0]),
+            crease: None,
+        };
+        assert!(tooltip(&report, &point).ends_with("Hessian eigenvalues 1.000, 2.000"));
+        point.eigenvalues = None;
+        point.crease = Some(Crease {
+            obstacle: 2,
+            edges: [0, 1],
+            curvature_along: 8.4716,
+            slope_jump: 1.4642,
+        });
+        let text = tooltip(&report, &point);
+        assert!(text.starts_with("spurious local minimum on a crease of o2: its edges 0 and 1"));
+        assert!(text.ends_with("curvature along the crease 8.472, jump of ∇U_t across it 1.464"));
+        assert!(!text.contains("Hessian"));
+    }
+
+    /// A report without critical points (the search not run), so no minimum is the global one.
+    fn report_without_minima() -> AnalysisReport {
+        let scene = apf_core::Scene::paper_default();
+        let field = apf_core::Field::new(&scene).expect("valid");
+        let options = apf_core::analysis::AnalysisOptions {
+            onset: None,
+            ..Default::default()
+        };
+        apf_core::analysis::report::analyze_field_before_search(&scene, &field, options)
     }
 }
