@@ -237,7 +237,7 @@ fn bad_input_is_one_line_naming_file_and_field() {
         (
             "broken.json",
             r#"{"goal": {"position": [0, 0]"#,
-            "goal: the text ends too early; is it cut short? (line 1, column 28)",
+            "goal: the text ends in line 1 before the scene is complete (is it cut short?)",
         ),
         (
             "nogoal.json",

@@ -188,7 +188,7 @@ fn the_error_line_cannot_be_broken() {
         (
             "empty.json",
             "",
-            "scene: the text ends too early; is it cut short? (line 1, column 0)",
+            "scene: the text is empty (a scene file starts with {)",
         ),
         (
             "newline.json",

@@ -85,12 +85,21 @@ pub fn split_json_place(message: &str) -> (&str, Option<(u64, u64)>) {
 /// for a message that is not about JSON syntax (a schema error such as a missing field).
 pub fn plain_json_syntax(message: &str) -> Option<String> {
     let (what, place) = split_json_place(message);
+    if what == "EOF while parsing a value" && place == Some((1, 0)) {
+        return Some("the text is empty (a scene file starts with {)".to_owned());
+    }
+    if what.starts_with("EOF while parsing") {
+        // The place is where the text ends: its column says nothing more (0 after a newline).
+        return Some(match place {
+            Some((line, _)) => format!(
+                "the text ends in line {line} before the scene is complete (is it cut short?)"
+            ),
+            None => "the text ends before the scene is complete (is it cut short?)".to_owned(),
+        });
+    }
     let words = match what {
         "expected value" => "the text is not JSON (a scene file starts with {)",
-        "EOF while parsing a value"
-        | "EOF while parsing an object"
-        | "EOF while parsing a list"
-        | "EOF while parsing a string" => "the text ends too early; is it cut short?",
+        "number out of range" => "a number is beyond what a 64-bit float holds (about ±1.8e308)",
         "trailing characters" => "there is more text after the scene's closing }",
         "key must be a string" => "a name is not in double quotes",
         "expected `,` or `}`" => "a comma or a closing } is missing",
@@ -147,7 +156,17 @@ mod tests {
         );
         assert_eq!(
             plain_json_syntax("EOF while parsing an object at line 3 column 0").as_deref(),
-            Some("the text ends too early; is it cut short? (line 3, column 0)")
+            Some("the text ends in line 3 before the scene is complete (is it cut short?)")
+        );
+        assert_eq!(
+            plain_json_syntax("EOF while parsing a value at line 1 column 0").as_deref(),
+            Some("the text is empty (a scene file starts with {)")
+        );
+        assert_eq!(
+            plain_json_syntax("number out of range at line 1 column 79").as_deref(),
+            Some(
+                "a number is beyond what a 64-bit float holds (about ±1.8e308) (line 1, column 79)"
+            )
         );
         assert_eq!(
             plain_json_syntax("trailing characters").as_deref(),

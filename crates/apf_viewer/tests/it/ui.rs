@@ -897,8 +897,8 @@ fn copying_the_share_link_says_so_and_a_bad_link_says_what_to_do() {
     let error = harness.state().session().error.clone().expect("an error");
     assert_eq!(
         error.to_string(),
-        "This is not a scene APF Lab can open: the text ends too early; is it cut short? \
-         (line 1, column 9), in goal. Your scene is unchanged."
+        "This is not a scene APF Lab can open: the text ends in line 1 before the scene is \
+         complete (is it cut short?), in goal. Your scene is unchanged."
     );
     assert_eq!(scene(&harness), before);
 }
