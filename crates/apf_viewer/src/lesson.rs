@@ -15,6 +15,10 @@ pub struct LessonState {
     pub open: bool,
     /// The step, from 0.
     pub step: usize,
+    /// Whether the learner has raised α_a above α̃ in this lesson (the task of step 8, "The
+    /// bound α̃"): bringing it back below is the next step's task, which an α_a that was never
+    /// raised does not complete.
+    pub raised_above_bound: bool,
 }
 
 impl LessonState {
@@ -197,6 +201,8 @@ pub struct LessonContext<'a> {
     pub report: &'a AnalysisReport,
     /// Its unicycle run.
     pub run: &'a Simulation,
+    /// [`LessonState::raised_above_bound`].
+    pub raised_above_bound: bool,
 }
 
 impl Highlight {
@@ -242,7 +248,9 @@ impl Task {
                 ratio.is_some_and(|r| r > 1.0) && context.report.spurious_minima > 0
             }
             Self::LowerAlphaBelowBound => {
-                ratio.is_some_and(|r| r < 1.0) && context.report.spurious_minima == 0
+                context.raised_above_bound
+                    && ratio.is_some_and(|r| r < 1.0)
+                    && context.report.spurious_minima == 0
             }
             Self::LoadPreset(name) => apf_core::presets::preset(name)
                 .and_then(|p| p.scene().ok())
@@ -285,6 +293,10 @@ mod tests {
     use apf_core::{Field, presets};
 
     fn context_check(scene: &Scene, task: Task) -> bool {
+        check_after_raising(scene, task, true)
+    }
+
+    fn check_after_raising(scene: &Scene, task: Task, raised_above_bound: bool) -> bool {
         let field = Field::new(scene).expect("valid");
         let report = analysis::analyze(
             scene,
@@ -299,6 +311,7 @@ mod tests {
             scene,
             report: &report,
             run: &run,
+            raised_above_bound,
         })
     }
 
@@ -319,6 +332,12 @@ mod tests {
         ));
         assert!(context_check(&test1, Task::PassOnAttractorSide));
         assert!(context_check(&test1, Task::LowerAlphaBelowBound));
+        // Below α̃ from the start, it is not yet brought back below.
+        assert!(!check_after_raising(
+            &test1,
+            Task::LowerAlphaBelowBound,
+            false
+        ));
         assert!(!context_check(&test1, Task::RaiseAlphaAboveBound));
         let above = preset("paper-fig2b-local-minimum");
         assert!(context_check(&above, Task::RaiseAlphaAboveBound));

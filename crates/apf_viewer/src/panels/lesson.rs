@@ -61,20 +61,27 @@ impl Panel for LessonPanel {
             ))
             .italics(),
         );
+        let mut state = LessonState {
+            open: true,
+            step,
+            ..ctx.settings.lesson
+        };
         if let Some(task) = lesson.task {
-            task_line(ui, ctx, task, lesson.instruction, commands);
+            task_line(ui, ctx, task, lesson.instruction, &mut state, commands);
         }
-        if step != current {
-            commands.push(UiCommand::Lesson(LessonState { open: true, step }));
+        if state != ctx.settings.lesson {
+            commands.push(UiCommand::Lesson(state));
         }
     }
 }
 
+/// The task's line, ticked when it holds; records in `state` that α_a went above α̃.
 fn task_line(
     ui: &mut egui::Ui,
     ctx: &ViewerContext<'_>,
     task: Task,
     instruction: &str,
+    state: &mut LessonState,
     commands: &mut CommandQueue,
 ) {
     let done = ctx.outputs().is_some_and(|outputs| {
@@ -82,8 +89,18 @@ fn task_line(
             scene: &outputs.scene,
             report: &outputs.report,
             run: outputs.simulation(apf_core::sim::Model::Unicycle),
+            raised_above_bound: state.raised_above_bound,
         })
     });
+    if task == Task::RaiseAlphaAboveBound && done {
+        state.raised_above_bound = true;
+    }
+    let instruction = if task == Task::LowerAlphaBelowBound && !state.raised_above_bound {
+        "First raise α_a above α̃ (the step before), then bring it back below: the spurious \
+         minimum disappears."
+    } else {
+        instruction
+    };
     let (mark, color) = if done {
         ("✔ Done: ", super::widgets::verdict_color(ui, Some(true)))
     } else {

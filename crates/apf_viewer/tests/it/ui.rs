@@ -1456,7 +1456,11 @@ fn the_lesson_s_halo_round_the_slider_moves_nothing() {
     let at_step = |harness: &mut Harness<'static, App>, step: usize| {
         harness
             .state_mut()
-            .submit(UiCommand::Lesson(LessonState { open: true, step }))
+            .submit(UiCommand::Lesson(LessonState {
+                open: true,
+                step,
+                ..LessonState::default()
+            }))
             .expect("ui");
         harness.run_steps(4);
         (
@@ -1476,6 +1480,56 @@ fn the_lesson_s_halo_round_the_slider_moves_nothing() {
     let halo = at_step(&mut harness, band);
     // The halo moved the slider 3 points in and down (in Chromium it widened the panel too).
     assert_eq!(before, halo);
+}
+
+#[test]
+fn bringing_alpha_back_below_the_bound_is_done_only_after_raising_it() {
+    use apf_viewer::lesson::{LESSON, LessonState, Task};
+    let mut harness = harness(default_app());
+    let step_of = |task: Task| {
+        LESSON
+            .iter()
+            .position(|s| s.task == Some(task))
+            .expect("a step")
+    };
+    let (raise, lower) = (
+        step_of(Task::RaiseAlphaAboveBound),
+        step_of(Task::LowerAlphaBelowBound),
+    );
+    assert_eq!(lower, raise + 1);
+    let go_to = |harness: &mut Harness<'static, App>, step: usize| {
+        let state = harness.state().settings().lesson;
+        harness
+            .state_mut()
+            .submit(UiCommand::Lesson(LessonState {
+                open: true,
+                step,
+                ..state
+            }))
+            .expect("ui");
+        harness.run_steps(4);
+    };
+    let set_ratio = |harness: &mut Harness<'static, App>, ratio: f64| {
+        harness
+            .state_mut()
+            .submit(DocumentCommand::edit(
+                apf_viewer::document::DocumentEdit::SetAlphaRatio(0, ratio),
+            ))
+            .expect("valid");
+        harness.run_steps(4);
+    };
+    // The paper's α_a is 0.8 α̃ already: arriving at the step does not tick it.
+    go_to(&mut harness, lower);
+    harness.get_by_label_contains("Try it: First raise α_a above α˜");
+    assert!(harness.query_by_label_contains("Done:").is_none());
+    go_to(&mut harness, raise);
+    set_ratio(&mut harness, 1.2);
+    harness.get_by_label_contains("Done: Drag α_a above α˜");
+    assert!(harness.state().settings().lesson.raised_above_bound);
+    go_to(&mut harness, lower);
+    harness.get_by_label_contains("Try it: Bring α_a back below α˜");
+    set_ratio(&mut harness, 0.8);
+    harness.get_by_label_contains("Done: Bring α_a back below α˜");
 }
 
 #[test]
