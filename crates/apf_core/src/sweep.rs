@@ -82,7 +82,8 @@ fn too_much_work(count: usize, total: f64) -> String {
 /// `robot.max_time × robot.control_rate`).
 pub const MAX_SWEEP_TICKS: f64 = 2.0e8;
 
-/// `count` evenly spaced values from `from` to `to`, both included (`from` alone when `count` is 1).
+/// `count` evenly spaced values from `from` to `to`, both included (`from` alone when `count` is
+/// 1), each rounded to 15 significant digits so that the steps of decimal bounds are decimal.
 pub fn sweep_values(from: f64, to: f64, count: usize) -> Result<Vec<f64>, SweepError> {
     if count == 0 || count > 100_000 {
         return Err(SweepError::BadCount(format!(
@@ -109,7 +110,10 @@ pub fn sweep_values(from: f64, to: f64, count: usize) -> Result<Vec<f64>, SweepE
                 if k + 1 == count {
                     to
                 } else if span.is_finite() {
-                    from + span * k as f64 / (count - 1) as f64
+                    // To 15 significant digits: 0.4 + 0.5 · 2/5 is 0.6000000000000001 in f64,
+                    // which the CSV and the legends then printed; the value meant is 0.6.
+                    let value = from + span * k as f64 / (count - 1) as f64;
+                    format!("{value:.14e}").parse().unwrap_or(value)
                 } else {
                     from * (1.0 - t) + to * t
                 }
@@ -139,6 +143,57 @@ pub fn members(
         return Err(SweepError::TooMuchWork { count, total });
     }
     Ok(members)
+}
+
+/// A sweep parameter in the paper's notation: its symbol (`α_a[0]`, `y_s`) and its unit (`m`,
+/// `1/m²`; `α̃` for a multiple of the bound, empty for a pure number). `None` for a path
+/// without one (it is then shown as written).
+pub fn parameter_symbol(path: &str) -> Option<(String, &'static str)> {
+    if path == START_ANGLE {
+        return Some(("start angle around the goal".to_owned(), "°"));
+    }
+    let keys: Vec<&str> = path.split('.').collect();
+    Some(match keys.as_slice() {
+        ["attractors", i, "alpha_ratio"] => (format!("α_a[{i}]"), "α̃"),
+        ["attractors", i, "alpha"] => (format!("α_a[{i}]"), ""),
+        ["attractors", i, "gamma"] => (format!("γ_a[{i}]"), "1/m²"),
+        ["attractors", i, "position", "0"] => (format!("x of x_a[{i}]"), "m"),
+        ["attractors", i, "position", "1"] => (format!("y of x_a[{i}]"), "m"),
+        ["obstacles", i, "position", "0"] => (format!("x of x_o[{i}]"), "m"),
+        ["obstacles", i, "position", "1"] => (format!("y of x_o[{i}]"), "m"),
+        ["obstacles", i, "beta"] => (format!("β_o[{i}]"), ""),
+        ["obstacles", i, "gamma"] => (format!("γ_o[{i}]"), "1/m²"),
+        ["goal", "sigma"] => ("σ".to_owned(), ""),
+        ["robot", "start", "0"] => ("x_s".to_owned(), "m"),
+        ["robot", "start", "1"] => ("y_s".to_owned(), "m"),
+        ["robot", "heading_gain"] => ("K".to_owned(), ""),
+        ["robot", "max_speed"] => ("v₀".to_owned(), "m/s"),
+        ["robot", "max_acceleration"] => ("a₀".to_owned(), "m/s²"),
+        _ => return None,
+    })
+}
+
+/// A sweep parameter as an axis label: `α_a[0] / α̃`, `y_s [m]`, the path itself when it has no
+/// symbol ([`parameter_symbol`]).
+pub fn parameter_axis_label(path: &str) -> String {
+    match parameter_symbol(path) {
+        Some((symbol, "α̃")) => format!("{symbol} / α̃"),
+        Some((symbol, "")) => symbol,
+        Some((symbol, unit)) => format!("{symbol} [{unit}]"),
+        None => path.to_owned(),
+    }
+}
+
+/// A member of a family, for a legend: `α_a[0] = 0.4 α̃`, `y_s = 0.05 m`, `path = value` for a
+/// path without a symbol. Four significant digits.
+pub fn parameter_label(path: &str, value: f64) -> String {
+    let v = Num(crate::text::significant(value, 4));
+    match parameter_symbol(path) {
+        Some((symbol, "")) => format!("{symbol} = {v}"),
+        Some((symbol, "°")) => format!("{symbol} = {v}°"),
+        Some((symbol, unit)) => format!("{symbol} = {v} {unit}"),
+        None => format!("{path} = {v}"),
+    }
 }
 
 /// A copy of `scene` with the number at `path` set to `value`, validated.
@@ -499,6 +554,31 @@ mod tests {
     fn values_include_both_ends() {
         assert_eq!(sweep_values(0.0, 1.0, 3).expect("ok"), vec![0.0, 0.5, 1.0]);
         assert_eq!(sweep_values(2.0, 5.0, 1).expect("ok"), vec![2.0]);
+        assert_eq!(
+            parameter_label("attractors.0.alpha_ratio", 0.4),
+            "α_a[0] = 0.4 α̃"
+        );
+        assert_eq!(
+            parameter_label("attractors.1.alpha", 0.332_47),
+            "α_a[1] = 0.3325"
+        );
+        assert_eq!(
+            parameter_label(START_ANGLE, 30.0),
+            "start angle around the goal = 30°"
+        );
+        assert_eq!(parameter_label("robot.start.1", 0.05), "y_s = 0.05 m");
+        assert_eq!(parameter_label("robot.seed", 7.0), "robot.seed = 7");
+        assert_eq!(
+            parameter_axis_label("attractors.0.alpha_ratio"),
+            "α_a[0] / α̃"
+        );
+        assert_eq!(parameter_axis_label("obstacles.1.gamma"), "γ_o[1] [1/m²]");
+        assert_eq!(parameter_axis_label("robot.seed"), "robot.seed");
+        // Decimal bounds give decimal steps, not 0.6000000000000001.
+        assert_eq!(
+            sweep_values(0.4, 0.9, 6).expect("ok"),
+            vec![0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
+        );
         assert!(sweep_values(0.0, 1.0, 0).is_err());
     }
 }

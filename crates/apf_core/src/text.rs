@@ -21,6 +21,15 @@ impl fmt::Display for Num {
     }
 }
 
+/// `value` rounded to `digits` significant digits (0 and non-finite values stay as they are).
+pub fn significant(value: f64, digits: i32) -> f64 {
+    if value == 0.0 || !value.is_finite() {
+        return value;
+    }
+    let scale = 10f64.powi(digits - 1 - value.abs().log10().floor() as i32);
+    (value * scale).round() / scale
+}
+
 /// The longest run of echoed user text (a key, a name) kept in a message, in characters.
 pub const MAX_ECHOED_CHARS: usize = 64;
 

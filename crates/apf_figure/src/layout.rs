@@ -467,7 +467,7 @@ fn family_paths(out: &mut String, frame: &Frame, paths: &PathFamily, legend: &mu
         for (value, _) in &paths.members {
             let [r, g, b] = family(paths.position(*value));
             legend.push_other(
-                format!("{} = {value:.4}", paths.param),
+                apf_core::sweep::parameter_label(&paths.param, *value),
                 format!(
                     r#"<line x1="0" y1="0" x2="22" y2="0" stroke="rgb({r},{g},{b})" stroke-width="3"/>"#
                 ),
@@ -485,7 +485,11 @@ fn family_paths(out: &mut String, frame: &Frame, paths: &PathFamily, legend: &mu
         let first = paths.members.first().map_or(0.0, |m| m.0);
         let last = paths.members.last().map_or(0.0, |m| m.0);
         legend.push_other(
-            format!("{} from {first:.4} to {last:.4} ({count} runs)", paths.param),
+            format!(
+                "{} to {} ({count} runs)",
+                apf_core::sweep::parameter_label(&paths.param, first),
+                apf_core::sweep::parameter_label(&paths.param, last)
+            ),
             format!(
                 r#"<defs><linearGradient id="family-swatch">{stops}</linearGradient></defs><rect x="0" y="-2.5" width="22" height="5" fill="url(#family-swatch)"/>"#
             ),

@@ -119,14 +119,7 @@ pub fn heat_ticks(
     out
 }
 
-/// `value` rounded to `digits` significant digits (0 and non-finite values stay as they are).
-pub fn significant(value: f64, digits: i32) -> f64 {
-    if value == 0.0 || !value.is_finite() {
-        return value;
-    }
-    let scale = 10f64.powi(digits - 1 - value.abs().log10().floor() as i32);
-    (value * scale).round() / scale
-}
+pub use apf_core::text::significant;
 
 /// A label with two significant digits and no needless ones: `0.035`, `1.2`, `46`.
 fn significant_label(value: f64) -> String {

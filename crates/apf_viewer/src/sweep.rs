@@ -92,27 +92,10 @@ pub fn parameter_choices(scene: &Scene) -> Vec<(String, String)> {
         .collect()
 }
 
-/// A sweep parameter's path in the paper's notation, for axis labels and legends:
-/// `attractors.0.alpha_ratio` is `α_a[0] / α̃`, `robot.start.1` is `y_s [m]`; a path it does not
-/// know is shown as it is.
+/// A sweep parameter's path in the paper's notation, for axis labels and the picker
+/// ([`sweep::parameter_axis_label`]), in the panel's notation.
 pub fn parameter_label(path: &str) -> String {
-    let parts: Vec<&str> = path.split('.').collect();
-    let label = match parts.as_slice() {
-        ["attractors", i, "alpha_ratio"] => format!("α_a[{i}] / α̃"),
-        ["attractors", i, "alpha"] => format!("α_a[{i}]"),
-        ["attractors", i, "gamma"] => format!("γ_a[{i}] [1/m²]"),
-        ["attractors", i, "position", "0"] => format!("x of x_a[{i}] [m]"),
-        ["attractors", i, "position", "1"] => format!("y of x_a[{i}] [m]"),
-        ["obstacles", i, "position", "0"] => format!("x of x_o[{i}] [m]"),
-        ["obstacles", i, "position", "1"] => format!("y of x_o[{i}] [m]"),
-        ["obstacles", i, "beta"] => format!("β_o[{i}]"),
-        ["obstacles", i, "gamma"] => format!("γ_o[{i}] [1/m²]"),
-        ["robot", "start", "0"] => "x of the start x_s [m]".to_owned(),
-        ["robot", "start", "1"] => "y of the start x_s [m]".to_owned(),
-        _ if path == sweep::START_ANGLE => "start angle around the goal [°]".to_owned(),
-        _ => return path.to_owned(),
-    };
-    crate::panels::widgets::notation(&label)
+    crate::panels::widgets::notation(&sweep::parameter_axis_label(path))
 }
 
 /// One finished run of the family.
@@ -292,8 +275,8 @@ mod tests {
     #[test]
     fn parameters_are_named_in_the_papers_notation() {
         assert_eq!(parameter_label("attractors.0.alpha_ratio"), "α_a[0] / α˜");
-        assert_eq!(parameter_label("robot.start.1"), "y of the start x_s [m]");
-        assert_eq!(parameter_label("goal.sigma"), "goal.sigma");
+        assert_eq!(parameter_label("robot.start.1"), "y_s [m]");
+        assert_eq!(parameter_label("robot.seed"), "robot.seed");
         for (path, _) in parameter_choices(&Scene::paper_default()) {
             assert_ne!(parameter_label(&path), path, "{path} has a name");
         }
