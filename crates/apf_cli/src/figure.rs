@@ -23,6 +23,13 @@ pub fn list(json: bool) -> Result<(), CliError> {
                     "change": f.change,
                     "size": format!("{}x{}", f.size.0, f.size.1),
                     "paper_caption": f.paper_caption,
+                    // The family of runs, as the `apf render --sweep` arguments that draw it.
+                    "sweep": f.sweep.map(|s| serde_json::json!({
+                        "param": s.path,
+                        "from": s.from,
+                        "to": s.to,
+                        "count": s.count,
+                    })),
                 })
             })
             .collect();

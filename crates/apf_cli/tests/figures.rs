@@ -171,6 +171,17 @@ fn the_list_is_the_papers_figures_with_titles_that_name_equations() {
         let preset = figure["preset"].as_str().expect("preset");
         succeeded(&apf(&["preset", preset]));
     }
+    // The figures of a family give its sweep; the others null.
+    let with_sweep: Vec<&str> = table
+        .iter()
+        .filter(|f| f["sweep"]["param"].is_string() && f["sweep"]["count"].is_u64())
+        .map(|f| f["id"].as_str().expect("id"))
+        .collect();
+    assert_eq!(with_sweep, ["1a", "1b", "10a", "12a"]);
+    assert_eq!(
+        table.iter().filter(|f| f["sweep"].is_null()).count(),
+        table.len() - 4
+    );
 }
 
 #[test]

@@ -188,9 +188,12 @@ pub fn parameter_axis_label(path: &str) -> String {
 /// path without a symbol. Four significant digits.
 pub fn parameter_label(path: &str, value: f64) -> String {
     let v = Num(crate::text::significant(value, 4));
+    if path == START_ANGLE {
+        // Short: a legend has three of them, beside the scene.
+        return format!("start at {v}°");
+    }
     match parameter_symbol(path) {
         Some((symbol, "")) => format!("{symbol} = {v}"),
-        Some((symbol, "°")) => format!("{symbol} = {v}°"),
         Some((symbol, unit)) => format!("{symbol} = {v} {unit}"),
         None => format!("{path} = {v}"),
     }

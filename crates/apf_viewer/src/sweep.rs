@@ -40,23 +40,24 @@ impl Default for SweepSettings {
 
 impl SweepSettings {
     /// The paper's Figure 12a (test 3): α_a from 0.4 α̃ to 0.9 α̃, which includes the paper's
-    /// 0.4, 0.6 and 0.9.
+    /// 0.4, 0.6 and 0.9 (the figure's own sweep, [`apf_figure::paper::FIGURE_12A_SWEEP`]).
     pub fn figure_12a() -> Self {
-        Self {
-            path: "attractors.0.alpha_ratio".to_owned(),
-            from: 0.4,
-            to: 0.9,
-            count: 6,
-        }
+        apf_figure::paper::FIGURE_12A_SWEEP.into()
     }
 
     /// Test 1 over the start heights of the paper's Figures 9 and 10a (y_s from 0.05 to 0.15 m).
     pub fn figure_10a() -> Self {
+        apf_figure::paper::FIGURE_10A_SWEEP.into()
+    }
+}
+
+impl From<apf_figure::paper::FigureSweep> for SweepSettings {
+    fn from(sweep: apf_figure::paper::FigureSweep) -> Self {
         Self {
-            path: "robot.start.1".to_owned(),
-            from: 0.05,
-            to: 0.15,
-            count: 3,
+            path: sweep.path.to_owned(),
+            from: sweep.from,
+            to: sweep.to,
+            count: sweep.count,
         }
     }
 }

@@ -10,6 +10,8 @@
 mod profiles;
 mod scenes;
 
+pub use scenes::{FIGURE_1A_SWEEP, FIGURE_1B_SWEEP, FIGURE_10A_SWEEP, FIGURE_12A_SWEEP};
+
 use std::fmt::Write as _;
 
 use apf_core::Scene;
@@ -60,8 +62,26 @@ pub struct PaperFigure {
     pub kind: FigureKind,
     /// Its default size in pixels.
     pub size: (u32, u32),
+    /// The family of runs it draws, as a sweep; `None` for a figure of one run or none.
+    pub sweep: Option<FigureSweep>,
     /// Draws it at a size with a heading, as SVG.
     draw: Draw,
+}
+
+/// The family of runs a figure draws, as the sweep that the viewer (or `apf render --sweep`)
+/// runs for it: `count` evenly spaced values of `path` from `from` to `to`. The figure draws
+/// these values, or some of them (Figure 12a: the paper's 0.4, 0.6 and 0.9 α̃ of 0.4 to 0.9 in
+/// six).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FigureSweep {
+    /// The swept field path ([`apf_core::sweep::apply_parameter`]).
+    pub path: &'static str,
+    /// The first value.
+    pub from: f64,
+    /// The last value.
+    pub to: f64,
+    /// How many runs.
+    pub count: usize,
 }
 
 impl PaperFigure {
@@ -162,6 +182,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "two unicycle runs from y_s = −0.05 and +0.05 m, one passing each side (the paper draws them as a sketch)",
         kind: FigureKind::Scene,
         size: SCENE_SIZE,
+        sweep: Some(FIGURE_1A_SWEEP),
         draw: scenes::figure_1a,
     },
     PaperFigure {
@@ -172,6 +193,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "three unicycle runs starting 2.5 m from the goal at 182°, 190° and 198° around it, x_s marking the last (from 176° on the attractor wins; at 175° and above the run passes on the other side)",
         kind: FigureKind::Scene,
         size: SCENE_SIZE,
+        sweep: Some(FIGURE_1B_SWEEP),
         draw: scenes::figure_1b,
     },
     PaperFigure {
@@ -182,6 +204,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "",
         kind: FigureKind::Surface,
         size: SURFACE_SIZE,
+        sweep: None,
         draw: scenes::rim_surface,
     },
     PaperFigure {
@@ -192,6 +215,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "",
         kind: FigureKind::Surface,
         size: SURFACE_SIZE,
+        sweep: None,
         draw: scenes::rim_surface,
     },
     PaperFigure {
@@ -202,6 +226,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "",
         kind: FigureKind::Surface,
         size: SURFACE_SIZE,
+        sweep: None,
         draw: scenes::rim_surface,
     },
     PaperFigure {
@@ -212,6 +237,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "",
         kind: FigureKind::Scene,
         size: SCENE_SIZE,
+        sweep: None,
         draw: scenes::figure_4,
     },
     PaperFigure {
@@ -222,6 +248,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "α_a set to 0.8 α̃ (the preset), α̃ and 1.5 α̃",
         kind: FigureKind::LinePlot,
         size: PLOT_SIZE,
+        sweep: None,
         draw: profiles::figure_5a,
     },
     PaperFigure {
@@ -232,6 +259,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "α_a set to 0.8 α̃ (the preset), α̃ and 1.5 α̃",
         kind: FigureKind::LinePlot,
         size: PLOT_SIZE,
+        sweep: None,
         draw: profiles::figure_5b,
     },
     PaperFigure {
@@ -242,6 +270,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "σ = 10⁻⁶ (the smallest accepted), so that U_t = U_o to within 10⁻⁵; the region is 1.2 m × 1.2 m about x_o and the surface is not clipped; the robot is not drawn",
         kind: FigureKind::Surface,
         size: SURFACE_SIZE,
+        sweep: None,
         draw: scenes::figure_7a,
     },
     PaperFigure {
@@ -252,6 +281,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "a profile of U_o along x through x_o; the robot is not drawn",
         kind: FigureKind::LinePlot,
         size: PLOT_SIZE,
+        sweep: None,
         draw: profiles::figure_7b,
     },
     PaperFigure {
@@ -262,6 +292,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "",
         kind: FigureKind::Scene,
         size: SCENE_SIZE,
+        sweep: None,
         draw: scenes::figure_8,
     },
     PaperFigure {
@@ -272,6 +303,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "simulated (exact arcs at 30 Hz), not the paper's Gazebo odometry",
         kind: FigureKind::Scene,
         size: SCENE_SIZE,
+        sweep: Some(FIGURE_10A_SWEEP),
         draw: scenes::figure_10a,
     },
     PaperFigure {
@@ -282,6 +314,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "",
         kind: FigureKind::Scene,
         size: SCENE_SIZE,
+        sweep: None,
         draw: scenes::figure_10b,
     },
     PaperFigure {
@@ -292,6 +325,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "simulated, not the paper's Gazebo odometry",
         kind: FigureKind::Scene,
         size: SCENE_SIZE,
+        sweep: None,
         draw: scenes::figure_11a,
     },
     PaperFigure {
@@ -302,6 +336,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "",
         kind: FigureKind::Scene,
         size: SCENE_SIZE,
+        sweep: None,
         draw: scenes::figure_11b,
     },
     PaperFigure {
@@ -312,6 +347,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "the three α_a of the presets paper-test3-alpha040, paper-test3-alpha060 and paper-test3",
         kind: FigureKind::Scene,
         size: SCENE_SIZE,
+        sweep: Some(FIGURE_12A_SWEEP),
         draw: scenes::figure_12a,
     },
     PaperFigure {
@@ -322,6 +358,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: "the region zoomed to 1.8 m × 1.4 m about x̃",
         kind: FigureKind::Scene,
         size: SCENE_SIZE,
+        sweep: None,
         draw: scenes::figure_12b,
     },
     PaperFigure {
@@ -332,6 +369,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: profiles::B1_CHANGE,
         kind: FigureKind::LinePlot,
         size: PLOT_SIZE,
+        sweep: None,
         draw: profiles::figure_b1a,
     },
     PaperFigure {
@@ -342,6 +380,7 @@ pub const FIGURES: &[PaperFigure] = &[
         change: profiles::B1_CHANGE,
         kind: FigureKind::LinePlot,
         size: PLOT_SIZE,
+        sweep: None,
         draw: profiles::figure_b1b,
     },
 ];

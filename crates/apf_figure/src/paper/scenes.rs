@@ -7,6 +7,7 @@ use apf_core::sim::Model;
 use apf_core::sweep::START_ANGLE;
 use apf_core::{DVec2, Region, Scene};
 
+use super::FigureSweep;
 use crate::camera::Camera;
 use crate::family::PathFamily;
 use crate::surface::SurfaceClip;
@@ -69,7 +70,7 @@ pub(super) fn figure_1a(
     size: (u32, u32),
     heading: &str,
 ) -> Result<String, FigureError> {
-    let family = PathFamily::simulate(scene, "robot.start.1", -0.05, 0.05, 2, Model::Unicycle)?;
+    let family = simulate(scene, FIGURE_1A_SWEEP)?;
     scene_figure(
         scene,
         size,
@@ -79,16 +80,60 @@ pub(super) fn figure_1a(
     )
 }
 
+/// Figure 1a's runs: one from each side of the x axis.
+pub const FIGURE_1A_SWEEP: FigureSweep = FigureSweep {
+    path: "robot.start.1",
+    from: -0.05,
+    to: 0.05,
+    count: 2,
+};
+
+/// Figure 1b's runs: three approaches, 2.5 m from the goal at 182°, 190° and 198° around it.
+pub const FIGURE_1B_SWEEP: FigureSweep = FigureSweep {
+    path: START_ANGLE,
+    from: 182.0,
+    to: 198.0,
+    count: 3,
+};
+
+/// Figure 10a's runs: test 1's three starts, y_s = 0.05, 0.10 and 0.15 m.
+pub const FIGURE_10A_SWEEP: FigureSweep = FigureSweep {
+    path: "robot.start.1",
+    from: 0.05,
+    to: 0.15,
+    count: 3,
+};
+
+/// Figure 12a's family as a sweep: α_a from 0.4 to 0.9 α̃ in six, which holds the paper's three
+/// (0.4, 0.6 and 0.9 α̃, the figure's runs).
+pub const FIGURE_12A_SWEEP: FigureSweep = FigureSweep {
+    path: "attractors.0.alpha_ratio",
+    from: 0.4,
+    to: 0.9,
+    count: 6,
+};
+
+/// The unicycle runs of `sweep` on `scene`.
+fn simulate(scene: &Scene, sweep: FigureSweep) -> Result<PathFamily, FigureError> {
+    PathFamily::simulate(
+        scene,
+        sweep.path,
+        sweep.from,
+        sweep.to,
+        sweep.count,
+        Model::Unicycle,
+    )
+}
+
 /// Figure 1b: test 1's gradient lines and runs from three directions around the goal.
 pub(super) fn figure_1b(
     scene: &Scene,
     size: (u32, u32),
     heading: &str,
 ) -> Result<String, FigureError> {
-    let angles = [182.0, 190.0, 198.0];
-    let family = PathFamily::simulate_values(scene, START_ANGLE, &angles, Model::Unicycle)?;
+    let family = simulate(scene, FIGURE_1B_SWEEP)?;
     // The start marked is the lowest run's, clear of the legend's corner.
-    let scene = apf_core::sweep::apply_parameter(scene, START_ANGLE, angles[2])
+    let scene = apf_core::sweep::apply_parameter(scene, START_ANGLE, FIGURE_1B_SWEEP.to)
         .map_err(FigureError::Sweep)?;
     scene_figure(
         &scene,
@@ -180,7 +225,7 @@ pub(super) fn figure_10a(
     size: (u32, u32),
     heading: &str,
 ) -> Result<String, FigureError> {
-    let family = PathFamily::simulate(scene, "robot.start.1", 0.05, 0.15, 3, Model::Unicycle)?;
+    let family = simulate(scene, FIGURE_10A_SWEEP)?;
     scene_figure(
         scene,
         size,

@@ -5,11 +5,15 @@
 use apf_figure::paper::{FIGURES, FigureKind};
 
 use super::Panel;
-use crate::command::{CommandQueue, DocumentCommand, IoCommand, ViewCommand};
+use super::widgets::notation;
+use crate::command::{
+    CommandQueue, DocumentCommand, IoCommand, JobCommand, UiCommand, ViewCommand,
+};
 use crate::context::ViewerContext;
 use crate::export::FigureFormat;
 use crate::math_text::MathLabel;
 use crate::settings::ViewMode;
+use crate::sweep::SweepSettings;
 
 /// The figures section.
 pub struct PaperFiguresPanel;
@@ -60,9 +64,22 @@ impl Panel for PaperFiguresPanel {
                     Some(_) => " in the 2D view",
                     None => "",
                 };
+                let family = figure.sweep.map(|sweep| {
+                    let label = |value| apf_core::sweep::parameter_label(sweep.path, value);
+                    format!(
+                        ", with its runs: the sweep of {} to {} ({} runs)",
+                        label(sweep.from),
+                        label(sweep.to),
+                        sweep.count
+                    )
+                });
+                let family = family.unwrap_or_default();
                 if ui
                     .small_button("Scene")
-                    .on_hover_text(format!("Open the preset {}{hint}", figure.preset))
+                    .on_hover_text(notation(&format!(
+                        "Open the preset {}{hint}{family}",
+                        figure.preset
+                    )))
                     .clicked()
                     && let Some(scene) =
                         apf_core::presets::preset(figure.preset).and_then(|p| p.scene().ok())
@@ -71,6 +88,14 @@ impl Panel for PaperFiguresPanel {
                     if let Some(mode) = mode {
                         commands.push(ViewCommand::SetViewMode(mode));
                     }
+                    if let Some(sweep) = figure.sweep {
+                        commands.push(JobCommand::StartSweep(SweepSettings::from(sweep)));
+                    }
+                    // What was opened, also where a touch screen shows it (it has no hover).
+                    commands.push(UiCommand::ShowNotice(format!(
+                        "The scene of Figure {}: the preset {}{hint}{family}.",
+                        figure.id, figure.preset
+                    )));
                 }
             });
             // What it shows, in view: a touch screen has no hover.

@@ -1126,17 +1126,22 @@ fn the_figures_of_the_paper_download_what_apf_figure_writes() {
         harness.get_by_label(&format!("Figure {}", figure.id));
         harness.get_by_label(figure.title);
     }
+    // A click on figure `id`'s button `label` (each figure has one of each, in the table's order).
+    let click = |harness: &mut Harness<'static, App>, label: &str, id: &str| {
+        let index = apf_figure::paper::FIGURES
+            .iter()
+            .position(|f| f.id == id)
+            .expect("a figure");
+        harness
+            .get_all_by_label(label)
+            .nth(index)
+            .expect("a button per figure")
+            .click();
+        harness.run_steps(3);
+        apf_figure::paper::FIGURES[index]
+    };
     // One click on figure 2a's SVG button writes the file `apf figure 2a --out F.svg` writes.
-    let index = apf_figure::paper::FIGURES
-        .iter()
-        .position(|f| f.id == "2a")
-        .expect("2a");
-    harness
-        .get_all_by_label("⬇ SVG")
-        .nth(index)
-        .expect("a button per figure")
-        .click();
-    harness.run_steps(2);
+    click(&mut harness, "⬇ SVG", "2a");
     let written = std::fs::read(dir.join("figure-2a.svg")).expect("written natively");
     let cli =
         apf_figure::paper::render("2a", None, apf_figure::FigureFormat::Svg).expect("renders");
@@ -1149,24 +1154,27 @@ fn the_figures_of_the_paper_download_what_apf_figure_writes() {
     // figure 4's scene back in 2D.
     use apf_viewer::settings::ViewMode;
     for (id, mode) in [("2b", ViewMode::Surface), ("4", ViewMode::Plane)] {
-        let index = apf_figure::paper::FIGURES
-            .iter()
-            .position(|f| f.id == id)
-            .expect("a figure");
-        harness
-            .get_all_by_label("Scene")
-            .nth(index)
-            .expect("a button per figure")
-            .click();
-        harness.run_steps(3);
+        let figure = click(&mut harness, "Scene", id);
         assert_eq!(harness.state().settings().view_mode, mode, "figure {id}");
-        let preset =
-            apf_core::presets::preset(apf_figure::paper::FIGURES[index].preset).expect("a preset");
+        let preset = apf_core::presets::preset(figure.preset).expect("a preset");
         assert_eq!(
             harness.state().document().scene(),
             &preset.scene().expect("valid")
         );
     }
+    // A figure of a family opens with its sweep running, and says what it opened.
+    click(&mut harness, "Scene", "12a");
+    let sweep = harness.state().derived().sweep.as_ref().expect("a sweep");
+    assert_eq!(
+        sweep.settings,
+        apf_viewer::sweep::SweepSettings::figure_12a()
+    );
+    let notice = harness.state().session().notice.clone().expect("a notice");
+    assert_eq!(
+        notice,
+        "The scene of Figure 12a: the preset paper-test3, with its runs: the sweep of α_a[0] = \
+         0.4 α̃ to α_a[0] = 0.9 α̃ (6 runs)."
+    );
 }
 
 #[test]
