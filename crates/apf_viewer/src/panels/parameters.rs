@@ -70,8 +70,9 @@ fn parameters(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut Command
         }
     }
     design_rule(ui, ctx, &scene, commands);
+    let obstacles = scene.obstacles.len();
     for (i, attractor) in scene.attractors.iter_mut().enumerate() {
-        if attractor_rows(ui, &mut group, i, attractor) {
+        if attractor_rows(ui, &mut group, i, attractor, obstacles) {
             delete = Some(Selection::Attractor(i));
         }
     }
@@ -232,21 +233,33 @@ fn motion_rows(ui: &mut egui::Ui, group: &mut Option<EditGroup>, o: &mut apf_cor
                 ),
             ],
         ),
-        Some(Motion::Waypoints { points, speed, .. }) => {
+        Some(Motion::Waypoints {
+            points,
+            speed,
+            looped,
+        }) => {
             let tip = format!("The speed along its {} waypoints, in m/s", points.len());
+            let way = format!(
+                "along {} waypoints{} (the canvas draws the way; the scene file sets it)",
+                points.len(),
+                if *looped { ", round and round" } else { "" }
+            );
             rows(ui, group, vec![("speed", &tip, speed, 0.005, 1e-3..=10.0)]);
+            ui.weak(way);
         }
         None => {}
     }
 }
 
-/// Attractor `i`: x_a, γ_a and its intensity in the form the scene gives it (α_a/α̃ or α_a).
-/// Returns whether its delete button was clicked.
+/// Attractor `i`: x_a, γ_a, its intensity in the form the scene gives it (α_a/α̃ or α_a) and
+/// the obstacle it moves with, of the scene's `obstacles`. Returns whether its delete button
+/// was clicked.
 fn attractor_rows(
     ui: &mut egui::Ui,
     group: &mut Option<EditGroup>,
     i: usize,
     a: &mut apf_core::Attractor,
+    obstacles: usize,
 ) -> bool {
     let delete = element_header(ui, format!("Attractor a{i}"));
     let mut fields: Vec<Row<'_>> = vec![
@@ -291,6 +304,31 @@ fn attractor_rows(
         ));
     }
     rows(ui, group, fields);
+    if obstacles > 0 {
+        let name = |k: Option<usize>| k.map_or("nothing (still)".to_owned(), |k| format!("o{k}"));
+        let before = a.attached_to;
+        let combo = ui
+            .horizontal(|ui| {
+                let label = ui.label("moves with");
+                egui::ComboBox::from_id_salt(("attached_to", i))
+                    .selected_text(name(a.attached_to))
+                    .show_ui(ui, |ui| {
+                        for choice in std::iter::once(None).chain((0..obstacles).map(Some)) {
+                            ui.selectable_value(&mut a.attached_to, choice, name(choice));
+                        }
+                    })
+                    .response
+                    .labelled_by(label.id)
+            })
+            .inner
+            .on_hover_text(
+                "The obstacle this attractor rides on (beyond the paper): it keeps its offset \
+                 from it and its α_a of t = 0",
+            );
+        if a.attached_to != before {
+            *group = undo_group(&combo);
+        }
+    }
     delete
 }
 

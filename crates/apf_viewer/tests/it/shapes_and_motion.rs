@@ -274,3 +274,38 @@ fn walls_and_polygons_are_tessellated_once_per_change_not_per_frame() {
     harness.run_steps(3);
     assert!(count(&harness) > first);
 }
+
+#[test]
+fn an_attractor_is_attached_to_an_obstacle_and_let_go_in_the_parameters() {
+    let scene = apf_core::presets::preset("crossing-obstacle")
+        .expect("a preset")
+        .scene()
+        .expect("valid");
+    assert_eq!(scene.attractors[0].attached_to, Some(0));
+    let app = App::from_stored(&Stored {
+        scene: Some(scene.to_json()),
+        settings: Some(r#"{"intro_seen": true}"#.to_owned()),
+    });
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1280.0, 2400.0))
+        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), app);
+    harness.run_steps(3);
+    harness.get_by_label("Parameters").click();
+    harness.run_steps(3);
+    // The attractor says what it rides on; choosing "nothing" lets it go, as one undo step.
+    harness
+        .get_by_role_and_label(Role::ComboBox, "moves with")
+        .click_accesskit();
+    harness.run_steps(3);
+    harness.get_by_label("nothing (still)").click_accesskit();
+    harness.run_steps(3);
+    let attached =
+        |harness: &Harness<'_, App>| harness.state().document().scene().attractors[0].attached_to;
+    assert_eq!(attached(&harness), None);
+    harness
+        .state_mut()
+        .submit(DocumentCommand::Undo)
+        .expect("undo");
+    harness.run_steps(3);
+    assert_eq!(attached(&harness), Some(0));
+}
