@@ -179,6 +179,17 @@ fn poincare_hopf_holds_on_random_scenes() {
     );
 }
 
+/// A point run on `scene` ends stuck within 3 cm of `minimum`.
+fn assert_the_robot_stops_near(scene: &Scene, minimum: DVec2) {
+    let sim = apf_tests::run(scene, apf_core::sim::Model::Point);
+    assert_eq!(sim.outcome, apf_core::sim::Outcome::Stuck);
+    assert!(
+        sim.final_position.distance(minimum) < 0.03,
+        "{:?}",
+        sim.final_position
+    );
+}
+
 /// The L-shaped polygon preset without its attractor: the goal pulls the robot into the
 /// polygon's concave corner, onto the crease where its two edges there are equally near.
 fn l_shape_without_attractor() -> Scene {
@@ -218,13 +229,7 @@ fn the_minimum_on_a_concave_corner_s_crease_is_found_and_is_one() {
         assert!(slope > 0.1, "r {radius}: |∇U| {slope}");
     }
     // And the robot stops there.
-    let sim = apf_tests::run(&scene, apf_core::sim::Model::Point);
-    assert_eq!(sim.outcome, apf_core::sim::Outcome::Stuck);
-    assert!(
-        sim.final_position.distance(point.position) < 0.03,
-        "{:?}",
-        sim.final_position
-    );
+    assert_the_robot_stops_near(&scene, point.position);
 }
 
 #[test]
@@ -243,4 +248,46 @@ fn an_attractor_that_first_removes_the_corner_s_minimum_has_its_onset_where_it_m
     assert_eq!(spurious(0.1 * onset), 1);
     assert_eq!(spurious(0.99 * onset), 0);
     assert_eq!(spurious(1.01 * onset), 1);
+}
+
+#[test]
+fn the_minimum_where_a_u_notch_s_creases_meet_is_found() {
+    // A U-shaped polygon open towards the start, the goal behind it: the robot is pulled into
+    // the notch, to where its two corners' bisectors meet the midline, three edges equally near.
+    let scene = Scene::from_json(
+        r#"{"goal": {"position": [3, 0], "sigma": 0.5},
+            "obstacles": [{"polygon": [[1.0, -0.9], [2.2, -0.9], [2.2, 0.9], [1.0, 0.9],
+                                       [1.0, 0.3], [1.8, 0.3], [1.8, -0.3], [1.0, -0.3]],
+                           "radius": 0.05, "gamma": 60}],
+            "robot": {"start": [0, 0]}}"#,
+    )
+    .expect("valid");
+    let field = Field::new(&scene).expect("valid");
+    let found = search(&scene);
+    assert!(found.trustworthy(), "{:?}", found.points);
+    let meeting: Vec<_> = found
+        .points
+        .iter()
+        .filter(|p| p.crease.as_ref().is_some_and(|c| c.edges.len() == 3))
+        .collect();
+    assert_eq!(meeting.len(), 1, "{:?}", found.points);
+    let point = meeting[0];
+    assert_eq!(point.kind, CriticalKind::Minimum);
+    assert_eq!(
+        point.crease.as_ref().map(|c| c.edges.clone()),
+        Some(vec![4, 5, 6])
+    );
+    // By symmetry on the midline; 0.3 m from the notch's two side edges and its end.
+    assert!(
+        point.position.distance(DVec2::new(1.5, 0.0)) < 1e-9,
+        "{:?}",
+        point.position
+    );
+    for radius in [1e-2, 1e-3, 1e-4] {
+        for k in 0..72 {
+            let q = point.position + radius * DVec2::from_angle(f64::from(k) * 5f64.to_radians());
+            assert!(field.value(q) > point.potential, "r {radius}, k {k}");
+        }
+    }
+    assert_the_robot_stops_near(&scene, point.position);
 }

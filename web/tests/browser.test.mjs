@@ -502,7 +502,7 @@ try {
   const [familyDownload] = await Promise.all([page.waitForEvent("download", { timeout: 60000 }), clickWidget("export_svg")]);
   const familySvg = readFileSync(await familyDownload.path(), "utf8");
   const familyGroup = familySvg.split('<g id="family">')[1]?.split("</g>")[0] ?? "";
-  check(count(familyGroup, "<path") === 12 && familySvg.includes("attractors.0.alpha_ratio from 0.4000 to 0.9000 (6 runs)"), `the SVG export of the sweep draws its six paths with the legend entry (${count(familyGroup, "<path")} paths in the family group)`);
+  check(count(familyGroup, "<path") === 12 && familySvg.includes("α_a[0] = 0.4 α̃ to α_a[0] = 0.9 α̃ (6 runs)"), `the SVG export of the sweep draws its six paths with the legend entry (${count(familyGroup, "<path")} paths in the family group)`);
   if (process.env.APF_BIN) {
     const dir = tempDir("apf-render-");
     writeFileSync(join(dir, "scene.json"), JSON.stringify((await state()).scene));

@@ -557,6 +557,16 @@ mod tests {
     fn values_include_both_ends() {
         assert_eq!(sweep_values(0.0, 1.0, 3).expect("ok"), vec![0.0, 0.5, 1.0]);
         assert_eq!(sweep_values(2.0, 5.0, 1).expect("ok"), vec![2.0]);
+        // Decimal bounds give decimal steps, not 0.6000000000000001.
+        assert_eq!(
+            sweep_values(0.4, 0.9, 6).expect("ok"),
+            vec![0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
+        );
+        assert!(sweep_values(0.0, 1.0, 0).is_err());
+    }
+
+    #[test]
+    fn members_and_axes_are_named_in_the_papers_notation() {
         assert_eq!(
             parameter_label("attractors.0.alpha_ratio", 0.4),
             "α_a[0] = 0.4 α̃"
@@ -565,10 +575,7 @@ mod tests {
             parameter_label("attractors.1.alpha", 0.332_47),
             "α_a[1] = 0.3325"
         );
-        assert_eq!(
-            parameter_label(START_ANGLE, 30.0),
-            "start angle around the goal = 30°"
-        );
+        assert_eq!(parameter_label(START_ANGLE, 30.0), "start at 30°");
         assert_eq!(parameter_label("robot.start.1", 0.05), "y_s = 0.05 m");
         assert_eq!(parameter_label("robot.seed", 7.0), "robot.seed = 7");
         assert_eq!(
@@ -577,11 +584,5 @@ mod tests {
         );
         assert_eq!(parameter_axis_label("obstacles.1.gamma"), "γ_o[1] [1/m²]");
         assert_eq!(parameter_axis_label("robot.seed"), "robot.seed");
-        // Decimal bounds give decimal steps, not 0.6000000000000001.
-        assert_eq!(
-            sweep_values(0.4, 0.9, 6).expect("ok"),
-            vec![0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
-        );
-        assert!(sweep_values(0.0, 1.0, 0).is_err());
     }
 }

@@ -61,8 +61,9 @@ impl Panel for LessonPanel {
             ))
             .italics(),
         );
+        // A step moved keeps the lesson open; otherwise what the header did this frame stands.
         let mut state = LessonState {
-            open: true,
+            open: ctx.settings.lesson.open || step != current,
             step,
             ..ctx.settings.lesson
         };

@@ -1526,6 +1526,12 @@ fn bringing_alpha_back_below_the_bound_is_done_only_after_raising_it() {
             .expect("valid");
         harness.run_steps(4);
     };
+    // Its header opens and closes it, and the step is kept.
+    for open in [true, false] {
+        harness.get_by_label("Lesson: Table 1 step by step").click();
+        harness.run_steps(3);
+        assert_eq!(harness.state().settings().lesson.open, open);
+    }
     // The paper's α_a is 0.8 α̃ already: arriving at the step does not tick it.
     go_to(&mut harness, lower);
     harness.get_by_label_contains("Try it: First raise α_a above α˜");

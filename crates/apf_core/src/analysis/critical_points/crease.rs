@@ -5,12 +5,18 @@
 //! across the crease and never vanishes on it, so the solve of ∇U = 0 cannot find the minimum a
 //! robot stops at there, though ∇U winds around its cell.
 //!
-//! Such a point is where 0 lies between the two one-sided gradients, (1 − λ) ∇U_A + λ ∇U_B = 0
-//! with U_A = U_B and 0 < λ < 1: Newton's method in (x, y, λ), started in each cell around which
-//! ∇U winds and where no smooth point was found. Across the crease U_t is a V, each side rising
-//! away from it (the larger of the two fields, each larger on its own side). Along it the
-//! curvature of (1 − λ) ∇²U_A + λ ∇²U_B on the crease's tangent decides: positive, a minimum of
-//! U_t (index +1); negative, a saddle (index −1), so that Poincaré–Hopf holds with them counted.
+//! Such a point is where 0 lies between the one-sided gradients: Σ λ_k ∇U_k = 0 with the U_k
+//! equal, every λ_k > 0 and Σ λ_k = 1, solved by Newton's method in (x, y, λ) from each cell
+//! around which ∇U winds and where no smooth point was found, for every pair and every triple
+//! of the polygon's edges that are about equally near there.
+//!
+//! - On a crease of two edges U_t is a V across it, each side rising away from it (the larger
+//!   of the two fields, each larger on its own side). Along it the curvature of
+//!   (1 − λ) ∇²U_A + λ ∇²U_B on the crease's tangent decides: positive, a minimum of U_t
+//!   (index +1); negative, a saddle (index −1), so that Poincaré–Hopf holds with them counted.
+//! - Where three creases meet (three edges equally near, as where a U-shaped notch's corner
+//!   bisectors join its midline) with 0 strictly inside the triangle of the three gradients,
+//!   U_t rises in every direction: a minimum.
 
 use glam::DVec2;
 use serde::Serialize;
@@ -21,20 +27,25 @@ use crate::field::{Field, FieldSample};
 use crate::shape::Shape;
 
 /// How a critical point on a crease lies there.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Crease {
     /// The polygon obstacle, by index.
     pub obstacle: usize,
-    /// Its two edges that are equally near, ascending (edge k runs from vertex k to k + 1).
-    pub edges: [usize; 2],
-    /// The curvature of U_t along the crease: positive at a minimum, negative at a saddle.
-    pub curvature_along: f64,
-    /// |∇U_A − ∇U_B|, the jump of ∇U_t across the crease: how sharp the V is.
+    /// Its edges that are equally near there, ascending (edge k runs from vertex k to k + 1):
+    /// two on a crease, three where creases meet.
+    pub edges: Vec<usize>,
+    /// The curvature of U_t along the crease: positive at a minimum, negative at a saddle;
+    /// `None` where creases meet (there is no one direction along).
+    pub curvature_along: Option<f64>,
+    /// The largest jump of ∇U_t between two of the sides, |∇U_A − ∇U_B|: how sharp the kink is.
     pub slope_jump: f64,
 }
 
 /// Newton steps before a start is given up.
 const MAX_STEPS: usize = 60;
+
+/// The most edges about equally near a start that are tried (in pairs and triples).
+const MAX_NEAR_EDGES: usize = 6;
 
 /// The critical points on creases near `candidates` (cells of side `cell` with a winding and no
 /// smooth point among `smooth`), in the order found, without duplicates. Stops early, with what
@@ -51,9 +62,6 @@ pub(super) fn crease_points(
         points.iter().any(|q| q.position.distance(p) <= distance)
     };
     for &start in candidates {
-        if solver.work.exhausted() {
-            break;
-        }
         if near(start, smooth, cell) {
             continue;
         }
@@ -61,176 +69,259 @@ pub(super) fn crease_points(
             let Shape::Polygon(vertices) = &term.shape else {
                 continue;
             };
-            let Some(edges) = facing_edges(vertices, start, cell) else {
-                continue;
-            };
-            if let Some(point) = solve(field, solver, index, vertices, edges, start, cell)
-                && !near(point.position, smooth, solver.merge_distance)
-                && !near(point.position, &found, solver.merge_distance)
-            {
-                found.push(point);
+            let edges = near_edges(vertices, start, cell);
+            for sides in pairs_and_triples(&edges) {
+                if solver.work.exhausted() {
+                    return found;
+                }
+                let problem = Problem {
+                    field,
+                    solver,
+                    index,
+                    vertices,
+                    sides: &sides,
+                };
+                if let Some(point) = problem.solve(start, cell)
+                    && !near(point.position, smooth, solver.merge_distance)
+                    && !near(point.position, &found, solver.merge_distance)
+                {
+                    found.push(point);
+                }
             }
         }
     }
     found
 }
 
-/// The polygon's edge nearest `p` and the nearest other edge whose nearest point is elsewhere
-/// and no more than `slack` farther: the two sides of a crease within `slack` of `p`. `None`
-/// inside the polygon or with no such pair.
-fn facing_edges(vertices: &[DVec2], p: DVec2, slack: f64) -> Option<[usize; 2]> {
+/// The polygon's edges whose distance from `p` is within `slack` of the nearest one's, nearest
+/// first, at most [`MAX_NEAR_EDGES`].
+fn near_edges(vertices: &[DVec2], p: DVec2, slack: f64) -> Vec<usize> {
     let n = vertices.len();
-    let nearest = |k: usize| {
-        let (a, b) = (vertices[k], vertices[(k + 1) % n]);
-        let ab = b - a;
-        let t = ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0);
-        a + t * ab
-    };
-    let feet: Vec<DVec2> = (0..n).map(nearest).collect();
-    let first = (0..n).min_by(|&i, &j| p.distance(feet[i]).total_cmp(&p.distance(feet[j])))?;
-    let d_first = p.distance(feet[first]);
-    if d_first == 0.0 || Shape::Polygon(vertices.to_vec()).distance(p) == 0.0 {
-        return None;
-    }
-    let second = (0..n)
-        .filter(|&k| k != first && feet[k].distance(feet[first]) > 1e-9 * slack)
-        .min_by(|&i, &j| p.distance(feet[i]).total_cmp(&p.distance(feet[j])))?;
-    (p.distance(feet[second]) - d_first <= slack).then_some([first, second])
+    let mut by_distance: Vec<(f64, usize)> =
+        (0..n).map(|k| (edge(vertices, k).distance(p), k)).collect();
+    by_distance.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    let nearest = by_distance.first().map_or(0.0, |d| d.0);
+    by_distance
+        .into_iter()
+        .take_while(|(d, _)| *d - nearest <= slack)
+        .take(MAX_NEAR_EDGES)
+        .map(|(_, k)| k)
+        .collect()
 }
 
-/// Newton's method on the crease of `edges` of polygon obstacle `index` from `start`, steps at
-/// most `cell` long; the point, classified, when it converges to one that is a crease point
-/// (0 < λ < 1, the two edges the nearest there, inside the region).
-fn solve(
-    field: &Field,
-    solver: &Solver,
+/// Every pair and every triple of `edges`, in order.
+fn pairs_and_triples(edges: &[usize]) -> Vec<Vec<usize>> {
+    let n = edges.len();
+    let mut out = Vec::new();
+    for i in 0..n {
+        for j in i + 1..n {
+            out.push(vec![edges[i], edges[j]]);
+        }
+    }
+    for i in 0..n {
+        for j in i + 1..n {
+            for k in j + 1..n {
+                out.push(vec![edges[i], edges[j], edges[k]]);
+            }
+        }
+    }
+    out
+}
+
+/// Edge `k` of the polygon as a wall.
+fn edge(vertices: &[DVec2], k: usize) -> Shape {
+    Shape::Wall([vertices[k], vertices[(k + 1) % vertices.len()]])
+}
+
+/// The balance of one polygon's `sides` (two or three edges) in a field.
+struct Problem<'a> {
+    field: &'a Field,
+    solver: &'a Solver<'a>,
     index: usize,
-    vertices: &[DVec2],
-    edges: [usize; 2],
-    start: DVec2,
-    cell: f64,
-) -> Option<CriticalPoint> {
-    let n = vertices.len();
-    let side = |k: usize| Shape::Wall([vertices[k], vertices[(k + 1) % n]]);
-    let (side_a, side_b) = (side(edges[0]), side(edges[1]));
-    let sample = |p: DVec2, core: &Shape| -> FieldSample {
-        let mut terms = 0;
-        let sample = field.sample_with_core_counting(p, index, core, &mut terms);
-        solver.work.spend(terms);
-        sample
-    };
-    let (mut p, mut lambda) = (start, 0.5);
-    for _ in 0..MAX_STEPS {
-        if solver.work.exhausted() {
-            return None;
-        }
-        let (a, b) = (sample(p, &side_a), sample(p, &side_b));
-        let residual = (1.0 - lambda) * a.gradient + lambda * b.gradient;
-        let gap = a.value - b.value;
-        let scale = a.gradient.length() + b.gradient.length();
-        if residual.length() <= 1e-10 * scale && gap.abs() <= 1e-13 * (a.value.abs() + 1.0) {
-            return classify(field, solver, index, edges, p, Balance { lambda, a, b });
-        }
-        // [[H, ∇U_B − ∇U_A], [(∇U_A − ∇U_B)ᵀ, 0]] (dp, dλ) = −(residual, gap).
-        let h = a.hessian.scaled(1.0 - lambda) + b.hessian.scaled(lambda);
-        let jump = a.gradient - b.gradient;
-        let (dp, dlambda) = solve_bordered(h, jump, -residual, -gap)?;
-        let step = dp.length();
-        let dp = if step > cell { dp * (cell / step) } else { dp };
-        p += dp;
-        lambda += dlambda;
-        if !p.is_finite() || !lambda.is_finite() {
-            return None;
-        }
-    }
-    None
+    vertices: &'a [DVec2],
+    sides: &'a [usize],
 }
 
-/// Solves [[h, −w], [wᵀ, 0]] (x, μ) = (r, s) by Cramer's rule; `None` when it is singular.
-fn solve_bordered(h: crate::field::Hessian, w: DVec2, r: DVec2, s: f64) -> Option<(DVec2, f64)> {
-    // The 3×3 matrix by rows: (h.xx, h.xy, −w.x), (h.xy, h.yy, −w.y), (w.x, w.y, 0).
-    let m = [[h.xx, h.xy, -w.x], [h.xy, h.yy, -w.y], [w.x, w.y, 0.0]];
-    let rhs = [r.x, r.y, s];
-    let det3 = |m: [[f64; 3]; 3]| {
-        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
-    };
-    let det = det3(m);
-    let size = m.iter().flatten().map(|v| v.abs()).fold(0.0, f64::max);
-    // NaN fails too.
-    if det.abs().partial_cmp(&(1e-14 * size * size * size)) != Some(std::cmp::Ordering::Greater) {
-        return None;
-    }
-    let column = |c: usize| {
-        let mut replaced = m;
-        for (row, value) in replaced.iter_mut().zip(rhs) {
-            row[c] = value;
-        }
-        det3(replaced) / det
-    };
-    Some((DVec2::new(column(0), column(1)), column(2)))
-}
-
-/// The two sides' fields at a solution and the weight λ that balances their gradients.
-struct Balance {
-    lambda: f64,
-    a: FieldSample,
-    b: FieldSample,
-}
-
-/// The crease point at `p` if it is one, with its kind from the curvature along the crease.
-fn classify(
-    field: &Field,
-    solver: &Solver,
-    index: usize,
-    edges: [usize; 2],
-    p: DVec2,
-    balance: Balance,
-) -> Option<CriticalPoint> {
-    let Balance { lambda, a, b } = balance;
-    let jump = a.gradient - b.gradient;
-    let term = &field.obstacles()[index];
-    let Shape::Polygon(vertices) = &term.shape else {
-        return None;
-    };
-    let n = vertices.len();
-    let edge_distance = |k: usize| Shape::Wall([vertices[k], vertices[(k + 1) % n]]).distance(p);
-    // The two edges must be the polygon's nearest there, with different nearest points (a
-    // shared vertex is no crease), and the fields must differ (the term reaches p).
-    let nearest = term.shape.distance(p);
-    let tolerance = solver.merge_distance;
-    let on_crease = lambda > 0.0
-        && lambda < 1.0
-        && solver.region().contains(p)
-        && nearest > 0.0
-        && edges
+impl Problem<'_> {
+    /// U_t with the polygon measured to each side alone, at `p`.
+    fn samples(&self, p: DVec2) -> Vec<FieldSample> {
+        self.sides
             .iter()
-            .all(|&k| edge_distance(k) <= nearest + tolerance)
-        && jump.length() > 1e-9 * (a.gradient.length() + b.gradient.length());
-    if !on_crease {
-        return None;
+            .map(|&k| {
+                let mut terms = 0;
+                let sample = self.field.sample_with_core_counting(
+                    p,
+                    self.index,
+                    &edge(self.vertices, k),
+                    &mut terms,
+                );
+                self.solver.work.spend(terms);
+                sample
+            })
+            .collect()
     }
-    let tangent = jump.perp().normalize();
-    let h = a.hessian.scaled(1.0 - lambda) + b.hessian.scaled(lambda);
-    let curvature_along = tangent.dot(h.mul_vec(tangent));
-    let kind = if curvature_along.abs() <= solver.curvature_tolerance {
-        CriticalKind::Degenerate
-    } else if curvature_along > 0.0 {
-        CriticalKind::Minimum
-    } else {
-        CriticalKind::Saddle
-    };
-    Some(CriticalPoint {
-        kind,
-        position: p,
-        potential: a.value,
-        eigenvalues: None,
-        crease: Some(Crease {
-            obstacle: index,
-            edges: [edges[0].min(edges[1]), edges[0].max(edges[1])],
-            curvature_along,
-            slope_jump: jump.length(),
-        }),
-    })
+
+    /// Newton's method from `start`, steps at most `cell` long; the point, classified, when it
+    /// converges to a balance of the sides that is a crease point there.
+    fn solve(&self, start: DVec2, cell: f64) -> Option<CriticalPoint> {
+        let k = self.sides.len();
+        let (mut p, mut lambda) = (start, vec![1.0 / k as f64; k]);
+        for _ in 0..MAX_STEPS {
+            if self.solver.work.exhausted() {
+                return None;
+            }
+            let s = self.samples(p);
+            let residual: DVec2 = s.iter().zip(&lambda).map(|(s, l)| *l * s.gradient).sum();
+            let scale: f64 = s.iter().map(|s| s.gradient.length()).sum();
+            let gaps: Vec<f64> = s[1..].iter().map(|b| s[0].value - b.value).collect();
+            let level = s[0].value.abs() + 1.0;
+            if residual.length() <= 1e-10 * scale && gaps.iter().all(|g| g.abs() <= 1e-13 * level) {
+                return self.classify(p, &lambda, &s);
+            }
+            // Unknowns (x, y, λ_1 … λ_{k−1}), λ_0 = 1 − the rest. Rows: Σ λ ∇U = 0 (two), then
+            // U_0 − U_j = 0 for each j ≥ 1.
+            let n = k + 1;
+            let h = s
+                .iter()
+                .zip(&lambda)
+                .fold(crate::field::Hessian::default(), |h, (s, l)| {
+                    h + s.hessian.scaled(*l)
+                });
+            let mut m = vec![vec![0.0; n + 1]; n];
+            m[0][0] = h.xx;
+            m[0][1] = h.xy;
+            m[1][0] = h.xy;
+            m[1][1] = h.yy;
+            for j in 1..k {
+                let dg = s[j].gradient - s[0].gradient;
+                m[0][1 + j] = dg.x;
+                m[1][1 + j] = dg.y;
+                let dv = s[0].gradient - s[j].gradient;
+                m[1 + j][0] = dv.x;
+                m[1 + j][1] = dv.y;
+                m[1 + j][n] = -gaps[j - 1];
+            }
+            m[0][n] = -residual.x;
+            m[1][n] = -residual.y;
+            let step = solve_linear(m)?;
+            let dp = DVec2::new(step[0], step[1]);
+            let length = dp.length();
+            p += if length > cell {
+                dp * (cell / length)
+            } else {
+                dp
+            };
+            for j in 1..k {
+                lambda[j] += step[1 + j];
+            }
+            lambda[0] = 1.0 - lambda[1..].iter().sum::<f64>();
+            if !p.is_finite() || lambda.iter().any(|l| !l.is_finite()) {
+                return None;
+            }
+        }
+        None
+    }
+
+    /// The crease point at `p` if it is one: every weight strictly between 0 and 1, the sides
+    /// the polygon's nearest edges there with different nearest points (a shared vertex is no
+    /// crease), the fields different (the term reaches p), inside the region. Its kind from the
+    /// curvature along the crease, or a minimum where creases meet.
+    fn classify(&self, p: DVec2, lambda: &[f64], s: &[FieldSample]) -> Option<CriticalPoint> {
+        let term = &self.field.obstacles()[self.index];
+        let nearest = term.shape.distance(p);
+        let tolerance = self.solver.merge_distance;
+        let feet: Vec<DVec2> = self
+            .sides
+            .iter()
+            .map(|&k| p - edge(self.vertices, k).nearest(p).offset)
+            .collect();
+        let distinct_feet = feet
+            .iter()
+            .enumerate()
+            .all(|(i, a)| feet[i + 1..].iter().all(|b| a.distance(*b) > tolerance));
+        let scale: f64 = s.iter().map(|s| s.gradient.length()).sum();
+        let slope_jump = s
+            .iter()
+            .enumerate()
+            .flat_map(|(i, a)| {
+                s[i + 1..]
+                    .iter()
+                    .map(move |b| (a.gradient - b.gradient).length())
+            })
+            .fold(0.0, f64::max);
+        let on_crease = lambda.iter().all(|l| *l > 0.0 && *l < 1.0)
+            && self.solver.region().contains(p)
+            && nearest > 0.0
+            && self
+                .sides
+                .iter()
+                .all(|&k| edge(self.vertices, k).distance(p) <= nearest + tolerance)
+            && distinct_feet
+            && slope_jump > 1e-9 * scale;
+        if !on_crease {
+            return None;
+        }
+        let (kind, curvature_along) = if let [a, b] = s {
+            let tangent = (a.gradient - b.gradient).perp().normalize();
+            let h = a.hessian.scaled(lambda[0]) + b.hessian.scaled(lambda[1]);
+            let curvature = tangent.dot(h.mul_vec(tangent));
+            let kind = if curvature.abs() <= self.solver.curvature_tolerance {
+                CriticalKind::Degenerate
+            } else if curvature > 0.0 {
+                CriticalKind::Minimum
+            } else {
+                CriticalKind::Saddle
+            };
+            (kind, Some(curvature))
+        } else {
+            (CriticalKind::Minimum, None)
+        };
+        let mut edges = self.sides.to_vec();
+        edges.sort_unstable();
+        Some(CriticalPoint {
+            kind,
+            position: p,
+            potential: s[0].value,
+            eigenvalues: None,
+            crease: Some(Crease {
+                obstacle: self.index,
+                edges,
+                curvature_along,
+                slope_jump,
+            }),
+        })
+    }
+}
+
+/// Solves the n × n system in the augmented matrix `m` (n rows of n + 1) by Gaussian
+/// elimination with partial pivoting; `None` when it is singular.
+fn solve_linear(mut m: Vec<Vec<f64>>) -> Option<Vec<f64>> {
+    let n = m.len();
+    let size = m
+        .iter()
+        .flat_map(|row| row[..n].iter())
+        .map(|v| v.abs())
+        .fold(0.0, f64::max);
+    for col in 0..n {
+        let pivot = (col..n).max_by(|&a, &b| m[a][col].abs().total_cmp(&m[b][col].abs()))?;
+        // NaN fails too.
+        if m[pivot][col].abs().partial_cmp(&(1e-14 * size)) != Some(std::cmp::Ordering::Greater) {
+            return None;
+        }
+        m.swap(col, pivot);
+        let (upper, lower) = m.split_at_mut(col + 1);
+        let pivot_row = &upper[col];
+        for row in lower.iter_mut() {
+            let factor = row[col] / pivot_row[col];
+            for (value, above) in row[col..].iter_mut().zip(&pivot_row[col..]) {
+                *value -= factor * above;
+            }
+        }
+    }
+    let mut x = vec![0.0; n];
+    for row in (0..n).rev() {
+        let tail: f64 = (row + 1..n).map(|c| m[row][c] * x[c]).sum();
+        x[row] = (m[row][n] - tail) / m[row][row];
+    }
+    Some(x)
 }

@@ -47,7 +47,7 @@ pub enum CriticalKind {
 
 /// A point where ∇U_t = 0, or, on a crease of a polygon's distance, where 0 lies between the
 /// one-sided gradients ([`Crease`]).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct CriticalPoint {
     /// Its type: by the Hessian, or on a crease by the curvature along it.
     pub kind: CriticalKind,

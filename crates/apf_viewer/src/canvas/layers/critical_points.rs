@@ -51,11 +51,11 @@ pub fn paint(p: &mut Painting<'_>) {
         let c = p.t.to_screen(point.position);
         style::marker(p.painter, c, symbol(report, point).style(), vec2(1.0, 0.0));
         if hover.is_some_and(|h| h.distance(c) < HOVER) {
-            hovered = Some(*point);
+            hovered = Some(point);
         }
     }
     if let Some(point) = hovered {
-        p.tooltip(tooltip(report, &point));
+        p.tooltip(tooltip(report, point));
     }
 }
 
@@ -67,17 +67,26 @@ fn tooltip(report: &AnalysisReport, point: &CriticalPoint) -> String {
         "x = ({:.4}, {:.4}) m\nU_t = {:.5}",
         point.position.x, point.position.y, point.potential
     );
-    match (point.crease, point.eigenvalues) {
-        (Some(crease), _) => format!(
-            "{kind} on a crease of o{}: its edges {} and {} are equally near, so ∇U_t jumps \
-             there instead of vanishing\n{place}\ncurvature along the crease {:.3}, jump of \
-             ∇U_t across it {:.3}",
-            crease.obstacle,
-            crease.edges[0],
-            crease.edges[1],
-            crease.curvature_along,
-            crease.slope_jump
-        ),
+    match (&point.crease, point.eigenvalues) {
+        (Some(crease), _) => {
+            let names: Vec<String> = crease.edges.iter().map(usize::to_string).collect();
+            let (edges, shape) = match names.as_slice() {
+                [a, b] => (format!("edges {a} and {b}"), "a crease"),
+                [first @ .., last] => (
+                    format!("edges {} and {last}", first.join(", ")),
+                    "a meeting of creases",
+                ),
+                [] => (String::new(), "a crease"),
+            };
+            let along = crease.curvature_along.map_or(String::new(), |c| {
+                format!("curvature along the crease {c:.3}, ")
+            });
+            format!(
+                "{kind} on {shape} of o{}: its {edges} are equally near, so ∇U_t jumps there \
+                 instead of vanishing\n{place}\n{along}jump of ∇U_t across it {:.3}",
+                crease.obstacle, crease.slope_jump
+            )
+        }
         (None, Some([low, high])) => {
             format!("{kind}\n{place}\nHessian eigenvalues {low:.3}, {high:.3}")
         }
@@ -106,8 +115,8 @@ mod tests {
         point.eigenvalues = None;
         point.crease = Some(Crease {
             obstacle: 2,
-            edges: [0, 1],
-            curvature_along: 8.4716,
+            edges: vec![0, 1],
+            curvature_along: Some(8.4716),
             slope_jump: 1.4642,
         });
         let text = tooltip(&report, &point);
