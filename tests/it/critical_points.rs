@@ -291,3 +291,25 @@ fn the_minimum_where_a_u_notch_s_creases_meet_is_found() {
     }
     assert_the_robot_stops_near(&scene, point.position);
 }
+
+#[test]
+fn the_steepest_obstacle_allowed_leaves_one_minimum_at_the_goal() {
+    // γ_o = 10⁸, the most validation takes: the solve's tolerance scales with that curvature,
+    // and the goal's gentle bowl gave three "minima" millimetres apart until they were polished.
+    let scene = Scene::from_json(
+        r#"{"goal": {"position": [3, 0], "sigma": 0.5},
+            "obstacles": [{"polygon": [[0.9, 0.15], [1.4, 0.15], [1.4, -0.8], [1.6, -0.8],
+                                       [1.6, 0.35], [0.9, 0.35]], "gamma": 1e8}],
+            "robot": {"start": [0, 0]}}"#,
+    )
+    .expect("valid");
+    let found = search(&scene);
+    let minima: Vec<_> = found
+        .points
+        .iter()
+        .filter(|p| p.kind == CriticalKind::Minimum)
+        .collect();
+    assert_eq!(minima.len(), 1, "{minima:?}");
+    assert!(minima[0].position.distance(DVec2::new(3.0, 0.0)) < 1e-9);
+    assert_eq!(found.spurious_minima, 0);
+}

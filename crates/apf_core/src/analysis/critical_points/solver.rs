@@ -104,6 +104,7 @@ impl<'a> Solver<'a> {
         let mut mu = 1e-6 * (h.xx * h.xx + 2.0 * h.xy * h.xy + h.yy * h.yy) + f64::MIN_POSITIVE;
         for _ in 0..200 {
             if merit.sqrt() <= self.gradient_tolerance {
+                let p = self.polish(p, sample);
                 return self.region.contains(p).then_some(p);
             }
             if self.work.exhausted() {
@@ -140,6 +141,28 @@ impl<'a> Solver<'a> {
             }
         }
         (merit.sqrt() <= self.gradient_tolerance && self.region.contains(p)).then_some(p)
+    }
+
+    /// A few Newton steps past the tolerance, each kept only while |∇U| falls: the tolerance
+    /// scales with the steepest term's curvature, which with a γ of 10⁸ left a point of the
+    /// goal's gentle bowl millimetres off, and three "minima" around one.
+    fn polish(&self, mut p: DVec2, mut sample: FieldSample) -> DVec2 {
+        for _ in 0..8 {
+            let (h, g) = (sample.hessian, sample.gradient);
+            let det = h.determinant();
+            if g == DVec2::ZERO || !det.is_normal() {
+                break;
+            }
+            let trial = p - DVec2::new(h.yy * g.x - h.xy * g.y, h.xx * g.y - h.xy * g.x) / det;
+            let trial_sample = self.work.sample(self.field, trial);
+            // A NaN ends it too.
+            let smaller = trial_sample.gradient.length().partial_cmp(&g.length());
+            if smaller != Some(std::cmp::Ordering::Less) {
+                break;
+            }
+            (p, sample) = (trial, trial_sample);
+        }
+        p
     }
 
     /// Descends U_t from `start` to a minimum (Newton where the Hessian is positive definite,
