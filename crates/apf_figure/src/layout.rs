@@ -198,7 +198,14 @@ pub fn figure_svg(scene: &Scene, figure: &Figure) -> Result<String, FigureError>
     draw_obstacles(&mut svg, &frame, scene, &mut legend);
     draw_attractors(&mut svg, &frame, scene, &field, &mut legend);
     if figure.layers.path {
-        draw_paths(&mut svg, &frame, scene, &field, &mut legend);
+        draw_paths(
+            &mut svg,
+            &frame,
+            scene,
+            &field,
+            figure.layers.heatmap,
+            &mut legend,
+        );
     }
     if let Some(paths) = &figure.family {
         family_paths(&mut svg, &frame, paths, &mut legend);
@@ -868,8 +875,12 @@ mod tests {
         let (x, y) = frame.px(scene.attractors[0].position);
         assert!(out.contains(&marker(Symbol::Attractor.style(), x, y, (1.0, 0.0))));
         // Every symbol of the default scene but the paths (named with their outcome) and the
-        // canvas's robot; no spurious minimum nor degenerate point there.
-        let absent = [Symbol::SpuriousMinimum, Symbol::Degenerate];
+        // canvas's robot; no spurious minimum nor degenerate point there, and nothing moves.
+        let absent = [
+            Symbol::SpuriousMinimum,
+            Symbol::Degenerate,
+            Symbol::ObstacleTrajectory,
+        ];
         let named_apart = [Symbol::UnicyclePath, Symbol::HolonomicPath, Symbol::Robot];
         for symbol in Symbol::ALL
             .into_iter()
@@ -884,6 +895,21 @@ mod tests {
         let active = Symbol::ObstacleActiveRegion.style();
         assert!(out.contains(&format!(r#"stroke="{}""#, active.stroke.hex())));
         assert!(!out.contains("#ffd92f"), "the old goal colour is gone");
+    }
+
+    #[test]
+    fn a_moving_obstacle_s_way_is_drawn_and_named() {
+        let scene = apf_core::presets::preset("crossing-obstacle")
+            .and_then(|p| p.scene().ok())
+            .expect("a preset");
+        let out = svg(&scene, HeatmapScale::default());
+        let way = Symbol::ObstacleTrajectory.style();
+        let name = escape(Symbol::ObstacleTrajectory.name());
+        assert!(out.contains(&format!(">{name}")));
+        // Over the heatmap, in the table's faint white, dashed.
+        let attrs = stroke_layers(way, true, false);
+        assert!(out.contains(&attrs[0]), "{}", attrs[0]);
+        assert!(!svg(&Scene::paper_default(), HeatmapScale::default()).contains(&name));
     }
 
     #[test]

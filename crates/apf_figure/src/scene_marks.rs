@@ -189,12 +189,15 @@ fn positions(run: &sim::Simulation) -> Vec<DVec2> {
     run.ticks.iter().map(|t| t.position).collect()
 }
 
-/// The simulated holonomic and unicycle paths, simplified to the figure's resolution.
+/// The simulated holonomic and unicycle paths, simplified to the figure's resolution, and the
+/// ways of the moving obstacles during the unicycle's run (drawn for a `heatmap` under them or a
+/// white figure).
 pub fn draw_paths(
     out: &mut String,
     frame: &Frame,
     scene: &Scene,
     field: &Field,
+    heatmap: bool,
     legend: &mut Legend,
 ) {
     // A path never needs more points than the figure has pixels along it.
@@ -212,6 +215,17 @@ pub fn draw_paths(
         Symbol::HolonomicPath.style(),
     );
     let unicycle = sim::simulate(field, &scene.robot, Model::Unicycle);
+    // Where the moving obstacles go while the unicycle runs, as the canvas draws it.
+    let ways = field.obstacle_ways(unicycle.time);
+    for (_, way) in &ways {
+        // Faint white over the heatmap, grey on a white figure.
+        for attrs in stroke_layers(Symbol::ObstacleTrajectory.style(), heatmap, false) {
+            polyline(out, frame, way, false, &attrs);
+        }
+    }
+    if !ways.is_empty() {
+        legend.push_symbol(Symbol::ObstacleTrajectory);
+    }
     let path = simplify_to(&positions(&unicycle), tolerance, budget);
     legend.keep_clear.extend(&path);
     shared_polyline(

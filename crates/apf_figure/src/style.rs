@@ -183,6 +183,8 @@ pub enum Symbol {
     Obstacle,
     /// An obstacle's active region R_o* (eq. 3).
     ObstacleActiveRegion,
+    /// The way a moving obstacle goes during the run (beyond the paper).
+    ObstacleTrajectory,
     /// A local attractor x_a.
     Attractor,
     /// An attractor's active region R_a* (eq. 6).
@@ -294,6 +296,17 @@ const STYLES: [Style; Symbol::ALL.len()] = [
         1.6,
         Some(Dash { on: 7.0, off: 5.0 }),
     ),
+    // Faint: where the obstacle will be, under what is there now.
+    Style {
+        stroke_on_white: Some(Rgba::new(70, 70, 70, 150)),
+        ..stroke(
+            "moving obstacle's way",
+            Shape::Line,
+            Rgba::new(255, 255, 255, 110),
+            1.5,
+            Some(Dash { on: 5.0, off: 5.0 }),
+        )
+    },
     marker(
         "local attractor x_a",
         Shape::Diamond,
@@ -415,11 +428,12 @@ const STYLES: [Style; Symbol::ALL.len()] = [
 
 impl Symbol {
     /// Every symbol, in the order the legends list them.
-    pub const ALL: [Self; 18] = [
+    pub const ALL: [Self; 19] = [
         Self::Goal,
         Self::Start,
         Self::Obstacle,
         Self::ObstacleActiveRegion,
+        Self::ObstacleTrajectory,
         Self::Attractor,
         Self::AttractorActiveRegion,
         Self::AttractorAxis,

@@ -135,6 +135,9 @@ impl ObstacleTerm {
     }
 }
 
+/// The steps of [`Field::obstacle_ways`]: enough for a way of a few turns to look smooth.
+pub const TRAJECTORY_STEPS: usize = 200;
+
 /// The total potential field U_t = U_d + ΣU_o + ΣU_a of a validated scene, eq. (7).
 ///
 /// Built with [`Field::new`], which validates the scene and resolves each attractor's α_a. Each
@@ -314,6 +317,20 @@ impl Field {
     /// Whether obstacle `index` moves.
     pub fn obstacle_moves(&self, index: usize) -> bool {
         self.motions.get(index).is_some_and(Option::is_some)
+    }
+
+    /// The way each moving obstacle's anchor goes from t = 0 to `until`, in
+    /// [`TRAJECTORY_STEPS`] equal steps, as (obstacle index, points), by index.
+    pub fn obstacle_ways(&self, until: f64) -> Vec<(usize, Vec<DVec2>)> {
+        (0..self.obstacles.len())
+            .filter(|&i| self.obstacle_moves(i))
+            .map(|i| {
+                let points = (0..=TRAJECTORY_STEPS)
+                    .map(|k| self.obstacle_position(i, until * k as f64 / TRAJECTORY_STEPS as f64))
+                    .collect();
+                (i, points)
+            })
+            .collect()
     }
 
     /// `field` with its truncation radii computed.

@@ -73,10 +73,16 @@ fn flat_fraction(grid: &Grid, scale: &HeatScale) -> f64 {
 fn the_legend_lists_exactly_the_symbols_drawn() {
     let mut harness = harness();
     // The default scene draws every symbol but a spurious minimum and a degenerate point (its
-    // critical points are the global minimum, the obstacle's peak and the saddle beside it).
+    // critical points are the global minimum, the obstacle's peak and the saddle beside it), and
+    // a moving obstacle's way (nothing moves).
     let default_view: Vec<Symbol> = Symbol::ALL
         .into_iter()
-        .filter(|s| !matches!(s, Symbol::SpuriousMinimum | Symbol::Degenerate))
+        .filter(|s| {
+            !matches!(
+                s,
+                Symbol::SpuriousMinimum | Symbol::Degenerate | Symbol::ObstacleTrajectory
+            )
+        })
         .collect();
     assert_eq!(legend(&harness), names(&default_view));
     let report = &report(&harness);
@@ -448,4 +454,23 @@ fn the_streamlines_and_the_path_are_tessellated_once_per_change_not_per_frame() 
         harness.step();
     }
     assert_eq!(tessellations(&harness), after);
+}
+
+#[test]
+fn a_moving_obstacle_adds_its_way_to_the_legend() {
+    let mut harness = harness();
+    let way = Symbol::ObstacleTrajectory.name().to_owned();
+    assert!(!legend(&harness).contains(&way));
+    let crossing = apf_core::presets::preset("crossing-obstacle")
+        .expect("a preset")
+        .scene()
+        .expect("valid");
+    harness
+        .state_mut()
+        .submit(apf_viewer::command::DocumentCommand::Load(Box::new(
+            crossing,
+        )))
+        .expect("valid");
+    harness.run_steps(3);
+    assert!(legend(&harness).contains(&way), "{:?}", legend(&harness));
 }

@@ -33,12 +33,16 @@ pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
     });
     let regions = elements.iter().zip(reports);
     let regions = regions.map(|(o, r)| (o.position(), r.active_radius));
-    element_symbols(
+    let mut symbols = element_symbols(
         view.t,
         [Symbol::Obstacle, Symbol::ObstacleActiveRegion],
         markers,
         regions,
-    )
+    );
+    if view.outputs.moving_field.is_dynamic() {
+        symbols.push(Symbol::ObstacleTrajectory);
+    }
+    symbols
 }
 
 /// The tooltip of obstacle `i`: its name, position, radius, β, γ and R_o*.
@@ -67,7 +71,7 @@ fn tooltip(p: &Painting<'_>, i: usize) -> Option<String> {
 }
 
 /// The faint trajectory of each moving obstacle's anchor, from the start to the end of the run
-/// (or of its time limit while the run is under way), in 200 steps.
+/// (or of its time limit while the run is under way).
 fn trajectories(p: &LayerView<'_>) -> Vec<egui::Shape> {
     let field = &p.outputs.moving_field;
     if !field.is_dynamic() {
@@ -79,22 +83,18 @@ fn trajectories(p: &LayerView<'_>) -> Vec<egui::Shape> {
     } else {
         run.time
     };
-    let stroke = Stroke::new(1.5, Color32::from_rgba_unmultiplied(255, 255, 255, 110));
-    let samples = 200;
-    (0..field.obstacles().len())
-        .filter(|&i| field.obstacle_moves(i))
-        .flat_map(|i| {
-            let points: Vec<egui::Pos2> = (0..=samples)
-                .map(|k| {
-                    let t = end * f64::from(k) / f64::from(samples);
-                    p.t.to_screen(field.obstacle_position(i, t))
-                })
-                .collect();
+    let way = Symbol::ObstacleTrajectory.style();
+    let heatmap = p.heatmap_shown();
+    field
+        .obstacle_ways(end)
+        .into_iter()
+        .flat_map(|(_, points)| {
+            let points: Vec<egui::Pos2> = points.into_iter().map(|q| p.t.to_screen(q)).collect();
             // Only what crosses the canvas: an obstacle at 1000 m/s runs hundreds of
             // kilometres, millions of dashes, off it.
             visible_runs(p.t, &points)
                 .into_iter()
-                .flat_map(|run| egui::Shape::dashed_line(&run, stroke, 5.0, 5.0))
+                .flat_map(|run| style::line_shapes(&run, way, heatmap))
                 .collect::<Vec<_>>()
         })
         .collect()
