@@ -502,7 +502,7 @@ try {
   const [familyDownload] = await Promise.all([page.waitForEvent("download", { timeout: 60000 }), clickWidget("export_svg")]);
   const familySvg = readFileSync(await familyDownload.path(), "utf8");
   const familyGroup = familySvg.split('<g id="family">')[1]?.split("</g>")[0] ?? "";
-  check(count(familyGroup, "<path") === 12 && familySvg.includes("α_a[0] = 0.4 α̃ to α_a[0] = 0.9 α̃ (6 runs)"), `the SVG export of the sweep draws its six paths with the legend entry (${count(familyGroup, "<path")} paths in the family group)`);
+  check(count(familyGroup, "<path") === 12 && familySvg.includes("α_a[0] = 0.4 α̃ … 0.9 α̃ (6 runs)"), `the SVG export of the sweep draws its six paths with the legend entry (${count(familyGroup, "<path")} paths in the family group)`);
   if (process.env.APF_BIN) {
     const dir = tempDir("apf-render-");
     writeFileSync(join(dir, "scene.json"), JSON.stringify((await state()).scene));
@@ -513,7 +513,7 @@ try {
     const numbers = (text) => (text.split('<g id="family">')[1]?.split("</g>")[0] ?? "").match(/-?\d+(\.\d+)?/g) ?? [];
     const [ours, theirs] = [numbers(familySvg), numbers(cli)];
     const worst = ours.length === theirs.length ? Math.max(0, ...ours.map((v, k) => Math.abs(v - theirs[k]))) : Infinity;
-    check(ours.length > 1000 && worst <= 0.01 && cli.includes("α_a[0] = 0.4 α̃ to α_a[0] = 0.9 α̃ (6 runs)"), `the family matches \`apf render --sweep\` of the same settings (${ours.length} numbers, largest difference ${worst} px, same legend)`);
+    check(ours.length > 1000 && worst <= 0.01 && cli.includes("α_a[0] = 0.4 α̃ … 0.9 α̃ (6 runs)"), `the family matches \`apf render --sweep\` of the same settings (${ours.length} numbers, largest difference ${worst} px, same legend)`);
     console.log(`  info the two Figure 12a SVGs are ${cli === familySvg ? "byte-identical" : "not byte-identical"}`);
   }
   const started = await page.evaluate(() => window.apf.start_sweep("robot.start.1", -0.3, 0.3, 300));

@@ -23,7 +23,8 @@ pub fn list(json: bool) -> Result<(), CliError> {
                     "change": f.change,
                     "size": format!("{}x{}", f.size.0, f.size.1),
                     "paper_caption": f.paper_caption,
-                    // The family of runs, as the `apf render --sweep` arguments that draw it.
+                    // The family of runs as `apf render --sweep` arguments: the figure draws
+                    // these runs or some of them (12a: the paper's three of the six).
                     "sweep": f.sweep.map(|s| serde_json::json!({
                         "param": s.path,
                         "from": s.from,

@@ -577,7 +577,7 @@ fn render_overlays_a_sweep_family_as_in_figure_12a() {
     // Each member: a black outline and its coloured line.
     assert_eq!(family.matches("<path ").count(), 12);
     assert!(
-        svg.contains("α_a[0] = 0.4 α̃ to α_a[0] = 0.9 α̃ (6 runs)"),
+        svg.contains("α_a[0] = 0.4 α̃ … 0.9 α̃ (6 runs)"),
         "the family's legend entry"
     );
     // The same family, drawn twice, is the same figure.

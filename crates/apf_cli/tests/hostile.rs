@@ -191,6 +191,11 @@ fn the_error_line_cannot_be_broken() {
             "scene: the text is empty (a scene file starts with {)",
         ),
         (
+            "blank.json",
+            "  \n\n\t \n",
+            "scene: the text is empty (a scene file starts with {)",
+        ),
+        (
             "newline.json",
             "{\"goal\": {\"position\": [0, 0]}, \"a\nb\": 1}",
             "scene: a string holds a line break or a control character (line 2, column 0)",

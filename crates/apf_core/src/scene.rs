@@ -740,6 +740,12 @@ impl Scene {
             return Err(SceneError::TooLarge { bytes: text.len() });
         }
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        if text.trim().is_empty() {
+            return Err(SceneError::Syntax {
+                field: "scene".to_owned(),
+                message: crate::text::EMPTY_TEXT.to_owned(),
+            });
+        }
         let mut deserializer = serde_json::Deserializer::from_str(text);
         let typed: Result<Self, _> = serde_path_to_error::deserialize(&mut deserializer);
         // Well-formed JSON of the wrong shape (`[1, 2]`) is refused for its shape: serde's
@@ -1109,14 +1115,33 @@ impl Scene {
         (terms * copies).max(1.0)
     }
 
-    /// The obstacles (indices, ascending) whose body, where the scene places it, comes closer
-    /// to `p` than the robot's radius: a robot centred at `p` would overlap them, as the run's
-    /// collision test counts it. Empty when `p` is clear.
+    /// The obstacles (indices, ascending) whose body, where the scene places it (at t = 0),
+    /// comes closer to `p` than the robot's radius: a robot centred at `p` would overlap them,
+    /// as the run's collision test counts it. Empty when `p` is clear.
     pub fn obstacles_overlapping_robot_at(&self, p: DVec2) -> Vec<usize> {
+        self.obstacles_within(p, self.robot.radius, |_| true)
+    }
+
+    /// The still obstacles (indices, ascending) that a robot anywhere within the goal tolerance
+    /// of x_d would overlap: their body comes closer to x_d than the robot's radius less the
+    /// tolerance. With any, no run reaches the goal; a moving obstacle may clear it later and is
+    /// left out.
+    pub fn obstacles_blocking_goal(&self) -> Vec<usize> {
+        let reach = self.robot.radius - self.robot.goal_tolerance;
+        self.obstacles_within(self.goal.position, reach, |o| o.motion.is_none())
+    }
+
+    /// The obstacles of `kind` whose body comes closer to `p` than `distance`, ascending.
+    fn obstacles_within(
+        &self,
+        p: DVec2,
+        distance: f64,
+        kind: impl Fn(&Obstacle) -> bool,
+    ) -> Vec<usize> {
         self.obstacles
             .iter()
             .enumerate()
-            .filter(|(_, o)| o.gap(p) < self.robot.radius)
+            .filter(|(_, o)| kind(o) && o.gap(p) < distance)
             .map(|(index, _)| index)
             .collect()
     }

@@ -83,7 +83,8 @@ fn too_much_work(count: usize, total: f64) -> String {
 pub const MAX_SWEEP_TICKS: f64 = 2.0e8;
 
 /// `count` evenly spaced values from `from` to `to`, both included (`from` alone when `count` is
-/// 1), each rounded to 15 significant digits so that the steps of decimal bounds are decimal.
+/// 1), each rounded to 15 significant digits of the larger bound, so that the steps of decimal
+/// bounds are decimal.
 pub fn sweep_values(from: f64, to: f64, count: usize) -> Result<Vec<f64>, SweepError> {
     if count == 0 || count > 100_000 {
         return Err(SweepError::BadCount(format!(
@@ -110,10 +111,19 @@ pub fn sweep_values(from: f64, to: f64, count: usize) -> Result<Vec<f64>, SweepE
                 if k + 1 == count {
                     to
                 } else if span.is_finite() {
-                    // To 15 significant digits: 0.4 + 0.5 · 2/5 is 0.6000000000000001 in f64,
-                    // which the CSV and the legends then printed; the value meant is 0.6.
+                    // To 15 significant digits of the larger bound: 0.4 + 0.5 · 2/5 is
+                    // 0.6000000000000001 in f64, which the CSV and the legends printed, and
+                    // −0.1 + 0.3 · 1/3 is 1.4e-17; the values meant are 0.6 and 0. Whole values
+                    // of 10¹⁵ and more keep every digit.
                     let value = from + span * k as f64 / (count - 1) as f64;
-                    format!("{value:.14e}").parse().unwrap_or(value)
+                    let scale = from.abs().max(to.abs());
+                    if scale > 0.0 {
+                        let magnitude = scale.log10().floor() as i32;
+                        let decimals = (14 - magnitude).clamp(0, 330) as usize;
+                        format!("{value:.decimals$}").parse().unwrap_or(value)
+                    } else {
+                        value
+                    }
                 } else {
                     from * (1.0 - t) + to * t
                 }
@@ -184,19 +194,38 @@ pub fn parameter_axis_label(path: &str) -> String {
     }
 }
 
-/// A member of a family, for a legend: `α_a[0] = 0.4 α̃`, `y_s = 0.05 m`, `path = value` for a
-/// path without a symbol. Four significant digits.
-pub fn parameter_label(path: &str, value: f64) -> String {
+/// A value of a sweep parameter with its unit: `0.4 α̃`, `0.05 m`, `182°`, a bare number for a
+/// path without one. Four significant digits.
+pub fn parameter_value(path: &str, value: f64) -> String {
     let v = Num(crate::text::significant(value, 4));
+    match parameter_symbol(path) {
+        Some((_, "")) | None => v.to_string(),
+        Some((_, "°")) => format!("{v}°"),
+        Some((_, unit)) => format!("{v} {unit}"),
+    }
+}
+
+/// A member of a family, for a legend: `α_a[0] = 0.4 α̃`, `y_s = 0.05 m`, `start at 182°`,
+/// `path = value` for a path without a symbol.
+pub fn parameter_label(path: &str, value: f64) -> String {
+    let shown = parameter_value(path, value);
     if path == START_ANGLE {
         // Short: a legend has three of them, beside the scene.
-        return format!("start at {v}°");
+        return format!("start at {shown}");
     }
     match parameter_symbol(path) {
-        Some((symbol, "")) => format!("{symbol} = {v}"),
-        Some((symbol, unit)) => format!("{symbol} = {v} {unit}"),
-        None => format!("{path} = {v}"),
+        Some((symbol, _)) => format!("{symbol} = {shown}"),
+        None => format!("{path} = {shown}"),
     }
+}
+
+/// A whole family, for a legend or a notice: `α_a[0] = 0.4 α̃ … 0.9 α̃ (6 runs)`.
+pub fn parameter_range_label(path: &str, from: f64, to: f64, count: usize) -> String {
+    format!(
+        "{} … {} ({count} runs)",
+        parameter_label(path, from),
+        parameter_value(path, to)
+    )
 }
 
 /// A copy of `scene` with the number at `path` set to `value`, validated.
@@ -562,6 +591,19 @@ mod tests {
             sweep_values(0.4, 0.9, 6).expect("ok"),
             vec![0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
         );
+        // Through zero: 0, not 1.4e-17.
+        assert_eq!(
+            sweep_values(-0.1, 0.2, 4).expect("ok"),
+            vec![-0.1, 0.0, 0.1, 0.2]
+        );
+        // Whole values of 10¹⁵ keep every digit (a seed sweep).
+        let seeds = sweep_values(1e15, 1e15 + 10.0, 11).expect("ok");
+        assert_eq!(
+            seeds,
+            (0..=10).map(|k| 1e15 + f64::from(k)).collect::<Vec<_>>()
+        );
+        assert_eq!(sweep_values(0.0, 0.0, 3).expect("ok"), vec![0.0; 3]);
+        assert_eq!(sweep_values(-1e300, 1e300, 3).expect("ok")[1], 0.0);
         assert!(sweep_values(0.0, 1.0, 0).is_err());
     }
 
@@ -584,5 +626,13 @@ mod tests {
         );
         assert_eq!(parameter_axis_label("obstacles.1.gamma"), "γ_o[1] [1/m²]");
         assert_eq!(parameter_axis_label("robot.seed"), "robot.seed");
+        assert_eq!(
+            parameter_range_label("attractors.0.alpha_ratio", 0.4, 0.9, 6),
+            "α_a[0] = 0.4 α̃ … 0.9 α̃ (6 runs)"
+        );
+        assert_eq!(
+            parameter_range_label(START_ANGLE, 182.0, 198.0, 3),
+            "start at 182° … 198° (3 runs)"
+        );
     }
 }

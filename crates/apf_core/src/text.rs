@@ -27,7 +27,9 @@ pub fn significant(value: f64, digits: i32) -> f64 {
         return value;
     }
     let scale = 10f64.powi(digits - 1 - value.abs().log10().floor() as i32);
-    (value * scale).round() / scale
+    // Below about 1e-292 the scale overflows to infinity: such a value is kept as it is.
+    let rounded = (value * scale).round() / scale;
+    if rounded.is_finite() { rounded } else { value }
 }
 
 /// The longest run of echoed user text (a key, a name) kept in a message, in characters.
@@ -89,13 +91,16 @@ pub fn split_json_place(message: &str) -> (&str, Option<(u64, u64)>) {
     }
 }
 
+/// The syntax message of a text with nothing but white space in it, or nothing at all.
+pub const EMPTY_TEXT: &str = "the text is empty (a scene file starts with {)";
+
 /// serde_json's syntax messages ("expected value at line 1 column 1") in plain words, with
 /// the place (`the text is not JSON (a scene file starts with {) (line 1, column 1)`); `None`
 /// for a message that is not about JSON syntax (a schema error such as a missing field).
 pub fn plain_json_syntax(message: &str) -> Option<String> {
     let (what, place) = split_json_place(message);
-    if what == "EOF while parsing a value" && place == Some((1, 0)) {
-        return Some("the text is empty (a scene file starts with {)".to_owned());
+    if what == EMPTY_TEXT || (what == "EOF while parsing a value" && place == Some((1, 0))) {
+        return Some(EMPTY_TEXT.to_owned());
     }
     if what.starts_with("EOF while parsing") {
         // The place is where the text ends: its column says nothing more (0 after a newline).
@@ -108,7 +113,7 @@ pub fn plain_json_syntax(message: &str) -> Option<String> {
     }
     let words = match what {
         "expected value" => "the text is not JSON (a scene file starts with {)",
-        "number out of range" => "a number is beyond what a 64-bit float holds (about ±1.8e308)",
+        "number out of range" => "a number is beyond what a 64-bit float holds, about ±1.8e308",
         "trailing characters" => "there is more text after the scene's closing }",
         "key must be a string" => "a name is not in double quotes",
         "expected `,` or `}`" => "a comma or a closing } is missing",
@@ -174,7 +179,7 @@ mod tests {
         assert_eq!(
             plain_json_syntax("number out of range at line 1 column 79").as_deref(),
             Some(
-                "a number is beyond what a 64-bit float holds (about ±1.8e308) (line 1, column 79)"
+                "a number is beyond what a 64-bit float holds, about ±1.8e308 (line 1, column 79)"
             )
         );
         assert_eq!(

@@ -492,11 +492,7 @@ fn family_paths(out: &mut String, frame: &Frame, paths: &PathFamily, legend: &mu
         let first = paths.members.first().map_or(0.0, |m| m.0);
         let last = paths.members.last().map_or(0.0, |m| m.0);
         legend.push_other(
-            format!(
-                "{} to {} ({count} runs)",
-                apf_core::sweep::parameter_label(&paths.param, first),
-                apf_core::sweep::parameter_label(&paths.param, last)
-            ),
+            apf_core::sweep::parameter_range_label(&paths.param, first, last, count),
             format!(
                 r#"<defs><linearGradient id="family-swatch">{stops}</linearGradient></defs><rect x="0" y="-2.5" width="22" height="5" fill="url(#family-swatch)"/>"#
             ),

@@ -34,6 +34,34 @@ impl LessonState {
     pub fn highlight(self) -> Option<Highlight> {
         self.open.then(|| LESSON[self.clamped().step].highlight)
     }
+
+    /// The state moved to `step`: arriving at the step that asks to raise α_a above α̃, or at
+    /// one before it, forgets that it was raised, so that the next step asks for it afresh.
+    pub fn at_step(self, step: usize) -> Self {
+        let raise = LESSON
+            .iter()
+            .position(|s| s.task == Some(Task::RaiseAlphaAboveBound));
+        let forget = step != self.step && raise.is_some_and(|raise| step <= raise);
+        Self {
+            step,
+            raised_above_bound: self.raised_above_bound && !forget,
+            ..self
+        }
+    }
+
+    /// The state after a frame of `task` on `context`: on the steps that raise α_a above α̃ and
+    /// bring it back, α_a above the bound with its spurious minimum is remembered.
+    pub fn noting(self, task: Task, context: &LessonContext<'_>) -> Self {
+        let watched = matches!(
+            task,
+            Task::RaiseAlphaAboveBound | Task::LowerAlphaBelowBound
+        );
+        Self {
+            raised_above_bound: self.raised_above_bound
+                || (watched && Task::RaiseAlphaAboveBound.is_done(context)),
+            ..self
+        }
+    }
 }
 
 /// What the canvas or the side panel emphasises during a step.
@@ -320,6 +348,57 @@ mod tests {
             .expect("preset")
             .scene()
             .expect("valid")
+    }
+
+    #[test]
+    fn raising_alpha_is_noted_on_its_two_steps_and_forgotten_on_going_back() {
+        let raise = LESSON
+            .iter()
+            .position(|s| s.task == Some(Task::RaiseAlphaAboveBound))
+            .expect("a step");
+        let above = preset("paper-fig2b-local-minimum");
+        let field = Field::new(&above).expect("valid");
+        let report = analysis::analyze(
+            &above,
+            AnalysisOptions {
+                onset: None,
+                ..Default::default()
+            },
+        )
+        .expect("valid");
+        let run = sim::simulate(&field, &above.robot, Model::Unicycle);
+        let context = LessonContext {
+            scene: &above,
+            report: &report,
+            run: &run,
+            raised_above_bound: false,
+        };
+        let at_lower = LessonState {
+            open: true,
+            step: raise + 1,
+            raised_above_bound: false,
+        };
+        // Raised while on the step that brings it back counts; elsewhere it is not watched.
+        let noted = at_lower.noting(Task::LowerAlphaBelowBound, &context);
+        assert!(noted.raised_above_bound);
+        assert!(
+            !at_lower
+                .noting(Task::SetAlphaRatio(0.4), &context)
+                .raised_above_bound
+        );
+        assert!(
+            !noted.at_step(raise).raised_above_bound,
+            "back to the raise"
+        );
+        assert!(!noted.at_step(0).raised_above_bound, "back to the start");
+        assert!(
+            noted.at_step(raise + 1).raised_above_bound,
+            "staying keeps it"
+        );
+        assert!(
+            noted.at_step(raise + 2).raised_above_bound,
+            "going on keeps it"
+        );
     }
 
     #[test]

@@ -1,6 +1,6 @@
-//! The numeric onset: the smallest α_a at which the full field, obstacles included, has a
-//! spurious minimum that it has neither without this attractor nor at any lower α_a. The closed form α̃ (eq. 20)
-//! assumes U_o ≈ 0 near the attractor; this measures how far that holds.
+//! The numeric onset: the smallest α_a at which the full field, obstacles included, has more
+//! minima than it has without this attractor and at every lower α_a tried. The closed form α̃
+//! (eq. 20) assumes U_o ≈ 0 near the attractor; this measures how far that holds.
 
 use crate::field::Field;
 use crate::scene::Region;
@@ -44,9 +44,10 @@ impl Default for OnsetOptions {
 }
 
 /// The smallest α for attractor `index` at which `field` has more spurious minima in `region`
-/// than it has with that attractor switched off (α = 0) and at every lower α tried: where the
-/// attractor makes a minimum of its own, even after taking away one that an obstacle made. The
-/// other attractors keep their α.
+/// than it has with that attractor switched off (α = 0) and at every lower α tried (the fewest
+/// minima seen so far): so that an attractor that first takes away a minimum an obstacle made
+/// has its onset where the count rises again. The count cannot tell whose a minimum is, and a
+/// dip between two trial values is not seen. The other attractors keep their α.
 ///
 /// `reference_alpha` scales the search: pass α̃ when it exists. Otherwise the scale is
 /// σ x'_a² / 2, the goal potential at the attractor. The ladder of trial values runs from 0.02 to

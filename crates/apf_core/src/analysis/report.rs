@@ -206,12 +206,11 @@ pub struct AnalysisReport {
     pub region: Region,
     /// The 11 steps of the paper's Table 1.
     pub table1: Vec<Table1Step>,
-    /// The obstacles (indices, ascending) that a robot at the goal x_d would overlap
-    /// ([`Scene::obstacles_overlapping_robot_at`]): with any, no run can reach x_d, and U_t's
-    /// minimum moves off it.
+    /// The still obstacles (indices, ascending) that a robot within the goal tolerance of x_d
+    /// would overlap ([`Scene::obstacles_blocking_goal`]): with any, no run can reach x_d.
     pub goal_blocked_by: Vec<usize>,
-    /// The obstacles (indices, ascending) that the robot overlaps at its start: a run ends in a
-    /// collision at t = 0.
+    /// The obstacles (indices, ascending) that the robot overlaps at its start
+    /// ([`Scene::obstacles_overlapping_robot_at`]): a run ends in a collision at t = 0.
     pub start_blocked_by: Vec<usize>,
 }
 
@@ -272,7 +271,7 @@ pub fn analyze_field_before_search(
         critical_points: Vec::new(),
         region,
         table1,
-        goal_blocked_by: scene.obstacles_overlapping_robot_at(scene.goal.position),
+        goal_blocked_by: scene.obstacles_blocking_goal(),
         start_blocked_by: scene.obstacles_overlapping_robot_at(scene.robot.start),
     }
 }

@@ -536,10 +536,20 @@ impl Field {
         sample
     }
 
+    /// Whether obstacle `index`'s term is taken into an evaluation at `p` (its truncation radius
+    /// reaches `p`); `false` for an index past the obstacles.
+    pub(crate) fn obstacle_reaches(&self, index: usize, p: DVec2) -> bool {
+        match (self.obstacles.get(index), self.cutoffs_sq.get(index)) {
+            (Some(term), Some(cutoff)) => p.distance_squared(term.gaussian.center) <= *cutoff,
+            _ => false,
+        }
+    }
+
     /// [`Field::sample_counting`] with obstacle `index`'s Gaussian measuring the distance to
     /// `core` instead of to its own shape (a polygon's edge, as a [`Shape::Wall`], for the
-    /// smooth side of a crease of its distance). `index` must be an obstacle's.
-    pub fn sample_with_core_counting(
+    /// smooth side of a crease of its distance), counting the two more evaluations of that
+    /// term. An index past the obstacles gives the field as it is.
+    pub(crate) fn sample_with_core_counting(
         &self,
         p: DVec2,
         index: usize,
@@ -547,9 +557,10 @@ impl Field {
         terms: &mut usize,
     ) -> FieldSample {
         let mut sample = self.sample_counting(p, terms);
-        let term = &self.obstacles[index];
         // Exactly when the sum took the obstacle in, so that taking it out again is exact.
-        if p.distance_squared(term.gaussian.center) <= self.cutoffs_sq[index] {
+        if let Some(term) = self.obstacles.get(index)
+            && self.obstacle_reaches(index, p)
+        {
             let own = term.sample(p);
             let replaced = ObstacleTerm {
                 gaussian: term.gaussian,
@@ -558,6 +569,7 @@ impl Field {
                 reach_sq: term.reach_sq,
             }
             .sample(p);
+            *terms += 2 + term.extra_cost();
             sample.value += replaced.value - own.value;
             sample.gradient += replaced.gradient - own.gradient;
             sample.hessian = sample.hessian + replaced.hessian + own.hessian.scaled(-1.0);

@@ -285,7 +285,7 @@ pub(super) fn figure_12a(
 ) -> Result<String, FigureError> {
     let family = PathFamily::simulate_values(
         scene,
-        "attractors.0.alpha_ratio",
+        FIGURE_12A_SWEEP.path,
         &TEST_3_RATIOS,
         Model::Unicycle,
     )?;

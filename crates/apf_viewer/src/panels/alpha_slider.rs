@@ -37,11 +37,11 @@ impl OnsetMark {
         let searching = match self.progress {
             Some((_, Some([low, high]))) => {
                 // Significant digits: a bracket of 10⁻⁶ read "[0.0000, 0.0000]".
-                let four = |v| Num(apf_figure::ticks::significant(v, 4));
+                let four = |v| Num(apf_core::text::significant(v, 4));
                 format!("in [{}, {}]", four(low), four(high))
             }
             Some(_) => "searching".to_owned(),
-            None => "waits for a rest".to_owned(),
+            None => "searched when you let go".to_owned(),
         };
         match self.view {
             OnsetView::Known(v) => format!("▼ numeric onset {v:.4}"),
@@ -65,13 +65,13 @@ impl OnsetMark {
             Some((steps, Some([low, high]))) => format!(
                 "{before}The search for the changed scene has it in [{}, {}] after {steps} \
                  searches.",
-                Num(apf_figure::ticks::significant(low, 6)),
-                Num(apf_figure::ticks::significant(high, 6))
+                Num(apf_core::text::significant(low, 6)),
+                Num(apf_core::text::significant(high, 6))
             ),
             Some((steps, None)) => {
                 format!("{before}The search for the changed scene has made {steps} searches.")
             }
-            None => format!("{before}The search starts when the pointer rests."),
+            None => format!("{before}The search starts when you let go of what you drag."),
         })
     }
 }

@@ -61,11 +61,11 @@ impl Panel for LessonPanel {
             ))
             .italics(),
         );
-        // A step moved keeps the lesson open; otherwise what the header did this frame stands.
+        // A step moved keeps the lesson open; otherwise what the header did this frame stands
+        // (the body is still drawn while it folds).
         let mut state = LessonState {
             open: ctx.settings.lesson.open || step != current,
-            step,
-            ..ctx.settings.lesson
+            ..ctx.settings.lesson.at_step(step)
         };
         if let Some(task) = lesson.task {
             task_line(ui, ctx, task, lesson.instruction, &mut state, commands);
@@ -76,7 +76,8 @@ impl Panel for LessonPanel {
     }
 }
 
-/// The task's line, ticked when it holds; records in `state` that α_a went above α̃.
+/// The task's line, ticked when it holds; `state` notes what the task needs remembered
+/// ([`LessonState::noting`]).
 fn task_line(
     ui: &mut egui::Ui,
     ctx: &ViewerContext<'_>,
@@ -86,16 +87,16 @@ fn task_line(
     commands: &mut CommandQueue,
 ) {
     let done = ctx.outputs().is_some_and(|outputs| {
-        task.is_done(&LessonContext {
+        let mut context = LessonContext {
             scene: &outputs.scene,
             report: &outputs.report,
             run: outputs.simulation(apf_core::sim::Model::Unicycle),
             raised_above_bound: state.raised_above_bound,
-        })
+        };
+        *state = state.noting(task, &context);
+        context.raised_above_bound = state.raised_above_bound;
+        task.is_done(&context)
     });
-    if task == Task::RaiseAlphaAboveBound && done {
-        state.raised_above_bound = true;
-    }
     let instruction = if task == Task::LowerAlphaBelowBound && !state.raised_above_bound {
         "First raise α_a above α̃ (the step before), then bring it back below: the spurious \
          minimum disappears."

@@ -65,13 +65,13 @@ impl Panel for PaperFiguresPanel {
                     None => "",
                 };
                 let family = figure.sweep.map(|sweep| {
-                    let label = |value| apf_core::sweep::parameter_label(sweep.path, value);
-                    format!(
-                        ", with its runs: the sweep of {} to {} ({} runs)",
-                        label(sweep.from),
-                        label(sweep.to),
-                        sweep.count
-                    )
+                    let range = apf_core::sweep::parameter_range_label(
+                        sweep.path,
+                        sweep.from,
+                        sweep.to,
+                        sweep.count,
+                    );
+                    format!(", with its runs: the sweep of {range}")
                 });
                 let family = family.unwrap_or_default();
                 if ui

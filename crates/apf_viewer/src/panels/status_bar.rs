@@ -166,12 +166,11 @@ fn blocked_warnings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
     };
     let report = &outputs.report;
     if let Some(names) = obstacle_names(&report.goal_blocked_by) {
-        message(
+        math_warning(
             ui,
-            MessageKind::Warning,
-            format!(
-                "⚠ a robot at the goal x_d would overlap {names}: no run can reach it, and the \
-                 lowest minimum of U_t moves off x_d"
+            &format!(
+                "⚠ a robot within the goal tolerance of x_d would overlap {names}: no run can \
+                 reach the goal"
             ),
         );
     }
@@ -184,6 +183,12 @@ fn blocked_warnings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
             ),
         );
     }
+}
+
+/// A warning with symbols in it (x_d), set as math text as notices are.
+fn math_warning(ui: &mut egui::Ui, text: &str) {
+    let color = message_color(ui, MessageKind::Warning);
+    ui.add(crate::math_text::MathLabel::new(text).color(color));
 }
 
 /// "o1's body" or "the bodies of o0 and o2", as the canvas labels obstacles; `None` for none.

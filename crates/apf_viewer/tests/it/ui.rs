@@ -954,7 +954,7 @@ fn a_goal_or_a_start_inside_an_obstacle_is_said_in_the_status_bar() {
     harness.run_steps(3);
     assert!(
         harness
-            .query_by_label_contains("a robot at the goal")
+            .query_by_label_contains("a robot within the goal")
             .is_none()
     );
     let mut scene = scene(&harness);
@@ -970,7 +970,8 @@ fn a_goal_or_a_start_inside_an_obstacle_is_said_in_the_status_bar() {
     let report = report(&harness);
     assert_eq!(report.goal_blocked_by, [0]);
     assert_eq!(report.start_blocked_by, [0]);
-    harness.get_by_label_contains("a robot at the goal x_d would overlap o0's body");
+    harness
+        .get_by_label_contains("a robot within the goal tolerance of x_d would overlap o0's body");
     harness.get_by_label_contains("the robot at its start overlaps o0's body");
 }
 
@@ -1173,7 +1174,7 @@ fn the_figures_of_the_paper_download_what_apf_figure_writes() {
     assert_eq!(
         notice,
         "The scene of Figure 12a: the preset paper-test3, with its runs: the sweep of α_a[0] = \
-         0.4 α̃ to α_a[0] = 0.9 α̃ (6 runs)."
+         0.4 α̃ … 0.9 α̃ (6 runs)."
     );
 }
 
@@ -1527,10 +1528,12 @@ fn bringing_alpha_back_below_the_bound_is_done_only_after_raising_it() {
         harness.run_steps(4);
     };
     // Its header opens and closes it, and the step is kept.
+    let step = harness.state().settings().lesson.step;
     for open in [true, false] {
         harness.get_by_label("Lesson: Table 1 step by step").click();
         harness.run_steps(3);
         assert_eq!(harness.state().settings().lesson.open, open);
+        assert_eq!(harness.state().settings().lesson.step, step);
     }
     // The paper's α_a is 0.8 α̃ already: arriving at the step does not tick it.
     go_to(&mut harness, lower);

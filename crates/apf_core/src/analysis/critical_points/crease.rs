@@ -66,9 +66,13 @@ pub(super) fn crease_points(
             continue;
         }
         for (index, term) in field.obstacles().iter().enumerate() {
+            // A polygon whose term the field leaves out there has no crease to find.
             let Shape::Polygon(vertices) = &term.shape else {
                 continue;
             };
+            if !field.obstacle_reaches(index, start) {
+                continue;
+            }
             let edges = near_edges(vertices, start, cell);
             for sides in pairs_and_triples(&edges) {
                 if solver.work.exhausted() {
@@ -203,14 +207,13 @@ impl Problem<'_> {
             }
             m[0][n] = -residual.x;
             m[1][n] = -residual.y;
-            let step = solve_linear(m)?;
-            let dp = DVec2::new(step[0], step[1]);
-            let length = dp.length();
-            p += if length > cell {
-                dp * (cell / length)
-            } else {
-                dp
-            };
+            let mut step = solve_linear(m)?;
+            // Damped as a whole: a step of p cut to a cell cuts the step of λ alike.
+            let length = DVec2::new(step[0], step[1]).length();
+            if length > cell {
+                step.iter_mut().for_each(|x| *x *= cell / length);
+            }
+            p += DVec2::new(step[0], step[1]);
             for j in 1..k {
                 lambda[j] += step[1 + j];
             }

@@ -209,7 +209,7 @@ pub(super) struct Seeds {
 
 /// Whether ∇U may vanish in a cell, and why.
 enum Vanishing {
-    /// Neither below.
+    /// ∇U cannot vanish in the cell.
     No,
     /// Both components change sign in the cell, with no winding.
     Crossing,

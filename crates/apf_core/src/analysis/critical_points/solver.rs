@@ -140,7 +140,11 @@ impl<'a> Solver<'a> {
                 }
             }
         }
-        (merit.sqrt() <= self.gradient_tolerance && self.region.contains(p)).then_some(p)
+        if merit.sqrt() > self.gradient_tolerance {
+            return None;
+        }
+        let p = self.polish(p, sample);
+        self.region.contains(p).then_some(p)
     }
 
     /// A few Newton steps past the tolerance, each kept only while |∇U| falls: the tolerance
@@ -153,7 +157,14 @@ impl<'a> Solver<'a> {
             if g == DVec2::ZERO || !det.is_normal() {
                 break;
             }
-            let trial = p - DVec2::new(h.yy * g.x - h.xy * g.y, h.xx * g.y - h.xy * g.x) / det;
+            // A correction, not a search: capped at a fiftieth of the solve's longest step, so
+            // that next to a saddle-node pair it cannot jump to the other point.
+            let mut step = DVec2::new(h.yy * g.x - h.xy * g.y, h.xx * g.y - h.xy * g.x) / det;
+            let cap = 0.02 * self.max_step;
+            if step.length() > cap {
+                step *= cap / step.length();
+            }
+            let trial = p - step;
             let trial_sample = self.work.sample(self.field, trial);
             // A NaN ends it too.
             let smaller = trial_sample.gradient.length().partial_cmp(&g.length());
