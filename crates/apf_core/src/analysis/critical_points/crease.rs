@@ -47,54 +47,51 @@ const MAX_STEPS: usize = 60;
 /// The most edges about equally near a start that are tried (in pairs and triples).
 const MAX_NEAR_EDGES: usize = 6;
 
-/// The critical points on creases near `candidates` (cells of side `cell` with a winding and no
-/// smooth point among `smooth`), in the order found, without duplicates. Stops early, with what
-/// it has, when the work budget runs out.
-pub(super) fn crease_points(
+/// Adds to `found` the critical points on creases near `start` (a cell of side `cell` with a
+/// winding), unless a smooth point of `smooth` lies within the cell; without duplicates. One
+/// unit of the search's work: it stops early when the work budget runs out.
+pub(super) fn creases_near(
     field: &Field,
     solver: &Solver,
-    candidates: &[DVec2],
+    start: DVec2,
     smooth: &[CriticalPoint],
+    found: &mut Vec<CriticalPoint>,
     cell: f64,
-) -> Vec<CriticalPoint> {
-    let mut found: Vec<CriticalPoint> = Vec::new();
+) {
     let near = |p: DVec2, points: &[CriticalPoint], distance: f64| {
         points.iter().any(|q| q.position.distance(p) <= distance)
     };
-    for &start in candidates {
-        if near(start, smooth, cell) {
+    if near(start, smooth, cell) {
+        return;
+    }
+    for (index, term) in field.obstacles().iter().enumerate() {
+        // A polygon whose term the field leaves out there has no crease to find.
+        let Shape::Polygon(vertices) = &term.shape else {
+            continue;
+        };
+        if !field.obstacle_reaches(index, start) {
             continue;
         }
-        for (index, term) in field.obstacles().iter().enumerate() {
-            // A polygon whose term the field leaves out there has no crease to find.
-            let Shape::Polygon(vertices) = &term.shape else {
-                continue;
-            };
-            if !field.obstacle_reaches(index, start) {
-                continue;
+        let edges = near_edges(vertices, start, cell);
+        for sides in pairs_and_triples(&edges) {
+            if solver.work.exhausted() {
+                return;
             }
-            let edges = near_edges(vertices, start, cell);
-            for sides in pairs_and_triples(&edges) {
-                if solver.work.exhausted() {
-                    return found;
-                }
-                let problem = Problem {
-                    field,
-                    solver,
-                    index,
-                    vertices,
-                    sides: &sides,
-                };
-                if let Some(point) = problem.solve(start, cell)
-                    && !near(point.position, smooth, solver.merge_distance)
-                    && !near(point.position, &found, solver.merge_distance)
-                {
-                    found.push(point);
-                }
+            let problem = Problem {
+                field,
+                solver,
+                index,
+                vertices,
+                sides: &sides,
+            };
+            if let Some(point) = problem.solve(start, cell)
+                && !near(point.position, smooth, solver.merge_distance)
+                && !near(point.position, found, solver.merge_distance)
+            {
+                found.push(point);
             }
         }
     }
-    found
 }
 
 /// The polygon's edges whose distance from `p` is within `slack` of the nearest one's, nearest

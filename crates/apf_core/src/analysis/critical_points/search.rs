@@ -5,13 +5,14 @@
 
 use glam::DVec2;
 
-use super::crease::crease_points;
+use super::crease::creases_near;
 use super::grid::{
     Sampled, SearchGrid, Seeds, boundary_winding, sample_gradients, sample_more, seeds,
 };
 use super::solver::{Solver, Work};
 use super::{
-    CriticalKind, CriticalPoints, SearchOptions, SplitGradients, classify_all, dedupe, summarize,
+    CriticalKind, CriticalPoint, CriticalPoints, SearchOptions, SplitGradients, classify_all,
+    dedupe, summarize,
 };
 use crate::field::Field;
 use crate::scene::Region;
@@ -50,6 +51,16 @@ enum Stage {
         windings: Vec<DVec2>,
         next: usize,
         found: Vec<DVec2>,
+    },
+    /// The end of step 4: the points on creases near each cell with a winding, `next` the
+    /// first cell not yet tried, after the smooth points classified.
+    Creases {
+        boundary_index: i64,
+        capped: bool,
+        smooth: Vec<CriticalPoint>,
+        windings: Vec<DVec2>,
+        next: usize,
+        found: Vec<CriticalPoint>,
     },
     /// Step 3: descending from the saddles, in rounds (each round handles the saddles that the
     /// previous rounds found).
@@ -279,12 +290,34 @@ impl GridPass {
                         unreachable!("descending");
                     };
                     let found = std::mem::take(found);
-                    let mut points =
-                        classify_all(field, &dedupe(found, solver.merge_distance), solver);
+                    self.stage = Stage::Creases {
+                        boundary_index: *boundary_index,
+                        capped,
+                        smooth: classify_all(field, &dedupe(found, solver.merge_distance), solver),
+                        windings: std::mem::take(windings),
+                        next: 0,
+                        found: Vec::new(),
+                    };
+                }
+                Stage::Creases {
+                    boundary_index,
+                    capped,
+                    smooth,
+                    windings,
+                    next,
+                    found,
+                } => {
                     let cell = self.grid.cell_size();
-                    let on_creases = crease_points(field, solver, windings, &points, cell);
-                    points.extend(on_creases);
-                    let complete = !work.exhausted() && !capped;
+                    while *next < windings.len() && !work.exhausted() {
+                        if pause() {
+                            return PassState::Paused;
+                        }
+                        creases_near(field, solver, windings[*next], smooth, found, cell);
+                        *next += 1;
+                    }
+                    let complete = !work.exhausted() && !*capped;
+                    let mut points = std::mem::take(smooth);
+                    points.append(found);
                     return PassState::Finished(summarize(points, *boundary_index, complete));
                 }
             }
@@ -407,9 +440,16 @@ mod tests {
 
     #[test]
     fn a_search_in_slices_finds_what_one_run_finds_bit_for_bit() {
+        // The L-shaped polygon without its attractor: a minimum on a crease, found in the last
+        // stage, which pauses too.
+        let mut corner = crate::presets::preset("polygon-l-shape")
+            .and_then(|p| p.scene().ok())
+            .expect("a preset");
+        corner.attractors.clear();
         let cases = [
             (Scene::paper_default(), SearchOptions::default()),
             (heaped_scene(), SearchOptions::default()),
+            (corner, SearchOptions::default()),
             // A budget that runs out part-way: the same incomplete result either way.
             (
                 heaped_scene(),
