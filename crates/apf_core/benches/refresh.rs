@@ -1,6 +1,7 @@
 //! The full refresh of the paper-test1 scene (grid, isolines, streamlines, critical points,
-//! simulation) and of the room and polygon presets, and the parts of the first, plus the grid and the 24 isolines at 1024² on their own and together
-//! (the work `bench/contourpy_compare.py` compares with numpy + contourpy).
+//! simulation) and of the room and polygon presets, and the parts of the first, plus the grid and
+//! the 24 isolines at 1024² on their own and together (the work `bench/contourpy_compare.py`
+//! compares with numpy + contourpy), and the critical points of the L-shaped polygon's corner.
 #![allow(missing_docs)]
 
 use apf_core::analysis::{self, LevelSpacing};
@@ -57,6 +58,17 @@ fn full_refresh(c: &mut Criterion) {
     });
     c.bench_function("critical_points", |b| {
         b.iter(|| analysis::find_critical_points(&field, region, Default::default()))
+    });
+    // The L-shaped polygon without its attractor: its spurious minimum lies on a crease of the
+    // polygon's distance, which the search finds in its last stage (issue 11's notes).
+    let mut corner = apf_core::presets::preset("polygon-l-shape")
+        .and_then(|p| p.scene().ok())
+        .expect("preset");
+    corner.attractors.clear();
+    let corner_field = Field::new(&corner).expect("valid");
+    let corner_region = corner.default_region();
+    c.bench_function("critical_points_l_corner", |b| {
+        b.iter(|| analysis::find_critical_points(&corner_field, corner_region, Default::default()))
     });
     c.bench_function("simulate_unicycle", |b| {
         b.iter(|| sim::simulate(&field, &scene.robot, sim::Model::Unicycle))
