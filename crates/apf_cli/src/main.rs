@@ -9,6 +9,7 @@ mod figure;
 mod io;
 mod sweep;
 
+use std::ffi::OsString;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -241,13 +242,33 @@ impl From<ModelArg> for sim::Model {
     }
 }
 
+/// The arguments with each negative number in exponent form (`-1e-5`) written out in decimals
+/// (`-0.00001`, the same f64: Rust prints the shortest decimal that reads back to it). clap takes
+/// a negative number for a value, not a flag, only in decimals: `apf field SCENE 1 -1e-5` was
+/// refused with "unexpected argument '-1'".
+fn plain_negative_numbers(args: impl Iterator<Item = OsString>) -> Vec<OsString> {
+    args.map(|arg| {
+        let Some(text) = arg.to_str() else {
+            return arg;
+        };
+        let exponent_form = text.starts_with('-')
+            && text[1..].starts_with(|c: char| c.is_ascii_digit() || c == '.')
+            && text.contains(['e', 'E']);
+        match text.parse::<f64>() {
+            Ok(value) if exponent_form && value.is_finite() => OsString::from(value.to_string()),
+            _ => arg,
+        }
+    })
+    .collect()
+}
+
 fn main() -> ExitCode {
     // A bug must still end in one line, never a backtrace.
     std::panic::set_hook(Box::new(|info| {
         let message = apf_core::text::sanitize(&info.to_string(), 400);
         let _ = writeln!(std::io::stderr(), "apf: internal error: {message}");
     }));
-    let cli = Cli::parse();
+    let cli = Cli::parse_from(plain_negative_numbers(std::env::args_os()));
     match run(cli.command) {
         Ok(()) => ExitCode::SUCCESS,
         // The reader went away (`apf presets | head -1`): end quietly, as `cat` does.
@@ -517,6 +538,31 @@ fn run_bench(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn negative_numbers_in_exponent_form_are_values() {
+        let args = [
+            "apf", "field", "s.json", "1", "-1e-5", "-2.5E3", "-x", "-1e400", "--at",
+        ];
+        let plain = plain_negative_numbers(args.iter().map(OsString::from));
+        let plain: Vec<&str> = plain.iter().map(|a| a.to_str().expect("text")).collect();
+        assert_eq!(
+            plain,
+            [
+                "apf", "field", "s.json", "1", "-0.00001", "-2500", "-x", "-1e400", "--at"
+            ]
+        );
+        let cli = Cli::try_parse_from(plain_negative_numbers(
+            ["apf", "field", "s.json", "1", "-1e-5"]
+                .iter()
+                .map(OsString::from),
+        ))
+        .expect("parses");
+        let Command::Field { coordinates, .. } = cli.command else {
+            panic!("not field");
+        };
+        assert_eq!(coordinates, [1.0, -1e-5]);
+    }
 
     #[test]
     fn render_takes_the_viewers_default_heat_scale() {
