@@ -491,24 +491,16 @@ mod tests {
         }
         scene.validate().expect("valid");
         let without_disc = removed(&scene, Element::Obstacle(0)).expect("valid");
-        let links: Vec<_> = without_disc
-            .attractors
-            .iter()
-            .map(|a| a.attached_to)
-            .collect();
-        assert_eq!(links, [Some(0), Some(0)]);
+        let links =
+            |scene: &Scene| -> Vec<_> { scene.attractors.iter().map(|a| a.attached_to).collect() };
+        assert_eq!(links(&without_disc), [Some(0), Some(0)]);
         // A link to an obstacle before the one removed stays: a disc pushed to the end.
         let mut appended = without_disc.clone();
         appended
             .obstacles
             .push(Obstacle::disc(DVec2::new(-2.0, 2.0)));
         let without_last = removed(&appended, Element::Obstacle(1)).expect("valid");
-        let kept: Vec<_> = without_last
-            .attractors
-            .iter()
-            .map(|a| a.attached_to)
-            .collect();
-        assert_eq!(kept, [Some(0), Some(0)]);
+        assert_eq!(links(&without_last), [Some(0), Some(0)]);
         let without_mover = removed(&without_disc, Element::Obstacle(0)).expect("valid");
         assert!(without_mover.obstacles.is_empty());
         for (kept, was) in without_mover.attractors.iter().zip(&scene.attractors) {

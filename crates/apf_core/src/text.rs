@@ -99,7 +99,8 @@ pub const EMPTY_TEXT: &str = "the text is empty (a scene file starts with {)";
 /// for a message that is not about JSON syntax (a schema error such as a missing field).
 pub fn plain_json_syntax(message: &str) -> Option<String> {
     let (what, place) = split_json_place(message);
-    if what == EMPTY_TEXT || (what == "EOF while parsing a value" && place == Some((1, 0))) {
+    // The scene's own message for a blank text (`Scene::from_json` says it before serde).
+    if what == EMPTY_TEXT {
         return Some(EMPTY_TEXT.to_owned());
     }
     if what.starts_with("EOF while parsing") {
@@ -172,10 +173,7 @@ mod tests {
             plain_json_syntax("EOF while parsing an object at line 3 column 0").as_deref(),
             Some("the text ends in line 3 before the scene is complete (is it cut short?)")
         );
-        assert_eq!(
-            plain_json_syntax("EOF while parsing a value at line 1 column 0").as_deref(),
-            Some("the text is empty (a scene file starts with {)")
-        );
+        assert_eq!(plain_json_syntax(EMPTY_TEXT).as_deref(), Some(EMPTY_TEXT));
         assert_eq!(
             plain_json_syntax("number out of range at line 1 column 79").as_deref(),
             Some(

@@ -11,7 +11,7 @@ use egui::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
-use crate::support::{default_app, drag, harness_with, report, screen};
+use crate::support::{add_shape, default_app, drag, harness_with, report, screen};
 
 fn harness() -> Harness<'static, App> {
     harness_of_height(800.0)
@@ -21,15 +21,6 @@ fn harness() -> Harness<'static, App> {
 /// panel's lower sections without scrolling).
 fn harness_of_height(height: f32) -> Harness<'static, App> {
     harness_with(default_app(), egui::vec2(1280.0, height), 3)
-}
-
-fn add_shape(harness: &mut Harness<'_, App>, item: &str) {
-    harness
-        .get_by_role_and_label(Role::Button, "+ Shape")
-        .click();
-    harness.run_steps(2);
-    harness.get_by_role_and_label(Role::Button, item).click();
-    harness.run_steps(3);
 }
 
 fn load(harness: &mut Harness<'_, App>, name: &str) {
@@ -277,19 +268,11 @@ fn walls_and_polygons_are_tessellated_once_per_change_not_per_frame() {
 
 #[test]
 fn an_attractor_is_attached_to_an_obstacle_and_let_go_in_the_parameters() {
-    let scene = apf_core::presets::preset("crossing-obstacle")
-        .expect("a preset")
-        .scene()
-        .expect("valid");
-    assert_eq!(scene.attractors[0].attached_to, Some(0));
-    let app = App::from_stored(&Stored {
-        scene: Some(scene.to_json()),
-        settings: Some(r#"{"intro_seen": true}"#.to_owned()),
-    });
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(1280.0, 2400.0))
-        .build_ui_state(|ui, app: &mut App| app.ui_root(ui), app);
-    harness.run_steps(3);
+    let mut harness = harness_of_height(2400.0);
+    load(&mut harness, "crossing-obstacle");
+    let attached =
+        |harness: &Harness<'_, App>| harness.state().document().scene().attractors[0].attached_to;
+    assert_eq!(attached(&harness), Some(0));
     harness.get_by_label("Parameters").click();
     harness.run_steps(3);
     // The attractor says what it rides on; choosing "nothing" lets it go, as one undo step.
@@ -299,8 +282,6 @@ fn an_attractor_is_attached_to_an_obstacle_and_let_go_in_the_parameters() {
     harness.run_steps(3);
     harness.get_by_label("nothing (still)").click_accesskit();
     harness.run_steps(3);
-    let attached =
-        |harness: &Harness<'_, App>| harness.state().document().scene().attractors[0].attached_to;
     assert_eq!(attached(&harness), None);
     harness
         .state_mut()

@@ -25,6 +25,19 @@ pub fn harness_with(app: App, size: egui::Vec2, steps: usize) -> Harness<'static
     harness
 }
 
+/// Adds a shape from the toolbar's "+ Shape" menu: `item` is "Wall" or "Polygon".
+pub fn add_shape(harness: &mut Harness<'_, App>, item: &str) {
+    use egui_kittest::kittest::Queryable as _;
+    harness
+        .get_by_role_and_label(egui::Role::Button, "+ Shape")
+        .click();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(egui::Role::Button, item)
+        .click();
+    harness.run_steps(3);
+}
+
 /// The analysis report of the scene shown.
 pub fn report(harness: &Harness<'_, App>) -> apf_core::analysis::AnalysisReport {
     harness

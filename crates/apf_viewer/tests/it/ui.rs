@@ -1710,12 +1710,7 @@ fn the_toolbar_adds_a_wall_and_a_polygon_clear_of_the_obstacle_in_view() {
     let obstacle = scene(&harness).obstacles[0].clone();
     assert!(obstacle.shape.distance(center) < 0.3, "{center:?}");
     for kind in ["Wall", "Polygon"] {
-        harness
-            .get_by_role_and_label(Role::Button, "+ Shape")
-            .click();
-        harness.run_steps(2);
-        harness.get_by_role_and_label(Role::Button, kind).click();
-        harness.run_steps(3);
+        crate::support::add_shape(&mut harness, kind);
         let added = scene(&harness).obstacles.last().cloned().expect("added");
         // The gap between the two bodies (the obstacle is a disc).
         let clearance = added.shape.distance(obstacle.position()) - added.radius - obstacle.radius;
