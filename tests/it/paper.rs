@@ -251,3 +251,44 @@ fn table1_counts_and_flags_are_typed_so_they_are_not_shown_as_decimals() {
         }
     }
 }
+
+/// An attractor strong and close enough to x_d takes the goal's minimum away: the only minimum
+/// left is the attractor's, no minimum is "spurious" (it is the global one), yet a robot stops
+/// there. Step 11 fails and says where, and the report gives the distance.
+#[test]
+fn a_global_minimum_off_the_goal_fails_step_11() {
+    let mut scene = Scene::paper_default();
+    scene.obstacles.clear();
+    scene.goal = apf_core::scene::Goal {
+        position: DVec2::ZERO,
+        sigma: 1.2,
+    };
+    scene.robot.start = DVec2::new(-4.0, 0.05);
+    scene.attractors = vec![apf_core::scene::Attractor {
+        position: DVec2::new(-2.0, 0.0),
+        gamma: 1.813,
+        alpha: Some(1.9),
+        alpha_ratio: None,
+        attached_to: None,
+    }];
+    let report = analyze_without_onset(&scene);
+    assert_eq!(report.spurious_minima, 0);
+    let global = report.global_minimum.expect("a minimum");
+    assert!((global.x + 1.29).abs() < 0.01, "{global}");
+    let offset = report.global_minimum_offset.expect("an offset");
+    assert!((offset - global.length()).abs() < 1e-12);
+    let step = &report.table1[10];
+    assert_eq!(step.status, analysis::StepStatus::Fail, "{}", step.note);
+    assert!(
+        step.note.contains("no minimum at the goal"),
+        "{}",
+        step.note
+    );
+    let sim = run(&scene, Model::Unicycle);
+    assert_eq!(sim.outcome, Outcome::Stuck);
+    assert!(sim.final_position.distance(global) < 0.05);
+    // The paper's scene keeps its minimum at x_d: step 11 passes, the offset is tiny.
+    let paper = analyze_without_onset(&Scene::paper_default());
+    assert_eq!(paper.table1[10].status, analysis::StepStatus::Pass);
+    assert!(paper.global_minimum_offset.expect("an offset") < 1e-3);
+}

@@ -189,6 +189,10 @@ pub struct AnalysisReport {
     pub critical_points: Vec<CriticalPoint>,
     /// The lowest minimum.
     pub global_minimum: Option<DVec2>,
+    /// How far the global minimum lies from x_d, in metres
+    /// ([`CriticalPoints::global_minimum_offset`]); more than the goal tolerance fails Table 1's
+    /// step 11, as a robot stops there.
+    pub global_minimum_offset: Option<f64>,
     /// Minima other than the global one.
     pub spurious_minima: usize,
     /// A spurious minimum that the single-attractor bound does not explain: several attractors,
@@ -267,6 +271,7 @@ pub fn analyze_field_before_search(
         boundary_index: 1,
         critical_points_complete: false,
         global_minimum: None,
+        global_minimum_offset: None,
         spurious_minima: 0,
         critical_points: Vec::new(),
         region,
@@ -291,6 +296,7 @@ impl AnalysisReport {
         self.boundary_index = critical.boundary_index;
         self.critical_points_complete = critical.complete;
         self.global_minimum = critical.global_minimum;
+        self.global_minimum_offset = critical.global_minimum_offset(scene.goal.position);
         self.spurious_minima = critical.spurious_minima;
         self.critical_points = critical.points;
     }

@@ -135,7 +135,7 @@ pub fn table1(
         step8_alpha_below_bound(attractors),
         step9_condition_8(scene, attractors),
         step10_condition_9(attractors),
-        step11_total_potential(attractors, critical),
+        step11_total_potential(scene, attractors, critical),
     ]
 }
 
@@ -500,6 +500,7 @@ fn step10_condition_9(attractors: &[AttractorReport]) -> Table1Step {
 /// Step 11: the total potential U_t of eq. (7), with the numeric check of its critical points
 /// when `critical` is given.
 fn step11_total_potential(
+    scene: &Scene,
     attractors: &[AttractorReport],
     critical: Option<&CriticalPoints>,
 ) -> Table1Step {
@@ -509,7 +510,7 @@ fn step11_total_potential(
             Vec::new(),
             "U_t = U_d + ΣU_o + ΣU_a.".to_owned(),
         ),
-        Some(found) => critical_point_check(attractors, found),
+        Some(found) => critical_point_check(scene, attractors, found),
     };
     Table1Step {
         step: 11,
@@ -523,14 +524,18 @@ fn step11_total_potential(
 
 /// The status, numbers and note of the numeric check of U_t's critical points in step 11.
 fn critical_point_check(
+    scene: &Scene,
     attractors: &[AttractorReport],
     found: &CriticalPoints,
 ) -> (StepStatus, Vec<StepValue>, String) {
+    let goal = scene.goal.position;
+    let offset = found.global_minimum_offset(goal);
     let values = vec![
         count("spurious minima", found.spurious_minima as f64),
         count("critical points", found.points.len() as f64),
         count("index sum", found.index_sum() as f64),
         count("border index", found.boundary_index as f64),
+        value("|x_min − x_d|", offset),
     ];
     if let Some(problem) = untrustworthy(found) {
         (
@@ -538,6 +543,22 @@ fn critical_point_check(
             values,
             format!(
                 "The numeric check cannot decide: {problem}. {} spurious minimum(s) found so far.",
+                found.spurious_minima
+            ),
+        )
+    } else if let Some(global) = found
+        .global_minimum
+        .filter(|_| offset.is_some_and(|d| d > scene.robot.goal_tolerance))
+    {
+        (
+            StepStatus::Fail,
+            values,
+            format!(
+                "U_t has no minimum at the goal: its lowest minimum is at ({:.3}, {:.3}), {:.3} m from x_d (more than the goal tolerance, {} m), so a robot following −∇U_t stops there; {} other minimum(s). An attractor too strong or too close to x_d does this: see condition (9).",
+                global.x,
+                global.y,
+                offset.unwrap_or_default(),
+                scene.robot.goal_tolerance,
                 found.spurious_minima
             ),
         )

@@ -207,12 +207,13 @@ fn hold_toggle(
 /// Says so when the global minimum of U_t is no longer at the goal (an attractor near x_d pulls
 /// it away): the robot then stops short of x_d although no minimum is spurious.
 fn moved_minimum(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
-    let Some(global) = ctx.outputs().and_then(|o| o.report.global_minimum) else {
+    let Some((global, offset)) = ctx
+        .outputs()
+        .and_then(|o| o.report.global_minimum.zip(o.report.global_minimum_offset))
+    else {
         return;
     };
-    let scene = ctx.scene();
-    let offset = global.distance(scene.goal.position);
-    if offset > scene.robot.goal_tolerance {
+    if offset > ctx.scene().robot.goal_tolerance {
         ui.colored_label(
             ui.visuals().warn_fg_color,
             format!(

@@ -129,6 +129,14 @@ impl CriticalPoints {
         self.complete && self.consistent()
     }
 
+    /// How far the global minimum lies from `goal` (x_d); `None` when no minimum was found. An
+    /// attractor close to x_d or above its bound can pull the lowest minimum off the goal, or
+    /// take the goal's minimum away, so that a robot stops short of x_d with no spurious minimum
+    /// counted.
+    pub fn global_minimum_offset(&self, goal: DVec2) -> Option<f64> {
+        self.global_minimum.map(|p| p.distance(goal))
+    }
+
     /// The spurious minima: every minimum but the global one.
     pub fn spurious(&self) -> impl Iterator<Item = &CriticalPoint> {
         let global = self.global_minimum;
