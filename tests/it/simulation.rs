@@ -118,3 +118,58 @@ fn a_goal_within_the_robots_reach_of_a_body_is_reported_and_never_reached() {
     let sim = run(&scene, Model::Unicycle);
     assert_eq!((sim.outcome, sim.steps), (Outcome::Collision, 0));
 }
+
+/// Between two ticks the robot moves v·dt and an obstacle its speed times dt: when that is more
+/// than the bodies' size, checking the gap at the ticks alone let either pass through the other
+/// unseen ("reached", clearance +0.06). The run now ends at the first contact, wherever it falls.
+#[test]
+fn a_contact_between_ticks_is_a_collision_at_its_time() {
+    // A disc at 30 m/s crosses the robot's start 1 m per tick: it touches the robot's disc when
+    // its centre is R_r + R_c = 0.24 m below the robot, at t = (1.7 − 0.24) / 30.
+    let fast_obstacle = Scene::from_json(
+        r#"{"goal": {"position": [3, 0]},
+            "obstacles": [{"position": [0, -1.7], "radius": 0.135, "motion": {"velocity": [0, 30]}}],
+            "robot": {"start": [0, 0], "heading": 0}}"#,
+    )
+    .expect("valid");
+    let sim = run(&fast_obstacle, Model::Unicycle);
+    assert_eq!(sim.outcome, Outcome::Collision);
+    let robot_y = sim.final_position.y;
+    let expected = (1.7 - 0.24 + robot_y) / 30.0;
+    assert!(
+        (sim.time - expected).abs() < 1e-8,
+        "{} vs {expected}",
+        sim.time
+    );
+    let approach = sim.closest_approaches[0];
+    assert!(
+        approach.gap < 0.0 && approach.gap > -1e-8,
+        "{}",
+        approach.gap
+    );
+    assert_eq!(approach.time, sim.time);
+    assert_eq!(sim.ticks.last().expect("ticks").t, sim.time);
+    // A robot at 2 m/s and 2 Hz (1 m a tick), not steering (or a point, the obstacle too weak
+    // to turn it), drives into a still disc at x = 1.25 and stops where its disc touches the
+    // body, 0.24 m before the centre; the ticks fall at x = 1.0 (gap 0.01) and x = 2.0.
+    let fast_robot = Scene::from_json(
+        r#"{"goal": {"position": [2.5, 0]}, "obstacles": [{"position": [1.25, 0], "radius": 0.135, "beta": 0.001}],
+            "robot": {"start": [0, 0], "heading": 0, "max_acceleration": 1000, "max_speed": 2,
+                      "heading_gain": 0, "control_rate": 2}}"#,
+    )
+    .expect("valid");
+    for model in [Model::Unicycle, Model::Point] {
+        let sim = run(&fast_robot, model);
+        assert_eq!(sim.outcome, Outcome::Collision, "{model:?}");
+        assert!(
+            (sim.final_position.x - 1.01).abs() < 1e-6,
+            "{model:?}: {}",
+            sim.final_position
+        );
+        assert!(sim.min_clearance.expect("an obstacle") < 0.0);
+    }
+    // A slow near miss stays a near miss: the paper's test 1 is unchanged.
+    let test1 = run(&preset("paper-test1"), Model::Unicycle);
+    assert_eq!(test1.outcome, Outcome::Reached);
+    assert!(test1.min_clearance.expect("an obstacle") > 0.05);
+}

@@ -135,6 +135,14 @@ impl Motion {
         }
     }
 
+    /// The fastest the obstacle ever moves, in m/s: |velocity|, or the waypoints' speed.
+    pub fn max_speed(&self) -> f64 {
+        match self {
+            Self::Velocity(velocity) => velocity.length(),
+            Self::Waypoints { speed, .. } => *speed,
+        }
+    }
+
     /// The points a motion names, for validation.
     pub fn points(&self) -> &[DVec2] {
         match self {

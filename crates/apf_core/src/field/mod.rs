@@ -314,6 +314,15 @@ impl Field {
         }
     }
 
+    /// The fastest obstacle `index` ever moves, in m/s ([`Motion::max_speed`]; 0 for a still one
+    /// or in a field frozen at one time).
+    pub fn obstacle_speed(&self, index: usize) -> f64 {
+        self.motions
+            .get(index)
+            .and_then(Option::as_ref)
+            .map_or(0.0, |(motion, _)| motion.max_speed())
+    }
+
     /// Whether obstacle `index` moves.
     pub fn obstacle_moves(&self, index: usize) -> bool {
         self.motions.get(index).is_some_and(Option::is_some)

@@ -4,6 +4,8 @@
 //! - [`Model::Unicycle`]: a differential-drive robot with gradient tracking, eqs. (22)–(24).
 //! - [`Model::Point`]: a holonomic point moving along −∇U/|∇U| with the same speed law, for comparison.
 
+mod contact;
+mod leg;
 mod metrics;
 mod outcome;
 mod point;
@@ -78,14 +80,16 @@ pub struct Simulation {
     pub model: Model,
     /// How it ended.
     pub outcome: Outcome,
-    /// The time at the end, in seconds.
+    /// The time at the end, in seconds: a whole number of control intervals, but for a
+    /// collision between two ticks, which ends the run at the contact.
     pub time: f64,
     /// Where it ended.
     pub final_position: DVec2,
     /// The distance travelled, in metres.
     pub path_length: f64,
-    /// The smallest gap between the robot's disc and any obstacle's physical disc (negative on
-    /// collision); `None` when there is no obstacle.
+    /// The smallest gap between the robot's disc and any obstacle's body at the control ticks,
+    /// or at the contact between two ticks that ended the run (negative on collision); `None`
+    /// when there is no obstacle.
     pub min_clearance: Option<f64>,
     /// The number of control intervals integrated.
     pub steps: usize,
@@ -181,6 +185,8 @@ struct Step {
     heading_error: f64,
     position: DVec2,
     heading: f64,
+    /// The way from the tick's position to `position`, for the check of contacts between ticks.
+    leg: leg::Leg,
 }
 
 /// Simulates `model` on `field` from `robot.start` until it reaches the goal, gets stuck, collides

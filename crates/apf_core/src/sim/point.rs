@@ -2,6 +2,7 @@
 
 use glam::DVec2;
 
+use super::leg::Leg;
 use super::{Step, wrap_angle};
 use crate::field::Field;
 
@@ -16,6 +17,10 @@ pub(super) fn step(field: &Field, position: DVec2, heading: f64, v: f64, dt: f64
             heading_error: 0.0,
             position,
             heading,
+            leg: Leg::Line {
+                start: position,
+                velocity: DVec2::ZERO,
+            },
         };
     };
     let new_heading = direction.y.atan2(direction.x);
@@ -26,5 +31,9 @@ pub(super) fn step(field: &Field, position: DVec2, heading: f64, v: f64, dt: f64
         heading_error,
         position: position + v * dt * direction,
         heading: new_heading,
+        leg: Leg::Line {
+            start: position,
+            velocity: v * direction,
+        },
     }
 }

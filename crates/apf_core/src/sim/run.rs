@@ -5,7 +5,7 @@
 use glam::DVec2;
 
 use super::{Model, Outcome, ProgressMonitor, Simulation, Tick, point, speed_law, unicycle};
-use super::{Sensors, is_limited, start_heading, wrap_angle};
+use super::{Sensors, contact, is_limited, start_heading, wrap_angle};
 use crate::field::Field;
 use crate::scene::Robot;
 
@@ -21,6 +21,8 @@ pub struct Run {
     dt: f64,
     max_ticks: usize,
     heading: f64,
+    /// The fastest any obstacle moves, in m/s (0 in a still scene).
+    fastest_obstacle: f64,
     monitor: ProgressMonitor,
     sensors: Sensors,
     /// The field at the last tick, updated in place (with moving obstacles).
@@ -45,6 +47,9 @@ impl Run {
             dt,
             max_ticks,
             heading: wrap_angle(start_heading(field, robot)),
+            fastest_obstacle: (0..field.obstacles().len())
+                .map(|i| field.obstacle_speed(i))
+                .fold(0.0, f64::max),
             monitor: ProgressMonitor::new(field.value(robot.start)),
             sensors: Sensors::new(robot.seed),
             truth: None,
@@ -106,7 +111,7 @@ impl Run {
         let t = self.simulation.steps as f64 * self.dt;
         let dynamic = field.is_dynamic();
         if !dynamic && !is_limited(&self.robot) {
-            return self.tick_on(field, field, t);
+            return self.tick_on(field, field, field, t);
         }
         // The fields of this tick, updated in place: the truth (obstacles where they are at t)
         // and what the robot senses of it.
@@ -134,11 +139,11 @@ impl Run {
             );
             field.moved_into(&shifts, &mut sensed);
             self.shifts = shifts;
-            let outcome = self.tick_on(&truth, &sensed, t);
+            let outcome = self.tick_on(field, &truth, &sensed, t);
             self.sensed = Some(sensed);
             outcome
         } else {
-            self.tick_on(&truth, &truth, t)
+            self.tick_on(field, &truth, &truth, t)
         };
         self.truth = Some(truth);
         outcome
@@ -169,9 +174,37 @@ impl Run {
         }
     }
 
-    /// One control tick at time `t`: collisions, arrival and progress on the still field `field`,
-    /// the command from the field the robot senses, `control`.
-    fn tick_on(&mut self, field: &Field, control: &Field, t: f64) -> Option<Outcome> {
+    /// Makes a contact with a moving obstacle between ticks its closest approach.
+    fn note_contact(&mut self, moving: &Field, contact: contact::Contact) {
+        let run = &mut self.simulation;
+        let slot = (0..contact.obstacle)
+            .filter(|&i| moving.obstacle_moves(i))
+            .count();
+        if let Some(best) = run
+            .closest_approaches
+            .get_mut(slot)
+            .filter(|_| moving.obstacle_moves(contact.obstacle))
+        {
+            *best = super::ClosestApproach {
+                obstacle: contact.obstacle,
+                time: run.time,
+                robot: run.final_position,
+                obstacle_position: moving.obstacle_position(contact.obstacle, run.time),
+                gap: contact.gap,
+            };
+        }
+    }
+
+    /// One control tick at time `t`: collisions, arrival and progress on the still field `field`
+    /// (`moving` frozen at `t`), the command from the field the robot senses, `control`, and the
+    /// check for a contact before the next tick, with the obstacles moving on as in `moving`.
+    fn tick_on(
+        &mut self,
+        moving: &Field,
+        field: &Field,
+        control: &Field,
+        t: f64,
+    ) -> Option<Outcome> {
         let robot = &self.robot;
         let run = &mut self.simulation;
         let position = run.final_position;
@@ -227,6 +260,36 @@ impl Run {
         if !(step.position.is_finite() && step.heading.is_finite()) {
             // Unreachable for a validated field; stop rather than propagate NaN.
             return Some(Outcome::Stuck);
+        }
+        // Every gap can shrink by at most (v + the fastest obstacle's speed)·dt before the next
+        // tick: only a nearer body needs the check between ticks.
+        let reach = (step.v.abs() + self.fastest_obstacle) * self.dt;
+        let contact = gap.filter(|&g| g < reach).and_then(|_| {
+            let leg = (&step.leg, step.position);
+            contact::first_contact(moving, field, robot.radius, (t, self.dt), leg)
+        });
+        if let Some(contact) = contact {
+            // The robot touched a body before the next tick: the run ends there.
+            let touch = step.leg.position_at(contact.after);
+            run.path_length += touch.distance(position);
+            run.final_position = touch;
+            run.steps += 1;
+            run.time = t + contact.after;
+            run.min_clearance = Some(
+                run.min_clearance
+                    .map_or(contact.gap, |m| m.min(contact.gap)),
+            );
+            self.heading = wrap_angle(step.leg.heading_at(contact.after));
+            run.ticks.push(Tick {
+                t: run.time,
+                position: touch,
+                heading: self.heading,
+                v: 0.0,
+                omega: 0.0,
+                heading_error: 0.0,
+            });
+            self.note_contact(moving, contact);
+            return Some(Outcome::Collision);
         }
         run.path_length += step.position.distance(position);
         run.final_position = step.position;

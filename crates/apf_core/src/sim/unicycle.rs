@@ -2,6 +2,7 @@
 
 use glam::DVec2;
 
+use super::leg::Leg;
 use super::{Step, wrap_angle};
 use crate::field::Field;
 use crate::scene::Robot;
@@ -24,21 +25,19 @@ pub(super) fn step(
         0.0
     };
     let omega = robot.heading_gain * heading_error;
-    let turn = omega * dt;
-    let (sin0, cos0) = heading.sin_cos();
-    let (sin1, cos1) = (heading + turn).sin_cos();
-    let displacement = if turn.abs() > 1e-9 {
-        v / omega * DVec2::new(sin1 - sin0, cos0 - cos1)
-    } else {
-        // Second-order series of the arc for tiny turns, avoiding 0/0.
-        v * dt * DVec2::new(cos0 - 0.5 * turn * sin0, sin0 + 0.5 * turn * cos0)
+    let leg = Leg::Arc {
+        start: position,
+        heading,
+        v,
+        omega,
     };
     Step {
         v,
         omega,
         heading_error,
-        position: position + displacement,
-        heading: wrap_angle(heading + turn),
+        position: leg.position_at(dt),
+        heading: wrap_angle(heading + omega * dt),
+        leg,
     }
 }
 
