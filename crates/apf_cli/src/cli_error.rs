@@ -160,10 +160,12 @@ impl fmt::Display for CliError {
 /// the core wrote it.
 fn plain(error: &SceneError) -> String {
     match error {
-        SceneError::Syntax { field, message } => match apf_core::text::plain_json_syntax(message) {
-            Some(words) => format!("{field}: {words}"),
-            None => error.to_string(),
-        },
+        SceneError::Syntax { field, message } => {
+            match apf_core::text::plain_json_syntax(field, message) {
+                Some(words) => format!("{field}: {words}"),
+                None => error.to_string(),
+            }
+        }
         _ => error.to_string(),
     }
 }

@@ -103,7 +103,7 @@ fn point(x: f64, y: f64) -> Result<DVec2, String> {
         if !v.is_finite() || v.abs() > limit {
             return Err(format!(
                 "{name} = {}: must be a finite number within ±{limit} m",
-                apf_core::text::sanitize(&v.to_string(), 40)
+                apf_core::text::Num(v)
             ));
         }
     }
@@ -150,6 +150,16 @@ fn read_points(path: &Path) -> Result<Vec<DVec2>, CliError> {
         if points.len() > MAX_POINTS {
             break;
         }
+    }
+    if points.is_empty() {
+        let first = text.lines().map(str::trim).find(|line| !line.is_empty());
+        return Err(CliError::Usage(match first {
+            Some(header) => format!(
+                "--points {name}: no `x,y` line (its only line, `{}`, is read as a header)",
+                apf_core::text::sanitize(header, 60)
+            ),
+            None => format!("--points {name}: the file has no `x,y` line"),
+        }));
     }
     Ok(points)
 }

@@ -262,13 +262,60 @@ fn plain_negative_numbers(args: impl Iterator<Item = OsString>) -> Vec<OsString>
     .collect()
 }
 
+/// A usage error of clap in one line, as every other refusal: its message and its tips, without
+/// the usage block (`apf help COMMAND` prints that).
+fn usage_error_line(error: &clap::Error) -> String {
+    let text = error.render().to_string();
+    let lines = text
+        .lines()
+        .take_while(|line| !line.starts_with("Usage:"))
+        .map(str::trim)
+        .filter(|line| !line.is_empty() && !line.starts_with("For more information"))
+        .map(|line| line.strip_prefix("error: ").unwrap_or(line));
+    // The message, with the list that follows a colon ("not provided:\n  <SCENE>"), then tips.
+    let (mut message, mut tips) = (String::new(), Vec::new());
+    for line in lines {
+        if line.starts_with("tip:") {
+            tips.push(line);
+        } else if message.is_empty() || message.ends_with(':') || line.starts_with('[') {
+            if !message.is_empty() {
+                message.push(' ');
+            }
+            message.push_str(line);
+        } else {
+            message.push_str(", ");
+            message.push_str(line);
+        }
+    }
+    if message.is_empty() {
+        message.push_str("the arguments are not valid");
+    }
+    let message = if tips.is_empty() {
+        message
+    } else {
+        format!("{message} ({})", tips.join("; "))
+    };
+    apf_core::text::sanitize_message(&format!("{message}; see `apf help`"))
+}
+
 fn main() -> ExitCode {
     // A bug must still end in one line, never a backtrace.
     std::panic::set_hook(Box::new(|info| {
         let message = apf_core::text::sanitize(&info.to_string(), 400);
         let _ = writeln!(std::io::stderr(), "apf: internal error: {message}");
     }));
-    let cli = Cli::parse_from(plain_negative_numbers(std::env::args_os()));
+    let cli = match Cli::try_parse_from(plain_negative_numbers(std::env::args_os())) {
+        Ok(cli) => cli,
+        Err(error) if !error.use_stderr() => {
+            // --help and --version: clap's own text, on standard output.
+            let _ = error.print();
+            return ExitCode::SUCCESS;
+        }
+        Err(error) => {
+            let _ = writeln!(std::io::stderr(), "apf: {}", usage_error_line(&error));
+            return ExitCode::from(2);
+        }
+    };
     match run(cli.command) {
         Ok(()) => ExitCode::SUCCESS,
         // The reader went away (`apf presets | head -1`): end quietly, as `cat` does.

@@ -233,6 +233,7 @@ fn bench_prints_timings_of_the_work_it_was_asked_for() {
 /// Each bad input exits with 2 and one stderr line naming the file, the field and the problem.
 #[test]
 fn bad_input_is_one_line_naming_file_and_field() {
+    let deep = "[".repeat(100_000);
     let cases = [
         (
             "broken.json",
@@ -269,6 +270,31 @@ fn bad_input_is_one_line_naming_file_and_field() {
             r#"{"goal": {"position": [0, 0]}, "attractors": [{"position": [0.1, 0], "alpha_ratio": 0.5}]}"#,
             "attractors[0].alpha_ratio: alpha_ratio needs the bound α̃",
         ),
+        (
+            "three.json",
+            r#"{"goal": {"position": [2.5, 0, 1]}}"#,
+            "goal.position: the list has more items than it takes (a point is [x, y]",
+        ),
+        (
+            "nan.json",
+            r#"{"goal": {"position": [NaN, 0]}}"#,
+            "goal.position[0]: a value is not JSON: write numbers as 0.5",
+        ),
+        (
+            "seed.json",
+            r#"{"goal": {"position": [0, 0]}, "robot": {"seed": 18446744073709551616}}"#,
+            "robot.seed: must be a whole number from 0 to 18446744073709551615, got 1.8",
+        ),
+        (
+            "link.json",
+            r#"{"goal": {"position": [0, 0]}, "attractors": [{"position": [1, 1], "attached_to": -1}]}"#,
+            "attractors[0].attached_to: must be a whole number from 0 (an index), got -1",
+        ),
+        (
+            "deep.json",
+            deep.as_str(),
+            "scene: must be a JSON object, got an array",
+        ),
     ];
     let dir = temp_folder();
     for (file, contents, expected) in cases {
@@ -288,6 +314,45 @@ fn bad_input_is_one_line_naming_file_and_field() {
             assert!(!stderr.contains("panicked") && !stderr.contains("backtrace"));
         }
     }
+    // Usage errors are one line too (clap's usage block left to `apf help`).
+    let paper = preset_file("paper-test1");
+    let paper = paper.to_str().expect("utf-8");
+    for args in [
+        vec!["field", paper, "0x10", "0"],
+        vec![
+            "sweep",
+            paper,
+            "--param",
+            "robot.start.1",
+            "--from",
+            "0",
+            "--to",
+            "1",
+            "--count",
+            "-1",
+        ],
+        vec!["render"],
+        vec!["simulate", paper, "--model", "bad"],
+        vec!["bogus"],
+    ] {
+        let out = apf(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
+        assert!(
+            stderr.starts_with("apf: ") && stderr.contains("apf help"),
+            "{stderr}"
+        );
+    }
+    let model =
+        String::from_utf8_lossy(&apf(&["simulate", paper, "--model", "bad"]).stderr).into_owned();
+    assert!(
+        model.contains("[possible values: unicycle, point]"),
+        "{model}"
+    );
+    let help = apf(&["--help"]);
+    assert_eq!(help.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&help.stdout).contains("Usage: apf"));
     let missing = apf(&["analyze", "/no/such/scene.json"]);
     assert_eq!(missing.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&missing.stderr);

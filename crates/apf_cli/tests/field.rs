@@ -96,7 +96,15 @@ fn points_come_from_a_csv_file_too_and_bad_ones_are_refused_in_one_line() {
     let bad = dir.join("bad.csv");
     std::fs::write(&bad, "1,2\n3\n").expect("write");
     let bad = bad.display().to_string();
+    let semicolons = dir.join("semicolons.csv");
+    std::fs::write(&semicolons, "1;2\n").expect("write");
+    let semicolons = semicolons.display().to_string();
     for (args, expected) in [
+        (
+            vec!["field", &scene(), "--points", &semicolons],
+            "no `x,y` line (its only line, `1;2`, is read as a header)",
+        ),
+        (vec!["field", &scene(), "1e200", "0"], "x = 1e200: must be"),
         (vec!["field", &scene(), "1", "2", "3"], "an odd number"),
         (vec!["field", &scene()], "give X Y pairs"),
         (vec!["field", &scene(), "nan", "0"], "x = NaN"),

@@ -746,6 +746,22 @@ impl Scene {
                 message: crate::text::EMPTY_TEXT.to_owned(),
             });
         }
+        // A text that is not an object is refused for what it is before serde reads it: serde
+        // reads a struct from an array, and a deep or cut-short one would be refused at a
+        // path inside it (`[0][0]: …`).
+        if !text.trim_start().starts_with('{') {
+            let message = match serde_json::from_str::<serde_json::Value>(text) {
+                Ok(value) => format!("must be a JSON object, got {}", json_kind(&value)),
+                Err(_) if text.trim_start().starts_with('[') => {
+                    "must be a JSON object, got an array".to_owned()
+                }
+                Err(_) => crate::text::NOT_JSON_TEXT.to_owned(),
+            };
+            return Err(SceneError::Syntax {
+                field: "scene".to_owned(),
+                message,
+            });
+        }
         let mut deserializer = serde_json::Deserializer::from_str(text);
         let typed: Result<Self, _> = serde_path_to_error::deserialize(&mut deserializer);
         // Well-formed JSON of the wrong shape (`[1, 2]`) is refused for its shape: serde's
@@ -763,9 +779,12 @@ impl Scene {
             } else {
                 sanitize(&path, crate::text::MAX_ECHOED_CHARS)
             };
+            let message = error.into_inner().to_string();
             SceneError::Syntax {
                 field,
-                message: sanitize_message(&error.into_inner().to_string()),
+                message: sanitize_message(
+                    &crate::text::plain_type_error(&message).unwrap_or(message),
+                ),
             }
         })?;
         deserializer.end().map_err(|error| SceneError::Syntax {

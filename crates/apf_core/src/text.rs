@@ -94,14 +94,24 @@ pub fn split_json_place(message: &str) -> (&str, Option<(u64, u64)>) {
 /// The syntax message of a text with nothing but white space in it, or nothing at all.
 pub const EMPTY_TEXT: &str = "the text is empty (a scene file starts with {)";
 
+/// The syntax message of a text that does not start with `{` and is no JSON value either.
+pub const NOT_JSON_TEXT: &str = "the text is not JSON (a scene file starts with {)";
+
+/// What a value that is not JSON reads as (`NaN`, `.5`, `+1`, `nan`, `1.`).
+const NOT_A_JSON_VALUE: &str =
+    "a value is not JSON: write numbers as 0.5, -2 or 1e-3 (not NaN, Infinity, .5, +1 or 1.)";
+
 /// serde_json's syntax messages ("expected value at line 1 column 1") in plain words, with
-/// the place (`the text is not JSON (a scene file starts with {) (line 1, column 1)`); `None`
-/// for a message that is not about JSON syntax (a schema error such as a missing field).
-pub fn plain_json_syntax(message: &str) -> Option<String> {
+/// the place (`the text is not JSON (a scene file starts with {) (line 1, column 1)`), for the
+/// error in `field` (`scene` for the whole text, else the path of a value, `goal.position[0]`);
+/// `None` for a message that is not about JSON syntax (a schema error such as a missing field).
+pub fn plain_json_syntax(field: &str, message: &str) -> Option<String> {
+    let whole = field == "scene";
     let (what, place) = split_json_place(message);
-    // The scene's own message for a blank text (`Scene::from_json` says it before serde).
-    if what == EMPTY_TEXT {
-        return Some(EMPTY_TEXT.to_owned());
+    // The scene's own messages for a blank text or one that is not JSON (`Scene::from_json`
+    // says them before serde).
+    if what == EMPTY_TEXT || what == NOT_JSON_TEXT {
+        return Some(what.to_owned());
     }
     if what.starts_with("EOF while parsing") {
         // The place is where the text ends: its column says nothing more (0 after a newline).
@@ -113,14 +123,18 @@ pub fn plain_json_syntax(message: &str) -> Option<String> {
         });
     }
     let words = match what {
-        "expected value" => "the text is not JSON (a scene file starts with {)",
+        "expected value" if whole => NOT_JSON_TEXT,
+        "expected value" | "invalid number" | "expected ident" => NOT_A_JSON_VALUE,
         "number out of range" => "a number is beyond what a 64-bit float holds, about ±1.8e308",
-        "trailing characters" => "there is more text after the scene's closing }",
+        "trailing characters" if whole => "there is more text after the scene's closing }",
+        // A fixed-length list (a point, a wall's two ends) with more in it.
+        "trailing characters" => {
+            "the list has more items than it takes (a point is [x, y]; a wall, its two ends)"
+        }
         "key must be a string" => "a name is not in double quotes",
         "expected `,` or `}`" => "a comma or a closing } is missing",
         "expected `,` or `]`" => "a comma or a closing ] is missing",
         "expected `:`" => "a colon after a name is missing",
-        "invalid number" | "expected ident" => "a value is misspelt",
         "control character (\\u0000-\\u001F) found while parsing a string" => {
             "a string holds a line break or a control character"
         }
@@ -129,6 +143,41 @@ pub fn plain_json_syntax(message: &str) -> Option<String> {
     Some(match place {
         Some((line, column)) => format!("{words} (line {line}, column {column})"),
         None => words.to_owned(),
+    })
+}
+
+/// serde's type errors ("invalid type: floating point `1.8e19`, expected u64 at line 1 column
+/// 63") in plain words ("must be a whole number from 0 to 18446744073709551615, got 1.8e19
+/// (line 1, column 63)"); `None` for any other message.
+pub fn plain_type_error(message: &str) -> Option<String> {
+    let (what, place) = split_json_place(message);
+    let rest = what
+        .strip_prefix("invalid type: ")
+        .or_else(|| what.strip_prefix("invalid value: "))?;
+    let (got, expected) = rest.rsplit_once(", expected ")?;
+    let expected = match expected {
+        "f64" => "a number",
+        "u64" => "a whole number from 0 to 18446744073709551615",
+        "usize" => "a whole number from 0 (an index)",
+        "a boolean" => "true or false",
+        "a sequence of 2 f64 values" => "a point [x, y]",
+        _ => return None,
+    };
+    let got = got
+        .strip_prefix("floating point ")
+        .or_else(|| got.strip_prefix("integer "))
+        .or_else(|| got.strip_prefix("boolean "))
+        .map(|value| value.trim_matches('`').to_owned())
+        .unwrap_or_else(|| match got {
+            "sequence" => "a list".to_owned(),
+            "map" => "an object".to_owned(),
+            "unit value" => "null".to_owned(),
+            other => format!("the {other}"),
+        });
+    let words = format!("must be {expected}, got {got}");
+    Some(match place {
+        Some((line, column)) => format!("{words} (line {line}, column {column})"),
+        None => words,
     })
 }
 
@@ -164,29 +213,80 @@ mod tests {
     }
 
     #[test]
+    fn type_errors_read_as_plain_words() {
+        let cases = [
+            (
+                "invalid type: floating point `1.8446744073709552e+19`, expected u64 at line 1 column 63",
+                Some(
+                    "must be a whole number from 0 to 18446744073709551615, got 1.8446744073709552e+19 (line 1, column 63)",
+                ),
+            ),
+            (
+                "invalid value: integer `-1`, expected usize at line 1 column 75",
+                Some("must be a whole number from 0 (an index), got -1 (line 1, column 75)"),
+            ),
+            (
+                "invalid type: string \"a\", expected f64",
+                Some("must be a number, got the string \"a\""),
+            ),
+            (
+                "invalid type: boolean `true`, expected f64",
+                Some("must be a number, got true"),
+            ),
+            (
+                "invalid type: map, expected a sequence of 2 f64 values",
+                Some("must be a point [x, y], got an object"),
+            ),
+            ("invalid type: map, expected struct Goal", None),
+            ("missing field `goal`", None),
+        ];
+        for (message, words) in cases {
+            assert_eq!(plain_type_error(message).as_deref(), words, "{message}");
+        }
+    }
+
+    #[test]
     fn json_syntax_reads_as_plain_words_with_its_place() {
         assert_eq!(
-            plain_json_syntax("expected value at line 1 column 1").as_deref(),
+            plain_json_syntax("scene", "expected value at line 1 column 1").as_deref(),
             Some("the text is not JSON (a scene file starts with {) (line 1, column 1)")
         );
         assert_eq!(
-            plain_json_syntax("EOF while parsing an object at line 3 column 0").as_deref(),
+            plain_json_syntax("scene", "EOF while parsing an object at line 3 column 0").as_deref(),
             Some("the text ends in line 3 before the scene is complete (is it cut short?)")
         );
-        assert_eq!(plain_json_syntax(EMPTY_TEXT).as_deref(), Some(EMPTY_TEXT));
         assert_eq!(
-            plain_json_syntax("number out of range at line 1 column 79").as_deref(),
+            plain_json_syntax("scene", EMPTY_TEXT).as_deref(),
+            Some(EMPTY_TEXT)
+        );
+        assert_eq!(
+            plain_json_syntax("scene", "number out of range at line 1 column 79").as_deref(),
             Some(
                 "a number is beyond what a 64-bit float holds, about ±1.8e308 (line 1, column 79)"
             )
         );
         assert_eq!(
-            plain_json_syntax("trailing characters").as_deref(),
+            plain_json_syntax("scene", "trailing characters").as_deref(),
             Some("there is more text after the scene's closing }")
+        );
+        // Inside the scene the same messages are about a value or a list.
+        let value = plain_json_syntax("goal.position[0]", "expected value at line 1 column 22");
+        assert_eq!(
+            value,
+            Some(format!("{NOT_A_JSON_VALUE} (line 1, column 22)"))
+        );
+        let misspelt = plain_json_syntax("goal.position[0]", "invalid number at line 1 column 24");
+        assert_eq!(misspelt, value.map(|v| v.replace("22", "24")));
+        assert_eq!(
+            plain_json_syntax("goal.position", "trailing characters at line 1 column 28")
+                .as_deref(),
+            Some(
+                "the list has more items than it takes (a point is [x, y]; a wall, its two ends) (line 1, column 28)"
+            )
         );
         // A schema error is not about syntax: it keeps its own words.
         assert_eq!(
-            plain_json_syntax("missing field `goal` at line 1 column 2"),
+            plain_json_syntax("scene", "missing field `goal` at line 1 column 2"),
             None
         );
         assert_eq!(

@@ -65,7 +65,9 @@ impl LinkProblem {
     pub fn of_scene_error(error: SceneError) -> Self {
         match &error {
             SceneError::TooLarge { .. } => Self::TooLarge,
-            SceneError::Syntax { message, .. } if plain_json_syntax(message).is_some() => {
+            SceneError::Syntax { field, message }
+                if plain_json_syntax(field, message).is_some() =>
+            {
                 Self::Garbled
             }
             _ => Self::Invalid(error),
@@ -77,7 +79,7 @@ impl LinkProblem {
 /// (they name the field and the problem).
 fn plain(error: &SceneError) -> String {
     match error {
-        SceneError::Syntax { field, message } => match plain_json_syntax(message) {
+        SceneError::Syntax { field, message } => match plain_json_syntax(field, message) {
             Some(words) if field == "scene" => words,
             Some(words) => format!("{words}, in {field}"),
             None => error.to_string(),
