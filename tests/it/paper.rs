@@ -292,3 +292,38 @@ fn a_global_minimum_off_the_goal_fails_step_11() {
     assert_eq!(paper.table1[10].status, analysis::StepStatus::Pass);
     assert!(paper.global_minimum_offset.expect("an offset") < 1e-3);
 }
+
+/// Two attractors side by side, each at 0.6 α̃ with every condition of the bound holding, make
+/// together the minimum that neither makes alone: the interaction is named. With one of them
+/// failing condition (8) the bound promises nothing for it, and the minimum is not blamed on the
+/// interaction (before, any spurious minimum with every α_a < α̃ was).
+#[test]
+fn only_a_minimum_the_bound_cannot_explain_is_the_attractors_interaction() {
+    let base = preset("paper-test1");
+    let mut pair = base.clone();
+    let mut second = pair.attractors[0].clone();
+    second.position += DVec2::new(0.02, 0.02);
+    pair.attractors.push(second);
+    for attractor in &mut pair.attractors {
+        attractor.alpha_ratio = Some(0.6);
+    }
+    let report = analyze_without_onset(&pair);
+    assert_eq!(report.spurious_minima, 1);
+    assert!(report.attractor_interaction);
+    assert!(
+        report.table1[10]
+            .note
+            .contains("the bound is derived for one attractor")
+    );
+    let mut unsafe_one = base.clone();
+    let mut second = unsafe_one.attractors[0].clone();
+    second.position = DVec2::new(0.64, -0.16);
+    unsafe_one.attractors.push(second);
+    for attractor in &mut unsafe_one.attractors {
+        attractor.alpha_ratio = Some(0.9);
+    }
+    let report = analyze_without_onset(&unsafe_one);
+    assert_eq!(report.attractors[1].condition_8, Some(false));
+    assert!(report.spurious_minima > 0);
+    assert!(!report.attractor_interaction);
+}

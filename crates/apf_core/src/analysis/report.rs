@@ -281,17 +281,37 @@ pub fn analyze_field_before_search(
     }
 }
 
+/// Whether a spurious minimum of `critical` is one that only the attractors' interaction
+/// explains: there are several attractors, each below its own α̃ with every condition of the
+/// bound holding ((8), (9), (18)), so that none makes a minimum alone, and a spurious minimum
+/// lies within the active regions R_a* of at least two of them. A minimum outside them is the
+/// obstacles' (a wall's pocket) or the goal's, not the attractors'.
+pub(crate) fn interaction_explains(
+    attractors: &[AttractorReport],
+    critical: &CriticalPoints,
+) -> bool {
+    let each_alone_is_safe = attractors.iter().all(|a| {
+        a.alpha_ratio.is_some_and(|r| r < 1.0)
+            && a.condition_18
+            && a.condition_8 != Some(false)
+            && a.condition_9
+    });
+    let within = |p: DVec2, a: &AttractorReport| {
+        a.active_radius.is_some_and(|r| p.distance(a.position) <= r)
+    };
+    attractors.len() > 1
+        && each_alone_is_safe
+        && critical
+            .spurious()
+            .any(|p| attractors.iter().filter(|a| within(p.position, a)).count() >= 2)
+}
+
 impl AnalysisReport {
     /// Fills in the result of the critical-point search over [`AnalysisReport::region`] of
     /// `scene` (the scene of this report), with Table 1's numeric check.
     pub fn set_critical_points(&mut self, scene: &Scene, critical: CriticalPoints) {
         self.table1 = table1(scene, &self.obstacles, &self.attractors, Some(&critical));
-        self.attractor_interaction = self.attractors.len() > 1
-            && self
-                .attractors
-                .iter()
-                .all(|a| a.alpha_ratio.is_some_and(|r| r < 1.0))
-            && critical.spurious_minima > 0;
+        self.attractor_interaction = interaction_explains(&self.attractors, &critical);
         self.index_sum = critical.index_sum();
         self.boundary_index = critical.boundary_index;
         self.critical_points_complete = critical.complete;

@@ -572,11 +572,7 @@ fn critical_point_check(
             ),
         )
     } else {
-        let note = if attractors.len() > 1
-            && attractors
-                .iter()
-                .all(|a| a.alpha_ratio.is_some_and(|r| r < 1.0))
-        {
+        let note = if super::report::interaction_explains(attractors, found) {
             format!(
                 "The numeric search finds {} spurious minimum(s) although every α_a < α̃: the bound is derived for one attractor; a spurious minimum exists here.",
                 found.spurious_minima
