@@ -134,10 +134,17 @@ pub fn moved(scene: &Scene, element: Element, to: DVec2) -> Result<Scene, EditEr
         Element::Goal => Some(&mut edited.goal.position),
         Element::Obstacle(i) => {
             let obstacle = edited.obstacles.get_mut(i).ok_or_else(missing)?;
-            obstacle.shape = obstacle.shape.translated(to - obstacle.position());
+            let shift = to - obstacle.position();
+            obstacle.shape = obstacle.shape.translated(shift);
             if let Shape::Disc(center) = &mut obstacle.shape {
                 // Exactly `to`, not the rounding of a translation.
                 *center = to;
+            }
+            // The attractors attached to it keep their place on it.
+            for attractor in &mut edited.attractors {
+                if attractor.attached_to == Some(i) {
+                    attractor.position = to_nanometre(attractor.position + shift);
+                }
             }
             None
         }
@@ -332,14 +339,17 @@ pub fn add_obstacle(scene: &Scene, at: DVec2, kind: ObstacleKind) -> Result<Scen
                 .unwrap_or_else(|| Obstacle::disc(at))
         },
         ObstacleKind::Wall => shaped(
-            Shape::Wall([at - DVec2::new(0.0, 0.5), at + DVec2::new(0.0, 0.5)]),
+            Shape::Wall([
+                to_nanometre(at - DVec2::new(0.0, 0.5)),
+                to_nanometre(at + DVec2::new(0.0, 0.5)),
+            ]),
             crate::scene::DEFAULT_WALL_HALF_THICKNESS,
         ),
         ObstacleKind::Polygon => shaped(
             Shape::Polygon(
                 [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
                     .iter()
-                    .map(|&(x, y)| at + 0.2 * DVec2::new(x, y))
+                    .map(|&(x, y)| to_nanometre(at + 0.2 * DVec2::new(x, y)))
                     .collect(),
             ),
             0.0,
@@ -347,6 +357,12 @@ pub fn add_obstacle(scene: &Scene, at: DVec2, kind: ObstacleKind) -> Result<Scen
     };
     edited.obstacles.push(obstacle);
     Ok(settle(scene, edited)?)
+}
+
+/// `p` rounded to the nanometre, so that a new shape's corners around a point of the millimetre
+/// are written as such (−0.6, not −0.6000000000000001, for −0.4 − 0.2).
+fn to_nanometre(p: DVec2) -> DVec2 {
+    (p * 1e9).round() / 1e9
 }
 
 /// The scene with a vertex added to polygon `obstacle` at `at`, in the edge nearest `at` (so a
@@ -453,6 +469,30 @@ mod tests {
         let error = holding(&near, 0, AlphaHold::Ratio).expect_err("no α̃");
         assert_eq!(error, EditError::NoBound("attractors[0]".to_owned()));
         assert!(holding(&scene, 5, AlphaHold::Alpha).is_err());
+    }
+
+    #[test]
+    fn a_new_shape_has_round_corners_and_a_moved_obstacle_takes_its_attractors_along() {
+        let scene = Scene::paper_default();
+        let square =
+            add_obstacle(&scene, DVec2::new(-0.4, 0.123), ObstacleKind::Polygon).expect("valid");
+        let corners = square.obstacles[1].shape.points();
+        assert_eq!(corners[0], DVec2::new(-0.6, -0.077), "{corners:?}");
+        let mut attached = scene.clone();
+        attached.attractors[0].attached_to = Some(0);
+        attached.attractors.push(Attractor {
+            attached_to: None,
+            ..attached.attractors[0].clone()
+        });
+        let offset = attached.attractors[0].position - attached.obstacles[0].position();
+        let to = DVec2::new(1.5, 0.25);
+        let moved = moved(&attached, Element::Obstacle(0), to).expect("valid");
+        let kept = moved.attractors[0].position - to;
+        assert!((kept - offset).length() < 1e-9, "{kept} vs {offset}");
+        assert_eq!(
+            moved.attractors[1].position,
+            attached.attractors[1].position
+        );
     }
 
     #[test]
