@@ -121,6 +121,28 @@ pub struct LessonStep {
     pub instruction: &'static str,
 }
 
+impl LessonStep {
+    /// Whether the step is about an attractor (what it highlights or asks), so that a scene
+    /// without one cannot show or do it.
+    pub fn needs_attractor(&self) -> bool {
+        matches!(
+            self.highlight,
+            Highlight::Attractors
+                | Highlight::Axis
+                | Highlight::AlphaBand
+                | Highlight::AttractorActiveRegion
+        ) || matches!(
+            self.task,
+            Some(
+                Task::RaiseAlphaAboveBound
+                    | Task::LowerAlphaBelowBound
+                    | Task::SetAlphaRatio(_)
+                    | Task::PassOnAttractorSide
+            )
+        )
+    }
+}
+
 /// The lesson, in order: Table 1's steps, then tests 1 to 3.
 pub const LESSON: &[LessonStep] = &[
     LessonStep {
@@ -405,6 +427,20 @@ mod tests {
     fn the_tasks_check_what_they_say() {
         let test1 = preset("paper-test1");
         assert!(context_check(&test1, Task::LoadPreset("paper-test1")));
+        // The steps about the attractor say so; the goal's and test 2's (without it) do not.
+        let needs = |title: &str| {
+            LESSON
+                .iter()
+                .find(|s| s.title.starts_with(title))
+                .expect(title)
+                .needs_attractor()
+        };
+        for title in ["6–7.", "8. The bound", "8. Choose", "Test 1", "Test 3"] {
+            assert!(needs(title), "{title}");
+        }
+        for title in ["1–2.", "3–4.", "Test 2"] {
+            assert!(!needs(title), "{title}");
+        }
         assert!(!context_check(
             &preset("paper-test2"),
             Task::LoadPreset("paper-test1")

@@ -67,7 +67,19 @@ impl Panel for LessonPanel {
             open: ctx.settings.lesson.open || step != current,
             ..ctx.settings.lesson.at_step(step)
         };
-        if let Some(task) = lesson.task {
+        if lesson.needs_attractor() && ctx.scene().attractors.is_empty() {
+            // Nothing on the canvas to look at or drag: say so, with the way back.
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                "This step is about the local attractor, and the scene has none: load test 1 \
+                 (or add one from the toolbar).",
+            );
+            if ui.button("Load test1").clicked()
+                && let Some(Ok(scene)) = apf_core::presets::preset("paper-test1").map(|p| p.scene())
+            {
+                commands.push(DocumentCommand::Load(Box::new(scene)));
+            }
+        } else if let Some(task) = lesson.task {
             task_line(ui, ctx, task, lesson.instruction, &mut state, commands);
         }
         if state != ctx.settings.lesson {
