@@ -4,6 +4,24 @@
 
 use std::fmt;
 
+/// A number with a fixed count of decimals whose rounding to zero drops the sign: `Fixed(-1e-9,
+/// 5)` is `0.00000`, not `-0.00000` (a value that only rounds to zero is no negative number a
+/// reader can use). The width and alignment of the format apply (`{:>11}`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fixed(pub f64, pub usize);
+
+impl fmt::Display for Fixed {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let Self(value, decimals) = *self;
+        let text = format!("{value:.decimals$}");
+        let unsigned = match text.strip_prefix('-') {
+            Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_owned(),
+            _ => text,
+        };
+        f.pad(&unsigned)
+    }
+}
+
 /// A number for a message: plain decimals from 10⁻⁴ up to 10⁶ (`0.135`, `80.35`, `250000`),
 /// scientific notation outside (`1e308`, `5e-324`), never a 309-digit decimal.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -184,6 +202,15 @@ pub fn plain_type_error(message: &str) -> Option<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_value_that_rounds_to_zero_has_no_sign() {
+        assert_eq!(Fixed(-1e-9, 5).to_string(), "0.00000");
+        assert_eq!(Fixed(-0.004, 2).to_string(), "0.00");
+        assert_eq!(Fixed(-0.006, 2).to_string(), "-0.01");
+        assert_eq!(Fixed(-0.0, 0).to_string(), "0");
+        assert_eq!(format!("{:>6}", Fixed(-1e-9, 2)), "  0.00");
+    }
 
     #[test]
     fn numbers_read_well_at_every_magnitude() {

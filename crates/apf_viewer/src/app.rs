@@ -618,7 +618,10 @@ impl App {
         let deliveries: Vec<Delivery> = self.inbox.borrow_mut().drain(..).collect();
         for delivery in deliveries {
             match delivery {
-                Delivery::Upload(text) => queue.push(DocumentCommand::LoadText(text)),
+                Delivery::Upload(bytes) => match Scene::from_json_bytes(&bytes) {
+                    Ok(scene) => queue.push(DocumentCommand::Load(Box::new(scene))),
+                    Err(error) => self.session.error = Some(ViewerError::Scene(error)),
+                },
                 Delivery::Fragment(fragment) if share::has_scene(&fragment) => {
                     match share::scene_from_fragment(&fragment) {
                         Ok(scene) if scene == *self.document.scene() => {}

@@ -16,7 +16,7 @@ pub enum ViewerError {
     #[error("That change was not made: {0}.")]
     Edit(#[from] EditError),
     /// Scene text (a file or pasted JSON) is not a valid scene.
-    #[error("This is not a scene APF Lab can open: {}. Your scene is unchanged.", plain(.0))]
+    #[error("This is not a scene APF Lab can open: {}. Your scene is unchanged.", plain_scene_error(.0))]
     Scene(#[from] SceneError),
     /// A `#scene=` share link cannot be read.
     #[error("This link does not hold a scene: {0}. Your scene is unchanged.")]
@@ -55,7 +55,7 @@ pub enum LinkProblem {
     #[error("the link was cut short or altered on its way; copy it again from its sender")]
     Garbled,
     /// The link decodes to a scene that does not validate.
-    #[error("its scene is not valid ({})", plain(.0))]
+    #[error("its scene is not valid ({})", plain_scene_error(.0))]
     Invalid(SceneError),
 }
 
@@ -77,7 +77,7 @@ impl LinkProblem {
 
 /// A scene error in plain words: JSON syntax errors rephrased, the rest as the core wrote them
 /// (they name the field and the problem).
-fn plain(error: &SceneError) -> String {
+pub fn plain_scene_error(error: &SceneError) -> String {
     match error {
         SceneError::Syntax { field, message } => match plain_json_syntax(field, message) {
             Some(words) if field == "scene" => words,

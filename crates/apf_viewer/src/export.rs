@@ -111,9 +111,12 @@ pub fn figure(
 /// along +y from the −y side), the view's the direction of the eye from the target (0 along
 /// +x), so the figure's is the view's plus 90°; the elevation is the same.
 pub fn figure_camera(orbit: &crate::settings::Orbit) -> apf_figure::Camera {
+    // To the microdegree, so that the caption reads "azimuth 2°", not the float noise of
+    // orbiting ("1.9999999999998863°").
+    let microdegrees = |degrees: f64| (degrees * 1e6).round() / 1e6;
     apf_figure::Camera {
-        azimuth: (orbit.azimuth + 90.0).rem_euclid(360.0),
-        elevation: orbit.elevation,
+        azimuth: microdegrees((orbit.azimuth + 90.0).rem_euclid(360.0)),
+        elevation: microdegrees(orbit.elevation),
     }
 }
 

@@ -5,7 +5,6 @@
 use apf_core::Scene;
 
 use crate::settings::Settings;
-use crate::share;
 
 /// The storage key of the scene, stored as scene-file JSON.
 pub const SCENE_KEY: &str = "apf_lab_scene";
@@ -51,12 +50,15 @@ impl Stored {
 /// The scene and settings restored from storage, and a notice for what could not be read.
 pub fn restore(stored: &Stored) -> (Scene, Settings, Option<String>) {
     let mut notices = Vec::new();
-    let scene = match stored.scene.as_deref().map(share::scene_from_text) {
+    let scene = match stored.scene.as_deref().map(Scene::from_json) {
         None => Scene::paper_default(),
         Some(Ok(scene)) => scene,
         Some(Err(e)) => {
+            // The problem alone: the stored scene is replaced, so "your scene is unchanged"
+            // would not hold.
             notices.push(format!(
-                "The saved scene could not be read ({e}); starting from the default scene."
+                "The saved scene could not be read ({}); starting from the default scene.",
+                crate::error::plain_scene_error(&e)
             ));
             Scene::paper_default()
         }
@@ -130,6 +132,8 @@ mod tests {
             notice.contains("goal.sigma") && notice.contains("default scene"),
             "{notice}"
         );
+        // The scene is replaced, so the notice does not say it is unchanged.
+        assert!(!notice.contains("unchanged"), "{notice}");
     }
 
     #[test]

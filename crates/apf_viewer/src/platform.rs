@@ -10,7 +10,7 @@ use std::rc::Rc;
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Delivery {
     /// The content of an uploaded scene file.
-    Upload(String),
+    Upload(Vec<u8>),
     /// A new URL fragment (with its `#`).
     Fragment(String),
     /// A file the browser made and downloaded (a figure rasterised on its canvas): its name
@@ -208,7 +208,7 @@ mod imp {
             .map_err(|_| cannot_draw)
     }
 
-    /// Opens the browser's file picker; the chosen file's text lands in `inbox`.
+    /// Opens the browser's file picker; the chosen file's bytes land in `inbox`.
     pub fn upload(inbox: &Inbox, ctx: &egui::Context) -> Result<(), String> {
         let fail = |_| "the browser refused the file picker".to_owned();
         let document = web_sys::window()
@@ -231,12 +231,13 @@ mod imp {
             let inbox = inbox.clone();
             let ctx = ctx.clone();
             wasm_bindgen_futures::spawn_local(async move {
-                let text = wasm_bindgen_futures::JsFuture::from(file.text())
+                // The bytes, so that the scene's own reader says what is wrong with a file that is
+                // not UTF-8 (the browser's text() would replace the bad bytes).
+                let bytes = wasm_bindgen_futures::JsFuture::from(file.array_buffer())
                     .await
-                    .ok()
-                    .and_then(|v| v.as_string())
+                    .map(|buffer| js_sys::Uint8Array::new(&buffer).to_vec())
                     .unwrap_or_default();
-                inbox.borrow_mut().push(Delivery::Upload(text));
+                inbox.borrow_mut().push(Delivery::Upload(bytes));
                 ctx.request_repaint();
             });
         });

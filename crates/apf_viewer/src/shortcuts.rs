@@ -147,7 +147,12 @@ pub fn commands(egui_ctx: &egui::Context, ctx: &ViewerContext<'_>) -> Vec<Comman
 /// A tooltip: `text` and the shortcut's first key combination, e.g. "Undo (Ctrl+Z)".
 pub fn hint(egui_ctx: &egui::Context, text: &str, shortcut: Shortcut) -> String {
     match shortcut.keys.first() {
-        Some(keys) => format!("{text} ({})", egui_ctx.format_shortcut(keys)),
+        Some(keys) => format!("{text} ({})", key_text(egui_ctx, keys)),
         None => text.to_owned(),
     }
+}
+
+/// A key combination as the keyboard shows it: egui's words, with `?` for its "Questionmark".
+pub fn key_text(egui_ctx: &egui::Context, keys: &KeyboardShortcut) -> String {
+    egui_ctx.format_shortcut(keys).replace("Questionmark", "?")
 }

@@ -146,7 +146,7 @@ fn body(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
                 let keys: Vec<String> = shortcut
                     .keys
                     .iter()
-                    .map(|keys| ui.ctx().format_shortcut(keys))
+                    .map(|keys| crate::shortcuts::key_text(ui.ctx(), keys))
                     .collect();
                 ui.monospace(keys.join(" or "));
                 ui.add(egui::Label::new(shortcut.description).wrap());

@@ -5,6 +5,7 @@
 
 use apf_core::analysis::CriticalKind;
 use apf_core::analysis::cross_section::AxisProfile;
+use apf_core::text::Fixed;
 use egui::Color32;
 use egui_plot::{
     AxisHints, Corner, GridInput, GridMark, Legend, Line, LineStyle, Plot, PlotPoints, Points,
@@ -208,11 +209,11 @@ fn section_plot(ui: &mut egui::Ui, plots: &PlotData, commands: &mut CommandQueue
         return;
     };
     ui.label(format!(
-        "U_t along the section A ({:.2}, {:.2}) → B ({:.2}, {:.2}), {:.3} m",
-        from.x,
-        from.y,
-        to.x,
-        to.y,
+        "U_t along the section A ({}, {}) → B ({}, {}), {:.3} m",
+        Fixed(from.x, 2),
+        Fixed(from.y, 2),
+        Fixed(to.x, 2),
+        Fixed(to.y, 2),
         from.distance(*to)
     ));
     if ui.small_button("✖ Clear the section").clicked() {

@@ -1912,3 +1912,53 @@ fn a_scene_far_past_the_view_draws_only_what_is_on_screen() {
             .is_empty()
     );
 }
+
+/// On a phone the toolbar's "⋯ More" menu holds the view modes, adding and the layers; opening
+/// it zoomed the canvas to the largest scale (a million pixels a metre) in the same frame.
+#[test]
+fn opening_the_phone_menu_keeps_the_view() {
+    let mut harness = harness_with(default_app(), egui::vec2(390.0, 844.0), 3);
+    let before = harness.state().canvas_transform().expect("drawn");
+    harness.get_by_label("⋯ More").click();
+    harness.run_steps(3);
+    harness.get_by_label("+ Attractor");
+    let after = harness.state().canvas_transform().expect("drawn");
+    assert_eq!((after.center, after.scale), (before.center, before.scale));
+}
+
+/// A lesson step about the attractor, on a scene without one (deleted on the way), says so and
+/// offers test 1 back, instead of asking to drag a slider that is not there.
+#[test]
+fn a_lesson_step_about_the_attractor_without_one_offers_test1() {
+    use apf_viewer::lesson::{Highlight, LESSON, LessonState};
+    let mut harness = harness(default_app());
+    let mut bare = scene(&harness);
+    bare.attractors.clear();
+    harness
+        .state_mut()
+        .submit(DocumentCommand::Load(Box::new(bare)))
+        .expect("valid");
+    let axis = LESSON
+        .iter()
+        .position(|s| s.highlight == Highlight::AlphaBand)
+        .expect("a step on the slider");
+    harness
+        .state_mut()
+        .submit(UiCommand::Lesson(LessonState {
+            open: true,
+            step: axis,
+            ..LessonState::default()
+        }))
+        .expect("ui");
+    harness.run_steps(4);
+    harness.get_by_label_contains("the scene has none");
+    assert!(harness.query_by_label_contains("Try it").is_none());
+    harness.get_by_label("Load test1").click();
+    harness.run_steps(4);
+    assert_eq!(scene(&harness).attractors.len(), 1);
+    assert!(
+        harness
+            .query_by_label_contains("the scene has none")
+            .is_none()
+    );
+}

@@ -2,6 +2,7 @@
 //! tooltip on hover.
 
 use apf_core::analysis::{AnalysisReport, CriticalKind, CriticalPoint};
+use apf_core::text::Fixed;
 use apf_figure::style::Symbol;
 use egui::vec2;
 
@@ -64,8 +65,10 @@ pub fn paint(p: &mut Painting<'_>) {
 fn tooltip(report: &AnalysisReport, point: &CriticalPoint) -> String {
     let kind = describe(report, point);
     let place = format!(
-        "x = ({:.4}, {:.4}) m\nU_t = {:.5}",
-        point.position.x, point.position.y, point.potential
+        "x = ({}, {}) m\nU_t = {}",
+        Fixed(point.position.x, 4),
+        Fixed(point.position.y, 4),
+        Fixed(point.potential, 5)
     );
     match (&point.crease, point.eigenvalues) {
         (Some(crease), _) => {
