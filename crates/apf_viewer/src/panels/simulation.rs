@@ -2,6 +2,7 @@
 //! robot's parameters and the outcome with path length and minimum clearance.
 
 use apf_core::sim::{Model, Outcome};
+use apf_core::text::Fixed;
 use egui::{Color32, RichText};
 
 use super::Panel;
@@ -69,14 +70,20 @@ fn outcome(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
             .inner_margin(egui::Margin::symmetric(8, 3))
             .show(ui, |ui| {
                 ui.label(
-                    RichText::new(format!("{word} at {:.1} s", run.time))
-                        .color(Color32::WHITE)
-                        .strong(),
+                    // Tenths, but hundredths in the first second (a collision between the
+                    // first ticks read "at 0.0 s").
+                    RichText::new(format!(
+                        "{word} at {} s",
+                        Fixed(run.time, if run.time < 1.0 { 2 } else { 1 })
+                    ))
+                    .color(Color32::WHITE)
+                    .strong(),
                 );
             });
         ui.label(format!("path {:.3} m", run.path_length));
         match run.min_clearance {
-            Some(c) => ui.label(format!("min clearance {c:.3} m")),
+            // A contact ends the run a nanometre into the body: "0.000", not "-0.000".
+            Some(c) => ui.label(format!("min clearance {} m", Fixed(c, 3))),
             None => ui.label("no obstacle"),
         };
     });
