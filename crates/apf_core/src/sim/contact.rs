@@ -11,16 +11,16 @@ use glam::DVec2;
 use super::leg::Leg;
 use crate::field::Field;
 
-/// A gap above −this (metres) is not a contact between ticks: a micrometre's overlap, within what
+/// A gap above −this (metres) is not a contact between ticks: a nanometre's overlap, within what
 /// the bisection resolves.
-pub(super) const GAP_TOLERANCE: f64 = 1e-9;
+const GAP_TOLERANCE: f64 = 1e-9;
 
 /// The contact time is resolved to this fraction of the interval.
 const TIME_RESOLUTION: f64 = 1e-9;
 
 /// The most gaps one obstacle's check of one interval evaluates. Only a robot that slides along
-/// a body within micrometres for the whole interval needs more; the check then gives up and the
-/// ticks decide.
+/// a body a hair's breadth from it for the whole interval needs more; the check then gives up
+/// and the ticks decide.
 const MAX_SAMPLES: usize = 4096;
 
 /// The first contact of the robot with an obstacle during one control interval.
@@ -35,9 +35,9 @@ pub(super) struct Contact {
 }
 
 /// The earliest contact during the interval of `duration` seconds from time `t` along `leg`
-/// (which ends at `end`: the step's own end, bit for bit), between the robot's disc of `radius` and the obstacles of `frozen`
-/// (`moving`'s obstacles where they are at `t`), each moving on from there as in `moving`;
-/// `None` when every obstacle stays clear.
+/// (which ends at `end`: the step's own end, bit for bit), between the robot's disc of `radius`
+/// and the obstacles of `frozen` (`moving`'s obstacles where they are at `t`), each moving on
+/// from there as in `moving`; `None` when every obstacle stays clear.
 pub(super) fn first_contact(
     moving: &Field,
     frozen: &Field,

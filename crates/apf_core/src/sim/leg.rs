@@ -14,8 +14,13 @@ pub(super) enum Leg {
         v: f64,
         omega: f64,
     },
-    /// The point's straight line from `start` at `velocity`.
-    Line { start: DVec2, velocity: DVec2 },
+    /// The point's straight line from `start` at `velocity`, facing `heading` (kept when the
+    /// point stands still).
+    Line {
+        start: DVec2,
+        velocity: DVec2,
+        heading: f64,
+    },
 }
 
 impl Leg {
@@ -28,7 +33,9 @@ impl Leg {
                 v,
                 omega,
             } => start + arc_displacement(heading, v, omega, s),
-            Self::Line { start, velocity } => start + velocity * s,
+            Self::Line {
+                start, velocity, ..
+            } => start + velocity * s,
         }
     }
 
@@ -43,7 +50,7 @@ impl Leg {
     pub(super) fn heading_at(&self, s: f64) -> f64 {
         match *self {
             Self::Arc { heading, omega, .. } => heading + omega * s,
-            Self::Line { velocity, .. } => velocity.y.atan2(velocity.x),
+            Self::Line { heading, .. } => heading,
         }
     }
 

@@ -20,6 +20,7 @@ pub(super) fn step(field: &Field, position: DVec2, heading: f64, v: f64, dt: f64
             leg: Leg::Line {
                 start: position,
                 velocity: DVec2::ZERO,
+                heading,
             },
         };
     };
@@ -34,6 +35,7 @@ pub(super) fn step(field: &Field, position: DVec2, heading: f64, v: f64, dt: f64
         leg: Leg::Line {
             start: position,
             velocity: v * direction,
+            heading: new_heading,
         },
     }
 }
