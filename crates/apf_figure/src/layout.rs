@@ -871,13 +871,20 @@ mod tests {
         let (x, y) = frame.px(scene.attractors[0].position);
         assert!(out.contains(&marker(Symbol::Attractor.style(), x, y, (1.0, 0.0))));
         // Every symbol of the default scene but the paths (named with their outcome) and the
-        // canvas's robot; no spurious minimum nor degenerate point there, and nothing moves.
+        // canvas's robot and sensing; no spurious minimum nor degenerate point there, and
+        // nothing moves.
         let absent = [
             Symbol::SpuriousMinimum,
             Symbol::Degenerate,
             Symbol::ObstacleTrajectory,
         ];
-        let named_apart = [Symbol::UnicyclePath, Symbol::HolonomicPath, Symbol::Robot];
+        let named_apart = [
+            Symbol::UnicyclePath,
+            Symbol::HolonomicPath,
+            Symbol::Robot,
+            Symbol::SensingRange,
+            Symbol::SensedObstacle,
+        ];
         for symbol in Symbol::ALL
             .into_iter()
             .filter(|s| !absent.contains(s) && !named_apart.contains(s))

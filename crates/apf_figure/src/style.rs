@@ -199,6 +199,10 @@ pub enum Symbol {
     HolonomicPath,
     /// The robot's footprint at the playback time (the canvas only).
     Robot,
+    /// The robot's sensing range about it at the playback time (the canvas only).
+    SensingRange,
+    /// A ring on each obstacle the robot senses at the playback time (the canvas only).
+    SensedObstacle,
     /// A streamline of −∇U_t.
     Streamline,
     /// An isoline of U_t.
@@ -224,6 +228,8 @@ const RED: Rgba = Rgba::rgb(255, 48, 48);
 const MAGENTA: Rgba = Rgba::rgb(255, 64, 200);
 /// The orange of the unicycle's path.
 const ORANGE: Rgba = Rgba::rgb(255, 128, 0);
+/// The cyan of the robot's sensing.
+const SENSING_CYAN: Rgba = Rgba::rgb(90, 220, 255);
 
 /// A marker: a fixed-size shape, filled and outlined, no dash, no casing.
 const fn marker(
@@ -361,6 +367,15 @@ const STYLES: [Style; Symbol::ALL.len()] = [
         fill: Some(Rgba::new(255, 128, 0, 70)),
         ..stroke("robot at time t", Shape::Disc, ORANGE, 1.5, None)
     },
+    // Cyan, a colour no other symbol uses: what the robot can see.
+    stroke(
+        "sensing range",
+        Shape::Ring,
+        SENSING_CYAN,
+        1.5,
+        Some(Dash { on: 6.0, off: 4.0 }),
+    ),
+    stroke("obstacle sensed", Shape::Ring, SENSING_CYAN, 2.5, None),
     // Dark, so that they read on the heatmap's light colours and on white.
     stroke(
         "streamline of −∇U_t",
@@ -428,7 +443,7 @@ const STYLES: [Style; Symbol::ALL.len()] = [
 
 impl Symbol {
     /// Every symbol, in the order the legends list them.
-    pub const ALL: [Self; 19] = [
+    pub const ALL: [Self; 21] = [
         Self::Goal,
         Self::Start,
         Self::Obstacle,
@@ -441,6 +456,8 @@ impl Symbol {
         Self::UnicyclePath,
         Self::HolonomicPath,
         Self::Robot,
+        Self::SensingRange,
+        Self::SensedObstacle,
         Self::Streamline,
         Self::Isoline,
         Self::GlobalMinimum,

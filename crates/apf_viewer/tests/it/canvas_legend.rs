@@ -25,6 +25,19 @@ fn harness() -> Harness<'static, App> {
     harness_of_size(egui::vec2(1280.0, 800.0))
 }
 
+/// Loads preset `name` and lets the app draw it.
+fn load_preset(harness: &mut Harness<'_, App>, name: &str) {
+    let scene = apf_core::presets::preset(name)
+        .expect("a preset")
+        .scene()
+        .expect("valid");
+    harness
+        .state_mut()
+        .submit(apf_viewer::command::DocumentCommand::Load(Box::new(scene)))
+        .expect("valid");
+    harness.run_steps(6);
+}
+
 fn state(harness: &Harness<'_, App>) -> serde_json::Value {
     serde_json::from_str(&test_hook::state_json(harness.state())).expect("json")
 }
@@ -74,13 +87,17 @@ fn the_legend_lists_exactly_the_symbols_drawn() {
     let mut harness = harness();
     // The default scene draws every symbol but a spurious minimum and a degenerate point (its
     // critical points are the global minimum, the obstacle's peak and the saddle beside it), and
-    // a moving obstacle's way (nothing moves).
+    // a moving obstacle's way (nothing moves), and the sensing (the robot sees everything).
     let default_view: Vec<Symbol> = Symbol::ALL
         .into_iter()
         .filter(|s| {
             !matches!(
                 s,
-                Symbol::SpuriousMinimum | Symbol::Degenerate | Symbol::ObstacleTrajectory
+                Symbol::SpuriousMinimum
+                    | Symbol::Degenerate
+                    | Symbol::ObstacleTrajectory
+                    | Symbol::SensingRange
+                    | Symbol::SensedObstacle
             )
         })
         .collect();
@@ -461,16 +478,32 @@ fn a_moving_obstacle_adds_its_way_to_the_legend() {
     let mut harness = harness();
     let way = Symbol::ObstacleTrajectory.name().to_owned();
     assert!(!legend(&harness).contains(&way));
-    let crossing = apf_core::presets::preset("crossing-obstacle")
-        .expect("a preset")
-        .scene()
-        .expect("valid");
-    harness
-        .state_mut()
-        .submit(apf_viewer::command::DocumentCommand::Load(Box::new(
-            crossing,
-        )))
-        .expect("valid");
-    harness.run_steps(3);
+    load_preset(&mut harness, "crossing-obstacle");
     assert!(legend(&harness).contains(&way), "{:?}", legend(&harness));
+}
+
+/// With a sensing range the canvas draws the range about the robot and a ring on each obstacle
+/// it senses: the legend names both, the ring only while an obstacle is sensed.
+#[test]
+fn the_robot_s_sensing_is_in_the_legend() {
+    let mut harness = harness();
+    let range = Symbol::SensingRange.name().to_owned();
+    let sensed = Symbol::SensedObstacle.name().to_owned();
+    load_preset(&mut harness, "paper-test1-short-sight");
+    let at = |harness: &mut Harness<'static, App>, t: f64| {
+        harness
+            .state_mut()
+            .submit(apf_viewer::command::PlaybackCommand::Seek(t))
+            .expect("valid");
+        harness.run_steps(3);
+        legend(harness)
+    };
+    // At the start the obstacle (1.25 m away) is beyond the 0.4 m range; at 12 s it is sensed.
+    let start = at(&mut harness, 0.0);
+    assert!(
+        start.contains(&range) && !start.contains(&sensed),
+        "{start:?}"
+    );
+    let near = at(&mut harness, 12.0);
+    assert!(near.contains(&range) && near.contains(&sensed), "{near:?}");
 }

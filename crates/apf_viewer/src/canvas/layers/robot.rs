@@ -27,11 +27,26 @@ pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
     if any_on_screen(view.t, run.ticks.iter().map(|k| k.position)) {
         symbols.push(path_symbol(model));
     }
-    if run
-        .tick_at(view.ctx.session.playback.time)
-        .is_some_and(|tick| on_screen(view.t, tick.position))
-    {
+    let tick = run.tick_at(view.ctx.session.playback.time);
+    if tick.is_some_and(|tick| on_screen(view.t, tick.position)) {
         symbols.push(Symbol::Robot);
+    }
+    // What the sensing draws, where it draws it (an obstacle sensed anywhere on screen).
+    let robot = &view.ctx.scene().robot;
+    if let (Some(tick), Some(range)) = (tick, robot.sensing_range) {
+        if !super::shapes::circle_points(view.t, tick.position, range).is_empty() {
+            symbols.push(Symbol::SensingRange);
+        }
+        let field = &view.outputs.field;
+        let sensed = apf_core::sim::sensed_obstacles(field, robot, tick.position);
+        if field
+            .obstacles()
+            .iter()
+            .zip(sensed)
+            .any(|(o, sensed)| sensed && any_on_screen(view.t, o.shape.outline(o.radius, 48)))
+        {
+            symbols.push(Symbol::SensedObstacle);
+        }
     }
     symbols
 }
@@ -71,19 +86,11 @@ pub fn paint(p: &mut Painting<'_>) {
     );
 }
 
-/// The colour of the sensing circle and of the rings on the obstacles sensed.
-const SENSING: egui::Color32 = egui::Color32::from_rgb(90, 220, 255);
-
 /// The sensing circle of `range` metres about the robot at `position`, and a ring on each
 /// obstacle of the field shown (at the playback time) that the robot senses from there.
 fn sensing(p: &Painting<'_>, position: apf_core::DVec2, range: f64) {
-    let stroke = egui::Stroke::new(1.5, SENSING);
-    p.painter.extend(egui::Shape::dashed_line(
-        &super::shapes::circle_points(p.t, position, range),
-        stroke,
-        6.0,
-        4.0,
-    ));
+    let circle = super::shapes::circle_points(p.t, position, range);
+    style::line(p.painter, &circle, Symbol::SensingRange.style(), true);
     let robot = &p.ctx.scene().robot;
     let sensed = apf_core::sim::sensed_obstacles(&p.outputs.field, robot, position);
     for (o, sensed) in p.outputs.field.obstacles().iter().zip(sensed) {
@@ -96,9 +103,8 @@ fn sensing(p: &Painting<'_>, position: apf_core::DVec2, range: f64) {
             .into_iter()
             .map(|q| p.t.to_screen(q))
             .collect();
-        p.painter.add(egui::Shape::closed_line(
-            outline,
-            egui::Stroke::new(2.5, SENSING),
-        ));
+        let ring = Symbol::SensedObstacle.style();
+        p.painter
+            .add(egui::Shape::closed_line(outline, style::stroke(ring, true)));
     }
 }
