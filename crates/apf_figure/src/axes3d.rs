@@ -84,7 +84,7 @@ pub(crate) fn draw_z_axis_line(out: &mut String, projection: &Projection, axis_b
 
 /// The ticks and labels of the three axes: x and y in metres along the floor's edges nearest the
 /// viewer, U_t on the vertical axis.
-pub(crate) fn draw_ticks(out: &mut String, projection: &Projection, axis_box: &AxisBox) {
+pub(crate) fn draw_ticks(out: &mut String, projection: &Projection, axis_box: &AxisBox) -> f64 {
     let toward = projection.camera.toward_viewer();
     let (min, max) = (axis_box.region.min, axis_box.region.max);
     let long = (max - min).max_element();
@@ -103,13 +103,15 @@ pub(crate) fn draw_ticks(out: &mut String, projection: &Projection, axis_box: &A
     let tick = 0.02 * long;
     let gap = 0.06 * long;
     let _ = writeln!(out, r#"<g id="axes" font-size="13">"#);
+    // The right edge of the labels and titles drawn, for what goes beside the box.
+    let mut right = f64::NEG_INFINITY;
     let xs = nice_ticks(min.x, max.x, 6);
     let step = xs.get(1).zip(xs.first()).map_or(1.0, |(b, a)| b - a);
     for x in &xs {
         let a = at(DVec2::new(*x, y_edge));
         let b = at(DVec2::new(*x, y_edge + out_y * tick));
         let label = at(DVec2::new(*x, y_edge + out_y * gap));
-        tick_with_label(out, a, b, label, &tick_label(*x, step));
+        right = right.max(tick_with_label(out, a, b, label, &tick_label(*x, step)));
     }
     let ys = nice_ticks(min.y, max.y, 4);
     let step = ys.get(1).zip(ys.first()).map_or(1.0, |(b, a)| b - a);
@@ -117,7 +119,7 @@ pub(crate) fn draw_ticks(out: &mut String, projection: &Projection, axis_box: &A
         let a = at(DVec2::new(x_edge, *y));
         let b = at(DVec2::new(x_edge + out_x * tick, *y));
         let label = at(DVec2::new(x_edge + out_x * gap, *y));
-        tick_with_label(out, a, b, label, &tick_label(*y, step));
+        right = right.max(tick_with_label(out, a, b, label, &tick_label(*y, step)));
     }
     // Each axis' title beyond its tick labels, half-way along the edge: pushed out on the page
     // from the labels' line, away from the floor, until it clears the widest label (13 px text,
@@ -153,6 +155,7 @@ pub(crate) fn draw_ticks(out: &mut String, projection: &Projection, axis_box: &A
         let clear =
             ((0.5 * label_width + 21.0 + 6.0) / ux.abs().max(1e-6)).min(22.0 / uy.abs().max(1e-6));
         let (x, y) = (bx + clear * ux, by + clear * uy);
+        right = right.max(x + 21.0);
         let _ = writeln!(
             out,
             r#"<text x="{x:.2}" y="{:.2}" text-anchor="middle" font-size="15">{title}</text>"#,
@@ -189,10 +192,17 @@ pub(crate) fn draw_ticks(out: &mut String, projection: &Projection, axis_box: &A
         escape("U_t")
     );
     let _ = writeln!(out, "</g>");
+    right
 }
 
-/// A tick from `a` to `b` (pixels) and its `label` centred at `at`.
-fn tick_with_label(out: &mut String, a: (f64, f64), b: (f64, f64), at: (f64, f64), label: &str) {
+/// A tick from `a` to `b` (pixels) and its `label` centred at `at`; the label's right edge.
+fn tick_with_label(
+    out: &mut String,
+    a: (f64, f64),
+    b: (f64, f64),
+    at: (f64, f64),
+    label: &str,
+) -> f64 {
     let _ = writeln!(
         out,
         r##"<line x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="#444"/><text x="{:.2}" y="{:.2}" text-anchor="middle">{label}</text>"##,
@@ -203,4 +213,6 @@ fn tick_with_label(out: &mut String, a: (f64, f64), b: (f64, f64), at: (f64, f64
         at.0,
         at.1 + 4.5
     );
+    // 13 px text, about 7.5 px a character.
+    at.0 + 3.75 * label.chars().count() as f64
 }

@@ -157,14 +157,25 @@ pub fn surface_svg(scene: &Scene, figure: &SurfaceFigure) -> Result<String, Figu
         BOX_HEIGHT,
     );
     let room = AXIS_ROOM.min(0.2 * plot.width.min(plot.height));
-    let projection = Projection::fit(
-        camera,
-        scale,
-        &drawn_points(&mesh, &axis_box, &camera, &scale),
-        plot.left + room,
-        plot.top + 0.25 * room,
-        DVec2::new(plot.width - 2.0 * room, plot.height - 1.25 * room),
-    );
+    let points = drawn_points(&mesh, &axis_box, &camera, &scale);
+    let fit = |narrower: f64| {
+        Projection::fit(
+            camera,
+            scale,
+            &points,
+            plot.left + room,
+            plot.top + 0.25 * room,
+            DVec2::new(
+                (plot.width - 2.0 * room - narrower).max(50.0),
+                plot.height - 1.25 * room,
+            ),
+        )
+    };
+    // The box narrower by what its axis labels and titles would take from the colour bar's
+    // column (at an azimuth near 0 the y axis' title ran under the bar).
+    let bar_x = content.left + content.width + 24.0;
+    let labels_right = draw_ticks(&mut String::new(), &fit(0.0), &axis_box);
+    let projection = fit((labels_right + 14.0 - bar_x).max(0.0));
     let colour = match figure.heat_scale {
         HeatmapScale::Fitted(scaling) => HeatScale::for_grid(&mesh.heights, scaling),
         HeatmapScale::Fixed(scale) => scale,
@@ -241,7 +252,7 @@ pub fn surface_svg(scene: &Scene, figure: &SurfaceFigure) -> Result<String, Figu
     if figure.layers.heatmap {
         colorbar_at(
             &mut svg,
-            content.left + content.width + 24.0,
+            bar_x,
             plot.top + 0.05 * plot.height,
             0.85 * plot.height,
             &colour,
@@ -584,4 +595,43 @@ fn note(out: &mut String, mesh: &Mesh, camera: &Camera, height: f64) {
 fn significant(value: f64) -> String {
     let digits = (3 - value.abs().max(1e-300).log10().floor() as i32).clamp(0, 12) as usize;
     format!("{value:.digits$}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The x of the first `<text …>` element holding `title`, and of the colour bar's frame.
+    fn title_and_bar_x(svg: &str, title: &str) -> (f64, f64) {
+        let x_of = |tag: &str| {
+            let x = tag.split("x=\"").nth(1).expect("an x").split('"').next();
+            x.and_then(|x| x.parse::<f64>().ok()).expect("a number")
+        };
+        let end = svg.find(&format!(">{title}</text>")).expect("the title");
+        let start = svg[..end].rfind("<text").expect("its tag");
+        let bar = svg.find(r#"<g id="colorbar""#).expect("a colour bar");
+        let bar_rect = &svg[bar..][svg[bar..].find("<rect").expect("a rect")..];
+        (x_of(&svg[start..end]), x_of(bar_rect))
+    }
+
+    #[test]
+    fn the_y_axis_title_clears_the_colour_bar_at_every_azimuth() {
+        let scene = Scene::paper_default();
+        for azimuth in [0.0, 2.0, 30.0, 90.0, 150.0, 182.0, 270.0, 330.0] {
+            let figure = SurfaceFigure {
+                camera: Camera {
+                    azimuth,
+                    elevation: 26.0,
+                },
+                ..SurfaceFigure::default()
+            };
+            let svg = surface_svg(&scene, &figure).expect("a figure");
+            let (title, bar) = title_and_bar_x(&svg, "y [m]");
+            // The title is centred at its x and about 42 px wide.
+            assert!(
+                title + 21.0 < bar,
+                "azimuth {azimuth}: title at {title}, bar at {bar}"
+            );
+        }
+    }
 }
