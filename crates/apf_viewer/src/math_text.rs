@@ -315,6 +315,27 @@ pub fn paint(
     painter.galley(origin, galley, color);
 }
 
+/// Where an accent goes over character `index` of `galley`, laid out at `origin`: its centre x,
+/// its height y and its width.
+fn accent_place(galley: &Galley, origin: Pos2, index: usize, size: f32) -> (f32, f32, f32) {
+    // The letter starts the next row when the text wraps right before it: a cursor at a row's
+    // border would otherwise sit at the end of the row above (the accent was left there).
+    let left = galley.pos_from_cursor(CCursor {
+        prefer_next_row: true,
+        ..CCursor::new(index)
+    });
+    let right = galley.pos_from_cursor(CCursor::new(index + 1));
+    let right_x = if (right.min.y - left.min.y).abs() < 1.0 {
+        right.min.x
+    } else {
+        left.min.x + 0.5 * size
+    };
+    let (x0, x1) = (origin.x + left.min.x, origin.x + right_x);
+    // Just above a lowercase letter: a row's top is its ascent line.
+    let y = origin.y + left.min.y + 0.27 * size;
+    (0.5 * (x0 + x1), y, (x1 - x0).max(0.3 * size))
+}
+
 /// Draws `accent` over character `index` of `galley`, laid out at `origin`.
 fn paint_accent(
     painter: &egui::Painter,
@@ -325,18 +346,7 @@ fn paint_accent(
     size: f32,
     color: Color32,
 ) {
-    let left = galley.pos_from_cursor(CCursor::new(index));
-    let right = galley.pos_from_cursor(CCursor::new(index + 1));
-    let right_x = if (right.min.y - left.min.y).abs() < 1.0 {
-        right.min.x
-    } else {
-        left.min.x + 0.5 * size
-    };
-    let (x0, x1) = (origin.x + left.min.x, origin.x + right_x);
-    let width = (x1 - x0).max(0.3 * size);
-    let centre_x = 0.5 * (x0 + x1);
-    // Just above a lowercase letter: a row's top is its ascent line.
-    let y = origin.y + left.min.y + 0.27 * size;
+    let (centre_x, y, width) = accent_place(galley, origin, index, size);
     let half = 0.36 * width;
     let stroke = Stroke::new((size / 14.0).max(1.0), color);
     match accent {
@@ -431,6 +441,34 @@ mod tests {
                 run("\u{2044}", Level::Normal),
                 run("4γa", Level::Sub)
             ]
+        );
+    }
+
+    #[test]
+    fn an_accent_follows_its_letter_to_the_next_row() {
+        // "x̃'" wrapped onto the second row: its tilde is over the x there, not at the end of
+        // the row above (seen in Table 1's step 8 with two attractors).
+        let ctx = egui::Context::default();
+        ctx.run_ui(egui::RawInput::default(), |_| {})
+            .textures_delta
+            .clear();
+        let font = FontId::proportional(14.0);
+        let math = MathText::parse("aaaa bbbb x̃'[1] = 1.6");
+        let one_row = math.layout_job(&font, Color32::WHITE, f32::INFINITY);
+        let width = ctx.fonts_mut(|f| f.layout_job(one_row)).size().x;
+        let job = math.layout_job(&font, Color32::WHITE, 0.6 * width);
+        let galley = ctx.fonts_mut(|f| f.layout_job(job));
+        assert!(galley.rows.len() >= 2, "wrapped");
+        let (index, _) = math.accents[0];
+        let (x, y, _) = accent_place(&galley, Pos2::ZERO, index, 14.0);
+        let second_row = galley.rows[1].rect();
+        assert!(
+            y > second_row.top() && y < second_row.bottom(),
+            "{y} in {second_row:?}"
+        );
+        assert!(
+            x < 0.5 * galley.size().x,
+            "over the x at the row's start: {x}"
         );
     }
 
