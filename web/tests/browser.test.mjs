@@ -230,6 +230,13 @@ try {
     const third = (await state()).analysis.attractors[0].alpha;
     const focused = await page.evaluate(() => document.activeElement?.getAttribute("aria-label"));
     check(third > after && focused === "α_a", `two more presses raise it again (${after} → ${third}), the focus still on the slider (${focused})`);
+    // Select all (Ctrl+A) over the canvas selects none of the mirror's text: the browser painted
+    // its selection's blue marks over the UI.
+    await page.mouse.click(300, 600);
+    await page.keyboard.press("Control+a");
+    await frames(3);
+    const selected = await page.evaluate(() => window.getSelection().toString().length);
+    check(selected === 0, `Ctrl+A selects none of the mirror's text (${selected} characters)`);
     await page.evaluate((t) => window.apf.load_scene_json(t), preset("paper-test1"));
     await frames(3);
   }

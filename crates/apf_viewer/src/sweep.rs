@@ -85,7 +85,8 @@ pub fn parameter_choices(scene: &Scene) -> Vec<(String, String)> {
             let label = parameter_label(&path);
             let description = match path.as_str() {
                 "robot.start.1" => format!("{label}, as in test 1"),
-                p if p.ends_with(".alpha_ratio") => format!("{label}, as in test 3"),
+                // Test 3 swept the one attractor's intensity; a second one is no test's.
+                "attractors.0.alpha_ratio" => format!("{label}, as in test 3"),
                 _ => label,
             };
             (path, description)

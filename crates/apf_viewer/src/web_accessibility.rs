@@ -21,9 +21,10 @@ use wasm_bindgen::prelude::Closure;
 pub const MIRROR_ID: &str = "apf_a11y";
 
 /// The container's style: a zero-size box at the page's origin (where the canvas starts), above
-/// the canvas, letting every pointer event through.
-const CONTAINER_STYLE: &str =
-    "position:fixed;left:0;top:0;width:0;height:0;overflow:visible;pointer-events:none;z-index:1";
+/// the canvas, letting every pointer event through, and out of the page's text selection (Ctrl+A
+/// selected the mirror's text and the browser painted its blue marks over the canvas).
+const CONTAINER_STYLE: &str = "position:fixed;left:0;top:0;width:0;height:0;overflow:visible;\
+     pointer-events:none;z-index:1;user-select:none;-webkit-user-select:none";
 
 /// Each element's style besides its place: invisible, but for the focus ring of the keyboard.
 const ELEMENT_STYLE: &str = "position:absolute;margin:0;padding:0;border:0;background:transparent;\

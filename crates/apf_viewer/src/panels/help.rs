@@ -74,7 +74,10 @@ impl Panel for HelpWindow {
         let first_visit = !ctx.settings.intro_seen;
         let mut open = true;
         let screen = ui.ctx().content_rect();
-        let width = (screen.width() - 24.0).clamp(200.0, 560.0);
+        // Over the canvas, so that it leaves the side panel whole (centred on the screen it hid
+        // the panel's left edge); the whole screen until the canvas is laid out.
+        let over = ctx.transform.map_or(screen, |t| t.rect);
+        let width = (over.width() - 24.0).clamp(200.0, 560.0);
         let window = egui::Window::new(if first_visit {
             "Welcome to APF Lab"
         } else {
@@ -88,7 +91,7 @@ impl Panel for HelpWindow {
         .default_width(width)
         .min_width(width)
         .max_width(width)
-        .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO);
+        .anchor(egui::Align2::CENTER_CENTER, over.center() - screen.center());
         let shown = window.show(ui.ctx(), |ui| {
             // The close button stays in view below the scrolled text, even on a phone.
             egui::ScrollArea::vertical()

@@ -114,7 +114,8 @@ fn goal_rows(ui: &mut egui::Ui, group: &mut Option<EditGroup>, scene: &mut apf_c
                 "Gain of the goal's quadratic bowl U_d = σ/2 ‖x − x_d‖², eq. (1)",
                 &mut scene.goal.sigma,
                 0.01,
-                1e-6..=1e3,
+                // The scene's own range: a file can hold σ up to 10⁶, so the field takes it too.
+                apf_core::scene::SIGMA_RANGE.0..=apf_core::scene::SIGMA_RANGE.1,
             ),
             (
                 "s_ε  (3), (6)",

@@ -1596,7 +1596,7 @@ fn a_typed_value_out_of_range_or_not_a_number_is_refused_in_one_line() {
     };
     // egui clamped -1 to 10⁻⁶ (ten spurious minima followed) and took NaN as the top.
     for (typed, why) in [
-        ("-1", "σ: must be between 1e-6 and 1000, got -1"),
+        ("-1", "σ: must be between 1e-6 and 1e6, got -1"),
         ("NaN", "σ: must be a finite number, got NaN"),
         (
             "1.3 m",
