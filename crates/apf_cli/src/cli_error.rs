@@ -207,7 +207,7 @@ mod tests {
             figure(FigureError::TooManyPaths(501)),
             (
                 2,
-                "--count: a figure draws at most 500 paths, got 501".to_owned()
+                "--count: must be between 1 and 500 (the paths a figure draws), got 501".to_owned()
             )
         );
         assert_eq!(

@@ -23,13 +23,14 @@ pub fn list(json: bool) -> Result<(), CliError> {
                     "change": f.change,
                     "size": format!("{}x{}", f.size.0, f.size.1),
                     "paper_caption": f.paper_caption,
-                    // The family of runs as `apf render --sweep` arguments: the figure draws
-                    // these runs or some of them (12a: the paper's three of the six).
+                    // The family of runs as `apf render --sweep` arguments, and the values
+                    // the figure draws: all of them, or a few (12a: the paper's three of six).
                     "sweep": f.sweep.map(|s| serde_json::json!({
                         "param": s.path,
                         "from": s.from,
                         "to": s.to,
                         "count": s.count,
+                        "drawn": s.drawn_values(),
                     })),
                 })
             })

@@ -468,7 +468,24 @@ fn render_refuses_bad_input_with_2_and_draws_any_title() {
             "--count",
             "501",
         ],
-        "apf: --count: a figure draws at most 500 paths, got 501",
+        "apf: --count: must be between 1 and 500 (the paths a figure draws), got 501",
+    );
+    refused(
+        &[
+            "render",
+            scene,
+            "--out",
+            "never.svg",
+            "--sweep",
+            "robot.start.1",
+            "--from",
+            "0",
+            "--to",
+            "0.1",
+            "--count",
+            "0",
+        ],
+        "apf: --count: must be between 1 and 500 (the paths a figure draws), got 0",
     );
     refused(
         &[

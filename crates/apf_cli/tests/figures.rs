@@ -178,6 +178,14 @@ fn the_list_is_the_papers_figures_with_titles_that_name_equations() {
         .map(|f| f["id"].as_str().expect("id"))
         .collect();
     assert_eq!(with_sweep, ["1a", "1b", "10a", "12a"]);
+    // What each draws: the sweep's values, but for 12a's three of six.
+    let drawn = |id: &str| -> Vec<f64> {
+        let figure = table.iter().find(|f| f["id"] == id).expect("listed");
+        serde_json::from_value(figure["sweep"]["drawn"].clone()).expect("numbers")
+    };
+    assert_eq!(drawn("12a"), [0.4, 0.6, 0.9]);
+    assert_eq!(drawn("10a").len(), 3);
+    assert_eq!(drawn("1a"), [-0.05, 0.05]);
     assert_eq!(
         table.iter().filter(|f| f["sweep"].is_null()).count(),
         table.len() - 4
@@ -320,14 +328,18 @@ fn render_refuses_bad_views_in_one_line_naming_the_flag() {
     let dir = folder.path();
     let out = dir.join("fig.svg");
     let out = utf8(&out);
-    let cases: [(&[&str], &str); 5] = [
+    let cases: [(&[&str], &str); 6] = [
         (
             &["--view", "3d", "--elevation", "95"],
             "apf: --elevation: must be between 0 and 90 degrees, got 95",
         ),
         (
             &["--view", "3d", "--azimuth", "inf"],
-            "apf: --azimuth: must be a finite number of degrees, got inf",
+            "apf: --azimuth: must be between -360 and 360 degrees, got inf",
+        ),
+        (
+            &["--view", "3d", "--azimuth", "1e308"],
+            "apf: --azimuth: must be between -360 and 360 degrees, got 1e308",
         ),
         (
             &["--view", "3d", "--clip", "-5"],

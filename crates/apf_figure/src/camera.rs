@@ -22,7 +22,7 @@ pub const DEFAULT_ELEVATION: f64 = 35.0;
 /// An orthographic camera: where the viewer stands, as two angles in degrees.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Camera {
-    /// The azimuth, in degrees (any finite value; 360 turns it once around).
+    /// The azimuth, in degrees, from −360 to 360 (360 turns it once around).
     pub azimuth: f64,
     /// The elevation, in degrees, from 0 (level with the xy plane) to 90 (straight above).
     pub elevation: f64,
@@ -39,14 +39,16 @@ impl Default for Camera {
 }
 
 impl Camera {
-    /// A camera at `azimuth` and `elevation` degrees; refused when the azimuth is not finite or
-    /// the elevation is outside [0, 90] (a view from below would put the floor over the surface).
+    /// A camera at `azimuth` and `elevation` degrees; refused when the azimuth is outside
+    /// [−360, 360] (a larger one only turns the same view, and its caption would print every
+    /// digit) or the elevation outside [0, 90] (a view from below would put the floor over the
+    /// surface).
     pub fn new(azimuth: f64, elevation: f64) -> Result<Self, FigureError> {
-        if !azimuth.is_finite() {
+        if !(azimuth.is_finite() && (-360.0..=360.0).contains(&azimuth)) {
             return Err(FigureError::BadView {
                 field: "azimuth",
                 problem: format!(
-                    "must be a finite number of degrees, got {}",
+                    "must be between -360 and 360 degrees, got {}",
                     apf_core::text::Num(azimuth)
                 ),
             });

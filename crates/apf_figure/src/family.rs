@@ -33,7 +33,7 @@ impl PathFamily {
         count: usize,
         model: Model,
     ) -> Result<Self, FigureError> {
-        if count > MAX_MEMBERS {
+        if count == 0 || count > MAX_MEMBERS {
             return Err(FigureError::TooManyPaths(count));
         }
         let members = sweep::members(scene, param, from, to, count).map_err(FigureError::Sweep)?;
@@ -48,7 +48,7 @@ impl PathFamily {
         values: &[f64],
         model: Model,
     ) -> Result<Self, FigureError> {
-        if values.len() > MAX_MEMBERS {
+        if values.is_empty() || values.len() > MAX_MEMBERS {
             return Err(FigureError::TooManyPaths(values.len()));
         }
         let members = values

@@ -722,7 +722,9 @@ pub(crate) struct PlotRect {
 }
 
 /// The legend box of [`draw_legend`] in `plot`, with the points it must not hide already in
-/// pixels: `markers` first, then `keep_clear`, as there.
+/// pixels: `markers` first, then `keep_clear`, as there. A legend of one column that hides a
+/// marker in every corner (a tall legend on a small figure) goes in two columns, half as tall,
+/// where that hides fewer.
 pub(crate) fn legend_box(
     out: &mut String,
     plot: PlotRect,
@@ -731,47 +733,64 @@ pub(crate) fn legend_box(
     keep_clear: &[(f64, f64)],
 ) {
     let row = 22.0;
-    let width = 16.0
-        + 30.0
-        + entries
-            .iter()
-            .map(|(label, _)| label.chars().count())
-            .max()
-            .unwrap_or(0) as f64
-            * 7.6;
-    let height = 10.0 + row * entries.len() as f64;
-    let (left, top) = (plot.left + 12.0, plot.top + 12.0);
-    let right = plot.left + plot.width - 12.0 - width;
-    let bottom = plot.top + plot.height - 12.0 - height;
-    let hidden = |(x, y): (f64, f64)| {
-        keep_clear
-            .iter()
-            .filter(|&&(px, py)| {
-                px >= x - 8.0 && px <= x + width + 8.0 && py >= y - 8.0 && py <= y + height + 8.0
-            })
-            .count()
+    let column = legend_column_width(entries);
+    // Where a box of `columns` goes, and what it hides there: (markers, path points).
+    let place = |columns: usize| {
+        let rows = entries.len().div_ceil(columns);
+        let (width, height) = (column * columns as f64, 10.0 + row * rows as f64);
+        let (left, top) = (plot.left + 12.0, plot.top + 12.0);
+        let right = plot.left + plot.width - 12.0 - width;
+        let bottom = plot.top + plot.height - 12.0 - height;
+        let count = |points: &[(f64, f64)], (x, y): (f64, f64), margin: f64| {
+            points
+                .iter()
+                .filter(|&&(px, py)| {
+                    px >= x - margin
+                        && px <= x + width + margin
+                        && py >= y - margin
+                        && py <= y + height + margin
+                })
+                .count()
+        };
+        let corners = [(left, top), (right, top), (left, bottom), (right, bottom)];
+        let hidden = |corner| (count(markers, corner, 12.0), count(keep_clear, corner, 8.0));
+        let corner = corners
+            .into_iter()
+            .min_by_key(|&corner| hidden(corner))
+            .unwrap_or((left, top));
+        (hidden(corner), corner, (width, height))
     };
-    let hidden_markers = |(x, y): (f64, f64)| {
-        markers
-            .iter()
-            .filter(|&&(px, py)| {
-                px >= x - 12.0
-                    && px <= x + width + 12.0
-                    && py >= y - 12.0
-                    && py <= y + height + 12.0
-            })
-            .count()
+    let one = place(1);
+    let two_fit = entries.len() > 1 && 2.0 * column <= plot.width - 24.0;
+    let (columns, (_, (x, y), (width, height))) = match two_fit.then(|| place(2)) {
+        Some(two) if one.0.0 > 0 && two.0 < one.0 => (2, two),
+        _ => (1, one),
     };
-    let corners = [(left, top), (right, top), (left, bottom), (right, bottom)];
-    let (x, y) = corners
-        .into_iter()
-        .min_by_key(|&corner| (hidden_markers(corner), hidden(corner)))
-        .unwrap_or((left, top));
     open_legend_box(out, x, y, width, height);
+    let rows = entries.len().div_ceil(columns);
     for (k, (label, symbol)) in entries.iter().enumerate() {
-        legend_entry(out, x, y + 16.0 + row * k as f64, label, symbol);
+        // Down the first column, then the second.
+        let (r, c) = (k % rows, k / rows);
+        legend_entry(
+            out,
+            x + column * c as f64,
+            y + 16.0 + row * r as f64,
+            label,
+            symbol,
+        );
     }
     let _ = writeln!(out, "</g>");
+}
+
+/// The width of a column of legend entries: the swatch, and the longest label at about 7.6
+/// pixels a character of the 13 px font.
+fn legend_column_width(entries: &[(String, String)]) -> f64 {
+    let longest = entries
+        .iter()
+        .map(|(label, _)| label.chars().count())
+        .max()
+        .unwrap_or(0);
+    16.0 + 30.0 + longest as f64 * 7.6
 }
 
 /// Opens the legend's group with its white box at `x`, `y` of `width` × `height` pixels (the
@@ -809,14 +828,7 @@ pub(crate) fn legend_grid(
         return 0.0;
     }
     let row = 22.0;
-    let column = 16.0
-        + 30.0
-        + entries
-            .iter()
-            .map(|(label, _)| label.chars().count())
-            .max()
-            .unwrap_or(0) as f64
-            * 7.6;
+    let column = legend_column_width(entries);
     let columns = ((width - 8.0) / column)
         .floor()
         .clamp(1.0, entries.len() as f64) as usize;
@@ -842,6 +854,52 @@ pub(crate) fn legend_grid(
 mod tests {
     use super::*;
     use crate::symbols::marker;
+
+    /// The legend's box (x, y, width, height) in `svg`.
+    fn legend_rect(svg: &str) -> [f64; 4] {
+        let rect = svg
+            .split(r#"<g id="legend"><rect "#)
+            .nth(1)
+            .expect("a legend");
+        ["x", "y", "width", "height"].map(|name| {
+            let value = rect
+                .split(&format!(r#"{name}=""#))
+                .nth(1)
+                .and_then(|rest| rest.split('"').next())
+                .expect("attribute");
+            value.parse().expect("number")
+        })
+    }
+
+    #[test]
+    fn a_tall_legend_goes_in_two_columns_where_one_hides_a_marker_in_every_corner() {
+        let plot = PlotRect {
+            left: 0.0,
+            top: 0.0,
+            width: 800.0,
+            height: 500.0,
+        };
+        let entries: Vec<(String, String)> = (0..14)
+            .map(|k| (format!("entry {k}"), String::new()))
+            .collect();
+        // One column is 318 px tall: a marker at mid-height on each side is under it in every
+        // corner; two columns (164 px) clear them.
+        let markers = [(30.0, 250.0), (770.0, 250.0)];
+        let mut out = String::new();
+        legend_box(&mut out, plot, &entries, &markers, &[]);
+        let [x, y, width, height] = legend_rect(&out);
+        assert_eq!(height, 10.0 + 22.0 * 7.0, "two columns of seven");
+        for (px, py) in markers {
+            assert!(
+                !(px >= x && px <= x + width && py >= y && py <= y + height),
+                "{px}, {py} under the legend at {x}, {y}"
+            );
+        }
+        // Where one column hides nothing, it stays one column.
+        let mut out = String::new();
+        legend_box(&mut out, plot, &entries, &[(400.0, 250.0)], &[]);
+        assert_eq!(legend_rect(&out)[3], 10.0 + 22.0 * 14.0);
+    }
 
     fn svg(scene: &Scene, heat_scale: HeatmapScale) -> String {
         let figure = Figure {

@@ -220,7 +220,7 @@ fn unknown_figure(id: &str) -> String {
 }
 
 fn too_many_paths(count: usize) -> String {
-    format!("a figure draws at most {MAX_MEMBERS} paths, got {count}")
+    format!("must be between 1 and {MAX_MEMBERS} (the paths a figure draws), got {count}")
 }
 
 /// Parses `WxH`, e.g. `1600x1200`; each side between 200 and 8000 pixels, at most
@@ -303,7 +303,9 @@ mod tests {
         let paths = FigureError::TooManyPaths(500);
         assert_eq!(
             paths.to_string(),
-            format!("count: a figure draws at most {MAX_MEMBERS} paths, got 500")
+            format!(
+                "count: must be between 1 and {MAX_MEMBERS} (the paths a figure draws), got 500"
+            )
         );
         let scene = apf_core::Scene::paper_default();
         let path = PathFamily::simulate(

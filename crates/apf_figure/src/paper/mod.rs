@@ -70,8 +70,8 @@ pub struct PaperFigure {
 
 /// The family of runs a figure draws, as the sweep that the viewer (or `apf render --sweep`)
 /// runs for it: `count` evenly spaced values of `path` from `from` to `to`. The figure draws
-/// these values, or some of them (Figure 12a: the paper's 0.4, 0.6 and 0.9 α̃ of 0.4 to 0.9 in
-/// six).
+/// these values, or the few of them in `drawn` (Figure 12a: the paper's 0.4, 0.6 and 0.9 α̃ of
+/// 0.4 to 0.9 in six).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FigureSweep {
     /// The swept field path ([`apf_core::sweep::apply_parameter`]).
@@ -82,6 +82,22 @@ pub struct FigureSweep {
     pub to: f64,
     /// How many runs.
     pub count: usize,
+    /// The values the figure draws where they are not the whole sweep (they are not evenly
+    /// spaced); `None` where it draws every run of the sweep.
+    pub drawn: Option<&'static [f64]>,
+}
+
+impl FigureSweep {
+    /// The values of `path` the figure draws, in order: [`FigureSweep::drawn`], or else the
+    /// sweep's evenly spaced values.
+    pub fn drawn_values(&self) -> Vec<f64> {
+        match self.drawn {
+            Some(values) => values.to_vec(),
+            None => {
+                apf_core::sweep::sweep_values(self.from, self.to, self.count).unwrap_or_default()
+            }
+        }
+    }
 }
 
 impl PaperFigure {
@@ -190,7 +206,7 @@ pub const FIGURES: &[PaperFigure] = &[
         title: "gradient lines of U_t (eq. 7) and three approaches past the attractor",
         paper_caption: FIGURE_1,
         preset: "paper-test1",
-        change: "three unicycle runs starting 2.5 m from the goal at 182°, 190° and 198° around it, x_s marking the last (from 176° on the attractor wins; at 175° and above the run passes on the other side)",
+        change: "three unicycle runs starting 2.5 m from the goal at 182°, 190° and 198° around it, x_s marking the last (from 175.6° to 330° the runs pass on the attractor's side; at 175.5° and less they pass above the obstacle)",
         kind: FigureKind::Scene,
         size: SCENE_SIZE,
         sweep: Some(FIGURE_1B_SWEEP),

@@ -86,6 +86,7 @@ pub const FIGURE_1A_SWEEP: FigureSweep = FigureSweep {
     from: -0.05,
     to: 0.05,
     count: 2,
+    drawn: None,
 };
 
 /// Figure 1b's runs: three approaches, 2.5 m from the goal at 182°, 190° and 198° around it.
@@ -94,6 +95,7 @@ pub const FIGURE_1B_SWEEP: FigureSweep = FigureSweep {
     from: 182.0,
     to: 198.0,
     count: 3,
+    drawn: None,
 };
 
 /// Figure 10a's runs: test 1's three starts, y_s = 0.05, 0.10 and 0.15 m.
@@ -102,15 +104,17 @@ pub const FIGURE_10A_SWEEP: FigureSweep = FigureSweep {
     from: 0.05,
     to: 0.15,
     count: 3,
+    drawn: None,
 };
 
 /// Figure 12a's family as a sweep: α_a from 0.4 to 0.9 α̃ in six, which holds the paper's three
-/// (0.4, 0.6 and 0.9 α̃, the figure's runs).
+/// (0.4, 0.6 and 0.9 α̃, the presets of test 3), the figure's runs.
 pub const FIGURE_12A_SWEEP: FigureSweep = FigureSweep {
     path: "attractors.0.alpha_ratio",
     from: 0.4,
     to: 0.9,
     count: 6,
+    drawn: Some(&[0.4, 0.6, 0.9]),
 };
 
 /// The unicycle runs of `sweep` on `scene`.
@@ -273,10 +277,6 @@ pub(super) fn figure_11b(
     gradient_lines(scene, size, heading)
 }
 
-/// The α_a / α̃ of the paper's test 3, one per preset (paper-test3-alpha040, -alpha060 and
-/// paper-test3).
-pub(super) const TEST_3_RATIOS: [f64; 3] = [0.4, 0.6, 0.9];
-
 /// Figure 12a: test 3's family of intensities.
 pub(super) fn figure_12a(
     scene: &Scene,
@@ -286,7 +286,7 @@ pub(super) fn figure_12a(
     let family = PathFamily::simulate_values(
         scene,
         FIGURE_12A_SWEEP.path,
-        &TEST_3_RATIOS,
+        &FIGURE_12A_SWEEP.drawn_values(),
         Model::Unicycle,
     )?;
     scene_figure(
