@@ -110,8 +110,8 @@ fn point(x: f64, y: f64) -> Result<DVec2, String> {
     Ok(DVec2::new(x, y))
 }
 
-/// The `x,y` lines of a CSV file (blank lines skipped, a first line that is not two numbers
-/// taken as a header).
+/// The `x,y` lines of a CSV file (blank lines skipped, a first line of words and no number,
+/// such as `x,y`, taken as a header; a first line of numbers is data and must be two of them).
 fn read_points(path: &Path) -> Result<Vec<DVec2>, CliError> {
     let file = std::fs::File::open(path).map_err(|e| CliError::read(path, &e))?;
     let mut bytes = Vec::new();
@@ -128,17 +128,21 @@ fn read_points(path: &Path) -> Result<Vec<DVec2>, CliError> {
     let text = String::from_utf8(bytes)
         .map_err(|_| CliError::Usage(format!("--points {name}: not UTF-8 text")))?;
     let mut points = Vec::new();
+    let mut first = true;
     for (index, line) in text.lines().enumerate() {
         let line = line.trim();
         if line.is_empty() {
             continue;
         }
         let numbers: Vec<Option<f64>> = line.split(',').map(|v| v.trim().parse().ok()).collect();
+        let header = std::mem::take(&mut first)
+            && numbers.iter().all(Option::is_none)
+            && line.chars().any(char::is_alphabetic);
         match numbers[..] {
             [Some(x), Some(y)] => points.push(point(x, y).map_err(|why| {
                 CliError::Usage(format!("--points {name}, line {}: {why}", index + 1))
             })?),
-            _ if index == 0 => {} // a header such as `x,y`
+            _ if header => {} // such as `x,y`
             _ => {
                 return Err(CliError::Usage(format!(
                     "--points {name}, line {}: expected two numbers `x,y`, got `{}`",

@@ -26,7 +26,8 @@ pub fn load_scene(path: &Path) -> Result<Scene, CliError> {
 pub const MAX_AT: f64 = 1e11;
 
 /// `scene` frozen at time `at` (`--at`, in seconds): moving obstacles where they are then.
-/// Refuses a negative, non-finite or absurd time with one line.
+/// Refuses a negative, non-finite or absurd time with one line, and a time at which a moving
+/// obstacle has left the bounds a scene's coordinates keep (a fault of `--at`, not of the file).
 pub fn frozen_at(scene: &Scene, at: f64, path: &Path) -> Result<Scene, CliError> {
     if !(at.is_finite() && (0.0..=MAX_AT).contains(&at)) {
         return Err(CliError::Usage(format!(
@@ -35,7 +36,14 @@ pub fn frozen_at(scene: &Scene, at: f64, path: &Path) -> Result<Scene, CliError>
             apf_core::text::Num(at)
         )));
     }
-    scene.frozen_at(at).map_err(|e| CliError::scene(path, e))
+    let frozen = scene.frozen_at(at).map_err(|e| CliError::scene(path, e))?;
+    frozen.validate().map_err(|e| {
+        CliError::Usage(format!(
+            "--at: at t = {} s the moving obstacles are out of bounds: {e}",
+            apf_core::text::Num(at)
+        ))
+    })?;
+    Ok(frozen)
 }
 
 /// Reads up to one byte more than [`MAX_SCENE_BYTES`], so that a too-large input is detected

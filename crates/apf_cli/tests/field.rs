@@ -99,10 +99,25 @@ fn points_come_from_a_csv_file_too_and_bad_ones_are_refused_in_one_line() {
     let semicolons = dir.join("semicolons.csv");
     std::fs::write(&semicolons, "1;2\n").expect("write");
     let semicolons = semicolons.display().to_string();
+    // A first line of numbers is data, not a header to skip in silence.
+    let three = dir.join("three.csv");
+    std::fs::write(&three, "1,0,5\n2,0\n").expect("write");
+    let three = three.display().to_string();
+    let header_only = dir.join("header.csv");
+    std::fs::write(&header_only, "x,y\n").expect("write");
+    let header_only = header_only.display().to_string();
     for (args, expected) in [
         (
             vec!["field", &scene(), "--points", &semicolons],
-            "no `x,y` line (its only line, `1;2`, is read as a header)",
+            "line 1: expected two numbers `x,y`, got `1;2`",
+        ),
+        (
+            vec!["field", &scene(), "--points", &three],
+            "line 1: expected two numbers `x,y`, got `1,0,5`",
+        ),
+        (
+            vec!["field", &scene(), "--points", &header_only],
+            "no `x,y` line (its only line, `x,y`, is read as a header)",
         ),
         (vec!["field", &scene(), "1e200", "0"], "x = 1e200: must be"),
         (vec!["field", &scene(), "1", "2", "3"], "an odd number"),

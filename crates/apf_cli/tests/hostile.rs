@@ -214,6 +214,41 @@ fn the_error_line_cannot_be_broken() {
         &run(&["analyze", part.to_str().expect("utf-8")]),
         "goal: must be a JSON object, got an array",
     );
+    // serde's other words in plain ones, its place in the form of the rest.
+    for (name, text, expected) in [
+        (
+            "map.json",
+            r#"{"goal": {"position": [0, 0]}, "obstacles": {"a": 1}}"#,
+            "obstacles: must be a list [...], got an object (line 1, column ",
+        ),
+        (
+            "unknown.json",
+            r#"{"goal": {"position": [0, 0]}, "zz": 1}"#,
+            "zz: unknown field `zz`, expected one of `goal`",
+        ),
+    ] {
+        let file = write(dir, name, text);
+        let output = run(&["analyze", file.to_str().expect("utf-8")]);
+        assert_refused(&output, expected);
+        let line = stderr(&output);
+        assert!(
+            !line.contains(" at line ") && line.trim_end().ends_with(')'),
+            "{line}"
+        );
+    }
+    // Lists nested past serde's limit are refused as that, not at a path inside them.
+    let deep = write(
+        dir,
+        "deep.json",
+        format!(
+            r#"{{"goal": {{"position": [0, 0]}}, "obstacles": [{}"#,
+            "[".repeat(5000)
+        ),
+    );
+    assert_refused(
+        &run(&["analyze", deep.to_str().expect("utf-8")]),
+        "scene: the lists and objects nest more than 128 deep (line 1, column ",
+    );
 
     let mut bom = vec![0xef, 0xbb, 0xbf];
     bom.extend_from_slice(br#"{"goal": {"position": [1, 2]}}"#);

@@ -65,6 +65,25 @@ fn analyze_and_field_at_a_time_see_the_obstacle_where_it_is_then() {
         );
         assert_eq!(stderr.lines().count(), 1, "{stderr}");
     }
+    // A time within range at which the obstacle has moved past the coordinates' bounds is
+    // `--at`'s fault, not the file's: the line names `--at` and says where the obstacle is.
+    for command in ["analyze", "field"] {
+        let mut args = vec![command, scene.as_str(), "--at", "1e6"];
+        if command == "field" {
+            args.extend(["0", "0"]);
+        }
+        let output = apf(&args);
+        assert_eq!(output.status.code(), Some(2), "{command}");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(
+            stderr.starts_with(
+                "apf: --at: at t = 1e6 s the moving obstacles are out of bounds: \
+                 obstacles[0].position[1]: must be a finite coordinate within ±10000 m"
+            ),
+            "{stderr}"
+        );
+        assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    }
 }
 
 #[test]

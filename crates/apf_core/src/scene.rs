@@ -766,10 +766,19 @@ impl Scene {
         let typed: Result<Self, _> = serde_path_to_error::deserialize(&mut deserializer);
         // Well-formed JSON of the wrong shape (`[1, 2]`) is refused for its shape: serde's
         // words for it ("expected struct Goal") name no field of the file.
-        if typed.is_err()
-            && let Ok(value) = serde_json::from_str::<serde_json::Value>(text)
-        {
-            check_objects(&value)?;
+        // Lists nested past serde's limit are refused for that, at the scene: else serde would
+        // read a struct from the first of them and name a path deep inside (`[0][0][0]: …`).
+        if typed.is_err() {
+            match serde_json::from_str::<serde_json::Value>(text) {
+                Ok(value) => check_objects(&value)?,
+                Err(error) if error.to_string().starts_with("recursion limit exceeded") => {
+                    return Err(SceneError::Syntax {
+                        field: "scene".to_owned(),
+                        message: sanitize_message(&error.to_string()),
+                    });
+                }
+                Err(_) => {}
+            }
         }
         let scene = typed.map_err(|error| {
             // serde_path_to_error writes `?` for a segment it could not name (e.g. at EOF).
@@ -783,7 +792,8 @@ impl Scene {
             SceneError::Syntax {
                 field,
                 message: sanitize_message(
-                    &crate::text::plain_type_error(&message).unwrap_or(message),
+                    &crate::text::plain_type_error(&message)
+                        .unwrap_or_else(|| crate::text::plain_place(&message)),
                 ),
             }
         })?;

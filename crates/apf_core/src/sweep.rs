@@ -239,6 +239,12 @@ pub fn apply_parameter(scene: &Scene, path: &str, value: f64) -> Result<Scene, S
         problem,
     };
     if path == START_ANGLE {
+        if !(-360.0..=360.0).contains(&value) {
+            return Err(bad(format!(
+                "must be between -360 and 360 degrees, got {}",
+                Num(value)
+            )));
+        }
         let mut out = scene.clone();
         let radius = scene.robot.start.distance(scene.goal.position);
         let angle = value.to_radians();
@@ -477,6 +483,11 @@ mod tests {
             ),
             (Some(0.2), None)
         );
+        let turned = apply_parameter(&scene, START_ANGLE, 1e300).expect_err("too far round");
+        assert_eq!(
+            turned.to_string(),
+            "parameter robot.start_angle: must be between -360 and 360 degrees, got 1e300"
+        );
         let around = apply_parameter(&scene, START_ANGLE, 90.0).expect("valid");
         let r = scene.robot.start.distance(scene.goal.position);
         assert!((around.robot.start - DVec2::new(2.5, r)).length() < 1e-12);
@@ -580,6 +591,12 @@ mod tests {
         for error in [count, bounds, work] {
             assert!(!error.to_string().contains("--"), "{error}");
         }
+        // A value the field cannot take says so without a place in the JSON written here.
+        let seed = apply_parameter(&scene, "robot.seed", 1.25).expect_err("not whole");
+        assert_eq!(
+            seed.to_string(),
+            "parameter robot.seed: must be a whole number from 0 to 18446744073709551615, got 1.25"
+        );
     }
 
     #[test]

@@ -97,16 +97,37 @@ pub fn sanitize_message(message: &str) -> String {
 }
 
 /// A serde_json message split from its place: `("expected value", Some((1, 1)))` for
-/// `expected value at line 1 column 1`; the whole message and `None` when it names no place.
+/// `expected value at line 1 column 1`, or for the plain form this module writes, `expected
+/// value (line 1, column 1)`; the whole message and `None` when it names no place.
 pub fn split_json_place(message: &str) -> (&str, Option<(u64, u64)>) {
-    let place = message.rsplit_once(" at line ").and_then(|(what, at)| {
+    let serde_form = message.rsplit_once(" at line ").and_then(|(what, at)| {
         let (line, column) = at.split_once(" column ")?;
         Some((what, (line.parse().ok()?, column.parse().ok()?)))
     });
-    match place {
+    let plain_form = || {
+        let (what, at) = message.strip_suffix(')')?.rsplit_once(" (line ")?;
+        let (line, column) = at.split_once(", column ")?;
+        Some((what, (line.parse().ok()?, column.parse().ok()?)))
+    };
+    match serde_form.or_else(plain_form) {
         Some((what, place)) => (what, Some(place)),
         None => (message, None),
     }
+}
+
+/// `words` with the place of a JSON message in plain form: `words (line 1, column 5)`.
+fn with_place(words: &str, place: Option<(u64, u64)>) -> String {
+    match place {
+        Some((line, column)) => format!("{words} (line {line}, column {column})"),
+        None => words.to_owned(),
+    }
+}
+
+/// A serde message with its place in the plain form of the others (`unknown field `zz`, …
+/// (line 1, column 41)` for `… at line 1 column 41`).
+pub fn plain_place(message: &str) -> String {
+    let (what, place) = split_json_place(message);
+    with_place(what, place)
 }
 
 /// The syntax message of a text with nothing but white space in it, or nothing at all.
@@ -156,12 +177,10 @@ pub fn plain_json_syntax(field: &str, message: &str) -> Option<String> {
         "control character (\\u0000-\\u001F) found while parsing a string" => {
             "a string holds a line break or a control character"
         }
+        "recursion limit exceeded" => "the lists and objects nest more than 128 deep",
         _ => return None,
     };
-    Some(match place {
-        Some((line, column)) => format!("{words} (line {line}, column {column})"),
-        None => words.to_owned(),
-    })
+    Some(with_place(words, place))
 }
 
 /// serde's type errors ("invalid type: floating point `1.8e19`, expected u64 at line 1 column
@@ -179,6 +198,8 @@ pub fn plain_type_error(message: &str) -> Option<String> {
         "usize" => "a whole number from 0 (an index)",
         "a boolean" => "true or false",
         "a sequence of 2 f64 values" => "a point [x, y]",
+        "a sequence" => "a list [...]",
+        "a string" => "text in double quotes",
         _ => return None,
     };
     let got = got
@@ -192,11 +213,7 @@ pub fn plain_type_error(message: &str) -> Option<String> {
             "unit value" => "null".to_owned(),
             other => format!("the {other}"),
         });
-    let words = format!("must be {expected}, got {got}");
-    Some(match place {
-        Some((line, column)) => format!("{words} (line {line}, column {column})"),
-        None => words,
-    })
+    Some(with_place(&format!("must be {expected}, got {got}"), place))
 }
 
 #[cfg(test)]
@@ -263,6 +280,10 @@ mod tests {
             (
                 "invalid type: map, expected a sequence of 2 f64 values",
                 Some("must be a point [x, y], got an object"),
+            ),
+            (
+                "invalid type: map, expected a sequence at line 1 column 49",
+                Some("must be a list [...], got an object (line 1, column 49)"),
             ),
             ("invalid type: map, expected struct Goal", None),
             ("missing field `goal`", None),
