@@ -315,6 +315,12 @@ pub fn paint(
     painter.galley(origin, galley, color);
 }
 
+/// The size of `text` as [`paint`] lays it out on one line in `font`.
+pub fn size(painter: &egui::Painter, text: &str, font: FontId) -> egui::Vec2 {
+    let job = MathText::parse(text).layout_job(&font, Color32::WHITE, f32::INFINITY);
+    painter.layout_job(job).size()
+}
+
 /// Where an accent goes over character `index` of `galley`, laid out at `origin`: its centre x,
 /// its height y and its width.
 fn accent_place(galley: &Galley, origin: Pos2, index: usize, size: f32) -> (f32, f32, f32) {

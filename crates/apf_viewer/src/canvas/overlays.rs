@@ -8,6 +8,7 @@ use egui::{Align2, Color32, FontId, Painter, Pos2, Shape, Stroke, pos2, vec2};
 use super::{ViewTransform, family_color};
 use crate::context::ViewerContext;
 use crate::lesson::Highlight;
+use crate::math_text;
 
 /// The colour of the lesson's halo: a highlighter yellow-green, a colour no symbol of the style
 /// table uses (the attractor is magenta).
@@ -23,19 +24,28 @@ pub fn sweep_legend(
 ) -> Option<egui::Rect> {
     let job = ctx.derived.sweep.as_ref()?;
     let origin = t.rect.left_top() + vec2(12.0, 12.0);
-    let title = painter.layout_no_wrap(
-        format!("sweep of {}", crate::sweep::parameter_label(&job.param)),
-        FontId::proportional(13.0),
-        Color32::WHITE,
+    // In math text, so that the tilde of α̃ sits over its letter.
+    let title = format!(
+        "sweep of {}",
+        apf_core::sweep::parameter_axis_label(&job.param)
     );
+    let title_font = FontId::proportional(13.0);
+    let title_size = math_text::size(painter, &title, title_font.clone());
     let bar = egui::Rect::from_min_size(origin + vec2(0.0, 22.0), vec2(180.0, 10.0));
-    let width = title.size().x.max(bar.width());
+    let width = title_size.x.max(bar.width());
     let panel = egui::Rect::from_min_max(
         origin - vec2(6.0, 6.0),
         pos2(origin.x + width + 6.0, bar.bottom() + 36.0),
     );
     painter.rect_filled(panel, 4.0, Color32::from_black_alpha(170));
-    painter.galley(origin, title, Color32::WHITE);
+    math_text::paint(
+        painter,
+        origin,
+        Align2::LEFT_TOP,
+        &title,
+        title_font,
+        Color32::WHITE,
+    );
     let steps = 48;
     for k in 0..steps {
         let f = k as f32 / steps as f32;
@@ -49,17 +59,26 @@ pub fn sweep_legend(
     }
     let (first, last) = job.range();
     let label = |p: Pos2, align: Align2, text: String| {
-        painter.text(p, align, text, FontId::monospace(11.0), Color32::WHITE);
+        math_text::paint(
+            painter,
+            p,
+            align,
+            &text,
+            FontId::monospace(11.0),
+            Color32::WHITE,
+        );
     };
+    // With their unit, as the legends of the figures: 182°, 0.4 α̃, 0.05 m.
+    let value = |v: f64| apf_core::sweep::parameter_value(&job.param, v);
     label(
         bar.left_bottom() + vec2(0.0, 3.0),
         Align2::LEFT_TOP,
-        format!("{first:.4}"),
+        value(first),
     );
     label(
         bar.right_bottom() + vec2(0.0, 3.0),
         Align2::RIGHT_TOP,
-        format!("{last:.4}"),
+        value(last),
     );
     let reached = job
         .members

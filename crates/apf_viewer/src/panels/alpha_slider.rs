@@ -188,16 +188,29 @@ fn input(
             value = v.alpha(report.alpha_tilde);
         }
     }
-    // Keyboard and screen-reader control, as egui's own slider offers.
+    // Keyboard and screen-reader control, as egui's own slider offers, with the arrow keys held
+    // by the slider while it has the focus (egui would move the focus to a neighbour with them):
+    // right and up raise α_a, left and down lower it, as a browser's range input and the page's
+    // accessibility mirror do.
     let step = max / 200.0;
     if response.has_focus() {
-        let (left, right) = ui.input(|i| {
+        ui.memory_mut(|memory| {
+            memory.set_focus_lock_filter(
+                id,
+                egui::EventFilter {
+                    horizontal_arrows: true,
+                    vertical_arrows: true,
+                    ..Default::default()
+                },
+            );
+        });
+        let (lower, raise) = ui.input(|i| {
             (
-                i.num_presses(egui::Key::ArrowLeft),
-                i.num_presses(egui::Key::ArrowRight),
+                i.num_presses(egui::Key::ArrowLeft) + i.num_presses(egui::Key::ArrowDown),
+                i.num_presses(egui::Key::ArrowRight) + i.num_presses(egui::Key::ArrowUp),
             )
         });
-        let steps = right as f64 - left as f64;
+        let steps = raise as f64 - lower as f64;
         if steps != 0.0 {
             let v = snap((value + steps * step).clamp(0.0, max));
             value = v.alpha(report.alpha_tilde);

@@ -88,9 +88,11 @@ impl Panel for PaperFiguresPanel {
                     if let Some(mode) = mode {
                         commands.push(ViewCommand::SetViewMode(mode));
                     }
-                    if let Some(sweep) = figure.sweep {
-                        commands.push(JobCommand::StartSweep(SweepSettings::from(sweep)));
-                    }
+                    // A figure of one run leaves no family of the figure before behind.
+                    commands.push(match figure.sweep {
+                        Some(sweep) => JobCommand::StartSweep(SweepSettings::from(sweep)),
+                        None => JobCommand::ClearSweep,
+                    });
                     // What was opened, also where a touch screen shows it (it has no hover).
                     commands.push(UiCommand::ShowNotice(format!(
                         "The scene of Figure {}: the preset {}{hint}{family}.",

@@ -1176,6 +1176,9 @@ fn the_figures_of_the_paper_download_what_apf_figure_writes() {
         "The scene of Figure 12a: the preset paper-test3, with its runs: the sweep of α_a[0] = \
          0.4 α̃ … 0.9 α̃ (6 runs)."
     );
+    // A figure of one run on the same scene clears that family away.
+    click(&mut harness, "Scene", "12b");
+    assert!(harness.state().derived().sweep.is_none(), "12a's runs stay");
 }
 
 #[test]
@@ -1802,6 +1805,40 @@ fn ctrl_z_undoes_while_the_slider_has_the_keyboard_s_focus() {
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
     harness.run_steps(3);
     assert_eq!(scene(&harness).attractors[0].alpha_ratio, before);
+}
+
+#[test]
+fn every_arrow_key_moves_the_focused_slider_and_keeps_the_focus_on_it() {
+    let mut harness = harness(default_app());
+    harness
+        .get_by_role_and_label(Role::Slider, alpha_slider::LABEL)
+        .focus();
+    harness.run_steps(2);
+    let ratio = |harness: &Harness<'static, App>| {
+        scene(harness).attractors[0].alpha_ratio.expect("a ratio")
+    };
+    // Left and down lower α_a, right and up raise it, each press one step; egui moved the
+    // focus to a neighbour with left, up and down, so that only the first press counted.
+    for (key, lower) in [
+        (egui::Key::ArrowLeft, true),
+        (egui::Key::ArrowLeft, true),
+        (egui::Key::ArrowDown, true),
+        (egui::Key::ArrowUp, false),
+        (egui::Key::ArrowRight, false),
+    ] {
+        let before = ratio(&harness);
+        harness.key_press(key);
+        harness.run_steps(3);
+        let after = ratio(&harness);
+        assert_eq!(after < before, lower, "{key:?}: {before} → {after}");
+        assert_ne!(after, before, "{key:?}");
+        assert!(
+            harness
+                .get_by_role_and_label(Role::Slider, alpha_slider::LABEL)
+                .is_focused(),
+            "{key:?} kept the focus on the slider"
+        );
+    }
 }
 
 #[test]

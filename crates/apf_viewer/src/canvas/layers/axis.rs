@@ -61,7 +61,12 @@ pub fn paint(p: &mut Painting<'_>) {
             let c = p.t.to_screen(x_tilde);
             let along = (e - g).normalized();
             style::marker(p.painter, c, Symbol::TangencyPoint.style(), along);
-            label(p.painter, c + vec2(8.0, -8.0), Align2::LEFT_BOTTOM, "x˜'");
+            label(
+                p.painter,
+                c + vec2(8.0, -8.0),
+                Align2::LEFT_BOTTOM,
+                "x\u{303}'",
+            );
         }
     }
 }

@@ -166,7 +166,7 @@ pub const LAYERS: &[LayerSpec] = &[
     },
     LayerSpec {
         id: "axis",
-        label: "x' axis and x˜'",
+        label: "x' axis and tangency point (eq. 19)",
         default: true,
         figure: None,
         paint: axis::paint,

@@ -338,7 +338,8 @@ pub fn within_layer_budget(mut runs: Vec<Vec<Pos2>>) -> Vec<Vec<Pos2>> {
 }
 
 /// A short text label beside a marker: white on a thin dark shadow, so that it reads on every
-/// colour of the heatmap and on white.
+/// colour of the heatmap and on white; in math text, so that an accent (the tilde of x̃') sits
+/// over its letter.
 pub fn label(painter: &Painter, at: Pos2, align: Align2, text: &str) {
     let font = FontId::proportional(13.0);
     for offset in [
@@ -347,7 +348,8 @@ pub fn label(painter: &Painter, at: Pos2, align: Align2, text: &str) {
         vec2(1.0, -1.0),
         vec2(-1.0, 1.0),
     ] {
-        painter.text(
+        crate::math_text::paint(
+            painter,
             at + offset,
             align,
             text,
@@ -355,7 +357,7 @@ pub fn label(painter: &Painter, at: Pos2, align: Align2, text: &str) {
             Color32::from_black_alpha(200),
         );
     }
-    painter.text(at, align, text, font, Color32::WHITE);
+    crate::math_text::paint(painter, at, align, text, font, Color32::WHITE);
 }
 
 #[cfg(test)]
