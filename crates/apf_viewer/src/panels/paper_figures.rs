@@ -1,6 +1,7 @@
 //! "Figures of the paper": every figure of the paper that is made of data, as `apf figure list`
-//! gives them, one click each to download it (the same bytes as `apf figure ID --out FILE`) or
-//! to open the preset it is drawn from, in the view it is drawn in.
+//! gives them, one click each to download it (the bytes of `apf figure ID --out FILE`; in the
+//! browser a PNG is that SVG rasterised by the browser's canvas) or to open the preset it is
+//! drawn from, in the view it is drawn in.
 
 use apf_figure::paper::{FIGURES, FigureKind};
 
