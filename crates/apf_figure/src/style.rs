@@ -163,6 +163,24 @@ pub struct Style {
 }
 
 impl Style {
+    /// A filled shape's style as a line along its outline, draped on a surface where a fill
+    /// would cover what rises inside it (an obstacle's peak): the fill's colour as the line,
+    /// 2 px wide, on a 4 px casing of the outline's colour. A surface figure and the 3D view
+    /// draw an obstacle's body R_c so.
+    pub fn as_draped_outline(&self) -> Self {
+        Self {
+            shape: Shape::Line,
+            fill: None,
+            stroke: self.fill.unwrap_or(self.stroke),
+            width: 2.0,
+            casing: Some(Casing {
+                color: self.stroke,
+                width: 4.0,
+            }),
+            ..*self
+        }
+    }
+
     /// The stroke over the heatmap, or over a white background when `heatmap` is false.
     pub fn stroke_over(&self, heatmap: bool) -> Rgba {
         match self.stroke_on_white {

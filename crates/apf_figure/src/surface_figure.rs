@@ -23,7 +23,7 @@ use crate::decimate::{MAX_FIGURE_PATH_POINTS, simplify_to};
 use crate::family::PathFamily;
 use crate::layout::{HeatmapScale, Legend, PlotRect, colorbar_at, escape, legend_grid};
 use crate::overlay::{Overlay, stroke_path};
-use crate::style::{Casing, Rgba, Shape, Style, Symbol};
+use crate::style::{Rgba, Shape, Style, Symbol};
 use crate::surface::{Mesh, SurfaceClip, heat_colour};
 use crate::symbols::stroke_layers;
 use crate::{FigureError, Layers};
@@ -489,18 +489,7 @@ fn floor_marks(out: &mut String, overlay: &Overlay, scene: &Scene, field: &Field
 /// The outline of each obstacle's disc R_c draped on the surface (its dark fill as the line, its
 /// outline as the casing).
 fn draped_obstacles(out: &mut String, overlay: &Overlay, scene: &Scene) {
-    let table = Symbol::Obstacle.style();
-    let style = Style {
-        shape: Shape::Line,
-        fill: None,
-        stroke: table.fill.unwrap_or(table.stroke),
-        width: 2.0,
-        casing: Some(Casing {
-            color: table.stroke,
-            width: 4.0,
-        }),
-        ..*table
-    };
+    let style = Symbol::Obstacle.style().as_draped_outline();
     let mut d = String::new();
     for obstacle in &scene.obstacles {
         let circle: Vec<DVec2> = match &obstacle.shape {

@@ -10,6 +10,7 @@ pub mod layers;
 mod overlays;
 pub mod style;
 mod surface_marks;
+mod surface_occlusion;
 mod surface_view;
 mod transform;
 

@@ -1,7 +1,8 @@
 //! What the 3D view draws over the surface, from the same camera: the run draped on it with the
 //! robot at the playback time, the obstacles' bodies and active regions draped on it, the goal,
 //! the start, the attractors and the critical points at their heights, each where its layer is
-//! shown, and the symbols that were drawn, for the view's legend.
+//! shown and cut where the surface hides it ([`Occluder`]), and the symbols that were drawn, for
+//! the view's legend.
 
 use apf_core::DVec2;
 use apf_figure::style::Symbol;
@@ -11,6 +12,7 @@ use glam::Vec3;
 use super::gpu_field::surface::SurfaceCamera;
 use super::layers::shapes::label;
 use super::style;
+use super::surface_occlusion::Occluder;
 use crate::context::ViewerContext;
 use crate::derived::SceneOutputs;
 
@@ -68,17 +70,72 @@ pub struct Marks<'a> {
     pub center: DVec2,
     /// The field the surface shows.
     pub field: &'a apf_core::Field,
+    /// What tells the points the surface hides; `None` draws every point (a field too costly
+    /// to sample).
+    pub occluder: Option<&'a Occluder>,
     /// The symbols drawn so far (inside the view).
     pub drawn: DrawnSymbols,
 }
 
 impl Marks<'_> {
-    /// Where the surface shows the world point `p`, lifted by `lift` metres.
-    pub fn on_surface(&self, p: DVec2, lift: f32) -> Option<egui::Pos2> {
+    /// The world point `p` on the surface, lifted by `lift` metres, in the surface's
+    /// coordinates.
+    fn surface_point(&self, p: DVec2, lift: f32) -> Vec3 {
         let d = p - self.center;
         let z = self.camera.height_of(self.field.value(p)) + lift;
-        self.camera
-            .project(self.rect, Vec3::new(d.x as f32, d.y as f32, z))
+        Vec3::new(d.x as f32, d.y as f32, z)
+    }
+
+    /// Where the surface shows the world point `p`, lifted by `lift` metres.
+    pub fn on_surface(&self, p: DVec2, lift: f32) -> Option<egui::Pos2> {
+        self.camera.project(self.rect, self.surface_point(p, lift))
+    }
+
+    /// Where the surface shows `p`, lifted by `lift` metres, if the surface does not hide it.
+    fn seen(&self, p: DVec2, lift: f32) -> Option<egui::Pos2> {
+        let point = self.surface_point(p, lift);
+        if let Some(occluder) = self.occluder
+            && !occluder.visible(self.camera, point)
+        {
+            return None;
+        }
+        self.camera.project(self.rect, point)
+    }
+
+    /// The parts of the line through `points` draped on the surface (lifted by `lift`) that
+    /// the surface does not hide, on screen: a segment is kept where both its ends are seen.
+    fn seen_runs(
+        &self,
+        points: impl IntoIterator<Item = DVec2>,
+        lift: f32,
+    ) -> Vec<Vec<egui::Pos2>> {
+        let mut runs = Vec::new();
+        let mut run: Vec<egui::Pos2> = Vec::new();
+        for p in points {
+            match self.seen(p, lift) {
+                Some(at) => run.push(at),
+                None if run.len() > 1 => runs.push(std::mem::take(&mut run)),
+                None => run.clear(),
+            }
+        }
+        if run.len() > 1 {
+            runs.push(run);
+        }
+        runs
+    }
+
+    /// The line of `symbol` through `points` draped on the surface, cut where it is hidden.
+    fn draped_line(
+        &mut self,
+        points: impl IntoIterator<Item = DVec2>,
+        lift: f32,
+        symbol: Symbol,
+        style: &apf_figure::style::Style,
+    ) {
+        for run in self.seen_runs(points, lift) {
+            style::line(self.painter, &run, style, true);
+            self.note(symbol, &run);
+        }
     }
 
     /// The world point whose place on the surface is drawn at `pos`, if the surface is there.
@@ -98,7 +155,7 @@ impl Marks<'_> {
 
     /// The marker of `symbol` at `p` on the surface, with its `label` beside it.
     fn mark(&mut self, p: DVec2, symbol: Symbol, label_text: Option<&str>) {
-        let Some(at) = self.on_surface(p, 0.0) else {
+        let Some(at) = self.seen(p, 0.0) else {
             return;
         };
         style::marker(self.painter, at, symbol.style(), vec2(1.0, 0.0));
@@ -122,16 +179,14 @@ impl Marks<'_> {
         let run = outputs.simulation(model);
         let step = (run.ticks.len() / PATH_POINTS).max(1);
         let lift = self.path_lift();
-        let points: Vec<egui::Pos2> = run
+        let points = run
             .ticks
             .iter()
             .step_by(step)
             .chain(run.ticks.last())
-            .filter_map(|tick| self.on_surface(tick.position, lift))
-            .collect();
+            .map(|tick| tick.position);
         let symbol = super::layers::path_symbol(model);
-        style::line(self.painter, &points, symbol.style(), true);
-        self.note(symbol, &points);
+        self.draped_line(points, lift, symbol, symbol.style());
     }
 
     /// How far the run is lifted above the surface, so that it is not hidden in it.
@@ -151,7 +206,7 @@ impl Marks<'_> {
             return;
         };
         let (lift, radius) = (self.path_lift(), ctx.scene().robot.radius);
-        let Some(at) = self.on_surface(tick.position, lift) else {
+        let Some(at) = self.seen(tick.position, lift) else {
             return;
         };
         let robot = Symbol::Robot.style();
@@ -175,18 +230,17 @@ impl Marks<'_> {
         self.note(Symbol::Robot, &[at]);
     }
 
-    /// The closed outline of the set within `r` of `shape`'s core, draped on the surface.
-    fn draped_outline(&self, shape: &apf_core::Shape, r: f64) -> Vec<egui::Pos2> {
-        shape
-            .outline(r, OUTLINE_POINTS)
-            .into_iter()
-            .filter_map(|p| self.on_surface(p, 0.0))
-            .collect()
+    /// The closed outline of the set within `r` of `shape`'s core, in the world.
+    fn closed_outline(shape: &apf_core::Shape, r: f64) -> Vec<DVec2> {
+        let mut outline = shape.outline(r, OUTLINE_POINTS);
+        outline.extend(outline.first().copied());
+        outline
     }
 
-    /// Each obstacle's body, filled, and its active region R_o* (eq. 3), draped on the surface
-    /// (where the surface is clipped, on its cut), as `apf render --view 3d` draws them.
-    /// Nothing when the obstacles' layer is hidden.
+    /// Each obstacle's body R_c as a line along its outline (a fill would cover the peak that
+    /// rises inside it) and its active region R_o* (eq. 3), draped on the surface (where the
+    /// surface is clipped, on its cut) and cut where it is hidden, as `apf render --view 3d`
+    /// draws them. Nothing when the obstacles' layer is hidden.
     pub fn obstacles(&mut self, ctx: &ViewerContext<'_>, outputs: &SceneOutputs) {
         if !ctx.settings.layers.is_shown("obstacles") {
             return;
@@ -199,17 +253,14 @@ impl Marks<'_> {
             .enumerate()
         {
             if let Some(active) = report.active_radius {
-                let mut ring = self.draped_outline(&obstacle.shape, active);
-                ring.extend(ring.first().copied());
+                let ring = Self::closed_outline(&obstacle.shape, active);
                 let symbol = Symbol::ObstacleActiveRegion;
-                style::line(self.painter, &ring, symbol.style(), true);
-                self.note(symbol, &ring);
+                self.draped_line(ring, 0.0, symbol, symbol.style());
             }
-            let body = self.draped_outline(&obstacle.shape, obstacle.radius);
-            self.painter
-                .extend(style::region_shapes(&body, Symbol::Obstacle.style()));
-            self.note(Symbol::Obstacle, &body);
-            if let Some(at) = self.on_surface(obstacle.position(), 0.0) {
+            let body = Self::closed_outline(&obstacle.shape, obstacle.radius);
+            let outline = Symbol::Obstacle.style().as_draped_outline();
+            self.draped_line(body, 0.0, Symbol::Obstacle, &outline);
+            if let Some(at) = self.seen(obstacle.position(), 0.0) {
                 label(
                     self.painter,
                     at + vec2(8.0, -8.0),

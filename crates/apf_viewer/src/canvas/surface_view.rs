@@ -82,12 +82,19 @@ pub fn ui(
     picture.isolines = isolines;
     picture.resolution = ctx.session.field_resolution();
     surface::paint(&painter, rect, picture, camera, background);
+    let occluder = super::surface_occlusion::Occluder::cached(
+        ui.ctx(),
+        (outputs.revision, outputs.shown_time.to_bits()),
+        &outputs.field,
+        region,
+    );
     let mut marks = Marks {
         painter: &painter,
         rect,
         camera: &camera,
         center: region.center(),
         field: &outputs.field,
+        occluder: occluder.as_deref(),
         drawn: DrawnSymbols::default(),
     };
     marks.isolines(isolines);

@@ -785,24 +785,27 @@ fn the_surface_legend_lists_exactly_the_symbols_drawn() {
     ];
     assert_eq!(legend, names(&drawn));
 
-    // The obstacle's body is drawn on the surface in its own fill, and goes with its layer.
+    // The obstacle's body is drawn on the surface as its outline, and goes with its layer.
     let (legend, hidden, _) = with(|s| s.layers = s.layers.clone().with("obstacles", false));
     let without: Vec<Symbol> = drawn
         .into_iter()
         .filter(|s| !matches!(s, Obstacle | ObstacleActiveRegion))
         .collect();
     assert_eq!(legend, names(&without));
-    // Its fill is a dark grey, nearly opaque: a patch of the lit surface turns dark under it
-    // (a patch, not the thin dark edges of a label's lettering).
+    // Its line is the body's dark grey: a ring of the lit surface turns dark under it, but no
+    // patch does (a fill covered the peak that rises inside the body; a review found the
+    // maximum's mark sitting on a dark plate).
     let darkened: Vec<bool> = shown
         .iter()
         .zip(&hidden)
         .map(|(a, b)| a[..3].iter().all(|c| *c < 70) && b[..3].iter().any(|c| *c > 90))
         .collect();
+    let line = darkened.iter().filter(|d| **d).count();
     let patch = (0..darkened.len())
         .filter(|k| (-2..=2).all(|dy| (-2..=2).all(|dx| darkened_at(&darkened, width, *k, dx, dy))))
         .count();
-    assert!(patch > 60, "{patch} pixels inside the body");
+    assert!(line > 40, "{line} pixels along the body's outline");
+    assert!(patch < 5, "{patch} pixels inside a filled body");
 
     // The path is the chosen model's.
     let (legend, _, _) = with(|s| s.model = apf_core::sim::Model::Point);
@@ -824,6 +827,42 @@ fn the_surface_legend_lists_exactly_the_symbols_drawn() {
         .filter(|(a, b)| channel_difference(**a, **b) > 24)
         .count();
     assert!(changed > 2000, "{changed} pixels differ");
+}
+
+#[test]
+fn a_mark_behind_the_obstacles_peak_is_hidden_by_it() {
+    // Test 1 with its attractor moved right behind the obstacle's peak, seen from 20° above −y,
+    // then from +y: the peak hides the attractor's mark from −y only (every mark was painted
+    // over the surface, hidden or not). Along x the bowl's rim would hide most of it.
+    let mut scene = apf_core::presets::preset("paper-test1")
+        .expect("preset")
+        .scene()
+        .expect("valid");
+    scene.attractors[0].position = DVec2::new(1.25, 0.4);
+    let legend_from = |azimuth: f64| {
+        let mut harness = harness_of(Some(&scene), false, |settings| {
+            settings.view_mode = ViewMode::Surface;
+            settings.orbit = Orbit {
+                azimuth,
+                elevation: 20.0,
+                ..Orbit::default()
+            };
+        });
+        if let Some(button) = harness.query_by_label("☰ Legend") {
+            button.click();
+            harness.run_steps(3);
+        }
+        surface_legend(&harness)
+    };
+    let attractor = Symbol::Attractor.name().to_owned();
+    let behind = legend_from(270.0);
+    assert!(!behind.contains(&attractor), "{behind:?}");
+    // What is not behind the peak stays: the obstacle, the start and the goal.
+    for seen in [Symbol::Obstacle, Symbol::Start, Symbol::Goal] {
+        assert!(behind.contains(&seen.name().to_owned()), "{behind:?}");
+    }
+    let in_front = legend_from(90.0);
+    assert!(in_front.contains(&attractor), "{in_front:?}");
 }
 
 #[test]

@@ -28,6 +28,8 @@ pub struct SurfaceCamera {
     /// U_t at height 0, U_t where the surface is clipped, metres of height per unit of U_t,
     /// the floor's height.
     pub height: [f32; 4],
+    /// Where the camera stands, in the same coordinates.
+    pub eye: Vec3,
 }
 
 impl SurfaceCamera {
@@ -35,6 +37,12 @@ impl SurfaceCamera {
     pub fn height_of(&self, u: f64) -> f32 {
         let [low, top, scale, _] = self.height;
         ((u as f32).min(top) - low) * scale
+    }
+
+    /// The height of the clipped surface's top, where U_t reaches the clip height.
+    pub fn highest(&self) -> f32 {
+        let [low, top, scale, _] = self.height;
+        ((top - low) * scale).max(0.0)
     }
 
     /// Where the world point (relative to the region's centre) appears in `rect`, or `None`
@@ -76,8 +84,8 @@ impl SurfaceCamera {
         let direction = far - near;
         // Where the ray is over the region, between the floor and the clip height.
         let [x0, y0, w, h] = self.grid;
-        let [low, top, scale, floor] = self.height;
-        let highest = ((top - low) * scale).max(0.0);
+        let floor = self.height[3];
+        let highest = self.highest();
         let (t0, t1) = slab(
             near,
             direction,
@@ -200,6 +208,7 @@ pub fn camera(
         view_projection: projection * view,
         grid: [-0.5 * w, -0.5 * h, w, h],
         height: [low as f32, top as f32, scale, -0.25 * extent],
+        eye,
     }
 }
 
