@@ -105,24 +105,45 @@ pub fn check_not_input(flag: &str, output: &Path, inputs: &[&Path]) -> Result<()
 }
 
 /// Writes `bytes` to `path` through a temporary file in the same folder, renamed into place, so
-/// that a failed write never leaves half a file and an existing file is replaced whole. A path
-/// that exists and is not a regular file (`/dev/stdout`, a pipe) is written directly.
+/// that a failed write never leaves half a file and an existing file is replaced whole, with
+/// its permissions. A symbolic link is written through, to the file it names (the link stays);
+/// a path that exists and is not a regular file (`/dev/stdout`, a pipe) is written directly.
 pub fn write_file(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
     let is_special = std::fs::metadata(path).is_ok_and(|m| !m.is_file());
     if is_special {
         return std::fs::write(path, bytes).map_err(|e| CliError::write(path, &e));
     }
-    let temporary = temporary_path(path);
+    let target = link_target(path);
+    let permissions = std::fs::metadata(&target).ok().map(|m| m.permissions());
+    let temporary = temporary_path(&target);
     let written = std::fs::File::create(&temporary)
         .and_then(|mut file| {
             file.write_all(bytes)?;
             file.sync_all()
         })
-        .and_then(|()| std::fs::rename(&temporary, path));
+        .and_then(|()| match permissions {
+            Some(permissions) => std::fs::set_permissions(&temporary, permissions),
+            None => Ok(()),
+        })
+        .and_then(|()| std::fs::rename(&temporary, &target));
     written.map_err(|e| {
         // The temporary file may not exist; nothing else to clean up.
         let _ = std::fs::remove_file(&temporary);
         CliError::write(path, &e)
+    })
+}
+
+/// The file a symbolic link at `path` names, through every link of a chain (a renamed file
+/// would replace the link itself); `path` itself when it is no link. A link to nowhere names
+/// the file it would create.
+fn link_target(path: &Path) -> PathBuf {
+    if !path.is_symlink() {
+        return path.to_path_buf();
+    }
+    std::fs::canonicalize(path).unwrap_or_else(|_| match std::fs::read_link(path) {
+        Ok(target) if target.is_relative() => path.with_file_name(target),
+        Ok(target) => target,
+        Err(_) => path.to_path_buf(),
     })
 }
 

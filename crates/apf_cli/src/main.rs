@@ -50,7 +50,8 @@ enum Command {
         /// The robot model.
         #[arg(long, value_enum, default_value_t = ModelArg::Unicycle)]
         model: ModelArg,
-        /// Also write the path, one row per control tick, as CSV.
+        /// Also write the path, one row per control tick, as CSV; `-` prints the CSV on
+        /// standard output instead of the JSON.
         #[arg(long)]
         csv: Option<PathBuf>,
     },
@@ -380,14 +381,18 @@ fn run_analyze(path: &Path, no_onset: bool, at: f64) -> Result<(), CliError> {
 
 /// `apf simulate`: one run of the robot as JSON, and its path as CSV into `csv` when given.
 fn run_simulate(path: &Path, model: ModelArg, csv: Option<&Path>) -> Result<(), CliError> {
-    if let Some(csv) = csv {
+    let to_stdout = csv == Some(Path::new("-"));
+    if let Some(csv) = csv.filter(|_| !to_stdout) {
         check_not_input("--csv", csv, &[path])?;
     }
     let scene = load_scene(path)?;
     let field = Field::new(&scene).map_err(|e| CliError::scene(path, e))?;
     let run = sim::simulate(&field, &scene.robot, model.into());
-    if let Some(csv) = csv {
-        write_file(csv, run.to_csv(&field).as_bytes())?;
+    match csv {
+        // `-` is standard output, as for the scene: the CSV goes there, in place of the JSON.
+        Some(_) if to_stdout => return print(run.to_csv(&field).trim_end()),
+        Some(csv) => write_file(csv, run.to_csv(&field).as_bytes())?,
+        None => {}
     }
     print(&serde_json::to_string_pretty(&run).map_err(CliError::internal)?)
 }

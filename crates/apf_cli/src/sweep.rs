@@ -37,10 +37,12 @@ pub fn run(
     count: usize,
     model: Model,
 ) -> Result<SweepOutcome, CliError> {
+    // Before the family is built, which takes seconds for 10⁵ members: a Ctrl-C then ended the
+    // process with no line and no rows. Without a handler (another one is installed), Ctrl-C
+    // still ends the process at once.
+    let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::SeqCst));
     let members = sweep::members(scene, param, from, to, count)
         .map_err(|e| CliError::sweep(path, "--param", e))?;
-    // Without a handler (another one is installed), Ctrl-C still ends the process at once.
-    let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::SeqCst));
     let progress = if std::io::stderr().is_terminal() {
         let bar = ProgressBar::new(members.len() as u64);
         if let Ok(style) = ProgressStyle::with_template(

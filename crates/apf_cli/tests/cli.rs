@@ -1,6 +1,6 @@
 //! The `apf` command line, end to end: JSON out, CSV out, and every kind of bad input.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn apf(args: &[&str]) -> Output {
@@ -143,6 +143,12 @@ fn simulate_prints_json_and_writes_csv() {
     assert_eq!(first[..3], [0.0, 0.0, 0.05]);
     let rows = text.lines().count() - 1;
     assert_eq!(rows as u64, run["steps"].as_u64().expect("steps") + 1);
+    // `--csv -` prints the same CSV on standard output, in place of the JSON (it wrote a file
+    // named `-`), and leaves no such file.
+    let piped = apf(&["simulate", path.to_str().expect("utf-8"), "--csv", "-"]);
+    assert!(piped.status.success());
+    assert_eq!(String::from_utf8_lossy(&piped.stdout), text);
+    assert!(!Path::new("-").exists());
 
     let point = stdout_json(&apf(&[
         "simulate",
@@ -625,7 +631,7 @@ fn render_overlays_a_sweep_family_as_in_figure_12a() {
     let folder = temp_folder();
     let dir = folder.path();
     // `apf render` of test 3 with the family of α/α̃ from 0.4 to 0.9 in 6 runs, over `param`.
-    let render = |out: &std::path::Path, param: &str| {
+    let render = |out: &Path, param: &str| {
         apf(&[
             "render",
             scene.to_str().expect("utf-8"),

@@ -375,6 +375,28 @@ fn an_output_file_is_never_the_input() {
             .expect("csv")
             .starts_with("t,x,y,theta,v,omega\n")
     );
+    // It keeps the file's permissions, and an output through a symbolic link writes the file
+    // the link names and keeps the link (the rename replaced the link with a file, and an
+    // existing file came back with the default mode).
+    use std::os::unix::fs::PermissionsExt as _;
+    std::fs::set_permissions(&csv, std::fs::Permissions::from_mode(0o600)).expect("chmod");
+    let output = run(&["simulate", scene_arg, "--csv", csv.to_str().expect("utf-8")]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let mode = std::fs::metadata(&csv).expect("csv").permissions().mode();
+    assert_eq!(mode & 0o777, 0o600, "{mode:o}");
+    std::fs::create_dir(dir.join("real")).expect("folder");
+    let figure = write(&dir.join("real"), "figure.svg", "old");
+    let link = dir.join("figure-link.svg");
+    std::os::unix::fs::symlink("real/figure.svg", &link).expect("symlink");
+    let output = run(&["render", scene_arg, "--out", link.to_str().expect("utf-8")]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(link.is_symlink(), "the link stays a link");
+    assert!(
+        std::fs::read_to_string(&figure)
+            .expect("figure")
+            .starts_with("<svg"),
+        "the file it names holds the figure"
+    );
 }
 
 #[test]
