@@ -1,7 +1,7 @@
 //! What the 3D view draws over the surface, from the same camera: the run draped on it with the
 //! robot at the playback time, the obstacles' bodies and active regions draped on it, the goal,
 //! the start, the attractors and the critical points at their heights, each where its layer is
-//! shown and cut where the surface hides it ([`Occluder`]), and the symbols that were drawn, for
+//! shown and cut where the surface hides it ([`OccludingSurface`]), and the symbols that were drawn, for
 //! the view's legend.
 
 use apf_core::DVec2;
@@ -12,7 +12,7 @@ use glam::Vec3;
 use super::gpu_field::surface::SurfaceCamera;
 use super::layers::shapes::label;
 use super::style;
-use super::surface_occlusion::Occluder;
+use super::surface_occlusion::OccludingSurface;
 use crate::context::ViewerContext;
 use crate::derived::SceneOutputs;
 
@@ -72,7 +72,7 @@ pub struct Marks<'a> {
     pub field: &'a apf_core::Field,
     /// What tells the points the surface hides; `None` draws every point (a field too costly
     /// to sample).
-    pub occluder: Option<&'a Occluder>,
+    pub occluder: Option<OccludingSurface<'a>>,
     /// The symbols drawn so far (inside the view).
     pub drawn: DrawnSymbols,
 }
@@ -94,8 +94,8 @@ impl Marks<'_> {
     /// Where the surface shows `p`, lifted by `lift` metres, if the surface does not hide it.
     fn seen(&self, p: DVec2, lift: f32) -> Option<egui::Pos2> {
         let point = self.surface_point(p, lift);
-        if let Some(occluder) = self.occluder
-            && !occluder.visible(self.camera, point)
+        if let Some(occluder) = &self.occluder
+            && !occluder.visible(point)
         {
             return None;
         }

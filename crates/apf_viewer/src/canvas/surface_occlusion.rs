@@ -68,48 +68,84 @@ impl Occluder {
         occluder
     }
 
-    /// The height of the drawn surface over `p` (in the surface's coordinates, relative to the
-    /// region's centre): bilinear between the heights of the grid's nodes, clipped as the mesh
-    /// is (`p` outside the region is moved onto its border).
-    fn height_at(&self, camera: &SurfaceCamera, p: DVec2) -> f32 {
+    /// The surface this grid gives under `camera`'s heights (its clip and vertical scale), for
+    /// the frames drawn with it.
+    pub fn under<'a>(&self, camera: &'a SurfaceCamera) -> OccludingSurface<'a> {
         let grid = &self.grid;
+        let heights = (0..grid.ny)
+            .flat_map(|j| (0..grid.nx).map(move |i| camera.height_of(grid.value(i, j))))
+            .collect();
         let spacing = grid.spacing();
-        let world = self.center + p;
-        let u = ((world.x - grid.region.min.x) / spacing.x).clamp(0.0, (grid.nx - 1) as f64);
-        let v = ((world.y - grid.region.min.y) / spacing.y).clamp(0.0, (grid.ny - 1) as f64);
-        let i = (u.floor() as usize).min(grid.nx - 2);
-        let j = (v.floor() as usize).min(grid.ny - 2);
-        let (s, t) = ((u - i as f64) as f32, (v - j as f64) as f32);
-        let h = |i, j| camera.height_of(grid.value(i, j));
+        let corner = grid.region.min - self.center;
+        OccludingSurface {
+            camera,
+            heights,
+            nodes: [grid.nx, grid.ny],
+            corner: [corner.x as f32, corner.y as f32],
+            spacing: [spacing.x as f32, spacing.y as f32],
+        }
+    }
+}
+
+/// The heights of an [`Occluder`]'s nodes under one camera, in the surface's coordinates.
+pub struct OccludingSurface<'a> {
+    camera: &'a SurfaceCamera,
+    /// Row by row (y), each along x.
+    heights: Vec<f32>,
+    nodes: [usize; 2],
+    /// The region's lower corner relative to its centre.
+    corner: [f32; 2],
+    spacing: [f32; 2],
+}
+
+impl OccludingSurface<'_> {
+    /// The height of the drawn surface over `(x, y)` (relative to the region's centre):
+    /// bilinear between the nodes, clipped as the mesh is (a point outside the region is moved
+    /// onto its border).
+    fn height_at(&self, x: f32, y: f32) -> f32 {
+        let [nx, ny] = self.nodes;
+        let u = ((x - self.corner[0]) / self.spacing[0]).clamp(0.0, (nx - 1) as f32);
+        let v = ((y - self.corner[1]) / self.spacing[1]).clamp(0.0, (ny - 1) as f32);
+        let i = (u.floor() as usize).min(nx - 2);
+        let j = (v.floor() as usize).min(ny - 2);
+        let (s, t) = (u - i as f32, v - j as f32);
+        let h = |i: usize, j: usize| self.heights[j * nx + i];
         let bottom = h(i, j) * (1.0 - s) + h(i + 1, j) * s;
         let top = h(i, j + 1) * (1.0 - s) + h(i + 1, j + 1) * s;
         bottom * (1.0 - t) + top * t
     }
 
     /// Whether `point` (in the surface's coordinates, on or just above the surface) is seen from
-    /// `camera`: the ray from it to the eye is marched a cell at a time over the region, from
+    /// the camera: the ray from it to the eye is marched a cell at a time over the region, from
     /// one and a half cells away (so that a point does not hide itself on the coarse grid), and
     /// the point is hidden where the surface rises above the ray by more than a hundredth of
     /// the surface's height.
-    pub fn visible(&self, camera: &SurfaceCamera, point: Vec3) -> bool {
-        let toward = camera.eye - point;
+    pub fn visible(&self, point: Vec3) -> bool {
+        let toward = self.camera.eye - point;
         let horizontal = toward.truncate().length();
         if horizontal < 1e-6 {
             return true;
         }
-        let cell = self.grid.spacing().min_element() as f32;
-        let step = cell / horizontal;
-        let highest = camera.highest();
+        let step = self.spacing[0].min(self.spacing[1]) / horizontal;
+        let highest = self.camera.highest();
         let tolerance = 0.01 * highest.max(1e-6);
-        let half = 0.5 * (self.grid.region.max - self.grid.region.min);
+        let (low, high) = (
+            self.corner,
+            [
+                self.corner[0] + self.spacing[0] * (self.nodes[0] - 1) as f32,
+                self.corner[1] + self.spacing[1] * (self.nodes[1] - 1) as f32,
+            ],
+        );
         let mut t = 1.5 * step;
         while t < 1.0 {
             let q = point + toward * t;
-            let ground = DVec2::new(f64::from(q.x), f64::from(q.y));
-            if q.z > highest + tolerance || ground.x.abs() > half.x || ground.y.abs() > half.y {
+            if q.z > highest + tolerance
+                || !(low[0]..=high[0]).contains(&q.x)
+                || !(low[1]..=high[1]).contains(&q.y)
+            {
                 return true;
             }
-            if self.height_at(camera, ground) > q.z + tolerance {
+            if self.height_at(q.x, q.y) > q.z + tolerance {
                 return false;
             }
             t += step;
@@ -146,14 +182,15 @@ mod tests {
         // The region's centre is the cone's axis: the floor behind it (+x) is hidden, the
         // floor in front (−x) and beside it (±y) is seen, and so is the peak.
         let on_floor = |x: f32, y: f32| Vec3::new(x, y, 0.0);
-        assert!(!occluder.visible(&camera, on_floor(0.4, 0.0)), "behind");
-        assert!(occluder.visible(&camera, on_floor(-0.4, 0.0)), "in front");
-        assert!(occluder.visible(&camera, on_floor(0.4, 0.8)), "beside");
+        let surface = occluder.under(&camera);
+        assert!(!surface.visible(on_floor(0.4, 0.0)), "behind");
+        assert!(surface.visible(on_floor(-0.4, 0.0)), "in front");
+        assert!(surface.visible(on_floor(0.4, 0.8)), "beside");
         let peak = Vec3::new(0.0, 0.0, camera.height_of(field.value(region.center())));
-        assert!(occluder.visible(&camera, peak), "the peak");
+        assert!(surface.visible(peak), "the peak");
         // From straight above nothing is hidden.
         let above = surface::camera([2.0, 2.0], (180.0, 90.0, 1.0), [0.0, 0.0], 1.0, (0.0, 1.0));
-        assert!(occluder.visible(&above, on_floor(0.4, 0.0)));
+        assert!(occluder.under(&above).visible(on_floor(0.4, 0.0)));
     }
 
     #[test]

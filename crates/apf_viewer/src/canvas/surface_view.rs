@@ -94,7 +94,7 @@ pub fn ui(
         camera: &camera,
         center: region.center(),
         field: &outputs.field,
-        occluder: occluder.as_deref(),
+        occluder: occluder.as_deref().map(|o| o.under(&camera)),
         drawn: DrawnSymbols::default(),
     };
     marks.isolines(isolines);
