@@ -76,8 +76,10 @@ pub struct CriticalPoints {
     /// the critical points inside must add up to (Poincaré–Hopf). 1 when the quadratic goal
     /// dominates on the border.
     pub boundary_index: i64,
-    /// Whether the search ran to its end; `false` when it ran out of its work budget
-    /// ([`SearchOptions::max_work`]) and points may be missing.
+    /// Whether the search ran to its end on a grid that resolves every Gaussian; `false` when
+    /// it ran out of its work budget ([`SearchOptions::max_work`]), or when its finest grid's
+    /// cells (at [`SearchOptions::max_nodes_per_axis`]) are more than twice as wide as the
+    /// narrowest Gaussian's width 1/√γ, and points may be missing.
     pub complete: bool,
     /// The term evaluations the search made.
     #[serde(skip)]
@@ -346,5 +348,25 @@ mod tests {
         // The obstacle makes a maximum near its centre and a classical saddle beside it.
         assert_eq!(found.count(CriticalKind::Maximum), 1);
         assert_eq!(found.count(CriticalKind::Saddle), 1);
+        assert!(found.complete);
+    }
+
+    #[test]
+    fn a_grid_too_coarse_for_a_gaussian_does_not_call_its_points_complete() {
+        // Test 2 in a region of ±10⁴ m: 800 nodes a side are 25 m apart, the obstacle 0.11 m
+        // wide. Its maximum and saddle are both missed, and their indices cancel, so
+        // Poincaré–Hopf holds; the search was reported complete.
+        let scene = crate::presets::preset("paper-test2")
+            .expect("preset")
+            .scene()
+            .expect("valid");
+        let field = Field::new(&scene).expect("valid");
+        let huge = Region {
+            min: DVec2::splat(-1e4),
+            max: DVec2::splat(1e4),
+        };
+        let found = find_critical_points(&field, huge, SearchOptions::default());
+        assert_eq!(found.count(CriticalKind::Maximum), 0, "{:?}", found.points);
+        assert!(!found.complete);
     }
 }

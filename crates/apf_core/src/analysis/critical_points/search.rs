@@ -29,7 +29,14 @@ pub struct CriticalPointSearch {
     coarser: Option<CriticalPoints>,
     pass: GridPass,
     result: Option<CriticalPoints>,
+    /// The narrowest Gaussian's width 1/√γ: a grid cell much wider cannot vouch for its points
+    /// ([`MAX_CELL_WIDTHS`]).
+    narrowest: f64,
 }
+
+/// The widest grid cell, in widths 1/√γ of the narrowest Gaussian, for which the search calls
+/// its points complete.
+const MAX_CELL_WIDTHS: f64 = 2.0;
 
 /// One search on one grid.
 #[derive(Clone, Debug)]
@@ -99,6 +106,7 @@ impl CriticalPointSearch {
             coarser: None,
             pass: GridPass::new(region, spacing, options.max_nodes_per_axis),
             result: None,
+            narrowest,
         }
     }
 
@@ -192,6 +200,14 @@ impl CriticalPointSearch {
             }
         };
         if found.consistent() || !found.complete || self.refinements == 2 {
+            let mut found = found;
+            // A grid whose cells (at its cap of nodes) are more than twice as wide as the
+            // narrowest Gaussian can step over a bump's maximum and saddle together, and their
+            // indices cancel: Poincaré–Hopf then holds with both missing (a region of ±10⁴ m
+            // about test 2). Up to twice, a bump still spans a cell or more of its slopes.
+            if self.pass.grid.cell_size() > MAX_CELL_WIDTHS * self.narrowest {
+                found.complete = false;
+            }
             self.result = Some(found);
             return true;
         }
