@@ -125,7 +125,8 @@ fn rescaled_for_mode(
 }
 
 /// Draws the canvas in the whole of `ui`, as the view mode says (the plane, the surface, or the
-/// plane on the left and the surface on the right), and turns its input into commands.
+/// plane on the left and the surface on the right, or the plane above the surface on a canvas
+/// much taller than wide, a phone held upright), and turns its input into commands.
 pub fn ui(
     ui: &mut egui::Ui,
     ctx: &ViewerContext<'_>,
@@ -146,9 +147,14 @@ pub fn ui(
             }
         }
         ViewMode::Split => {
-            let (left, right) = rect.split_left_right_at_fraction(0.5);
-            let output = plane(ui, left.shrink2(vec2(1.0, 0.0)), ctx, memory, commands);
-            let on_surface = surface_view::ui(ui, right.shrink2(vec2(1.0, 0.0)), ctx, commands);
+            // Two halves of 195 points side by side on a phone crowded their marks together.
+            let ((first, second), gap) = if rect.height() > 1.25 * rect.width() {
+                (rect.split_top_bottom_at_fraction(0.5), vec2(0.0, 1.0))
+            } else {
+                (rect.split_left_right_at_fraction(0.5), vec2(1.0, 0.0))
+            };
+            let output = plane(ui, first.shrink2(gap), ctx, memory, commands);
+            let on_surface = surface_view::ui(ui, second.shrink2(gap), ctx, commands);
             CanvasOutput {
                 hover_world: output.hover_world.or(on_surface),
                 mode: ViewMode::Split,

@@ -1325,6 +1325,39 @@ fn the_per_attractor_checklist_keeps_each_number_on_one_line() {
 }
 
 #[test]
+fn on_a_phone_held_upright_the_split_view_puts_the_plane_above_the_surface() {
+    let halves = |size: egui::Vec2| {
+        let mut harness = harness_with(default_app(), size, 3);
+        harness
+            .state_mut()
+            .submit(apf_viewer::command::ViewCommand::SetViewMode(
+                apf_viewer::settings::ViewMode::Split,
+            ))
+            .expect("a view command");
+        harness.run_steps(3);
+        let rect = |label: &str| harness.get_by_role_and_label(Role::Canvas, label).rect();
+        (rect("field canvas"), rect("surface of U_t"))
+    };
+    // Two halves of 195 points side by side crowded the marks; one above the other they are
+    // as wide as the phone.
+    let (plane, surface) = halves(egui::vec2(390.0, 844.0));
+    assert!(
+        plane.bottom() <= surface.top() + 1.0,
+        "{plane:?} {surface:?}"
+    );
+    assert!(
+        plane.width() > 360.0 && surface.width() > 360.0,
+        "{plane:?}"
+    );
+    // On a wide screen they stay side by side.
+    let (plane, surface) = halves(egui::vec2(1280.0, 800.0));
+    assert!(
+        plane.right() <= surface.left() + 1.0,
+        "{plane:?} {surface:?}"
+    );
+}
+
+#[test]
 fn the_split_view_keeps_the_plane_s_extent_in_its_half_and_back() {
     let mut harness = harness_with(default_app(), egui::vec2(1280.0, 800.0), 3);
     let visible = |harness: &Harness<'_, App>| {
