@@ -537,7 +537,8 @@ mod tests {
             Some("parameter robot.nope: unknown field `nope`")
         );
         assert!(
-            !message("robot.nope").contains(" at line "),
+            !message("robot.nope").contains(" at line ")
+                && !message("robot.nope").contains("(line "),
             "{}",
             message("robot.nope")
         );

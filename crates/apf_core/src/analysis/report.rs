@@ -9,7 +9,9 @@ use crate::field::Field;
 use crate::scene::{Region, Scene, SceneError};
 use crate::shape::Shape;
 
-use super::critical_points::{CriticalPoint, CriticalPoints, SearchOptions, find_critical_points};
+use super::critical_points::{
+    CoarseGrid, CriticalPoint, CriticalPoints, SearchOptions, find_critical_points,
+};
 use super::onset::OnsetOptions;
 use super::onset_search::OnsetSearch;
 use super::table1::{Table1Step, table1};
@@ -204,8 +206,13 @@ pub struct AnalysisReport {
     pub index_sum: i64,
     /// The winding number of ∇U_t along the region's border (1 when the goal's bowl dominates).
     pub boundary_index: i64,
-    /// Whether the critical-point search ran to its end within its work budget.
+    /// Whether the critical-point search ran to its end within its work budget, on a grid
+    /// fine enough for every Gaussian.
     pub critical_points_complete: bool,
+    /// Set when the search's finest grid was too coarse for the narrowest Gaussian
+    /// ([`CriticalPoints::coarse_grid`]); left out of the JSON otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub critical_points_coarse_grid: Option<CoarseGrid>,
     /// The region searched.
     pub region: Region,
     /// The 11 steps of the paper's Table 1.
@@ -270,6 +277,7 @@ pub fn analyze_field_before_search(
         index_sum: 0,
         boundary_index: 1,
         critical_points_complete: false,
+        critical_points_coarse_grid: None,
         global_minimum: None,
         global_minimum_offset: None,
         spurious_minima: 0,
@@ -315,6 +323,7 @@ impl AnalysisReport {
         self.index_sum = critical.index_sum();
         self.boundary_index = critical.boundary_index;
         self.critical_points_complete = critical.complete;
+        self.critical_points_coarse_grid = critical.coarse_grid;
         self.global_minimum = critical.global_minimum;
         self.global_minimum_offset = critical.global_minimum_offset(scene.goal.position);
         self.spurious_minima = critical.spurious_minima;

@@ -94,7 +94,9 @@ fn fmt(v: Option<f64>) -> String {
 
 /// Why the critical-point search cannot be trusted, if it cannot.
 fn untrustworthy(found: &CriticalPoints) -> Option<String> {
-    if !found.complete {
+    if let Some(coarse) = found.coarse_grid {
+        Some(coarse.problem())
+    } else if !found.complete {
         Some(
             "the critical-point search ran out of its work budget, so points may be missing"
                 .to_owned(),

@@ -205,12 +205,16 @@ fn budget_warnings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
     let Some(outputs) = ctx.outputs() else {
         return;
     };
+    let coarse = outputs.report.critical_points_coarse_grid;
     if !outputs.report.critical_points_complete && !outputs.searching() {
-        message(
-            ui,
-            MessageKind::Warning,
-            "⚠ the critical-point search ran out of its work budget: points may be missing",
+        let problem = coarse.map_or_else(
+            || {
+                "the critical-point search ran out of its work budget: points may be missing"
+                    .to_owned()
+            },
+            |coarse| coarse.problem(),
         );
+        message(ui, MessageKind::Warning, format!("⚠ {problem}"));
     }
     let incomplete: Vec<String> = outputs
         .report
@@ -225,7 +229,12 @@ fn budget_warnings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>) {
             ui,
             MessageKind::Warning,
             format!(
-                "⚠ numeric onset not known (work budget spent) for {}",
+                "⚠ numeric onset not known ({}) for {}",
+                if coarse.is_some() {
+                    "the search grid is too coarse"
+                } else {
+                    "work budget spent"
+                },
                 incomplete.join(", ")
             ),
         );

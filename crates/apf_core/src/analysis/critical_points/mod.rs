@@ -77,13 +77,39 @@ pub struct CriticalPoints {
     /// dominates on the border.
     pub boundary_index: i64,
     /// Whether the search ran to its end on a grid that resolves every Gaussian; `false` when
-    /// it ran out of its work budget ([`SearchOptions::max_work`]), or when its finest grid's
-    /// cells (at [`SearchOptions::max_nodes_per_axis`]) are more than twice as wide as the
-    /// narrowest Gaussian's width 1/√γ, and points may be missing.
+    /// it ran out of its work budget ([`SearchOptions::max_work`]), or when its grid is too
+    /// coarse ([`CriticalPoints::coarse_grid`]), and points may be missing.
     pub complete: bool,
+    /// Set when even the search's finest grid (at twice [`SearchOptions::max_nodes_per_axis`])
+    /// has cells more than twice as wide as the narrowest Gaussian: such a grid can step over
+    /// a bump's maximum and its saddle together, whose indices cancel, so that Poincaré–Hopf
+    /// holds with both missing.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub coarse_grid: Option<CoarseGrid>,
     /// The term evaluations the search made.
     #[serde(skip)]
     pub work: u64,
+}
+
+/// A search grid too coarse for the narrowest Gaussian ([`CriticalPoints::coarse_grid`]).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct CoarseGrid {
+    /// The grid's cell, in metres.
+    pub cell: f64,
+    /// The narrowest Gaussian's width 1/√γ, in metres.
+    pub width: f64,
+}
+
+impl CoarseGrid {
+    /// What it means for the search, in words (for Table 1 and the viewer).
+    pub fn problem(&self) -> String {
+        format!(
+            "the critical-point search's grid (cells of {} m) is too coarse for the narrowest \
+             Gaussian (1/√γ = {} m), so points may be missing",
+            crate::text::Num(crate::text::significant(self.cell, 3)),
+            crate::text::Num(crate::text::significant(self.width, 3)),
+        )
+    }
 }
 
 impl Default for CriticalPoints {
@@ -94,6 +120,7 @@ impl Default for CriticalPoints {
             spurious_minima: 0,
             boundary_index: 1,
             complete: true,
+            coarse_grid: None,
             work: 0,
         }
     }
@@ -252,6 +279,7 @@ fn summarize(
         spurious_minima,
         boundary_index,
         complete,
+        coarse_grid: None,
         work: 0,
     }
 }
@@ -353,9 +381,9 @@ mod tests {
 
     #[test]
     fn a_grid_too_coarse_for_a_gaussian_does_not_call_its_points_complete() {
-        // Test 2 in a region of ±10⁴ m: 800 nodes a side are 25 m apart, the obstacle 0.11 m
-        // wide. Its maximum and saddle are both missed, and their indices cancel, so
-        // Poincaré–Hopf holds; the search was reported complete.
+        // Test 2 in a region of ±10⁴ m: even the finest grid's 800 nodes a side are 25 m
+        // apart, the obstacle 0.11 m wide. Its maximum and saddle were both missed, their
+        // indices cancel, so Poincaré–Hopf held, and the search was reported complete.
         let scene = crate::presets::preset("paper-test2")
             .expect("preset")
             .scene()
@@ -366,7 +394,27 @@ mod tests {
             max: DVec2::splat(1e4),
         };
         let found = find_critical_points(&field, huge, SearchOptions::default());
-        assert_eq!(found.count(CriticalKind::Maximum), 0, "{:?}", found.points);
         assert!(!found.complete);
+        let coarse = found.coarse_grid.expect("too coarse");
+        assert!((coarse.cell - 2e4 / 799.0).abs() < 1e-9, "{coarse:?}");
+        assert!((coarse.width - 1.0 / 80.35f64.sqrt()).abs() < 1e-12);
+        assert!(
+            coarse
+                .problem()
+                .starts_with("the critical-point search's grid (cells of 25 m)")
+        );
+        // A region the finer grids resolve is complete, refined past the first grid (400 nodes
+        // over ±50 m are 0.25 m apart, over twice the obstacle's width; 800 are 0.125 m).
+        let wide = Region {
+            min: DVec2::splat(-50.0),
+            max: DVec2::splat(50.0),
+        };
+        let found = find_critical_points(&field, wide, SearchOptions::default());
+        assert!(
+            found.complete && found.coarse_grid.is_none(),
+            "{:?}",
+            found.coarse_grid
+        );
+        assert_eq!(found.count(CriticalKind::Maximum), 1, "{:?}", found.points);
     }
 }

@@ -11,8 +11,8 @@ use super::grid::{
 };
 use super::solver::{Solver, Work};
 use super::{
-    CriticalKind, CriticalPoint, CriticalPoints, SearchOptions, SplitGradients, classify_all,
-    dedupe, summarize,
+    CoarseGrid, CriticalKind, CriticalPoint, CriticalPoints, SearchOptions, SplitGradients,
+    classify_all, dedupe, summarize,
 };
 use crate::field::Field;
 use crate::scene::Region;
@@ -25,8 +25,8 @@ pub struct CriticalPointSearch {
     options: SearchOptions,
     used: u64,
     refinements: usize,
-    /// The coarser grid's result while a finer grid is searched.
-    coarser: Option<CriticalPoints>,
+    /// The coarser grid's result, and that grid's cell, while a finer grid is searched.
+    coarser: Option<(CriticalPoints, f64)>,
     pass: GridPass,
     result: Option<CriticalPoints>,
     /// The narrowest Gaussian's width 1/√γ: a grid cell much wider cannot vouch for its points
@@ -184,36 +184,43 @@ impl CriticalPointSearch {
     /// Step 5: keeps the better of a finer grid's result and the coarser one's, and refines
     /// again (at most twice) while Poincaré–Hopf fails. Returns whether the search is finished.
     fn pass_finished(&mut self, found: CriticalPoints) -> bool {
-        let found = match self.coarser.take() {
-            None => found,
-            Some(mut coarser) if !found.complete => {
+        let cell = self.pass.grid.cell_size();
+        let (found, cell) = match self.coarser.take() {
+            None => (found, cell),
+            Some((mut coarser, coarser_cell)) if !found.complete => {
                 // The finer grid did not finish: keep what the coarser one found, flagged.
                 coarser.complete = false;
-                coarser
+                (coarser, coarser_cell)
             }
-            Some(coarser) => {
+            Some((coarser, coarser_cell)) => {
                 if found.points.len() >= coarser.points.len() || found.consistent() {
-                    found
+                    (found, cell)
                 } else {
-                    coarser
+                    (coarser, coarser_cell)
                 }
             }
         };
-        if found.consistent() || !found.complete || self.refinements == 2 {
+        // A grid whose cells (at its cap of nodes) are more than twice as wide as the narrowest
+        // Gaussian can step over a bump's maximum and saddle together, and their indices
+        // cancel: Poincaré–Hopf then holds with both missing (a region of ±10⁴ m about test 2).
+        // Up to twice, a bump still spans a cell or more of its slopes. Such a grid is refined
+        // as an inconsistent one is.
+        let resolved = cell <= MAX_CELL_WIDTHS * self.narrowest;
+        if (found.consistent() && resolved) || !found.complete || self.refinements == 2 {
             let mut found = found;
-            // A grid whose cells (at its cap of nodes) are more than twice as wide as the
-            // narrowest Gaussian can step over a bump's maximum and saddle together, and their
-            // indices cancel: Poincaré–Hopf then holds with both missing (a region of ±10⁴ m
-            // about test 2). Up to twice, a bump still spans a cell or more of its slopes.
-            if self.pass.grid.cell_size() > MAX_CELL_WIDTHS * self.narrowest {
+            if !resolved {
                 found.complete = false;
+                found.coarse_grid = Some(CoarseGrid {
+                    cell,
+                    width: self.narrowest,
+                });
             }
             self.result = Some(found);
             return true;
         }
         self.refinements += 1;
         let spacing = 0.5 * self.pass.spacing;
-        self.coarser = Some(found);
+        self.coarser = Some((found, cell));
         self.pass = GridPass::new(self.region, spacing, self.options.max_nodes_per_axis * 2);
         false
     }
