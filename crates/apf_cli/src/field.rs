@@ -127,6 +127,8 @@ fn read_points(path: &Path) -> Result<Vec<DVec2>, CliError> {
     }
     let text = String::from_utf8(bytes)
         .map_err(|_| CliError::Usage(format!("--points {name}: not UTF-8 text")))?;
+    // A spreadsheet's "CSV UTF-8" starts with a byte-order mark, invisible in a message.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
     let mut points = Vec::new();
     let mut first = true;
     for (index, line) in text.lines().enumerate() {

@@ -39,7 +39,7 @@ pub fn frozen_at(scene: &Scene, at: f64, path: &Path) -> Result<Scene, CliError>
     let frozen = scene.frozen_at(at).map_err(|e| CliError::scene(path, e))?;
     frozen.validate().map_err(|e| {
         CliError::Usage(format!(
-            "--at: at t = {} s the moving obstacles are out of bounds: {e}",
+            "--at: at t = {} s the moving scene is out of bounds: {e}",
             apf_core::text::Num(at)
         ))
     })?;
@@ -134,17 +134,23 @@ pub fn write_file(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
 }
 
 /// The file a symbolic link at `path` names, through every link of a chain (a renamed file
-/// would replace the link itself); `path` itself when it is no link. A link to nowhere names
-/// the file it would create.
+/// would replace the link itself); `path` itself when it is no link. A chain that ends
+/// nowhere names the file it would create; one that loops (or is longer than 40 links, as
+/// Linux allows) gives its last link, which the write then replaces.
 fn link_target(path: &Path) -> PathBuf {
-    if !path.is_symlink() {
-        return path.to_path_buf();
+    let mut link = path.to_path_buf();
+    for _ in 0..40 {
+        if !link.is_symlink() {
+            break;
+        }
+        match std::fs::read_link(&link) {
+            // A relative target is relative to the link's folder.
+            Ok(target) if target.is_relative() => link = link.with_file_name(target),
+            Ok(target) => link = target,
+            Err(_) => break,
+        }
     }
-    std::fs::canonicalize(path).unwrap_or_else(|_| match std::fs::read_link(path) {
-        Ok(target) if target.is_relative() => path.with_file_name(target),
-        Ok(target) => target,
-        Err(_) => path.to_path_buf(),
-    })
+    link
 }
 
 /// `dir/.name.apf-PID.tmp` beside `path`.

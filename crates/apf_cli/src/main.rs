@@ -169,8 +169,9 @@ struct RenderArgs {
     /// MATLAB's `surf` (streamlines are not drawn in 3D).
     #[arg(long, value_enum, default_value_t = ViewArg::Plane)]
     view: ViewArg,
-    /// The 3D view's azimuth in degrees, as MATLAB's `view` (0 looks along +y from the −y side,
-    /// counter-clockwise seen from above); default 20 (from the front, a little from +x).
+    /// The 3D view's azimuth in degrees, −360 to 360, as MATLAB's `view` (0 looks along +y from
+    /// the −y side, counter-clockwise seen from above); default 20 (from the front, a little
+    /// from +x).
     #[arg(long, allow_negative_numbers = true)]
     azimuth: Option<f64>,
     /// The 3D view's elevation in degrees, from 0 to 90; default 35.
@@ -379,7 +380,8 @@ fn run_analyze(path: &Path, no_onset: bool, at: f64) -> Result<(), CliError> {
     print(&report.to_json_pretty().map_err(CliError::internal)?)
 }
 
-/// `apf simulate`: one run of the robot as JSON, and its path as CSV into `csv` when given.
+/// `apf simulate`: one run of the robot as JSON, and its path as CSV into `csv` when given
+/// (on standard output, in place of the JSON, when `csv` is `-`).
 fn run_simulate(path: &Path, model: ModelArg, csv: Option<&Path>) -> Result<(), CliError> {
     let to_stdout = csv == Some(Path::new("-"));
     if let Some(csv) = csv.filter(|_| !to_stdout) {

@@ -93,6 +93,17 @@ fn points_come_from_a_csv_file_too_and_bad_ones_are_refused_in_one_line() {
         [2.0, 1.0, -0.3],
         "the command line's points, then the file's"
     );
+    // A spreadsheet's byte-order mark before a first line of numbers is no header.
+    let bom = dir.join("bom.csv");
+    std::fs::write(&bom, "\u{feff}1.0,0.2\n").expect("write");
+    let output = apf(&["field", &scene(), "--points", &bom.display().to_string()]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    assert_eq!(json["points"].as_array().expect("points").len(), 1);
     let bad = dir.join("bad.csv");
     std::fs::write(&bad, "1,2\n3\n").expect("write");
     let bad = bad.display().to_string();

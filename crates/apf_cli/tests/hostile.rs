@@ -397,6 +397,18 @@ fn an_output_file_is_never_the_input() {
             .starts_with("<svg"),
         "the file it names holds the figure"
     );
+    // A chain of links that ends nowhere creates the file at its end, every link kept.
+    let first = dir.join("first.svg");
+    std::os::unix::fs::symlink("second.svg", &first).expect("symlink");
+    std::os::unix::fs::symlink("real/third.svg", dir.join("second.svg")).expect("symlink");
+    let output = run(&["render", scene_arg, "--out", first.to_str().expect("utf-8")]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(first.is_symlink() && dir.join("second.svg").is_symlink());
+    assert!(
+        std::fs::read_to_string(dir.join("real").join("third.svg"))
+            .expect("created at the chain's end")
+            .starts_with("<svg")
+    );
 }
 
 #[test]

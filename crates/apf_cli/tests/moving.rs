@@ -77,7 +77,7 @@ fn analyze_and_field_at_a_time_see_the_obstacle_where_it_is_then() {
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert!(
             stderr.starts_with(
-                "apf: --at: at t = 1e6 s the moving obstacles are out of bounds: \
+                "apf: --at: at t = 1e6 s the moving scene is out of bounds: \
                  obstacles[0].position[1]: must be a finite coordinate within ±10000 m"
             ),
             "{stderr}"

@@ -103,15 +103,32 @@ impl Marks<'_> {
     }
 
     /// The parts of the line through `points` draped on the surface (lifted by `lift`) that
-    /// the surface does not hide, on screen: a segment is kept where both its ends are seen.
+    /// the surface does not hide, on screen: the line is resampled every cell of the
+    /// occluder's grid (a wall's outline has sides of one segment), and a segment is kept
+    /// where both its ends are seen.
     fn seen_runs(
         &self,
         points: impl IntoIterator<Item = DVec2>,
         lift: f32,
     ) -> Vec<Vec<egui::Pos2>> {
+        let step = self.occluder.as_ref().map(OccludingSurface::cell);
+        let mut previous: Option<DVec2> = None;
+        let resampled = points.into_iter().flat_map(|p| {
+            let from = previous.replace(p);
+            let pieces = match (from, step) {
+                (Some(from), Some(step)) if step > 0.0 => {
+                    (from.distance(p) / step).ceil().clamp(1.0, 1e4) as usize
+                }
+                _ => 1,
+            };
+            (1..=pieces).map(move |k| match from {
+                Some(from) => from.lerp(p, k as f64 / pieces as f64),
+                None => p,
+            })
+        });
         let mut runs = Vec::new();
         let mut run: Vec<egui::Pos2> = Vec::new();
-        for p in points {
+        for p in resampled {
             match self.seen(p, lift) {
                 Some(at) => run.push(at),
                 None if run.len() > 1 => runs.push(std::mem::take(&mut run)),

@@ -18,10 +18,12 @@ const MAX_NODES: usize = 128;
 /// The fewest nodes along each side; a field too costly for these is not tested (every mark
 /// is drawn, as before the test existed).
 const MIN_NODES: usize = 24;
-/// What sampling the grid may cost, in Gaussian evaluations ([`Field::term_cost`] a node):
-/// about what the background jobs spend in a frame (`derived::scene_outputs::WORK_PER_FRAME`), as
-/// a drag samples it again every frame.
-const SAMPLING_BUDGET: usize = 1_000_000;
+/// What sampling the grid may cost, in Gaussian evaluations ([`Field::term_cost`] a node). It
+/// is sampled on the UI thread, again in every frame of a drag, on top of the background jobs
+/// (`derived::scene_outputs::WORK_PER_FRAME`, 0.8 M a frame): the paper's scene takes 128² × 2
+/// (through the grid's factorised Gaussians, a fraction of a millisecond), the room of five
+/// walls and an attractor 128² × 6, 64 polygons of 64 corners none.
+const SAMPLING_BUDGET: usize = 300_000;
 
 /// U_t on a coarse grid over the surface's region, for the marks' visibility.
 pub struct Occluder {
@@ -99,6 +101,12 @@ pub struct OccludingSurface<'a> {
 }
 
 impl OccludingSurface<'_> {
+    /// The grid's smaller spacing, in metres: a line is tested at least this often, so that a
+    /// long segment is cut where its middle passes behind the surface.
+    pub fn cell(&self) -> f64 {
+        f64::from(self.spacing[0].min(self.spacing[1]))
+    }
+
     /// The height of the drawn surface over `(x, y)` (relative to the region's centre):
     /// bilinear between the nodes, clipped as the mesh is (a point outside the region is moved
     /// onto its border).
@@ -202,7 +210,7 @@ mod tests {
             .expect("preset")
             .scene()
             .expect("valid");
-        // 64 polygons of 64 corners cost 64 · 33 Gaussians a node: 21 nodes a side, too few.
+        // 64 polygons of 64 corners cost 64 · 33 Gaussians a node: 11 nodes a side, too few.
         let corners: Vec<DVec2> = (0..64)
             .map(|k| {
                 let a = std::f64::consts::TAU * f64::from(k) / 64.0;
