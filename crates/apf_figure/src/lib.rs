@@ -18,6 +18,7 @@ pub mod colormap;
 pub mod decimate;
 mod family;
 mod file;
+pub mod height_ray;
 mod layout;
 pub mod line_plot;
 mod overlay;

@@ -132,20 +132,20 @@ impl Mesh {
         if horizontal < 1e-12 {
             return true;
         }
-        let step = 0.5 * self.heights.spacing().min_element() / horizontal;
-        let tolerance = 2e-3 * (self.top - self.low);
         let region = self.heights.region;
-        let mut k = 1.0;
-        loop {
-            let q = p + ray * (step * k);
-            if q.z > self.top || !region.contains(q.truncate()) {
-                return true;
-            }
-            if self.height_at(q.truncate()) > q.z + tolerance {
-                return false;
-            }
-            k += 1.0;
+        crate::height_ray::HeightRay {
+            from: p,
+            direction: ray,
+            step: 0.5 * self.heights.spacing().min_element() / horizontal,
+            first: 1.0,
+            until: f64::INFINITY,
         }
+        .is_clear(
+            self.top,
+            2e-3 * (self.top - self.low),
+            |q| region.contains(q),
+            |q| self.height_at(q),
+        )
     }
 
     /// The cells as SVG, back to front: each a quadrilateral filled with `colour` of its mean

@@ -9,6 +9,7 @@ use std::sync::Arc;
 use apf_core::analysis::Grid;
 use apf_core::scene::Region;
 use apf_core::{DVec2, Field};
+use apf_figure::height_ray::HeightRay;
 use glam::Vec3;
 
 use super::gpu_field::surface::SurfaceCamera;
@@ -124,41 +125,40 @@ impl OccludingSurface<'_> {
     }
 
     /// Whether `point` (in the surface's coordinates, on or just above the surface) is seen from
-    /// the camera: the ray from it to the eye is marched a cell at a time over the region, from
-    /// one and a half cells away (so that a point does not hide itself on the coarse grid), and
-    /// the point is hidden where the surface rises above the ray by more than a hundredth of
-    /// the surface's height.
+    /// the camera: the ray from it to the eye is marched a cell at a time over the region
+    /// ([`HeightRay`], as the surface figure's), from one and a half cells away (so that a point
+    /// does not hide itself on the coarse grid; a peak nearer than that hides nothing), and the
+    /// point is hidden where the surface rises above the ray by more than a hundredth of the
+    /// surface's height.
     pub fn visible(&self, point: Vec3) -> bool {
-        let toward = self.camera.eye - point;
+        let toward = (self.camera.eye - point).as_dvec3();
         let horizontal = toward.truncate().length();
         if horizontal < 1e-6 {
             return true;
         }
-        let step = self.spacing[0].min(self.spacing[1]) / horizontal;
-        let highest = self.camera.highest();
+        let step = self.cell() / horizontal;
+        let highest = f64::from(self.camera.highest());
         let tolerance = 0.01 * highest.max(1e-6);
-        let (low, high) = (
-            self.corner,
-            [
-                self.corner[0] + self.spacing[0] * (self.nodes[0] - 1) as f32,
-                self.corner[1] + self.spacing[1] * (self.nodes[1] - 1) as f32,
-            ],
-        );
-        let mut t = 1.5 * step;
-        while t < 1.0 {
-            let q = point + toward * t;
-            if q.z > highest + tolerance
-                || !(low[0]..=high[0]).contains(&q.x)
-                || !(low[1]..=high[1]).contains(&q.y)
-            {
-                return true;
-            }
-            if self.height_at(q.x, q.y) > q.z + tolerance {
-                return false;
-            }
-            t += step;
+        let [nx, ny] = self.nodes;
+        let low = DVec2::new(f64::from(self.corner[0]), f64::from(self.corner[1]));
+        let high = low
+            + DVec2::new(
+                f64::from(self.spacing[0]) * (nx - 1) as f64,
+                f64::from(self.spacing[1]) * (ny - 1) as f64,
+            );
+        HeightRay {
+            from: point.as_dvec3(),
+            direction: toward,
+            step,
+            first: 1.5,
+            until: 1.0 / step,
         }
-        true
+        .is_clear(
+            highest + tolerance,
+            tolerance,
+            |q| q.cmpge(low).all() && q.cmple(high).all(),
+            |q| f64::from(self.height_at(q.x as f32, q.y as f32)),
+        )
     }
 }
 
