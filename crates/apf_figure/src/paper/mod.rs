@@ -406,6 +406,21 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_figure_draws_values_of_its_own_sweep() {
+        // The viewer runs the sweep for a figure's family: what the figure draws is in it.
+        for figure in FIGURES {
+            let Some(sweep) = figure.sweep else { continue };
+            let all = apf_core::sweep::sweep_values(sweep.from, sweep.to, sweep.count)
+                .expect("a valid sweep");
+            let drawn = sweep.drawn_values();
+            assert!(!drawn.is_empty(), "{}", figure.id);
+            for value in &drawn {
+                assert!(all.contains(value), "{}: {value} not in {all:?}", figure.id);
+            }
+        }
+    }
+
+    #[test]
     fn every_figure_names_a_preset_and_an_equation_and_ids_are_unique() {
         let mut ids: Vec<String> = FIGURES.iter().map(|f| f.id.to_lowercase()).collect();
         ids.sort();
