@@ -104,8 +104,8 @@ impl Marks<'_> {
 
     /// The parts of the line through `points` draped on the surface (lifted by `lift`) that
     /// the surface does not hide, on screen: the line is resampled every cell of the
-    /// occluder's grid (a wall's outline has sides of one segment), and a segment is kept
-    /// where both its ends are seen.
+    /// occluder's grid (a wall's outline has sides of one segment), tested about once a cell,
+    /// and a segment is kept where both its ends are seen.
     fn seen_runs(
         &self,
         points: impl IntoIterator<Item = DVec2>,
@@ -128,8 +128,24 @@ impl Marks<'_> {
         });
         let mut runs = Vec::new();
         let mut run: Vec<egui::Pos2> = Vec::new();
+        // A point within a cell of the last one tested shares its answer: the grid resolves
+        // nothing finer, and a run's 800 ticks a few millimetres apart cost a march each.
+        let mut tested: Option<(DVec2, bool)> = None;
         for p in resampled {
-            match self.seen(p, lift) {
+            let point = self.surface_point(p, lift);
+            let visible = match (tested, &self.occluder, step) {
+                (_, None, _) => true,
+                (Some((q, visible)), _, Some(step)) if q.distance(p) < step => visible,
+                (_, Some(occluder), _) => {
+                    let visible = occluder.visible(point);
+                    tested = Some((p, visible));
+                    visible
+                }
+            };
+            match visible
+                .then(|| self.camera.project(self.rect, point))
+                .flatten()
+            {
                 Some(at) => run.push(at),
                 None if run.len() > 1 => runs.push(std::mem::take(&mut run)),
                 None => run.clear(),
