@@ -1,8 +1,8 @@
 //! What the 3D view draws over the surface, from the same camera: the run draped on it with the
 //! robot at the playback time, the obstacles' bodies and active regions draped on it, the goal,
 //! the start, the attractors and the critical points at their heights, each where its layer is
-//! shown and cut where the surface hides it ([`OccludingSurface`]), and the symbols that were drawn, for
-//! the view's legend.
+//! shown and cut where the surface hides it ([`OccludingSurface`]), and the symbols that were
+//! drawn, for the view's legend.
 
 use apf_core::DVec2;
 use apf_figure::style::Symbol;
@@ -112,26 +112,12 @@ impl Marks<'_> {
         lift: f32,
     ) -> Vec<Vec<egui::Pos2>> {
         let step = self.occluder.as_ref().map(OccludingSurface::cell);
-        let mut previous: Option<DVec2> = None;
-        let resampled = points.into_iter().flat_map(|p| {
-            let from = previous.replace(p);
-            let pieces = match (from, step) {
-                (Some(from), Some(step)) if step > 0.0 => {
-                    (from.distance(p) / step).ceil().clamp(1.0, 1e4) as usize
-                }
-                _ => 1,
-            };
-            (1..=pieces).map(move |k| match from {
-                Some(from) => from.lerp(p, k as f64 / pieces as f64),
-                None => p,
-            })
-        });
         let mut runs = Vec::new();
         let mut run: Vec<egui::Pos2> = Vec::new();
         // A point within a cell of the last one tested shares its answer: the grid resolves
         // nothing finer, and a run's 800 ticks a few millimetres apart cost a march each.
         let mut tested: Option<(DVec2, bool)> = None;
-        for p in resampled {
+        for p in resampled(points, step) {
             let point = self.surface_point(p, lift);
             let visible = match (tested, &self.occluder, step) {
                 (_, None, _) => true,
@@ -343,9 +329,41 @@ impl Marks<'_> {
     }
 }
 
+/// `points` with points added along each segment, so that none is longer than `step` (as they
+/// are without a step).
+fn resampled(
+    points: impl IntoIterator<Item = DVec2>,
+    step: Option<f64>,
+) -> impl Iterator<Item = DVec2> {
+    let mut previous: Option<DVec2> = None;
+    points.into_iter().flat_map(move |p| {
+        let from = previous.replace(p);
+        let pieces = match (from, step) {
+            (Some(from), Some(step)) if step > 0.0 => {
+                (from.distance(p) / step).ceil().clamp(1.0, 1e4) as usize
+            }
+            _ => 1,
+        };
+        (1..=pieces).map(move |k| match from {
+            Some(from) => from.lerp(p, k as f64 / pieces as f64),
+            None => p,
+        })
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_long_segment_is_resampled_and_a_short_one_kept() {
+        let points = [DVec2::ZERO, DVec2::new(1.0, 0.0), DVec2::new(1.05, 0.0)];
+        let out: Vec<DVec2> = resampled(points, Some(0.25)).collect();
+        assert_eq!(out.len(), 1 + 4 + 1, "{out:?}");
+        assert_eq!(out[2], DVec2::new(0.5, 0.0));
+        assert_eq!(*out.last().expect("points"), DVec2::new(1.05, 0.0));
+        assert_eq!(resampled(points, None).count(), 3);
+    }
 
     #[test]
     fn the_drawn_symbols_come_out_once_each_in_the_tables_order() {

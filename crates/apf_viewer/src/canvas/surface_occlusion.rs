@@ -2,7 +2,8 @@
 //! picture, without its depth buffer, so each point of a mark is tested on the CPU: the ray from
 //! it to the camera is marched over a coarse grid of U_t (the core's [`Grid`], sampled once per
 //! field and region and kept between frames), and the point is hidden where the surface rises
-//! above the ray, as `apf render --view 3d` cuts its lines (`apf_figure::overlay`).
+//! above the ray, with the march by which `apf render --view 3d` cuts its lines
+//! (`apf_figure::height_ray`).
 
 use std::sync::Arc;
 
