@@ -182,7 +182,8 @@ impl CriticalPointSearch {
     }
 
     /// Step 5: keeps the better of a finer grid's result and the coarser one's, and refines
-    /// again (at most twice) while Poincaré–Hopf fails. Returns whether the search is finished.
+    /// again (at most twice) while Poincaré–Hopf fails or the grid is too coarse for the
+    /// narrowest Gaussian ([`MAX_CELL_WIDTHS`]). Returns whether the search is finished.
     fn pass_finished(&mut self, found: CriticalPoints) -> bool {
         let cell = self.pass.grid.cell_size();
         let (found, cell) = match self.coarser.take() {
