@@ -459,40 +459,28 @@ fn render_refuses_bad_input_with_2_and_draws_any_title() {
         &["render", scene, "--out", png, "--size", "100x100"],
         "apf: --size: each side must be between 200 and 8000 pixels, got 100x100",
     );
-    refused(
-        &[
-            "render",
-            scene,
-            "--out",
-            png,
-            "--sweep",
-            "robot.start.1",
-            "--from",
-            "0",
-            "--to",
-            "0.1",
-            "--count",
-            "501",
-        ],
-        "apf: --count: must be between 1 and 500 (the paths a figure draws), got 501",
-    );
-    refused(
-        &[
-            "render",
-            scene,
-            "--out",
-            "never.svg",
-            "--sweep",
-            "robot.start.1",
-            "--from",
-            "0",
-            "--to",
-            "0.1",
-            "--count",
-            "0",
-        ],
-        "apf: --count: must be between 1 and 500 (the paths a figure draws), got 0",
-    );
+    // One range for a count of paths, whichever end it misses.
+    for count in ["501", "0"] {
+        refused(
+            &[
+                "render",
+                scene,
+                "--out",
+                png,
+                "--sweep",
+                "robot.start.1",
+                "--from",
+                "0",
+                "--to",
+                "0.1",
+                "--count",
+                count,
+            ],
+            &format!(
+                "apf: --count: must be between 1 and 500 (the paths a figure draws), got {count}"
+            ),
+        );
+    }
     refused(
         &[
             "render",

@@ -768,13 +768,25 @@ pub(crate) fn legend_box(
     };
     open_legend_box(out, x, y, width, height);
     let rows = entries.len().div_ceil(columns);
+    // Down the first column, then the second.
+    legend_cells(out, (x, y), column, entries, |k| (k % rows, k / rows));
+}
+
+/// Writes `entries` into the legend's open box at `origin`, entry `k` in the (row, column)
+/// `cell(k)` of columns `column` pixels wide, and closes its group.
+fn legend_cells(
+    out: &mut String,
+    (x, y): (f64, f64),
+    column: f64,
+    entries: &[(String, String)],
+    cell: impl Fn(usize) -> (usize, usize),
+) {
     for (k, (label, symbol)) in entries.iter().enumerate() {
-        // Down the first column, then the second.
-        let (r, c) = (k % rows, k / rows);
+        let (r, c) = cell(k);
         legend_entry(
             out,
             x + column * c as f64,
-            y + 16.0 + row * r as f64,
+            y + 16.0 + 22.0 * r as f64,
             label,
             symbol,
         );
@@ -836,17 +848,10 @@ pub(crate) fn legend_grid(
     let height = 10.0 + row * rows as f64;
     let box_width = 8.0 + column * columns as f64;
     open_legend_box(out, left, top, box_width, height);
-    for (k, (label, symbol)) in entries.iter().enumerate() {
-        let (r, c) = (k / columns, k % columns);
-        legend_entry(
-            out,
-            left + column * c as f64,
-            top + 16.0 + row * r as f64,
-            label,
-            symbol,
-        );
-    }
-    let _ = writeln!(out, "</g>");
+    // Along the first row, then the next.
+    legend_cells(out, (left, top), column, entries, |k| {
+        (k / columns, k % columns)
+    });
     height
 }
 
