@@ -329,6 +329,54 @@ pub fn apply_parameter(scene: &Scene, path: &str, value: f64) -> Result<Scene, S
     }
 }
 
+/// The number at `path` in `scene` (see [`apply_parameter`] for the paths), or `None` where
+/// there is none: a path that names no number, an attractor's `alpha_ratio` when the scene
+/// gives its `alpha` (and the other way round), [`START_ANGLE`] with the start on the goal.
+pub fn parameter_current(scene: &Scene, path: &str) -> Option<f64> {
+    if path == START_ANGLE {
+        let offset = scene.robot.start - scene.goal.position;
+        return (offset != DVec2::ZERO).then(|| offset.y.atan2(offset.x).to_degrees());
+    }
+    if path.split('.').any(str::is_empty) {
+        return None;
+    }
+    let json = serde_json::to_value(scene).ok()?;
+    let pointer = format!("/{}", path.replace('.', "/"));
+    json.pointer(&pointer)?.as_f64().filter(|v| v.is_finite())
+}
+
+/// A range to offer when `path` is chosen for a sweep in `scene`, as (from, to), around the
+/// parameter's value there: a multiple of α̃ from 0.4 to 0.9 (test 3's range, all below the
+/// bound); a coordinate of the start ± 0.05 m (test 1 swept y_s over 0.05–0.15 m) and of an
+/// attractor or an obstacle ± 0.1 m; the start's angle ± 30°; any other number from half to
+/// one and a half times its value (± 1 around zero). `None` where the path names no number.
+pub fn suggested_range(scene: &Scene, path: &str) -> Option<(f64, f64)> {
+    let keys: Vec<&str> = path.split('.').collect();
+    if let ["attractors", _, "alpha_ratio"] = keys.as_slice() {
+        // Defined (and in the schema) whether or not the scene gives the ratio itself.
+        return step_index(&keys, scene.attractors.len()).map(|_| (0.4, 0.9));
+    }
+    let value = parameter_current(scene, path)?;
+    let half_width = match keys.as_slice() {
+        _ if path == START_ANGLE => 30.0,
+        ["robot", "start", _] => 0.05,
+        [_, _, "position", _] => 0.1,
+        _ if value == 0.0 => 1.0,
+        _ => 0.5 * value.abs(),
+    };
+    let (from, to) = (value - half_width, value + half_width);
+    Some(if path == START_ANGLE {
+        (from.max(-360.0), to.min(360.0))
+    } else {
+        (from, to)
+    })
+}
+
+/// The list index in `keys[1]`, when it is below `len`.
+fn step_index(keys: &[&str], len: usize) -> Option<usize> {
+    keys.get(1)?.parse().ok().filter(|&i| i < len)
+}
+
 fn validated(scene: Scene, path: &str, value: f64) -> Result<Scene, SweepError> {
     scene
         .validate()
@@ -491,6 +539,47 @@ mod tests {
         let around = apply_parameter(&scene, START_ANGLE, 90.0).expect("valid");
         let r = scene.robot.start.distance(scene.goal.position);
         assert!((around.robot.start - DVec2::new(2.5, r)).length() < 1e-12);
+    }
+
+    #[test]
+    fn suggested_ranges_surround_the_current_value() {
+        let scene = Scene::paper_default();
+        let y = scene.robot.start.y;
+        let (from, to) = suggested_range(&scene, "robot.start.1").expect("a number");
+        assert!((from - (y - 0.05)).abs() < 1e-15 && (to - (y + 0.05)).abs() < 1e-15);
+        let x_o = scene.obstacles[0].position().x;
+        let (from, to) = suggested_range(&scene, "obstacles.0.position.0").expect("a number");
+        assert!((from - (x_o - 0.1)).abs() < 1e-15 && (to - (x_o + 0.1)).abs() < 1e-15);
+        let gamma = scene.obstacles[0].gamma;
+        assert_eq!(
+            suggested_range(&scene, "obstacles.0.gamma"),
+            Some((0.5 * gamma, 1.5 * gamma))
+        );
+        assert_eq!(
+            suggested_range(&scene, "attractors.0.alpha_ratio"),
+            Some((0.4, 0.9))
+        );
+        // Every value in the range gives a valid scene here.
+        for (path, (from, to)) in ["robot.start.1", "obstacles.0.gamma", START_ANGLE]
+            .into_iter()
+            .filter_map(|path| Some((path, suggested_range(&scene, path)?)))
+        {
+            for value in [from, to] {
+                apply_parameter(&scene, path, value).expect("a valid member");
+            }
+        }
+        let angle = parameter_current(&scene, START_ANGLE).expect("start off the goal");
+        let turned = apply_parameter(&scene, START_ANGLE, angle).expect("valid");
+        assert!((turned.robot.start - scene.robot.start).length() < 1e-12);
+        for path in [
+            "attractors.5.alpha_ratio",
+            "robot.nothing",
+            "goal",
+            "",
+            "robot..start",
+        ] {
+            assert_eq!(suggested_range(&scene, path), None, "{path}");
+        }
     }
 
     #[test]

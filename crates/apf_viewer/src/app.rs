@@ -317,9 +317,18 @@ impl App {
     }
 
     /// Loads a whole scene: one undo step, the view fitted, the playback reset, and the error
-    /// and notice lines, which were about the scene before, cleared.
+    /// and notice lines, which were about the scene before, cleared; so is a sweep of another
+    /// scene (an edit only fades it, as a comparison; a new scene makes it a stranger's).
     fn load(&mut self, scene: Scene) -> Result<(), ViewerError> {
         self.document.load(scene)?;
+        if self
+            .derived
+            .sweep
+            .as_ref()
+            .is_some_and(|job| job.base != *self.document.scene())
+        {
+            self.derived.sweep = None;
+        }
         self.keep_indices_valid();
         self.apply_view(ViewCommand::Fit);
         self.session.playback = Default::default();

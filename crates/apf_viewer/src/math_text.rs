@@ -137,6 +137,92 @@ impl MathText {
     }
 }
 
+impl Accent {
+    /// The combining mark that writes it.
+    fn combining(self) -> char {
+        match self {
+            Self::Tilde => '\u{303}',
+            Self::Bar => '\u{304}',
+            Self::Hat => '\u{302}',
+        }
+    }
+}
+
+/// `text` as a widget's own text (a checkbox's, a button's, a menu item's, a plot's axis), where
+/// [`MathLabel`]'s painted accents cannot go: the scripts as [`MathText::layout_job`] sets them,
+/// and each accented letter written with its combining mark in the monospace font (Hack), which
+/// has both and sets the mark over the letter. egui shapes a mark only with a letter of the same
+/// font, and the body font (Ubuntu-Light) has no marks. In the widget's own colour and `font`.
+///
+/// The `_` or `^` before a script stays in the text, drawn transparent at a point's size, so
+/// that the widget's accessible name (what a screen reader says, what the UI tests look for)
+/// and a copy of the text are the notation as written, `α_a` rather than the `αa` drawn.
+pub fn widget_text(text: &str, font: &FontId) -> egui::WidgetText {
+    job(text, font, Color32::PLACEHOLDER).into()
+}
+
+/// [`widget_text`]'s layout in `color`, for text painted on the canvas (its legend): one
+/// galley, without [`MathLabel`]'s accents painted apart.
+pub fn job(text: &str, font: &FontId, color: Color32) -> LayoutJob {
+    let math = MathText::parse(text);
+    let mut job = LayoutJob::default();
+    let mut index = 0;
+    let mut previous = Level::Normal;
+    for (run, level) in &math.runs {
+        let marker = match (previous, level) {
+            (Level::Normal, Level::Sub) => Some("_"),
+            (Level::Normal, Level::Sup) => Some("^"),
+            _ => None,
+        };
+        previous = *level;
+        if let Some(marker) = marker {
+            job.append(
+                marker,
+                0.0,
+                TextFormat {
+                    font_id: FontId::new(1.0, font.family.clone()),
+                    color: Color32::TRANSPARENT,
+                    ..TextFormat::default()
+                },
+            );
+        }
+        let (size, valign) = match level {
+            Level::Normal => (font.size, Align::BOTTOM),
+            Level::Sub => (font.size * 0.72, Align::BOTTOM),
+            Level::Sup => (font.size * 0.72, Align::TOP),
+        };
+        let format = |family: egui::FontFamily| TextFormat {
+            font_id: FontId::new(size, family),
+            color,
+            valign,
+            ..TextFormat::default()
+        };
+        let mut plain = String::new();
+        for c in run.chars() {
+            let accent = math.accents.iter().find(|(at, _)| *at == index);
+            if let Some(&(_, accent)) = accent {
+                job.append(
+                    &std::mem::take(&mut plain),
+                    0.0,
+                    format(font.family.clone()),
+                );
+                job.append(
+                    &format!("{c}{}", accent.combining()),
+                    0.0,
+                    format(egui::FontFamily::Monospace),
+                );
+            } else {
+                plain.push(c);
+            }
+            index += 1;
+        }
+        job.append(&plain, 0.0, format(font.family.clone()));
+    }
+    job.sections
+        .retain(|section| !section.byte_range.is_empty());
+    job
+}
+
 /// `\frac{num}{den}` starting at `start`: the two groups and the index after them.
 fn fraction(chars: &[char], start: usize) -> Option<(&[char], &[char], usize)> {
     let name: String = chars.get(start + 1..start + 5)?.iter().collect();

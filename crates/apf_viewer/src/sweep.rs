@@ -95,9 +95,9 @@ pub fn parameter_choices(scene: &Scene) -> Vec<(String, String)> {
 }
 
 /// A sweep parameter's path in the paper's notation, for axis labels and the picker
-/// ([`sweep::parameter_axis_label`]), in the panel's notation.
+/// ([`sweep::parameter_axis_label`]), to be drawn as math text ([`crate::math_text`]).
 pub fn parameter_label(path: &str) -> String {
-    crate::panels::widgets::notation(&sweep::parameter_axis_label(path))
+    sweep::parameter_axis_label(path)
 }
 
 /// One finished run of the family.
@@ -276,7 +276,7 @@ mod tests {
 
     #[test]
     fn parameters_are_named_in_the_papers_notation() {
-        assert_eq!(parameter_label("attractors.0.alpha_ratio"), "α_a[0] / α˜");
+        assert_eq!(parameter_label("attractors.0.alpha_ratio"), "α_a[0] / α̃");
         assert_eq!(parameter_label("robot.start.1"), "y_s [m]");
         assert_eq!(parameter_label("robot.seed"), "robot.seed");
         for (path, _) in parameter_choices(&Scene::paper_default()) {

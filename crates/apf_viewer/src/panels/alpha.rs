@@ -4,14 +4,14 @@
 use apf_core::analysis::{AnalysisReport, AttractorReport};
 use apf_core::edit::AlphaHold;
 
-use super::widgets::{notation, verdict_color};
+use super::widgets::verdict_color;
 use super::{Panel, alpha_slider};
 use crate::command::{CommandQueue, DocumentCommand};
 use crate::context::ViewerContext;
 use crate::document::DocumentEdit;
 use crate::history::EditGroup;
 use crate::lesson::Highlight;
-use crate::math_text::MathLabel;
+use crate::math_text::{MathLabel, widget_text};
 
 /// The α_a section.
 pub struct AlphaSection;
@@ -21,7 +21,7 @@ pub struct AlphaSection;
 pub fn interaction_message(report: &AnalysisReport) -> Option<String> {
     report.attractor_interaction.then(|| {
         format!(
-            "⚠ The bound is derived for one attractor; a spurious minimum exists here. Every attractor is below its own α˜, so the minimum comes from their interaction (found by the critical-point search; {} spurious).",
+            "⚠ The bound is derived for one attractor; a spurious minimum exists here. Every attractor is below its own α̃, so the minimum comes from their interaction (found by the critical-point search; {} spurious).",
             report.spurious_minima
         )
     })
@@ -78,22 +78,22 @@ impl Panel for AlphaSection {
         if outputs.searching() {
             ui.horizontal(|ui| {
                 ui.spinner();
-                ui.label("Searching U_t for critical points…");
+                ui.add(MathLabel::new("Searching U_t for critical points…"));
             });
         } else if spurious == 0 {
-            ui.colored_label(
-                verdict_color(ui, Some(true)),
-                "✔ No spurious minimum in U_t.",
+            ui.add(
+                MathLabel::new("✔ No spurious minimum in U_t.")
+                    .color(verdict_color(ui, Some(true))),
             );
             moved_minimum(ui, ctx);
         } else {
             let bad = verdict_color(ui, Some(false));
-            ui.colored_label(
-                bad,
-                format!("✖ {spurious} spurious local minimum(s) in U_t."),
+            ui.add(
+                MathLabel::new(&format!("✖ {spurious} spurious local minimum(s) in U_t."))
+                    .color(bad),
             );
             if let Some(message) = interaction_message(&outputs.report) {
-                ui.colored_label(bad, message);
+                ui.add(MathLabel::new(&message).color(bad));
             }
         }
     }
@@ -171,19 +171,21 @@ fn hold_toggle(
     };
     let hold = AlphaHold::of(attractor);
     ui.horizontal_wrapped(|ui| {
-        ui.label("Moving x_a or x_d keeps");
+        let font = egui::TextStyle::Body.resolve(ui.style());
+        let text = |text: &str| widget_text(text, &font);
+        ui.label(text("Moving x_a or x_d keeps"));
         let mut chosen = hold;
-        ui.selectable_value(&mut chosen, AlphaHold::Alpha, "α_a")
-            .on_hover_text(notation("The depth α_a stays; α/α̃ changes as α̃ does"));
+        ui.selectable_value(&mut chosen, AlphaHold::Alpha, text("α_a"))
+            .on_hover_text(text("The depth α_a stays; α/α̃ changes as α̃ does"));
         let ratio = ui
             .add_enabled(
                 report.alpha_tilde.is_some(),
-                egui::Button::selectable(chosen == AlphaHold::Ratio, notation("α/α̃")),
+                egui::Button::selectable(chosen == AlphaHold::Ratio, text("α/α̃")),
             )
-            .on_hover_text(notation(
-                "α/α̃ stays, so α_a follows α̃ (which depends on x′_a and γ_a)",
+            .on_hover_text(text(
+                "α/α̃ stays, so α_a follows α̃ (which depends on x'_a and γ_a)",
             ))
-            .on_disabled_hover_text(notation("α̃ does not exist here, so only α_a can be held"));
+            .on_disabled_hover_text(text("α̃ does not exist here, so only α_a can be held"));
         if ratio.clicked() {
             chosen = AlphaHold::Ratio;
         }

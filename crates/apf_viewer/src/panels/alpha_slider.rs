@@ -168,7 +168,12 @@ impl Scale {
     }
 }
 
-/// What the user set this frame with the pointer, the arrow keys or a screen reader, if any.
+/// The arrow-key steps that Page Up and Page Down take at once, as a browser's range input does
+/// (a tenth of the track).
+const PAGE_STEPS: f64 = 20.0;
+
+/// What the user set this frame with the pointer, the keys (an arrow a 200th of the track, Page
+/// Up and Down a tenth, Home and End to its ends) or a screen reader, if any.
 fn input(
     ui: &egui::Ui,
     response: &egui::Response,
@@ -191,7 +196,7 @@ fn input(
     // Keyboard and screen-reader control, as egui's own slider offers, with the arrow keys held
     // by the slider while it has the focus (egui would move the focus to a neighbour with them):
     // right and up raise α_a, left and down lower it, as a browser's range input and the page's
-    // accessibility mirror do.
+    // accessibility mirror do; Home and End go to its ends.
     let step = max / 200.0;
     if response.has_focus() {
         ui.memory_mut(|memory| {
@@ -204,15 +209,27 @@ fn input(
                 },
             );
         });
-        let (lower, raise) = ui.input(|i| {
+        let (lower, raise, to_start, to_end) = ui.input(|i| {
+            let presses = |key| i.num_presses(key) as f64;
             (
-                i.num_presses(egui::Key::ArrowLeft) + i.num_presses(egui::Key::ArrowDown),
-                i.num_presses(egui::Key::ArrowRight) + i.num_presses(egui::Key::ArrowUp),
+                presses(egui::Key::ArrowLeft)
+                    + presses(egui::Key::ArrowDown)
+                    + PAGE_STEPS * presses(egui::Key::PageDown),
+                presses(egui::Key::ArrowRight)
+                    + presses(egui::Key::ArrowUp)
+                    + PAGE_STEPS * presses(egui::Key::PageUp),
+                i.key_pressed(egui::Key::Home),
+                i.key_pressed(egui::Key::End),
             )
         });
-        let steps = raise as f64 - lower as f64;
-        if steps != 0.0 {
-            let v = snap((value + steps * step).clamp(0.0, max));
+        let steps = raise - lower;
+        let target = match (to_start, to_end) {
+            (true, _) => Some(0.0),
+            (false, true) => Some(max),
+            (false, false) => (steps != 0.0).then(|| (value + steps * step).clamp(0.0, max)),
+        };
+        if let Some(target) = target {
+            let v = snap(target);
             value = v.alpha(report.alpha_tilde);
             changed = Some(v);
         }
@@ -367,7 +384,7 @@ fn paint(
         let mut tip = "α_a, eq. (5): the depth of the local attractor.".to_owned();
         if report.alpha_tilde.is_some() {
             tip.push_str(
-                " Above α˜ (red line and band) the attractor makes a local minimum and a saddle \
+                " Above α̃ (red line and band) the attractor makes a local minimum and a saddle \
                  on the x' axis, by the closed form that ignores obstacles.",
             );
         }
@@ -389,7 +406,7 @@ fn paint(
             .popup
             .align(egui::RectAlign::LEFT_START)
             .align_alternatives(&[egui::RectAlign::TOP_START]);
-        tooltip.show(|ui| ui.label(tip));
+        tooltip.show(|ui| ui.add(crate::math_text::MathLabel::new(&tip)));
     }
 }
 

@@ -3,7 +3,6 @@
 //! Whether it is open and at which step is a setting, so the canvas's halo follows it.
 
 use super::Panel;
-use super::widgets::notation;
 use crate::command::{CommandQueue, DocumentCommand, UiCommand};
 use crate::context::ViewerContext;
 use crate::lesson::{LESSON, LessonContext, LessonState, Task};
@@ -54,13 +53,10 @@ impl Panel for LessonPanel {
         ui.add(MathLabel::new(lesson.title).strong());
         ui.add(MathLabel::new(lesson.equation));
         ui.add(MathLabel::new(lesson.explanation));
-        ui.label(
-            egui::RichText::new(format!(
-                "Look at {} (highlighted in yellow-green).",
-                notation(lesson.highlight.describe())
-            ))
-            .italics(),
-        );
+        ui.add(MathLabel::new(&format!(
+            "Look at {} (highlighted in yellow-green).",
+            lesson.highlight.describe()
+        )));
         // A step moved keeps the lesson open; otherwise what the header did this frame stands
         // (the body is still drawn while it folds).
         let mut state = LessonState {
@@ -120,7 +116,7 @@ fn task_line(
     } else {
         ("☐ Try it: ", ui.visuals().warn_fg_color)
     };
-    ui.label(egui::RichText::new(format!("{mark}{}", notation(instruction))).color(color));
+    ui.add(MathLabel::new(&format!("{mark}{instruction}")).color(color));
     let preset = match task {
         Task::LoadPreset(name) => Some(name),
         Task::RemoveAttractors => Some("paper-test2"),

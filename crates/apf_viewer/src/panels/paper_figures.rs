@@ -6,13 +6,12 @@
 use apf_figure::paper::{FIGURES, FigureKind};
 
 use super::Panel;
-use super::widgets::notation;
 use crate::command::{
     CommandQueue, DocumentCommand, IoCommand, JobCommand, UiCommand, ViewCommand,
 };
 use crate::context::ViewerContext;
 use crate::export::FigureFormat;
-use crate::math_text::MathLabel;
+use crate::math_text::{MathLabel, widget_text};
 use crate::settings::ViewMode;
 use crate::sweep::SweepSettings;
 
@@ -77,10 +76,10 @@ impl Panel for PaperFiguresPanel {
                 let family = family.unwrap_or_default();
                 if ui
                     .small_button("Scene")
-                    .on_hover_text(notation(&format!(
-                        "Open the preset {}{hint}{family}",
-                        figure.preset
-                    )))
+                    .on_hover_text(widget_text(
+                        &format!("Open the preset {}{hint}{family}", figure.preset),
+                        &egui::TextStyle::Body.resolve(ui.style()),
+                    ))
                     .clicked()
                     && let Some(scene) =
                         apf_core::presets::preset(figure.preset).and_then(|p| p.scene().ok())

@@ -289,8 +289,8 @@ fn attractor_rows(
     // A valid scene gives exactly one of the two.
     if let Some(ratio) = a.alpha_ratio.as_mut() {
         fields.push((
-            "α_a/α˜  (20)",
-            "The depth as a fraction of the bound α˜ of eq. (20)",
+            "α_a/α̃  (20)",
+            "The depth as a fraction of the bound α̃ of eq. (20)",
             ratio,
             0.01,
             0.0..=100.0,

@@ -18,6 +18,7 @@ use crate::command::{CommandQueue, DocumentCommand, JobCommand, ViewCommand};
 use crate::context::ViewerContext;
 use crate::derived::{PlotData, SceneOutputs, bifurcation};
 use crate::document::DocumentEdit;
+use crate::math_text::{MathLabel, widget_text};
 
 const HEIGHT: f32 = 170.0;
 /// A curve's legend name and its values, one per tick.
@@ -171,10 +172,10 @@ impl Panel for PlotsPanel {
 }
 
 fn axis_plots(ui: &mut egui::Ui, index: usize, profile: &AxisProfile, reset: bool) {
-    ui.label(format!(
+    ui.add(MathLabel::new(&format!(
         "Attractor {index}: along x' (goal at 0, attractor at x'_a = {:.3} m)",
         profile.x_prime
-    ));
+    )));
     // U_da rises away from the goal and dips at the attractor: the top left is clear of it.
     plot("cross_section_u", Corner::LeftTop, reset)
         .height(HEIGHT)
@@ -205,17 +206,20 @@ fn axis_plots(ui: &mut egui::Ui, index: usize, profile: &AxisProfile, reset: boo
 /// U_t along the free cross-section line drawn on the canvas.
 fn section_plot(ui: &mut egui::Ui, plots: &PlotData, commands: &mut CommandQueue, reset: bool) {
     let Some(([from, to], profile)) = &plots.section else {
-        ui.weak("Draw a cross-section on the canvas (📏 Section in the toolbar, or Shift+drag) to plot U_t along it.");
+        ui.add(
+            MathLabel::new("Draw a cross-section on the canvas (📏 Section in the toolbar, or Shift+drag) to plot U_t along it.")
+                .color(ui.visuals().weak_text_color()),
+        );
         return;
     };
-    ui.label(format!(
+    ui.add(MathLabel::new(&format!(
         "U_t along the section A ({}, {}) → B ({}, {}), {:.3} m",
         Fixed(from.x, 2),
         Fixed(from.y, 2),
         Fixed(to.x, 2),
         Fixed(to.y, 2),
         from.distance(*to)
-    ));
+    )));
     if ui.small_button("✖ Clear the section").clicked() {
         commands.push(ViewCommand::SetSection(None));
     }
@@ -289,7 +293,10 @@ fn bifurcation_plot(
         return;
     };
     if report.alpha_tilde.is_none() {
-        ui.weak("No bifurcation diagram: α˜ does not exist (condition (18) fails).");
+        ui.add(
+            MathLabel::new("No bifurcation diagram: α̃ does not exist (condition (18) fails).")
+                .color(ui.visuals().weak_text_color()),
+        );
         return;
     }
     let Some(job) = ctx.derived.bifurcation_for(index) else {
@@ -298,12 +305,14 @@ fn bifurcation_plot(
     };
     let alpha_tilde = job.alpha_tilde;
     if job.is_done() {
-        ui.label("Critical points on the x' axis against α/α˜ (click to set α)");
-    } else {
-        ui.label(format!(
-            "Critical points on the x' axis against α/α˜: {:.0} % searched",
-            100.0 * job.progress()
+        ui.add(MathLabel::new(
+            "Critical points on the x' axis against α/α̃ (click to set α)",
         ));
+    } else {
+        ui.add(MathLabel::new(&format!(
+            "Critical points on the x' axis against α/α̃: {:.0} % searched",
+            100.0 * job.progress()
+        )));
     }
     let onset = report.numeric_alpha_onset.map(|onset| onset / alpha_tilde);
     let current = report.alpha_ratio.unwrap_or(report.alpha / alpha_tilde);
@@ -311,7 +320,10 @@ fn bifurcation_plot(
     // the bottom: the top left is clear.
     let shown = plot("bifurcation", Corner::LeftTop, reset)
         .height(HEIGHT)
-        .x_axis_label("α/α˜")
+        .x_axis_label(widget_text(
+            "α/α̃",
+            &egui::TextStyle::Body.resolve(ui.style()),
+        ))
         .y_axis_label("x' [m]")
         .include_x(0.0)
         .include_x(bifurcation::MAX_RATIO)

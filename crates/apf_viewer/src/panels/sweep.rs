@@ -7,10 +7,11 @@ use apf_core::sim::{Outcome, Side};
 use egui_plot::{Plot, Points};
 
 use super::Panel;
-use super::widgets::{checked_number, notation};
+use super::widgets::checked_number;
 use crate::canvas::family_color;
 use crate::command::{CommandQueue, DocumentCommand, IoCommand, JobCommand};
 use crate::context::ViewerContext;
+use crate::math_text::{MathLabel, widget_text};
 use crate::sweep::{SweepJob, SweepSettings, parameter_choices};
 
 const PLOT_HEIGHT: f32 = 110.0;
@@ -107,6 +108,7 @@ impl Panel for SweepPanel {
 /// The paper's Figures 10a and 12a, one click each.
 fn figure_buttons(ui: &mut egui::Ui, commands: &mut CommandQueue) {
     ui.horizontal_wrapped(|ui| {
+        let font = egui::TextStyle::Button.resolve(ui.style());
         for (label, preset, settings) in [
             (
                 "Figure 10a: test 1, y_s 0.05–0.15 m",
@@ -114,12 +116,12 @@ fn figure_buttons(ui: &mut egui::Ui, commands: &mut CommandQueue) {
                 SweepSettings::figure_10a(),
             ),
             (
-                "Figure 12a: test 3, α/α˜ 0.4–0.9",
+                "Figure 12a: test 3, α/α̃ 0.4–0.9",
                 "paper-test3",
                 SweepSettings::figure_12a(),
             ),
         ] {
-            let button = ui.button(label);
+            let button = ui.button(widget_text(label, &font));
             if preset == "paper-test3" {
                 crate::anchors::record(ui, "sweep_figure_12a", &button);
             }
@@ -145,16 +147,27 @@ fn settings_form(
     let selected = choices
         .iter()
         .find(|(path, _)| *path == settings.path)
-        .map_or_else(|| settings.path.clone(), |(_, d)| notation(d));
+        .map_or_else(|| settings.path.clone(), |(_, d)| d.clone());
+    let font = egui::TextStyle::Button.resolve(ui.style());
+    let before = settings.path.clone();
     egui::ComboBox::from_label("parameter")
-        .selected_text(selected)
+        .selected_text(widget_text(&selected, &font))
         .show_ui(ui, |ui| {
             for (path, description) in &choices {
-                ui.selectable_value(
-                    &mut settings.path,
-                    path.clone(),
-                    format!("{}  ({path})", notation(description)),
-                );
+                let picked = ui
+                    .selectable_value(
+                        &mut settings.path,
+                        path.clone(),
+                        widget_text(&format!("{description}  ({path})"), &font),
+                    )
+                    .clicked();
+                // A new parameter brings a range of its own: y_s's metres are no α̃.
+                if picked
+                    && *path != before
+                    && let Some((from, to)) = apf_core::sweep::suggested_range(ctx.scene(), path)
+                {
+                    (settings.from, settings.to) = (from, to);
+                }
             }
         });
     ui.horizontal(|ui| {
@@ -226,10 +239,13 @@ fn results(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, job: &SweepJob) {
         ),
     ];
     for (name, points, labels) in measures {
-        ui.label(format!("{name} against {param}"));
+        ui.add(MathLabel::new(&format!("{name} against {param}")));
         let mut plot = super::plots::readable_ticks(Plot::new(("sweep_plot", name)))
             .height(PLOT_HEIGHT)
-            .x_axis_label(param.clone())
+            .x_axis_label(widget_text(
+                &param,
+                &egui::TextStyle::Body.resolve(ui.style()),
+            ))
             .allow_drag(false)
             .allow_scroll(false);
         if let Some(labels) = labels {

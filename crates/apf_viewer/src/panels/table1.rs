@@ -164,7 +164,7 @@ fn per_attractor(ui: &mut egui::Ui, report: &apf_core::analysis::AnalysisReport)
         })
         .show(ui, |ui| per_attractor_grid(ui, attractors));
     if let Some(message) = super::alpha::interaction_message(report) {
-        ui.colored_label(verdict_color(ui, Some(false)), message);
+        ui.add(MathLabel::new(&message).color(verdict_color(ui, Some(false))));
     }
 }
 

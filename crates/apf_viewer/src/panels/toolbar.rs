@@ -10,6 +10,7 @@ use crate::canvas::layers::LAYERS;
 use crate::command::{CommandQueue, DocumentCommand, UiCommand, ViewCommand};
 use crate::context::ViewerContext;
 use crate::document::DocumentEdit;
+use crate::math_text::widget_text;
 use crate::settings::{MAX_ISOLINES, Renderer, ViewMode};
 use crate::shortcuts;
 
@@ -247,15 +248,33 @@ fn view_mode(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQ
     }
 }
 
+/// A menu (a submenu inside another) that stays open while its checkboxes are ticked: a
+/// click outside it closes it, a click inside does not (egui's menus close on any click).
+fn lasting_menu(ui: &mut egui::Ui, label: &str, add_contents: impl FnOnce(&mut egui::Ui)) {
+    use egui::containers::menu::{MenuButton, MenuConfig, SubMenuButton, is_in_menu};
+    let config = MenuConfig::new().close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside);
+    if is_in_menu(ui) {
+        SubMenuButton::new(label)
+            .config(config)
+            .ui(ui, add_contents);
+    } else {
+        MenuButton::new(label).config(config).ui(ui, add_contents);
+    }
+}
+
 /// The layers, the heatmap's scaling and the isolines, each a menu (so that they also fit in
 /// the phone's "More" menu).
 fn display_settings(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
     view_mode(ui, ctx, commands);
     let mut settings = ctx.settings.clone();
-    ui.menu_button("Layers", |ui| {
+    lasting_menu(ui, "Layers", |ui| {
+        let font = egui::TextStyle::Button.resolve(ui.style());
         for layer in LAYERS {
             let mut shown = settings.layers.is_shown(layer.id);
-            if ui.checkbox(&mut shown, layer.label).changed() {
+            if ui
+                .checkbox(&mut shown, widget_text(layer.label, &font))
+                .changed()
+            {
                 settings.layers = settings.layers.clone().with(layer.id, shown);
             }
         }

@@ -25,12 +25,14 @@ pub fn number(
     let field = label.split("  (").next().unwrap_or(label).trim();
     let response = ui
         .horizontal(|ui| {
+            let tip =
+                crate::math_text::widget_text(tooltip, &egui::TextStyle::Body.resolve(ui.style()));
             let name = ui
                 .add(crate::math_text::MathLabel::new(label))
-                .on_hover_text(tooltip);
+                .on_hover_text(tip.clone());
             checked_number(ui, &mut edited, field, range, speed, "")
                 .labelled_by(name.id)
-                .on_hover_text(tooltip)
+                .on_hover_text(tip)
         })
         .inner;
     response.changed().then_some((edited, response))

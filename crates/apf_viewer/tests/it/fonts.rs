@@ -70,3 +70,24 @@ fn every_character_of_the_ui_has_a_glyph() {
         characters.len()
     );
 }
+
+/// The paper's notation in widgets' own text: α̃'s tilde over its α (Hack's mark, shaped with
+/// its letter), α_a's subscript lowered, in a checkbox, a button and a plain label.
+#[test]
+fn widgets_draw_the_notation() {
+    use apf_viewer::math_text::widget_text;
+    let mut harness = egui_kittest::Harness::builder()
+        .with_size(egui::vec2(200.0, 90.0))
+        .with_pixels_per_point(3.0)
+        .wgpu()
+        .build_ui(|ui| {
+            let font = egui::TextStyle::Body.resolve(ui.style());
+            let mut ticked = true;
+            ui.checkbox(&mut ticked, widget_text("Obstacles and R_o*", &font));
+            let _ = ui.button(widget_text("α/α̃ held, x̃' = 0.7", &font));
+            ui.label(widget_text("α_a[0] / α̃ against U_t", &font));
+        });
+    apf_viewer::fonts::install(&harness.ctx);
+    harness.run_steps(3);
+    harness.snapshot("widget_notation");
+}

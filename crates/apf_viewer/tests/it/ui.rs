@@ -443,7 +443,7 @@ fn the_figure_12a_button_sweeps_test_3_and_plots_its_measures() {
     harness.get_by_label("Sweep: a family of runs").click();
     harness.run_steps(2);
     harness
-        .get_by_role_and_label(Role::Button, "Figure 12a: test 3, α/α˜ 0.4–0.9")
+        .get_by_role_and_label(Role::Button, "Figure 12a: test 3, α/α̃ 0.4–0.9")
         .click();
     harness.step();
     let mut frames = 0;
@@ -477,7 +477,7 @@ fn the_figure_12a_button_sweeps_test_3_and_plots_its_measures() {
         "max curvature [1/m]",
     ] {
         // The parameter in the paper's notation, not its path in the scene file.
-        harness.get_by_label(&format!("{name} against α_a[0] / α˜"));
+        harness.get_by_label(&format!("{name} against α_a[0] / α̃"));
     }
     // A bad path: one line, and the finished family is kept.
     let mut settings = harness.state().settings().clone();
@@ -505,6 +505,33 @@ fn the_figure_12a_button_sweeps_test_3_and_plots_its_measures() {
             .map(|j| j.members.len()),
         Some(6)
     );
+    // Another parameter picked brings a range around its value, not α̃'s 0.4–0.9.
+    harness
+        .get_by_role_and_label(Role::ComboBox, "parameter")
+        .click();
+    harness.run_steps(2);
+    harness
+        .get_by_label("x of x_o[0] [m]  (obstacles.0.position.0)")
+        .click();
+    harness.run_steps(2);
+    let x_o = scene(&harness).obstacles[0].position().x;
+    let sweep = &harness.state().settings().sweep;
+    assert_eq!(sweep.path, "obstacles.0.position.0");
+    assert!((sweep.from - (x_o - 0.1)).abs() < 1e-12 && (sweep.to - (x_o + 0.1)).abs() < 1e-12);
+    // A new scene loaded drops the family of the old one; the scene it was made from keeps it.
+    let same = scene(&harness);
+    harness
+        .state_mut()
+        .submit(DocumentCommand::Load(Box::new(same)))
+        .expect("the same scene");
+    assert!(harness.state().derived().sweep.is_some());
+    harness
+        .state_mut()
+        .submit(DocumentCommand::Load(Box::new(
+            apf_core::Scene::paper_default(),
+        )))
+        .expect("another scene");
+    assert!(harness.state().derived().sweep.is_none());
 }
 
 #[test]
@@ -1573,16 +1600,16 @@ fn bringing_alpha_back_below_the_bound_is_done_only_after_raising_it() {
     }
     // The paper's α_a is 0.8 α̃ already: arriving at the step does not tick it.
     go_to(&mut harness, lower);
-    harness.get_by_label_contains("Try it: First raise α_a above α˜");
+    harness.get_by_label_contains("Try it: First raise α_a above α̃");
     assert!(harness.query_by_label_contains("Done:").is_none());
     go_to(&mut harness, raise);
     set_ratio(&mut harness, 1.2);
-    harness.get_by_label_contains("Done: Drag α_a above α˜");
+    harness.get_by_label_contains("Done: Drag α_a above α̃");
     assert!(harness.state().settings().lesson.raised_above_bound);
     go_to(&mut harness, lower);
-    harness.get_by_label_contains("Try it: Bring α_a back below α˜");
+    harness.get_by_label_contains("Try it: Bring α_a back below α̃");
     set_ratio(&mut harness, 0.8);
-    harness.get_by_label_contains("Done: Bring α_a back below α˜");
+    harness.get_by_label_contains("Done: Bring α_a back below α̃");
 }
 
 #[test]
@@ -1654,15 +1681,24 @@ fn a_typed_value_out_of_range_or_not_a_number_is_refused_in_one_line() {
     assert_eq!(scene(&harness).goal.sigma, 0.8);
 }
 
-#[test]
-fn escape_closes_an_open_menu_first() {
+/// The default app with the toolbar's Layers menu opened.
+fn layers_menu_open() -> Harness<'static, App> {
     let mut harness = harness(default_app());
     harness
         .get_by_role_and_label(Role::Button, "Layers")
         .click();
     harness.run_steps(3);
-    let open = |harness: &Harness<'_, App>| egui::Popup::is_any_open(&harness.ctx);
-    assert!(open(&harness), "the Layers menu opened");
+    assert!(menu_open(&harness), "the Layers menu opened");
+    harness
+}
+
+fn menu_open(harness: &Harness<'_, App>) -> bool {
+    egui::Popup::is_any_open(&harness.ctx)
+}
+
+#[test]
+fn escape_closes_an_open_menu_first() {
+    let mut harness = layers_menu_open();
     harness
         .state_mut()
         .submit(apf_viewer::command::ViewCommand::Select(Some(
@@ -1673,8 +1709,35 @@ fn escape_closes_an_open_menu_first() {
     // Escape closes the menu, and only that: the selection stays.
     harness.key_press(egui::Key::Escape);
     harness.run_steps(3);
-    assert!(!open(&harness), "Escape closed the menu");
+    assert!(!menu_open(&harness), "Escape closed the menu");
     assert!(harness.state().session().selection.is_some());
+}
+
+#[test]
+fn the_layers_menu_stays_open_while_layers_are_ticked() {
+    let mut harness = layers_menu_open();
+    for label in ["Heatmap of U_t", "Isolines"] {
+        harness.get_by_label(label).click();
+        harness.run_steps(3);
+        assert!(menu_open(&harness), "the menu stays open after {label}");
+    }
+    let layers = &harness.state().settings().layers;
+    assert!(!layers.is_shown("heatmap") && !layers.is_shown("isolines"));
+    // A click outside it closes it.
+    let outside = screen(&harness, scene(&harness).goal.position);
+    harness.hover_at(outside);
+    harness.run_steps(1);
+    for pressed in [true, false] {
+        harness.event(egui::Event::PointerButton {
+            pos: outside,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        harness.step();
+    }
+    harness.run_steps(2);
+    assert!(!menu_open(&harness), "a click outside closed the menu");
 }
 
 #[test]
@@ -1872,6 +1935,24 @@ fn every_arrow_key_moves_the_focused_slider_and_keeps_the_focus_on_it() {
             "{key:?} kept the focus on the slider"
         );
     }
+    // Page Down takes a tenth of the track (twenty steps), Home and End go to its ends.
+    let press = |harness: &mut Harness<'static, App>, key| {
+        let before = ratio(harness);
+        harness.key_press(key);
+        harness.run_steps(3);
+        before - ratio(harness)
+    };
+    let one_step = -press(&mut harness, egui::Key::ArrowUp);
+    let page = press(&mut harness, egui::Key::PageDown);
+    assert!(
+        page > 15.0 * one_step,
+        "Page Down: {page} against {one_step}"
+    );
+    press(&mut harness, egui::Key::Home);
+    assert_eq!(ratio(&harness), 0.0, "Home");
+    // From α_a = 0 the track ends at 2 α̃ (`range_max`: the onset is nearer).
+    press(&mut harness, egui::Key::End);
+    assert_eq!(ratio(&harness), 2.0, "End");
 }
 
 #[test]

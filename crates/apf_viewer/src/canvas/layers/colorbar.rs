@@ -25,7 +25,14 @@ pub fn paint(painter: &Painter, canvas: Rect, scale: &HeatScale, m: &KeyMetrics)
         vec2(m.bar, 2.0 * text + bar_height),
     );
     let outer = key_box(painter, inner.expand2(vec2(4.0, 0.0)), m);
-    painter.text(inner.left_top(), Align2::LEFT_TOP, title, m.font_id(), TEXT);
+    crate::math_text::paint(
+        painter,
+        inner.left_top(),
+        Align2::LEFT_TOP,
+        title,
+        m.font_id(),
+        TEXT,
+    );
     let bar = Rect::from_min_size(inner.left_top() + vec2(0.0, text), vec2(m.bar, bar_height));
     let steps = 48;
     for k in 0..steps {

@@ -104,7 +104,7 @@ fn legend_box(
     }
     let galleys: Vec<_> = symbols
         .iter()
-        .map(|s| painter.layout_no_wrap(s.name().to_owned(), m.font_id(), TEXT))
+        .map(|s| painter.layout_job(crate::math_text::job(s.name(), &m.font_id(), TEXT)))
         .collect();
     let compact = canvas.width() < COMPACT_WIDTH;
     let rows = if compact {
