@@ -8,6 +8,7 @@
 //! 4. advance the playback and give the background jobs this frame's budget.
 
 use apf_core::Scene;
+use apf_core::sim::Model;
 use web_time::Instant;
 
 use crate::canvas::{self, CanvasMemory, CanvasOutput, ViewTransform};
@@ -228,10 +229,14 @@ impl App {
         self.submit(DocumentCommand::LoadText(text.to_owned()))
     }
 
-    /// Loads the scene of a share-link fragment; on failure shows the message and keeps the
-    /// scene, which on a `first_visit` is the paper's, not one of the user's.
+    /// Loads the scene of a share-link fragment, and its robot model where it names one; on
+    /// failure shows the message and keeps the scene, which on a `first_visit` is the paper's,
+    /// not one of the user's.
     pub fn load_fragment(&mut self, fragment: &str, first_visit: bool) {
-        let result = share::scene_from_fragment(fragment).and_then(|scene| self.load(scene));
+        let result = share::link_from_fragment(fragment).and_then(|(scene, model)| {
+            self.load(scene)?;
+            self.show_model(model)
+        });
         if let Err(error) = result {
             self.session.error = Some(match error {
                 ViewerError::ShareLink(problem) if first_visit => {
@@ -239,6 +244,18 @@ impl App {
                 }
                 error => error,
             });
+        }
+    }
+
+    /// Shows the run of `model`, where one is given (a share link's).
+    fn show_model(&mut self, model: Option<Model>) -> Result<(), ViewerError> {
+        match model.filter(|m| *m != self.settings.model) {
+            Some(model) => {
+                let mut settings = self.settings.clone();
+                settings.model = model;
+                self.apply(settings.into())
+            }
+            None => Ok(()),
         }
     }
 
@@ -478,18 +495,18 @@ impl App {
                 return Ok(());
             }
             IoCommand::CopyShareLink => {
-                let fragment = share::fragment_for(scene);
+                let fragment = share::fragment_for(scene, self.settings.model);
                 let link = format!("{}{fragment}", platform::base_url());
                 platform::set_hash(&fragment);
                 if let Some(ctx) = &self.egui_ctx {
                     ctx.copy_text(link.clone());
                 }
                 self.session.share_link = Some(link);
-                self.session.notice = Some(
+                self.session.notice = Some(format!(
                     "Share link copied to the clipboard (and put in the address bar): anyone \
-                     who opens it sees this scene."
-                        .to_owned(),
-                );
+                     who opens it sees this scene and the {} run.",
+                    self.settings.model.name()
+                ));
                 return Ok(());
             }
         };
@@ -632,9 +649,17 @@ impl App {
                     Err(error) => self.session.error = Some(ViewerError::Scene(error)),
                 },
                 Delivery::Fragment(fragment) if share::has_scene(&fragment) => {
-                    match share::scene_from_fragment(&fragment) {
-                        Ok(scene) if scene == *self.document.scene() => {}
-                        Ok(scene) => queue.push(DocumentCommand::Load(Box::new(scene))),
+                    match share::link_from_fragment(&fragment) {
+                        Ok((scene, model)) => {
+                            if scene != *self.document.scene() {
+                                queue.push(DocumentCommand::Load(Box::new(scene)));
+                            }
+                            if let Some(model) = model.filter(|m| *m != self.settings.model) {
+                                let mut settings = self.settings.clone();
+                                settings.model = model;
+                                queue.push(settings);
+                            }
+                        }
                         Err(error) => self.session.error = Some(error),
                     }
                 }

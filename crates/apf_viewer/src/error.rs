@@ -57,6 +57,9 @@ pub enum LinkProblem {
     /// The link decodes to a scene that does not validate.
     #[error("its scene is not valid ({})", plain_scene_error(.0))]
     Invalid(SceneError),
+    /// The link's `model=` names no robot model.
+    #[error("its robot model `{0}` is neither `unicycle` nor `point`")]
+    UnknownModel(String),
 }
 
 impl LinkProblem {

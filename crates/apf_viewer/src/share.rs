@@ -1,6 +1,8 @@
-//! Scene text in and out: `#scene=` share links (base64url JSON) and size-limited loading.
+//! Scene text in and out: `#scene=` share links (base64url JSON, with the robot model the run
+//! is shown for) and size-limited loading.
 
 use apf_core::Scene;
+use apf_core::sim::Model;
 
 use crate::error::{LinkProblem, ViewerError};
 use base64::Engine as _;
@@ -18,10 +20,42 @@ pub fn scene_from_text(text: &str) -> Result<Scene, ViewerError> {
     Ok(Scene::from_json(text)?)
 }
 
-/// The fragment of a share link for `scene`: `#scene=` followed by its compact JSON in base64url
-/// without padding.
-pub fn fragment_for(scene: &Scene) -> String {
-    format!("#{FRAGMENT_KEY}{}", URL_SAFE_NO_PAD.encode(scene.to_json()))
+/// The fragment key of the robot model a share link shows the run of: `&model=point`.
+pub const MODEL_KEY: &str = "model=";
+
+/// The fragment of a share link for `scene` with the run of `model`: `#scene=` followed by its
+/// compact JSON in base64url without padding, then `&model=` and the model's name
+/// ([`Model::name`]) where it is not the paper's unicycle (a link without it shows the unicycle).
+pub fn fragment_for(scene: &Scene, model: Model) -> String {
+    let encoded = URL_SAFE_NO_PAD.encode(scene.to_json());
+    match model {
+        Model::Unicycle => format!("#{FRAGMENT_KEY}{encoded}"),
+        model => format!("#{FRAGMENT_KEY}{encoded}&{MODEL_KEY}{}", model.name()),
+    }
+}
+
+/// The robot model a share-link fragment names, `None` where it names none; the error is one
+/// line naming the model it does not know.
+pub fn model_from_fragment(fragment: &str) -> Result<Option<Model>, ViewerError> {
+    fragment
+        .trim_start_matches('#')
+        .split('&')
+        .find_map(|part| part.strip_prefix(MODEL_KEY))
+        .map(|name| {
+            Model::from_name(name).ok_or_else(|| {
+                // The name as it came, cut short: a link is anyone's text.
+                let shown: String = name.chars().take(40).collect();
+                ViewerError::ShareLink(LinkProblem::UnknownModel(shown))
+            })
+        })
+        .transpose()
+}
+
+/// The scene and the robot model of a share-link fragment ([`scene_from_fragment`],
+/// [`model_from_fragment`]): both, or the first error.
+pub fn link_from_fragment(fragment: &str) -> Result<(Scene, Option<Model>), ViewerError> {
+    let model = model_from_fragment(fragment)?;
+    Ok((scene_from_fragment(fragment)?, model))
 }
 
 /// Whether `fragment` (with or without its leading `#`) carries a scene.
@@ -58,9 +92,38 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_model_travels_with_the_scene() {
+        let scene = Scene::paper_default();
+        let point = fragment_for(&scene, Model::Point);
+        assert!(point.ends_with("&model=point"), "{point}");
+        assert_eq!(
+            link_from_fragment(&point),
+            Ok((scene.clone(), Some(Model::Point)))
+        );
+        // The unicycle is what a link without a model shows, as links did before.
+        let unicycle = fragment_for(&scene, Model::Unicycle);
+        assert!(!unicycle.contains('&'));
+        assert_eq!(link_from_fragment(&unicycle), Ok((scene.clone(), None)));
+        let unicycle_named = format!("{unicycle}&model=unicycle");
+        assert_eq!(
+            link_from_fragment(&unicycle_named),
+            Ok((scene, Some(Model::Unicycle)))
+        );
+        let bad = format!("{unicycle}&model=tank{}", "k".repeat(100));
+        assert_eq!(
+            link_from_fragment(&bad).map_err(|e| e.to_string()),
+            Err(format!(
+                "This link does not hold a scene: its robot model `tank{}` is neither \
+                 `unicycle` nor `point`. Your scene is unchanged.",
+                "k".repeat(36)
+            ))
+        );
+    }
+
+    #[test]
     fn round_trip_padded_and_unpadded() {
         let scene = Scene::paper_default();
-        let fragment = fragment_for(&scene);
+        let fragment = fragment_for(&scene, Model::Unicycle);
         assert!(!fragment.ends_with('='));
         assert!(has_scene(&fragment));
         assert_eq!(scene_from_fragment(&fragment), Ok(scene.clone()));

@@ -139,7 +139,7 @@ fn shapes_motion_and_sensing_round_trip_through_share_links_and_stored_state() {
         let scene = apf_core::presets::preset(name)
             .and_then(|p| p.scene().ok())
             .expect("preset");
-        let fragment = share::fragment_for(&scene);
+        let fragment = share::fragment_for(&scene, apf_core::sim::Model::Unicycle);
         assert_eq!(
             share::scene_from_fragment(&fragment).expect("link"),
             scene,
@@ -164,9 +164,12 @@ fn shapes_motion_and_sensing_round_trip_through_share_links_and_stored_state() {
         DVec2::new(1.0, 0.0),
         DVec2::new(0.0, 1.0),
     ]);
-    let error = share::scene_from_fragment(&share::fragment_for(&broken))
-        .expect_err("self-intersecting")
-        .to_string();
+    let error = share::scene_from_fragment(&share::fragment_for(
+        &broken,
+        apf_core::sim::Model::Unicycle,
+    ))
+    .expect_err("self-intersecting")
+    .to_string();
     assert!(
         error.contains("obstacles[0].polygon") && !error.contains('\n'),
         "{error}"

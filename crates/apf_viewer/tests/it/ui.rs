@@ -1639,6 +1639,48 @@ fn a_bad_link_says_which_scene_is_shown() {
 }
 
 #[test]
+fn a_share_link_shows_the_run_of_its_robot_model() {
+    use apf_core::sim::Model;
+    let mut harness = harness(default_app());
+    let mut settings = harness.state().settings().clone();
+    settings.model = Model::Point;
+    harness.state_mut().submit(settings).expect("settings");
+    harness.run_steps(2);
+    harness
+        .state_mut()
+        .submit(apf_viewer::command::IoCommand::CopyShareLink)
+        .expect("copied");
+    let link = harness
+        .state()
+        .session()
+        .share_link
+        .clone()
+        .expect("a link");
+    assert!(link.ends_with("&model=point"), "{link}");
+    let fragment = &link[link.find('#').expect("a fragment")..];
+    // Opened where the unicycle is shown, the link shows the point's run of its scene.
+    let mut other = App::from_stored(&Stored::default());
+    assert_eq!(other.settings().model, Model::Unicycle);
+    other.load_fragment(fragment, true);
+    assert_eq!(other.session().error, None);
+    assert_eq!(other.settings().model, Model::Point);
+    assert_eq!(other.document().scene(), harness.state().document().scene());
+    // A model it does not know: one line, and the scene and the model stay.
+    let mut kept = App::from_stored(&Stored::default());
+    kept.load_fragment(&format!("{fragment}x"), false);
+    assert_eq!(
+        kept.session().error.as_ref().map(ToString::to_string),
+        Some(
+            "This link does not hold a scene: its robot model `pointx` is neither `unicycle` \
+             nor `point`. Your scene is unchanged."
+                .to_owned()
+        )
+    );
+    assert_eq!(kept.settings().model, Model::Unicycle);
+    assert_eq!(kept.document().scene(), &apf_core::Scene::paper_default());
+}
+
+#[test]
 fn a_typed_value_out_of_range_or_not_a_number_is_refused_in_one_line() {
     let tall = egui::vec2(1280.0, 2400.0);
     let mut harness = harness_with(default_app(), tall, 3);
