@@ -44,7 +44,7 @@ impl Panel for StatusBar {
             let narrow = ui.available_width() < crate::app::NARROW_WIDTH;
             if !narrow {
                 for text in [place, values] {
-                    fixed_text(ui, text)
+                    fixed_math_text(ui, &text)
                         .on_hover_text("Hover the canvas for x, U_t and |∇U_t| there");
                 }
                 ui.separator();
@@ -128,6 +128,15 @@ fn message(ui: &mut egui::Ui, kind: MessageKind, text: impl Into<String>) {
 /// A monospace text that never wraps inside (a narrow line moves it to the next row whole).
 fn fixed_text(ui: &mut egui::Ui, text: impl Into<egui::RichText>) -> egui::Response {
     ui.add(egui::Label::new(text.into().monospace()).wrap_mode(egui::TextWrapMode::Extend))
+}
+
+/// [`fixed_text`] of math text, its subscripts set (`U_t`).
+fn fixed_math_text(ui: &mut egui::Ui, text: &str) -> egui::Response {
+    let font = egui::TextStyle::Monospace.resolve(ui.style());
+    ui.add(
+        egui::Label::new(crate::math_text::widget_text(text, &font))
+            .wrap_mode(egui::TextWrapMode::Extend),
+    )
 }
 
 /// A spinner and what is under way (cut to `width` points, in full on hover), or the same room
