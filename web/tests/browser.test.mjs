@@ -393,7 +393,7 @@ try {
   await frames(5);
   s = await state();
   check(JSON.stringify(s.scene) === beforeBad, "a bad link leaves the scene unchanged");
-  check(typeof s.frame.error === "string" && s.frame.error.startsWith("This link does not hold a scene") && s.frame.error.endsWith("Your scene is unchanged."), `a bad link says what happened and that the scene is unchanged: ${s.frame.error}`);
+  check(typeof s.frame.error === "string" && s.frame.error.startsWith("This link cannot be opened") && s.frame.error.endsWith("Your scene is unchanged."), `a bad link says what happened and that the scene is unchanged: ${s.frame.error}`);
 
   // The README screenshot: the default scene with the onset computed, written to $APF_SCREENSHOT
   // (APF_SCREENSHOT=../../docs/screenshot.png refreshes the README's) or to a temporary file.

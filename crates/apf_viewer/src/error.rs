@@ -19,11 +19,11 @@ pub enum ViewerError {
     #[error("This is not a scene APF Lab can open: {}. Your scene is unchanged.", plain_scene_error(.0))]
     Scene(#[from] SceneError),
     /// A `#scene=` share link cannot be read.
-    #[error("This link does not hold a scene: {0}. Your scene is unchanged.")]
+    #[error("This link cannot be opened: {0}. Your scene is unchanged.")]
     ShareLink(LinkProblem),
     /// A `#scene=` share link cannot be read on a first visit, when there is no scene of the
     /// user's to keep.
-    #[error("This link does not hold a scene: {0}. The paper's scene is shown instead.")]
+    #[error("This link cannot be opened: {0}. The paper's scene is shown instead.")]
     ShareLinkOnFirstVisit(LinkProblem),
     /// A sweep cannot start or stopped at a member.
     #[error("The sweep could not run: {0}.")]
@@ -136,7 +136,7 @@ mod tests {
         assert!(matches!(invalid, LinkProblem::Invalid(_)));
         let text = ViewerError::ShareLink(invalid).to_string();
         assert!(
-            text.starts_with("This link does not hold a scene: its scene is not valid (goal.sigma"),
+            text.starts_with("This link cannot be opened: its scene is not valid (goal.sigma"),
             "{text}"
         );
     }

@@ -161,6 +161,11 @@ pub fn widget_text(text: &str, font: &FontId) -> egui::WidgetText {
     job(text, font, Color32::PLACEHOLDER).into()
 }
 
+/// [`widget_text`] in `ui`'s body font: a tooltip's or a label's text.
+pub fn body_text(ui: &Ui, text: &str) -> egui::WidgetText {
+    widget_text(text, &egui::TextStyle::Body.resolve(ui.style()))
+}
+
 /// [`widget_text`]'s layout in `color`, for text painted on the canvas (its legend): one
 /// galley, without [`MathLabel`]'s accents painted apart.
 pub fn job(text: &str, font: &FontId, color: Color32) -> LayoutJob {

@@ -113,7 +113,7 @@ mod tests {
         assert_eq!(
             link_from_fragment(&bad).map_err(|e| e.to_string()),
             Err(format!(
-                "This link does not hold a scene: its robot model `tank{}` is neither \
+                "This link cannot be opened: its robot model `tank{}` is neither \
                  `unicycle` nor `point`. Your scene is unchanged.",
                 "k".repeat(36)
             ))
@@ -135,10 +135,7 @@ mod tests {
     fn bad_links_give_one_line() {
         for bad in ["#scene=!!!", "#nothing", "#scene=e30"] {
             let error = scene_from_fragment(bad).expect_err(bad).to_string();
-            assert!(
-                error.starts_with("This link does not hold a scene: "),
-                "{error}"
-            );
+            assert!(error.starts_with("This link cannot be opened: "), "{error}");
             assert!(error.ends_with("Your scene is unchanged."), "{error}");
             assert!(!error.contains('\n'), "{error}");
         }
@@ -156,7 +153,7 @@ mod tests {
         assert_eq!(
             scene_from_fragment(&array).map_err(|e| e.to_string()),
             Err(
-                "This link does not hold a scene: its scene is not valid (scene: must be a JSON \
+                "This link cannot be opened: its scene is not valid (scene: must be a JSON \
                  object, got an array). Your scene is unchanged."
                     .to_owned()
             )

@@ -63,7 +63,7 @@ impl From<apf_figure::paper::FigureSweep> for SweepSettings {
 }
 
 /// The parameters offered in the picker for `scene`, as (path, description), in scene order;
-/// the descriptions are [`parameter_label`]'s, with the paper's test a choice reproduces.
+/// the descriptions are [`sweep::parameter_axis_label`]'s (math text), with the paper's test a choice reproduces.
 pub fn parameter_choices(scene: &Scene) -> Vec<(String, String)> {
     let mut paths = vec![
         "robot.start.1".to_owned(),
@@ -82,7 +82,7 @@ pub fn parameter_choices(scene: &Scene) -> Vec<(String, String)> {
     paths
         .into_iter()
         .map(|path| {
-            let label = parameter_label(&path);
+            let label = sweep::parameter_axis_label(&path);
             let description = match path.as_str() {
                 "robot.start.1" => format!("{label}, as in test 1"),
                 // Test 3 swept the one attractor's intensity; a second one is no test's.
@@ -92,12 +92,6 @@ pub fn parameter_choices(scene: &Scene) -> Vec<(String, String)> {
             (path, description)
         })
         .collect()
-}
-
-/// A sweep parameter's path in the paper's notation, for axis labels and the picker
-/// ([`sweep::parameter_axis_label`]), to be drawn as math text ([`crate::math_text`]).
-pub fn parameter_label(path: &str) -> String {
-    sweep::parameter_axis_label(path)
 }
 
 /// One finished run of the family.
@@ -276,11 +270,12 @@ mod tests {
 
     #[test]
     fn parameters_are_named_in_the_papers_notation() {
-        assert_eq!(parameter_label("attractors.0.alpha_ratio"), "α_a[0] / α̃");
-        assert_eq!(parameter_label("robot.start.1"), "y_s [m]");
-        assert_eq!(parameter_label("robot.seed"), "robot.seed");
+        let label = sweep::parameter_axis_label;
+        assert_eq!(label("attractors.0.alpha_ratio"), "α_a[0] / α̃");
+        assert_eq!(label("robot.start.1"), "y_s [m]");
+        assert_eq!(label("robot.seed"), "robot.seed");
         for (path, _) in parameter_choices(&Scene::paper_default()) {
-            assert_ne!(parameter_label(&path), path, "{path} has a name");
+            assert_ne!(label(&path), path, "{path} has a name");
         }
     }
     use apf_core::sim::{Outcome, Side};

@@ -114,7 +114,10 @@ fn attractor_row(
             format!("a{index}: α_a  (5)")
         };
         ui.add(MathLabel::new(&name).strong())
-            .on_hover_text("The depth α_a of the local attractor's negative Gaussian, eq. (5)");
+            .on_hover_text(crate::math_text::body_text(
+                ui,
+                "The depth α_a of the local attractor's negative Gaussian, eq. (5)",
+            ));
         ui.monospace(format!("= {:.5}", report.alpha));
         match report.alpha_ratio {
             Some(ratio) => {

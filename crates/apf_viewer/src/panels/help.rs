@@ -114,7 +114,7 @@ impl Panel for HelpWindow {
     }
 }
 
-/// A table of (gesture, effect).
+/// A table of (gesture, effect), the effect as math text (`U_t`).
 fn gestures(ui: &mut egui::Ui, id: &str, rows: &[(&str, &str)]) {
     egui::Grid::new(id)
         .num_columns(2)
@@ -122,7 +122,7 @@ fn gestures(ui: &mut egui::Ui, id: &str, rows: &[(&str, &str)]) {
         .show(ui, |ui| {
             for (gesture, effect) in rows {
                 ui.strong(*gesture);
-                ui.add(egui::Label::new(*effect).wrap());
+                ui.add(crate::math_text::MathLabel::new(effect));
                 ui.end_row();
             }
         });

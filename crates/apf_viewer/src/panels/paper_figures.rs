@@ -11,7 +11,7 @@ use crate::command::{
 };
 use crate::context::ViewerContext;
 use crate::export::FigureFormat;
-use crate::math_text::{MathLabel, widget_text};
+use crate::math_text::{MathLabel, body_text, widget_text};
 use crate::settings::ViewMode;
 use crate::sweep::SweepSettings;
 
@@ -41,7 +41,7 @@ impl Panel for PaperFiguresPanel {
             ui.add_space(2.0);
             ui.horizontal(|ui| {
                 ui.strong(format!("Figure {}", figure.id))
-                    .on_hover_text(about.clone());
+                    .on_hover_text(body_text(ui, &about));
                 for format in [FigureFormat::Svg, FigureFormat::Png] {
                     let name = format.extension().to_uppercase();
                     if ui
@@ -102,7 +102,7 @@ impl Panel for PaperFiguresPanel {
             });
             // What it shows, in view: a touch screen has no hover.
             ui.add(MathLabel::new(figure.title).color(ui.visuals().weak_text_color()))
-                .on_hover_text(about);
+                .on_hover_text(body_text(ui, &about));
         }
     }
 }

@@ -13,6 +13,7 @@ use crate::command::{CommandQueue, DocumentCommand};
 use crate::context::ViewerContext;
 use crate::document::DocumentEdit;
 use crate::history::EditGroup;
+use crate::math_text::{MathLabel, body_text, widget_text};
 use crate::session::Selection;
 
 /// One numeric control: its label, its tooltip, the value, the drag step and the range.
@@ -342,8 +343,12 @@ fn design_rule(
     commands: &mut CommandQueue,
 ) {
     ui.separator();
-    ui.label(egui::RichText::new("Design rule for γ_o (A2)").strong())
-        .on_hover_text("Choose γ_o so that |∇U_o| at distance R from the centre is p % of its peak; the paper gets 80.35 from 30 % at 0.25 m");
+    ui.add(MathLabel::new("Design rule for γ_o (A2)").strong())
+        .on_hover_text(body_text(
+            ui,
+            "Choose γ_o so that |∇U_o| at distance R from the centre is p % of its peak; the \
+             paper gets 80.35 from 30 % at 0.25 m",
+        ));
     let mut settings = ctx.settings.clone();
     if let Some((r, _)) = number(
         ui,
@@ -373,7 +378,10 @@ fn design_rule(
                 _ => None,
             };
             ui.horizontal(|ui| {
-                ui.monospace(format!("γ_o = {gamma:.4}"));
+                ui.label(widget_text(
+                    &format!("γ_o = {gamma:.4}"),
+                    &egui::TextStyle::Monospace.resolve(ui.style()),
+                ));
                 let label = target.map_or("select an obstacle".to_owned(), |i| {
                     format!("apply to o{i}")
                 });
@@ -393,7 +401,10 @@ fn design_rule(
             });
         }
         None => {
-            ui.weak("No γ_o: R must be > 0 and 0 < p ≤ 100.");
+            ui.add(
+                MathLabel::new("No γ_o: R must be > 0 and 0 < p ≤ 100.")
+                    .color(ui.visuals().weak_text_color()),
+            );
         }
     }
     if settings != *ctx.settings {

@@ -13,7 +13,6 @@ use egui_plot::{
 };
 
 use super::Panel;
-use super::widgets::notation;
 use crate::command::{CommandQueue, DocumentCommand, JobCommand, ViewCommand};
 use crate::context::ViewerContext;
 use crate::derived::{PlotData, SceneOutputs, bifurcation};
@@ -97,12 +96,16 @@ fn nice_step_at_least(least: f64) -> f64 {
 }
 
 /// A plot of this panel: the wheel scrolls the panel (not the plot), the legend sits in
-/// `corner` on a see-through background, and `reset` (the panel's "Reset the plots" button)
+/// `corner` on a see-through background, in the monospace font (Hack), which sets the tilde of
+/// α̃ and x̃' over its letter (egui_plot takes its names as plain strings: no math text), and `reset` (the panel's "Reset the plots" button)
 /// brings back the automatic bounds of a plot that was panned or zoomed away.
 fn plot(id: &'static str, corner: Corner, reset: bool) -> Plot<'static> {
-    let plot = readable_ticks(Plot::new(id))
-        .allow_scroll(false)
-        .legend(Legend::default().position(corner).background_alpha(0.55));
+    let plot = readable_ticks(Plot::new(id)).allow_scroll(false).legend(
+        Legend::default()
+            .position(corner)
+            .background_alpha(0.55)
+            .text_style(egui::TextStyle::Monospace),
+    );
     if reset { plot.reset() } else { plot }
 }
 
@@ -184,7 +187,7 @@ fn axis_plots(ui: &mut egui::Ui, index: usize, profile: &AxisProfile, reset: boo
             plot.line(line("U_da (10)", &profile.x, &profile.u_da));
             plot.line(line("U_t", &profile.x, &profile.u_t).style(LineStyle::dashed_dense()));
             if let Some([x_tilde, _]) = profile.tangency {
-                plot.vline(VLine::new("x˜'", x_tilde).color(Color32::from_rgb(90, 200, 120)));
+                plot.vline(VLine::new("x̃'", x_tilde).color(Color32::from_rgb(90, 200, 120)));
             }
         });
     // −A falls and B is a bump: the bottom left is clear of both.
@@ -195,10 +198,10 @@ fn axis_plots(ui: &mut egui::Ui, index: usize, profile: &AxisProfile, reset: boo
             plot.line(line("−A = −σx' (15)", &profile.x, &profile.minus_a));
             plot.line(line("B at α_a (15)", &profile.x, &profile.b));
             if let Some(b) = &profile.b_at_alpha_tilde {
-                plot.line(line("B at α˜", &profile.x, b).style(LineStyle::dashed_loose()));
+                plot.line(line("B at α̃", &profile.x, b).style(LineStyle::dashed_loose()));
             }
             if let Some(tangency) = profile.tangency {
-                plot.points(Points::new("tangency at x˜'", vec![tangency]).radius(5.0));
+                plot.points(Points::new("tangency at x̃'", vec![tangency]).radius(5.0));
             }
         });
 }
@@ -354,12 +357,12 @@ fn bifurcation_plot(
                     .collect();
                 plot.points(Points::new(name, series).radius(2.5).color(color));
             }
-            plot.vline(VLine::new("α˜ (20)", 1.0).color(Color32::from_rgb(255, 110, 100)));
+            plot.vline(VLine::new("α̃ (20)", 1.0).color(Color32::from_rgb(255, 110, 100)));
             if let Some(onset) = onset {
                 plot.vline(VLine::new("numeric onset", onset).style(LineStyle::dashed_dense()));
             }
             plot.vline(current_alpha_line(
-                notation(&format!("current α/α̃ = {current:.2}")),
+                format!("current α/α̃ = {current:.2}"),
                 current,
             ));
         });

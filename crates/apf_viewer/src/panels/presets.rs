@@ -23,7 +23,10 @@ impl Panel for PresetsPanel {
                 } else {
                     format!("{label} ({}): {}", preset.name, preset.description)
                 };
-                if ui.button(label).on_hover_text(&about).clicked()
+                if ui
+                    .button(label)
+                    .on_hover_text(crate::math_text::body_text(ui, &about))
+                    .clicked()
                     && let Ok(scene) = preset.scene()
                 {
                     commands.push(DocumentCommand::Load(Box::new(scene)));

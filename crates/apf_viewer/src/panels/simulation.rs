@@ -10,6 +10,7 @@ use super::widgets::{checked_number, group as undo_group, number};
 use crate::command::{CommandQueue, DocumentCommand, PlaybackCommand};
 use crate::context::ViewerContext;
 use crate::document::DocumentEdit;
+use crate::math_text::body_text;
 use crate::settings::SPEEDS;
 
 /// The simulation section.
@@ -25,11 +26,15 @@ impl Panel for SimulationPanel {
         ui.horizontal(|ui| {
             ui.label("Model");
             ui.radio_value(&mut settings.model, Model::Unicycle, "unicycle (22)–(24)")
-                .on_hover_text("A differential-drive robot tracking −∇U_t, eqs. (22)–(24)");
+                .on_hover_text(body_text(
+                    ui,
+                    "A differential-drive robot tracking −∇U_t, eqs. (22)–(24)",
+                ));
             ui.radio_value(&mut settings.model, Model::Point, "point")
-                .on_hover_text(
+                .on_hover_text(body_text(
+                    ui,
                     "A holonomic point moving along −∇U_t/|∇U_t| with the same speed law",
-                );
+                ));
         });
         if ctx.outputs().is_some() {
             outcome(ui, ctx);
@@ -271,7 +276,7 @@ fn robot(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue
                 }
                 if ui
                     .small_button("along −∇U")
-                    .on_hover_text("Face −∇U_t at the start")
+                    .on_hover_text(body_text(ui, "Face −∇U_t at the start"))
                     .clicked()
                 {
                     robot.heading = None;

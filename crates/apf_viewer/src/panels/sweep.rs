@@ -211,7 +211,7 @@ fn results(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, job: &SweepJob) {
             "The scene changed since this sweep: its paths are faded. Run it again.",
         );
     }
-    let param = crate::sweep::parameter_label(&job.param);
+    let param = apf_core::sweep::parameter_axis_label(&job.param);
     let series = |f: &dyn Fn(&apf_core::sweep::SweepRow) -> Option<f64>| -> Vec<[f64; 2]> {
         job.members
             .iter()

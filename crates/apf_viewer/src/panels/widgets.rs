@@ -3,12 +3,6 @@
 use egui::Color32;
 use std::ops::RangeInclusive;
 
-/// Text from the core in the paper's notation, made drawable: egui does not compose combining
-/// marks, so the combining tilde of α̃ becomes the spacing tilde (α˜).
-pub fn notation(text: &str) -> String {
-    text.replace('\u{303}', "\u{2dc}")
-}
-
 /// A labelled number with its tooltip; the value can be dragged or typed exactly (see
 /// [`checked_number`]). Returns the new value and the widget's response when the user changed
 /// it.

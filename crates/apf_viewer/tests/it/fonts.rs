@@ -91,3 +91,33 @@ fn widgets_draw_the_notation() {
     harness.run_steps(3);
     harness.snapshot("widget_notation");
 }
+
+/// The plots' legends are in the monospace font (egui_plot takes plain strings), where the
+/// combining tilde of α̃ and x̃' is drawn over its letter; in the body font the letter is
+/// Ubuntu-Light's and the mark is not drawn at all.
+#[test]
+fn the_monospace_font_sets_the_tilde_over_its_letter() {
+    let ctx = egui::Context::default();
+    ctx.set_fonts(apf_viewer::fonts::definitions());
+    ctx.run_ui(egui::RawInput::default(), |_| {})
+        .textures_delta
+        .clear();
+    // Whether the second glyph (the mark) has ink, centred within a point over the first's.
+    let mark_over_letter = |text: &str, family: FontFamily| {
+        let galley = ctx.fonts_mut(|fonts| {
+            fonts.layout_no_wrap(
+                text.to_owned(),
+                FontId::new(14.0, family),
+                egui::Color32::WHITE,
+            )
+        });
+        let glyphs = &galley.rows[0].glyphs;
+        let centre =
+            |g: &egui::epaint::text::Glyph| g.pos.x + g.uv_rect.offset.x + 0.5 * g.uv_rect.size.x;
+        glyphs[1].uv_rect.size.x > 0.0 && (centre(&glyphs[1]) - centre(&glyphs[0])).abs() < 1.0
+    };
+    for marked in ["α\u{303} (20)", "x\u{303}'"] {
+        assert!(mark_over_letter(marked, FontFamily::Monospace), "{marked}");
+    }
+    assert!(!mark_over_letter("α\u{303}", FontFamily::Proportional));
+}

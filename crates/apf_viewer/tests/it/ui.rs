@@ -1620,7 +1620,7 @@ fn a_bad_link_says_which_scene_is_shown() {
     first.load_fragment(bad, true);
     let error = first.session().error.clone().expect("an error").to_string();
     assert!(
-        error.starts_with("This link does not hold a scene: ")
+        error.starts_with("This link cannot be opened: ")
             && error.ends_with("The paper's scene is shown instead."),
         "{error}"
     );
@@ -1671,7 +1671,7 @@ fn a_share_link_shows_the_run_of_its_robot_model() {
     assert_eq!(
         kept.session().error.as_ref().map(ToString::to_string),
         Some(
-            "This link does not hold a scene: its robot model `pointx` is neither `unicycle` \
+            "This link cannot be opened: its robot model `pointx` is neither `unicycle` \
              nor `point`. Your scene is unchanged."
                 .to_owned()
         )

@@ -302,8 +302,9 @@ pub fn paint_all(painting: &mut Painting<'_>) {
     }
     if !painting.tooltips.is_empty() {
         let text = painting.tooltips.join("\n\n");
+        // In the paper's notation (x_a[0], R_a*), as the panels write it.
         painting.response.clone().on_hover_ui_at_pointer(|ui| {
-            ui.label(text);
+            ui.add(crate::math_text::MathLabel::new(&text));
         });
     }
 }
