@@ -92,32 +92,41 @@ impl Panel for SidePanel {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
-        egui::ScrollArea::vertical().show(ui, |ui| {
-            for section in &mut self.sections {
-                if !section.collapsible() {
-                    ui.heading(section.title());
-                    section.ui(ui, ctx, commands);
-                    ui.separator();
-                    continue;
-                }
-                let title = section.title();
-                let decided = section.open(ctx);
-                let open = decided
-                    .unwrap_or_else(|| ctx.settings.section_open(title, section.default_open()));
-                let shown = egui::CollapsingHeader::new(title)
-                    .open(Some(open))
-                    .show(ui, |ui| section.ui(ui, ctx, commands));
-                if let Some(name) = section.header_anchor() {
-                    crate::anchors::record(ui, name, &shown.header_response);
-                }
-                if shown.header_response.clicked() {
-                    if decided.is_some() {
-                        section.header_clicked(ctx, commands);
-                    } else {
-                        commands.push(UiCommand::SideSection { title, open: !open });
+        // The scroll bar floats over the content; a margin on its side keeps the text that
+        // fills a line (Figure 3's caption) from running under it.
+        let margin = egui::Margin {
+            right: 8,
+            ..egui::Margin::ZERO
+        };
+        egui::ScrollArea::vertical()
+            .content_margin(margin)
+            .show(ui, |ui| {
+                for section in &mut self.sections {
+                    if !section.collapsible() {
+                        ui.heading(section.title());
+                        section.ui(ui, ctx, commands);
+                        ui.separator();
+                        continue;
+                    }
+                    let title = section.title();
+                    let decided = section.open(ctx);
+                    let open = decided.unwrap_or_else(|| {
+                        ctx.settings.section_open(title, section.default_open())
+                    });
+                    let shown = egui::CollapsingHeader::new(title)
+                        .open(Some(open))
+                        .show(ui, |ui| section.ui(ui, ctx, commands));
+                    if let Some(name) = section.header_anchor() {
+                        crate::anchors::record(ui, name, &shown.header_response);
+                    }
+                    if shown.header_response.clicked() {
+                        if decided.is_some() {
+                            section.header_clicked(ctx, commands);
+                        } else {
+                            commands.push(UiCommand::SideSection { title, open: !open });
+                        }
                     }
                 }
-            }
-        });
+            });
     }
 }
