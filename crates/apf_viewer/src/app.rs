@@ -233,9 +233,13 @@ impl App {
     /// failure shows the message and keeps the scene, which on a `first_visit` is the paper's,
     /// not one of the user's.
     pub fn load_fragment(&mut self, fragment: &str, first_visit: bool) {
-        let result = share::link_from_fragment(fragment).and_then(|(scene, model)| {
-            self.load(scene)?;
-            self.show_model(model)
+        let result = share::link_from_fragment(fragment).and_then(|link| {
+            self.load(link.scene)?;
+            self.show_model(link.model)?;
+            match link.unknown_model {
+                Some(name) => Err(ViewerError::UnknownModel(name)),
+                None => Ok(()),
+            }
         });
         if let Err(error) = result {
             self.session.error = Some(match error {
@@ -587,6 +591,9 @@ impl App {
             }
             UiCommand::DismissError => self.session.error = None,
             UiCommand::RefuseTyped(why) => self.session.error = Some(ViewerError::Typed(why)),
+            UiCommand::UnknownLinkModel(name) => {
+                self.session.error = Some(ViewerError::UnknownModel(name));
+            }
             UiCommand::DismissNotice => self.session.notice = None,
             UiCommand::ShowNotice(text) => self.session.notice = Some(text),
             UiCommand::Lesson(lesson) => self.settings.lesson = lesson.clamped(),
@@ -650,14 +657,17 @@ impl App {
                 },
                 Delivery::Fragment(fragment) if share::has_scene(&fragment) => {
                     match share::link_from_fragment(&fragment) {
-                        Ok((scene, model)) => {
-                            if scene != *self.document.scene() {
-                                queue.push(DocumentCommand::Load(Box::new(scene)));
+                        Ok(link) => {
+                            if link.scene != *self.document.scene() {
+                                queue.push(DocumentCommand::Load(Box::new(link.scene)));
                             }
-                            if let Some(model) = model.filter(|m| *m != self.settings.model) {
+                            if let Some(model) = link.model.filter(|m| *m != self.settings.model) {
                                 let mut settings = self.settings.clone();
                                 settings.model = model;
                                 queue.push(settings);
+                            }
+                            if let Some(name) = link.unknown_model {
+                                queue.push(UiCommand::UnknownLinkModel(name));
                             }
                         }
                         Err(error) => self.session.error = Some(error),

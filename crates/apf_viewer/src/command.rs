@@ -118,6 +118,9 @@ pub enum UiCommand {
     DismissError,
     /// Say in the error line that a typed value was refused: the field and why.
     RefuseTyped(String),
+    /// Say in the error line that a share link named a robot model there is not (after its
+    /// scene was loaded, which clears the line).
+    UnknownLinkModel(String),
     /// Hide the notice line.
     DismissNotice,
     /// Show this in the notice line (what a loaded preset is, for instance).

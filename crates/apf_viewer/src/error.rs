@@ -25,6 +25,12 @@ pub enum ViewerError {
     /// user's to keep.
     #[error("This link cannot be opened: {0}. The paper's scene is shown instead.")]
     ShareLinkOnFirstVisit(LinkProblem),
+    /// A share link's `model=` names no robot model; its scene was opened all the same.
+    #[error(
+        "This link's robot model “{0}” is neither “unicycle” nor “point”: its scene is shown, \
+         with the robot model as it was."
+    )]
+    UnknownModel(String),
     /// A sweep cannot start or stopped at a member.
     #[error("The sweep could not run: {0}.")]
     Sweep(String),
@@ -57,9 +63,6 @@ pub enum LinkProblem {
     /// The link decodes to a scene that does not validate.
     #[error("its scene is not valid ({})", plain_scene_error(.0))]
     Invalid(SceneError),
-    /// The link's `model=` names no robot model.
-    #[error("its robot model `{0}` is neither `unicycle` nor `point`")]
-    UnknownModel(String),
 }
 
 impl LinkProblem {

@@ -4,8 +4,8 @@
 //! denominator) and accents over a letter (the combining tilde of `α̃` and `x̃'`, a bar, a hat),
 //! which egui does not compose: the accent is drawn over the laid-out glyph.
 //!
-//! An underscore is a subscript only before one or two letters or digits that end there, so
-//! identifiers such as `alpha_ratio` stay as they are.
+//! An underscore is a subscript only before one or two letters or digits that end there, or
+//! before `min` or `max` (`x_min`), so identifiers such as `alpha_ratio` stay as they are.
 
 use egui::text::{CCursor, LayoutJob, TextFormat};
 use egui::{Align, Color32, FontId, Galley, Pos2, Response, Sense, Stroke, Ui, Widget};
@@ -273,8 +273,8 @@ fn script_group(chars: &[char], start: usize, subscript: bool) -> Option<(&[char
             .iter()
             .filter(|c| Accent::of_combining(**c).is_none())
             .count();
-        (1..=2)
-            .contains(&letters)
+        let word: String = chars[start..start + run].iter().collect();
+        ((1..=2).contains(&letters) || matches!(word.as_str(), "min" | "max"))
             .then(|| (&chars[start..start + run], start + run))
     } else {
         let first = chars.get(start).filter(|c| !c.is_whitespace())?;
@@ -510,8 +510,19 @@ mod tests {
             runs("x_{start}"),
             vec![run("x", Level::Normal), run("start", Level::Sub)]
         );
+        assert_eq!(
+            runs("|x_min − x_d|"),
+            vec![
+                run("|x", Level::Normal),
+                run("min", Level::Sub),
+                run(" − x", Level::Normal),
+                run("d", Level::Sub),
+                run("|", Level::Normal)
+            ]
+        );
         // An identifier stays as it is.
         assert_eq!(runs("alpha_ratio"), vec![run("alpha_ratio", Level::Normal)]);
+        assert_eq!(runs("x_mine"), vec![run("x_mine", Level::Normal)]);
         assert_eq!(runs("_a"), vec![run("_a", Level::Normal)]);
     }
 

@@ -34,28 +34,43 @@ pub fn fragment_for(scene: &Scene, model: Model) -> String {
     }
 }
 
-/// The robot model a share-link fragment names, `None` where it names none; the error is one
-/// line naming the model it does not know.
-pub fn model_from_fragment(fragment: &str) -> Result<Option<Model>, ViewerError> {
+/// What a share link holds: its scene, and the robot model whose run it shows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Link {
+    /// The scene.
+    pub scene: Scene,
+    /// The robot model the link names, `None` where it names none (the unicycle's run, as
+    /// links before the model was added show).
+    pub model: Option<Model>,
+    /// A name after `model=` that is no model's, cut to 40 characters: the scene still opens,
+    /// with the model left as it was.
+    pub unknown_model: Option<String>,
+}
+
+/// The robot model a share-link fragment names: `Ok(None)` where it names none, `Err` with the
+/// name (cut short: a link is anyone's text) where it is neither model.
+fn model_from_fragment(fragment: &str) -> Result<Option<Model>, String> {
     fragment
         .trim_start_matches('#')
         .split('&')
         .find_map(|part| part.strip_prefix(MODEL_KEY))
-        .map(|name| {
-            Model::from_name(name).ok_or_else(|| {
-                // The name as it came, cut short: a link is anyone's text.
-                let shown: String = name.chars().take(40).collect();
-                ViewerError::ShareLink(LinkProblem::UnknownModel(shown))
-            })
-        })
+        .map(|name| Model::from_name(name).ok_or_else(|| name.chars().take(40).collect()))
         .transpose()
 }
 
-/// The scene and the robot model of a share-link fragment ([`scene_from_fragment`],
-/// [`model_from_fragment`]): both, or the first error.
-pub fn link_from_fragment(fragment: &str) -> Result<(Scene, Option<Model>), ViewerError> {
-    let model = model_from_fragment(fragment)?;
-    Ok((scene_from_fragment(fragment)?, model))
+/// The scene and the robot model of a share-link fragment ([`scene_from_fragment`]); the error
+/// is the scene's.
+pub fn link_from_fragment(fragment: &str) -> Result<Link, ViewerError> {
+    let scene = scene_from_fragment(fragment)?;
+    let (model, unknown_model) = match model_from_fragment(fragment) {
+        Ok(model) => (model, None),
+        Err(name) => (None, Some(name)),
+    };
+    Ok(Link {
+        scene,
+        model,
+        unknown_model,
+    })
 }
 
 /// Whether `fragment` (with or without its leading `#`) carries a scene.
@@ -94,30 +109,23 @@ mod tests {
     #[test]
     fn the_model_travels_with_the_scene() {
         let scene = Scene::paper_default();
+        let link = |fragment: &str| link_from_fragment(fragment).expect("a scene");
         let point = fragment_for(&scene, Model::Point);
         assert!(point.ends_with("&model=point"), "{point}");
-        assert_eq!(
-            link_from_fragment(&point),
-            Ok((scene.clone(), Some(Model::Point)))
-        );
+        assert_eq!(link(&point).model, Some(Model::Point));
+        assert_eq!(link(&point).scene, scene);
         // The unicycle is what a link without a model shows, as links did before.
         let unicycle = fragment_for(&scene, Model::Unicycle);
         assert!(!unicycle.contains('&'));
-        assert_eq!(link_from_fragment(&unicycle), Ok((scene.clone(), None)));
+        assert_eq!(link(&unicycle).model, None);
         let unicycle_named = format!("{unicycle}&model=unicycle");
-        assert_eq!(
-            link_from_fragment(&unicycle_named),
-            Ok((scene, Some(Model::Unicycle)))
-        );
-        let bad = format!("{unicycle}&model=tank{}", "k".repeat(100));
-        assert_eq!(
-            link_from_fragment(&bad).map_err(|e| e.to_string()),
-            Err(format!(
-                "This link cannot be opened: its robot model `tank{}` is neither \
-                 `unicycle` nor `point`. Your scene is unchanged.",
-                "k".repeat(36)
-            ))
-        );
+        assert_eq!(link(&unicycle_named).model, Some(Model::Unicycle));
+        // A model it does not know leaves the scene whole, and the name cut short.
+        let bad = link(&format!("{unicycle}&model=tank{}", "k".repeat(100)));
+        assert_eq!(bad.scene, scene);
+        assert_eq!(bad.model, None);
+        assert_eq!(bad.unknown_model, Some(format!("tank{}", "k".repeat(36))));
+        assert_eq!(link(&point).unknown_model, None);
     }
 
     #[test]

@@ -186,6 +186,11 @@ fn input(
     let snap = |alpha: f64| snapped(alpha, per_point, report.alpha_tilde);
     let mut value = report.alpha;
     let mut changed = None;
+    // A press on the track gives the slider the keys, as a browser's range input has them after
+    // a click (egui focuses a widget by Tab only).
+    if (response.is_pointer_button_down_on() || response.clicked()) && !response.has_focus() {
+        response.request_focus();
+    }
     if let Some(p) = response.interact_pointer_pos() {
         let v = snap(scale.a_of(p.x));
         if (v.alpha(report.alpha_tilde) - value).abs() > 0.0 {

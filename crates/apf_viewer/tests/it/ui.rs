@@ -1642,6 +1642,13 @@ fn a_bad_link_says_which_scene_is_shown() {
 fn a_share_link_shows_the_run_of_its_robot_model() {
     use apf_core::sim::Model;
     let mut harness = harness(default_app());
+    // A scene of the sender's own, not the one a new visitor starts from.
+    let mut scene = apf_core::Scene::paper_default();
+    scene.goal.position = DVec2::new(2.0, 0.3);
+    harness
+        .state_mut()
+        .submit(DocumentCommand::Load(Box::new(scene)))
+        .expect("loaded");
     let mut settings = harness.state().settings().clone();
     settings.model = Model::Point;
     harness.state_mut().submit(settings).expect("settings");
@@ -1665,19 +1672,22 @@ fn a_share_link_shows_the_run_of_its_robot_model() {
     assert_eq!(other.session().error, None);
     assert_eq!(other.settings().model, Model::Point);
     assert_eq!(other.document().scene(), harness.state().document().scene());
-    // A model it does not know: one line, and the scene and the model stay.
-    let mut kept = App::from_stored(&Stored::default());
-    kept.load_fragment(&format!("{fragment}x"), false);
-    assert_eq!(
-        kept.session().error.as_ref().map(ToString::to_string),
-        Some(
-            "This link cannot be opened: its robot model `pointx` is neither `unicycle` \
-             nor `point`. Your scene is unchanged."
-                .to_owned()
-        )
-    );
-    assert_eq!(kept.settings().model, Model::Unicycle);
-    assert_eq!(kept.document().scene(), &apf_core::Scene::paper_default());
+    // A model it does not know: one line; the link's scene opens, the model stays as it was
+    // (on a first visit too, where the link's scene is all the user has).
+    for first_visit in [false, true] {
+        let mut kept = App::from_stored(&Stored::default());
+        kept.load_fragment(&format!("{fragment}x"), first_visit);
+        assert_eq!(
+            kept.session().error.as_ref().map(ToString::to_string),
+            Some(
+                "This link's robot model “pointx” is neither “unicycle” nor “point”: its scene \
+                 is shown, with the robot model as it was."
+                    .to_owned()
+            )
+        );
+        assert_eq!(kept.settings().model, Model::Unicycle);
+        assert_eq!(kept.document().scene(), harness.state().document().scene());
+    }
 }
 
 #[test]
@@ -1943,6 +1953,27 @@ fn ctrl_z_undoes_while_the_slider_has_the_keyboard_s_focus() {
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
     harness.run_steps(3);
     assert_eq!(scene(&harness).attractors[0].alpha_ratio, before);
+}
+
+#[test]
+fn a_click_on_the_alpha_slider_gives_it_the_keys() {
+    let mut harness = harness(default_app());
+    let slider = || Role::Slider;
+    harness
+        .get_by_role_and_label(slider(), alpha_slider::LABEL)
+        .click();
+    harness.run_steps(3);
+    assert!(
+        harness
+            .get_by_role_and_label(slider(), alpha_slider::LABEL)
+            .is_focused(),
+        "a click focuses the slider, as a browser's range input"
+    );
+    let before = scene(&harness).attractors[0].alpha_ratio.expect("a ratio");
+    harness.key_press(egui::Key::ArrowLeft);
+    harness.run_steps(3);
+    let after = scene(&harness).attractors[0].alpha_ratio.expect("a ratio");
+    assert!(after < before, "{before} → {after}");
 }
 
 #[test]
