@@ -126,7 +126,7 @@ fn rescaled_for_mode(
 
 /// Draws the canvas in the whole of `ui`, as the view mode says (the plane, the surface, or the
 /// plane on the left and the surface on the right, or the plane above the surface on a canvas
-/// much taller than wide, a phone held upright), and turns its input into commands.
+/// taller than wide, a phone held upright), and turns its input into commands.
 pub fn ui(
     ui: &mut egui::Ui,
     ctx: &ViewerContext<'_>,
@@ -147,8 +147,9 @@ pub fn ui(
             }
         }
         ViewMode::Split => {
-            // Two halves of 195 points side by side on a phone crowded their marks together.
-            let ((first, second), gap) = if rect.height() > 1.25 * rect.width() {
+            // Two halves of 195 points side by side on a phone crowded their marks together
+            // (the phone's canvas above its panel is still a little taller than wide).
+            let ((first, second), gap) = if rect.height() > rect.width() {
                 (rect.split_top_bottom_at_fraction(0.5), vec2(0.0, 1.0))
             } else {
                 (rect.split_left_right_at_fraction(0.5), vec2(1.0, 0.0))

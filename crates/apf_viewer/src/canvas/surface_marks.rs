@@ -10,7 +10,7 @@ use egui::{Align2, Rect, Stroke, vec2};
 use glam::Vec3;
 
 use super::gpu_field::surface::SurfaceCamera;
-use super::layers::shapes::label;
+use super::layers::shapes::{Ground, label};
 use super::style;
 use super::surface_occlusion::OccludingSurface;
 use crate::context::ViewerContext;
@@ -184,6 +184,7 @@ impl Marks<'_> {
                 at + vec2(8.0, -8.0),
                 Align2::LEFT_BOTTOM,
                 text,
+                Ground::Colour,
             );
         }
         self.note(symbol, &[at]);
@@ -285,6 +286,7 @@ impl Marks<'_> {
                     at + vec2(8.0, -8.0),
                     Align2::LEFT_BOTTOM,
                     &format!("o{k}"),
+                    Ground::Colour,
                 );
             }
         }

@@ -28,7 +28,15 @@ impl Panel for PaperFiguresPanel {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue) {
-        ui.weak("Each regenerated from a preset, as `apf figure ID` does.");
+        ui.label(super::widgets::with_code(
+            ui,
+            &[
+                ("Each regenerated from a preset, as ", false),
+                ("apf figure ID", true),
+                (" does.", false),
+            ],
+            true,
+        ));
         for figure in FIGURES {
             let about = if figure.change.is_empty() {
                 format!("{}\n\nThe paper: {}", figure.title, figure.paper_caption)

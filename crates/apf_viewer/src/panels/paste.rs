@@ -31,7 +31,15 @@ impl Panel for PasteWindow {
             .pivot(egui::Align2::CENTER_TOP)
             .default_pos(screen.center_top() + egui::vec2(0.0, 56.0))
             .show(ui.ctx(), |ui| {
-                ui.label("Paste a scene file (the schema of `apf preset`), then load it.");
+                ui.label(super::widgets::with_code(
+                    ui,
+                    &[
+                        ("Paste a scene file (the schema of ", false),
+                        ("apf preset", true),
+                        ("), then load it.", false),
+                    ],
+                    false,
+                ));
                 egui::ScrollArea::vertical()
                     .max_height(300.0)
                     .show(ui, |ui| {

@@ -3,6 +3,28 @@
 use egui::Color32;
 use std::ops::RangeInclusive;
 
+/// Text with commands in it: the pieces in turn, each `(text, is_code)`, a command in egui's
+/// code style (monospace on a faint background) rather than between backticks; the rest in the
+/// weak text colour where `weak`.
+pub fn with_code(ui: &egui::Ui, pieces: &[(&str, bool)], weak: bool) -> egui::WidgetText {
+    let mut job = egui::text::LayoutJob::default();
+    for &(text, code) in pieces {
+        let text = egui::RichText::new(text);
+        let text = match (code, weak) {
+            (true, _) => text.code(),
+            (false, true) => text.weak(),
+            (false, false) => text,
+        };
+        text.append_to(
+            &mut job,
+            ui.style(),
+            egui::FontSelection::Default,
+            egui::Align::Center,
+        );
+    }
+    job.into()
+}
+
 /// A labelled number with its tooltip; the value can be dragged or typed exactly (see
 /// [`checked_number`]). Returns the new value and the widget's response when the user changed
 /// it.

@@ -418,7 +418,7 @@ fn the_markers_have_tooltips_with_their_names_and_numbers() {
         "obstacle x_o[0]",
     );
     assert!(
-        obstacle.contains("β = 1") && obstacle.contains("γ = 80.35"),
+        obstacle.contains("β_o = 1") && obstacle.contains("γ_o = 80.35"),
         "{obstacle}"
     );
     let attractor = tooltip_at(
@@ -427,8 +427,19 @@ fn the_markers_have_tooltips_with_their_names_and_numbers() {
         "local attractor x_a[0]",
     );
     assert!(
-        attractor.contains("α = ") && attractor.contains("γ = 17.02"),
+        attractor.contains("α_a = ") && attractor.contains("γ_a = 17.02"),
         "{attractor}"
+    );
+    // The tangency point of eq. (19) on the x' axis names itself too.
+    let report = apf_core::analysis::analyze(&scene, Default::default()).expect("valid");
+    let a = &report.attractors[0];
+    let x_tilde = a.x_tilde_prime.expect("condition (18) holds in test 1");
+    let goal = scene.goal.position;
+    let at = goal + (a.position - goal).normalize() * x_tilde;
+    let tangency = tooltip_at(&mut harness, at, "tangency point x̃' of a0");
+    assert!(
+        tangency.contains(&format!("x̃' = {x_tilde:.3} m")),
+        "{tangency}"
     );
 }
 

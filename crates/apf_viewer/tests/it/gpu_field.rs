@@ -437,10 +437,15 @@ fn the_status_bar_reads_the_field_where_the_pointer_is_on_the_surface() {
 #[test]
 fn in_the_split_view_each_half_shows_where_the_pointer_is_in_the_other() {
     let mut harness = harness(|settings| settings.view_mode = ViewMode::Split);
+    // A canvas wider than tall, where the halves are side by side (on a taller one the plane
+    // is above the surface).
+    let wide = egui::vec2(1100.0, SIZE.y);
+    harness.set_size(wide);
+    harness.run_steps(3);
     let plane = harness.state().canvas_transform().expect("drawn");
     let full = plane.rect;
     // The pointer over the side panel, then on the surface's half.
-    let away = egui::pos2(SIZE.x - 40.0, full.center().y);
+    let away = egui::pos2(wide.x - 40.0, full.center().y);
     harness.hover_at(away);
     harness.run_steps(3);
     let (without, [width, _]) = pixels_of_canvas(&mut harness);

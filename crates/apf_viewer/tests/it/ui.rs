@@ -1353,7 +1353,7 @@ fn the_per_attractor_checklist_keeps_each_number_on_one_line() {
 
 #[test]
 fn on_a_phone_held_upright_the_split_view_puts_the_plane_above_the_surface() {
-    let halves = |size: egui::Vec2| {
+    let halves_with = |size: egui::Vec2, sheet: bool| {
         let mut harness = harness_with(default_app(), size, 3);
         harness
             .state_mut()
@@ -1361,21 +1361,31 @@ fn on_a_phone_held_upright_the_split_view_puts_the_plane_above_the_surface() {
                 apf_viewer::settings::ViewMode::Split,
             ))
             .expect("a view command");
+        if sheet {
+            harness
+                .state_mut()
+                .submit(UiCommand::ToggleSheet)
+                .expect("a UI command");
+        }
         harness.run_steps(3);
         let rect = |label: &str| harness.get_by_role_and_label(Role::Canvas, label).rect();
         (rect("field canvas"), rect("surface of U_t"))
     };
+    let halves = |size| halves_with(size, false);
     // Two halves of 195 points side by side crowded the marks; one above the other they are
-    // as wide as the phone.
-    let (plane, surface) = halves(egui::vec2(390.0, 844.0));
-    assert!(
-        plane.bottom() <= surface.top() + 1.0,
-        "{plane:?} {surface:?}"
-    );
-    assert!(
-        plane.width() > 360.0 && surface.width() > 360.0,
-        "{plane:?}"
-    );
+    // as wide as the phone, with the panel's sheet open too (the canvas over it is about
+    // as tall as wide).
+    for sheet in [false, true] {
+        let (plane, surface) = halves_with(egui::vec2(390.0, 844.0), sheet);
+        assert!(
+            plane.bottom() <= surface.top() + 1.0,
+            "sheet {sheet}: {plane:?} {surface:?}"
+        );
+        assert!(
+            plane.width() > 360.0 && surface.width() > 360.0,
+            "sheet {sheet}: {plane:?}"
+        );
+    }
     // On a wide screen they stay side by side.
     let (plane, surface) = halves(egui::vec2(1280.0, 800.0));
     assert!(

@@ -31,14 +31,14 @@ pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
 fn tooltip(p: &Painting<'_>, i: usize) -> Option<String> {
     let a = p.ctx.shown_scene().attractors.get(i)?;
     let r = p.outputs.report.attractors.get(i)?;
-    let ratio = r.alpha_ratio.map_or_else(String::new, |ratio| {
-        format!(" ({ratio:.3} × the saddle bound)")
-    });
+    let ratio = r
+        .alpha_ratio
+        .map_or_else(String::new, |ratio| format!(" = {ratio:.3} α̃"));
     let active = r
         .active_radius
         .map_or_else(|| "none".to_owned(), |radius| format!("{radius:.3} m"));
     Some(format!(
-        "local attractor x_a[{i}]\nx = ({:.3}, {:.3}) m\nα = {:.5}{ratio}\nγ = {}\nR_a* = {active}",
+        "local attractor x_a[{i}]\nx = ({:.3}, {:.3}) m\nα_a = {:.5}{ratio}\nγ_a = {}\nR_a* = {active}",
         a.position.x, a.position.y, r.alpha, a.gamma
     ))
 }
@@ -69,6 +69,7 @@ pub fn paint(p: &mut Painting<'_>) {
             c + vec2(9.0, -9.0),
             Align2::LEFT_BOTTOM,
             &format!("a{i}"),
+            p.label_ground(),
         );
     }
     if let Some(Element::Attractor(i)) = p.hovered_element()

@@ -45,11 +45,31 @@ pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
     symbols
 }
 
+/// How near the pointer must come to a tangency point, in points, for its tooltip.
+const HOVER: f32 = 9.0;
+
+/// What the tooltip says of attractor `i`'s tangency point at `at`.
+fn tooltip(i: usize, a: &AttractorReport, x_tilde: f64, at: DVec2) -> String {
+    let bound = a
+        .alpha_tilde
+        .map_or_else(String::new, |alpha| format!(" at α_a = α̃ = {alpha:.5}"));
+    format!(
+        "tangency point x̃' of a{i} (eq. 19)\n−A and B of eq. (15) touch here{bound}\n\
+         x̃' = {x_tilde:.3} m from the goal along the x' axis\nx = ({:.3}, {:.3}) m",
+        at.x, at.y
+    )
+}
+
 /// Paints the layer.
 pub fn paint(p: &mut Painting<'_>) {
     let goal = p.ctx.scene().goal.position;
     let heatmap = p.heatmap_shown();
-    for a in &p.outputs.report.attractors {
+    let hover = p
+        .response
+        .hover_pos()
+        .filter(|_| p.hovered.is_none() && !p.response.dragged());
+    let mut hovered = None;
+    for (i, a) in p.outputs.report.attractors.iter().enumerate() {
         let (end, x_tilde) = axis(goal, a);
         let (g, e) = (p.t.to_screen(goal), p.t.to_screen(end));
         let axis_style = Symbol::AttractorAxis.style();
@@ -59,6 +79,11 @@ pub fn paint(p: &mut Painting<'_>) {
         }
         if let Some(x_tilde) = x_tilde {
             let c = p.t.to_screen(x_tilde);
+            if let Some(x) = a.x_tilde_prime
+                && hover.is_some_and(|h| h.distance(c) < HOVER)
+            {
+                hovered = Some(tooltip(i, a, x, x_tilde));
+            }
             let along = (e - g).normalized();
             style::marker(p.painter, c, Symbol::TangencyPoint.style(), along);
             label(
@@ -66,7 +91,11 @@ pub fn paint(p: &mut Painting<'_>) {
                 c + vec2(8.0, -8.0),
                 Align2::LEFT_BOTTOM,
                 "x\u{303}'",
+                p.label_ground(),
             );
         }
+    }
+    if let Some(text) = hovered {
+        p.tooltip(text);
     }
 }

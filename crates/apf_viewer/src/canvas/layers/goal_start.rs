@@ -66,10 +66,23 @@ pub fn paint(p: &mut Painting<'_>) {
     p.painter
         .circle_stroke(tip, 5.0, Stroke::new(1.0, style::color(start.stroke)));
     style::marker(p.painter, s, start, dir);
-    label(p.painter, s + vec2(-10.0, 10.0), Align2::RIGHT_TOP, "x_s");
+    let ground = p.label_ground();
+    label(
+        p.painter,
+        s + vec2(-10.0, 10.0),
+        Align2::RIGHT_TOP,
+        "x_s",
+        ground,
+    );
     let g = p.t.to_screen(scene.goal.position);
     style::marker(p.painter, g, Symbol::Goal.style(), dir);
-    label(p.painter, g + vec2(10.0, 10.0), Align2::LEFT_TOP, "x_d");
+    label(
+        p.painter,
+        g + vec2(10.0, 10.0),
+        Align2::LEFT_TOP,
+        "x_d",
+        ground,
+    );
     if let Some(text) = p.hovered_element().and_then(|e| tooltip(p, e)) {
         p.tooltip(text);
     }

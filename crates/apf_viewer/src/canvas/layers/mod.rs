@@ -107,6 +107,15 @@ impl Painting<'_> {
         heatmap_shown(self.ctx)
     }
 
+    /// What the labels beside the markers lie on.
+    pub fn label_ground(&self) -> shapes::Ground {
+        if self.heatmap_shown() {
+            shapes::Ground::Colour
+        } else {
+            shapes::Ground::White
+        }
+    }
+
     /// The scene element under the pointer (the heading tip counts as the start).
     pub fn hovered_element(&self) -> Option<Element> {
         match self.hovered? {

@@ -65,7 +65,7 @@ fn tooltip(p: &Painting<'_>, i: usize) -> Option<String> {
         ),
     };
     Some(format!(
-        "{what}\nx = ({:.3}, {:.3}) m\n{radius} = {:.3} m\nβ = {}, γ = {}\nR_o* = {active}",
+        "{what}\nx = ({:.3}, {:.3}) m\n{radius} = {:.3} m\nβ_o = {}, γ_o = {}\nR_o* = {active}",
         p.x, p.y, o.radius, o.beta, o.gamma
     ))
 }
@@ -204,6 +204,7 @@ pub fn paint(p: &mut Painting<'_>) {
             c + vec2(radius * 0.75 + 4.0, -radius * 0.75 - 4.0),
             Align2::LEFT_BOTTOM,
             &format!("o{i}"),
+            p.label_ground(),
         );
     }
     if let Some(Element::Obstacle(i) | Element::ObstaclePoint(i, _)) = p.hovered_element()

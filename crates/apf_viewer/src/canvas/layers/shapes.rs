@@ -337,10 +337,22 @@ pub fn within_layer_budget(mut runs: Vec<Vec<Pos2>>) -> Vec<Vec<Pos2>> {
         .collect()
 }
 
-/// A short text label beside a marker: white on a thin dark shadow, so that it reads on every
-/// colour of the heatmap and on white; in math text, so that an accent (the tilde of x̃') sits
-/// over its letter.
-pub fn label(painter: &Painter, at: Pos2, align: Align2, text: &str) {
+/// What a label is drawn over.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ground {
+    /// The heatmap's colours or the 3D view: white on a dark shadow.
+    Colour,
+    /// The white of the plane without its heatmap: black on a white shadow.
+    White,
+}
+
+/// A short text label beside a marker, on its `ground`; in math text, so that an accent (the
+/// tilde of x̃') sits over its letter.
+pub fn label(painter: &Painter, at: Pos2, align: Align2, text: &str, ground: Ground) {
+    let (ink, shadow) = match ground {
+        Ground::Colour => (Color32::WHITE, Color32::from_black_alpha(200)),
+        Ground::White => (Color32::BLACK, Color32::from_white_alpha(220)),
+    };
     let font = FontId::proportional(13.0);
     for offset in [
         vec2(1.0, 1.0),
@@ -348,16 +360,9 @@ pub fn label(painter: &Painter, at: Pos2, align: Align2, text: &str) {
         vec2(1.0, -1.0),
         vec2(-1.0, 1.0),
     ] {
-        crate::math_text::paint(
-            painter,
-            at + offset,
-            align,
-            text,
-            font.clone(),
-            Color32::from_black_alpha(200),
-        );
+        crate::math_text::paint(painter, at + offset, align, text, font.clone(), shadow);
     }
-    crate::math_text::paint(painter, at, align, text, font, Color32::WHITE);
+    crate::math_text::paint(painter, at, align, text, font, ink);
 }
 
 #[cfg(test)]
