@@ -411,7 +411,10 @@ fn paint(
             .popup
             .align(egui::RectAlign::LEFT_START)
             .align_alternatives(&[egui::RectAlign::TOP_START]);
-        tooltip.show(|ui| ui.add(crate::math_text::MathLabel::new(&tip)));
+        tooltip.show(|ui| {
+            let width = ui.spacing().tooltip_width;
+            ui.add(crate::math_text::MathLabel::new(&tip).wrap_at(width))
+        });
     }
 }
 

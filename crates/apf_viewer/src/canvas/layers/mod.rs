@@ -311,9 +311,12 @@ pub fn paint_all(painting: &mut Painting<'_>) {
     }
     if !painting.tooltips.is_empty() {
         let text = painting.tooltips.join("\n\n");
-        // In the paper's notation (x_a[0], R_a*), as the panels write it.
+        // In the paper's notation (x_a[0], R_a*), as the panels write it; wrapped at a
+        // tooltip's width, not at the width the tooltip had in the frame before (a narrower
+        // one's, when the pointer went from one marker to the next).
         painting.response.clone().on_hover_ui_at_pointer(|ui| {
-            ui.add(crate::math_text::MathLabel::new(&text));
+            let width = ui.spacing().tooltip_width;
+            ui.add(crate::math_text::MathLabel::new(&text).wrap_at(width));
         });
     }
 }
