@@ -348,8 +348,9 @@ pub fn parameter_current(scene: &Scene, path: &str) -> Option<f64> {
 /// A range to offer when `path` is chosen for a sweep in `scene`, as (from, to), around the
 /// parameter's value there: a multiple of α̃ from 0.4 to 0.9 (test 3's range, all below the
 /// bound); a coordinate of the start ± 0.05 m (test 1 swept y_s over 0.05–0.15 m) and of an
-/// attractor or an obstacle ± 0.1 m; the start's angle ± 30°; any other number from half to
-/// one and a half times its value (± 1 around zero). `None` where the path names no number.
+/// attractor or an obstacle ± 0.1 m; the start's angle ± 30° in whole degrees; any other
+/// number from half to one and a half times its value (± 1 around zero). `None` where the path
+/// names no number.
 pub fn suggested_range(scene: &Scene, path: &str) -> Option<(f64, f64)> {
     let keys: Vec<&str> = path.split('.').collect();
     if let ["attractors", _, "alpha_ratio"] = keys.as_slice() {
@@ -366,7 +367,8 @@ pub fn suggested_range(scene: &Scene, path: &str) -> Option<(f64, f64)> {
     };
     let (from, to) = (value - half_width, value + half_width);
     Some(if path == START_ANGLE {
-        (from.max(-360.0), to.min(360.0))
+        // Whole degrees, as a user would type them (178.854° ± 30° gives 149° to 209°).
+        (from.round().max(-360.0), to.round().min(360.0))
     } else {
         (from, to)
     })
@@ -569,6 +571,9 @@ mod tests {
             }
         }
         let angle = parameter_current(&scene, START_ANGLE).expect("start off the goal");
+        let (from, to) = suggested_range(&scene, START_ANGLE).expect("an angle");
+        assert_eq!((from, to), ((angle - 30.0).round(), (angle + 30.0).round()));
+        assert!(from.fract() == 0.0 && to.fract() == 0.0, "{from} {to}");
         let turned = apply_parameter(&scene, START_ANGLE, angle).expect("valid");
         assert!((turned.robot.start - scene.robot.start).length() < 1e-12);
         for path in [

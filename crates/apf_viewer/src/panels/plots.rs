@@ -309,7 +309,7 @@ fn bifurcation_plot(
     let alpha_tilde = job.alpha_tilde;
     if job.is_done() {
         ui.add(MathLabel::new(
-            "Critical points on the x' axis against α/α̃ (click to set α)",
+            "Critical points on the x' axis against α/α̃ (click to set α_a)",
         ));
     } else {
         ui.add(MathLabel::new(&format!(
