@@ -2,6 +2,8 @@
 //! only place the scene changes, and every change goes through [`apf_core::edit`], which keeps
 //! the scene valid (and holds the one `alpha_ratio` rule). No egui here.
 
+use std::collections::BTreeMap;
+
 use apf_core::edit::{self, Element};
 use apf_core::{DVec2, Scene};
 
@@ -39,6 +41,11 @@ pub struct Document {
     scene: Scene,
     revision: u64,
     history: History,
+    /// The α/α̃ of each attractor (by index) that held its ratio until an edit took its α̃ away
+    /// (the goal moved onto it, say: the core then keeps its α_a): the ratio comes back as soon
+    /// as an edit gives α̃ back, so that moving away and back restores the field, until the
+    /// attractor's intensity or hold is set otherwise.
+    parked_ratios: BTreeMap<usize, f64>,
 }
 
 impl Document {
@@ -48,6 +55,7 @@ impl Document {
             scene,
             revision: 0,
             history: History::default(),
+            parked_ratios: BTreeMap::new(),
         }
     }
 
@@ -89,7 +97,68 @@ impl Document {
             DocumentEdit::AddAttractor(at) => edit::add_attractor(scene, *at)?,
             DocumentEdit::Remove(element) => edit::removed(scene, *element)?,
         };
+        let edited = self.keep_parked_ratios(edit, edited);
         Ok(self.commit(edited, group))
+    }
+
+    /// `edited` (made from the scene by `edit`) with [`Self::parked_ratios`] brought up to date:
+    /// a ratio that `edit` turned into an absolute α_a is parked, a parked one comes back where
+    /// α̃ exists again, and one whose attractor is set otherwise, removed or renumbered is dropped.
+    fn keep_parked_ratios(&mut self, edit: &DocumentEdit, mut edited: Scene) -> Scene {
+        let parked = &mut self.parked_ratios;
+        match edit {
+            DocumentEdit::SetAlpha(index, _)
+            | DocumentEdit::SetAlphaRatio(index, _)
+            | DocumentEdit::Hold(index, _) => {
+                parked.remove(index);
+            }
+            DocumentEdit::Remove(Element::Attractor(removed)) => {
+                *parked = std::mem::take(parked)
+                    .into_iter()
+                    .filter(|(i, _)| i != removed)
+                    .map(|(i, ratio)| (if i > *removed { i - 1 } else { i }, ratio))
+                    .collect();
+            }
+            _ => {}
+        }
+        if edited.attractors.len() < self.scene.attractors.len()
+            && !matches!(edit, DocumentEdit::Remove(Element::Attractor(_)))
+        {
+            parked.clear();
+        }
+        for (i, (before, after)) in self
+            .scene
+            .attractors
+            .iter()
+            .zip(&edited.attractors)
+            .enumerate()
+        {
+            if let (Some(ratio), None) = (before.alpha_ratio, after.alpha_ratio)
+                && !matches!(edit, DocumentEdit::Hold(..) | DocumentEdit::SetAlpha(..))
+            {
+                parked.insert(i, ratio);
+            }
+        }
+        let waiting: Vec<(usize, f64)> = parked.iter().map(|(i, r)| (*i, *r)).collect();
+        for (i, ratio) in waiting {
+            let Some(attractor) = edited.attractors.get(i) else {
+                parked.remove(&i);
+                continue;
+            };
+            if attractor.alpha_ratio.is_some() {
+                parked.remove(&i);
+                continue;
+            }
+            let mut restored = edited.clone();
+            restored.attractors[i].alpha = None;
+            restored.attractors[i].alpha_ratio = Some(ratio);
+            // Valid only where α̃ exists again.
+            if restored.validate().is_ok() {
+                edited = restored;
+                parked.remove(&i);
+            }
+        }
+        edited
     }
 
     /// Loads a whole new scene (a preset, a file, a link) as one undo step. Returns whether the
@@ -97,6 +166,7 @@ impl Document {
     pub fn load(&mut self, scene: Scene) -> Result<bool, ViewerError> {
         scene.validate()?;
         self.history.close_group();
+        self.parked_ratios.clear();
         Ok(self.commit(scene, None))
     }
 
@@ -112,6 +182,8 @@ impl Document {
 
     /// Undoes the last step. Returns whether there was one.
     pub fn undo(&mut self) -> bool {
+        // The scene steps back whole, ratios included.
+        self.parked_ratios.clear();
         let undone = self.history.undo(&mut self.scene);
         self.revision += u64::from(undone);
         undone
@@ -119,6 +191,7 @@ impl Document {
 
     /// Redoes the last undone step. Returns whether there was one.
     pub fn redo(&mut self) -> bool {
+        self.parked_ratios.clear();
         let redone = self.history.redo(&mut self.scene);
         self.revision += u64::from(redone);
         redone
@@ -169,6 +242,38 @@ mod tests {
             document.apply(&DocumentEdit::Replace(Box::new(same)), None),
             Ok(false)
         );
+    }
+
+    #[test]
+    fn a_ratio_lost_to_a_move_comes_back_when_the_move_is_undone_by_hand() {
+        let paper = Scene::paper_default();
+        assert!(
+            paper.attractors[0].alpha_ratio.is_some(),
+            "the paper holds α/α̃"
+        );
+        let mut document = Document::new(paper.clone());
+        let goal = paper.goal.position;
+        let onto = paper.attractors[0].position + DVec2::new(0.05, 0.0);
+        // The goal next to the attractor: no α̃ there, so the core keeps α_a.
+        let moved = |document: &mut Document, to| {
+            document
+                .apply(&DocumentEdit::Move(Element::Goal, to), None)
+                .expect("valid");
+            document.end_gesture();
+        };
+        moved(&mut document, onto);
+        assert_eq!(document.scene().attractors[0].alpha_ratio, None);
+        // Back where it was (two gestures): the ratio is back, and with it the field.
+        moved(&mut document, goal);
+        assert_eq!(document.scene(), &paper);
+        // An intensity set while α̃ is away is the user's choice: it stays absolute.
+        moved(&mut document, onto);
+        document
+            .apply(&DocumentEdit::SetAlpha(0, 0.05), None)
+            .expect("valid");
+        moved(&mut document, goal);
+        assert_eq!(document.scene().attractors[0].alpha_ratio, None);
+        assert_eq!(document.scene().attractors[0].alpha, Some(0.05));
     }
 
     #[test]

@@ -12,8 +12,9 @@ pub struct Playback {
 }
 
 /// The longest frame interval the playback advances by, in seconds: a tab woken after a pause
-/// does not jump to the end.
-const MAX_STEP: f64 = 0.1;
+/// does not jump to the end, and down to 4 frames a second (a software renderer, a weak laptop)
+/// the playback keeps the speed it is set to (at 0.1 s, 9 frames a second played "4×" at 2.7×).
+const MAX_STEP: f64 = 0.25;
 
 impl Playback {
     /// Carries out a command for a run that ends at `end` seconds.
@@ -77,7 +78,7 @@ mod tests {
         assert!((playback.time - 4.0).abs() < 1e-9);
         // A long pause advances by at most MAX_STEP.
         playback.advance(30.0, 4.0, 10.0, false);
-        assert!((playback.time - 4.4).abs() < 1e-9);
+        assert!((playback.time - 5.0).abs() < 1e-9);
         while playback.advance(0.05, 4.0, 10.0, false) {}
         assert_eq!(playback.time, 10.0);
         assert!(!playback.playing);

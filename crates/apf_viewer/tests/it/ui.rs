@@ -707,9 +707,10 @@ fn play_runs_the_timeline_and_ctrl_z_undoes() {
     harness
         .get_by_role_and_label(Role::Button, "▶ Play")
         .click();
-    harness.run_steps(30);
+    // 20 frames of at most 0.25 s at 4×: 20 s at most of the run's 26.8 s.
+    harness.run_steps(20);
     let playback = harness.state().session().playback;
-    assert!(playback.playing, "still playing after 30 frames");
+    assert!(playback.playing, "still playing after 20 frames");
     assert!(playback.time > 0.5, "the clock ran: t = {}", playback.time);
     harness
         .get_by_role_and_label(Role::Button, "⏸ Pause")
