@@ -149,11 +149,10 @@ impl Document {
                 parked.remove(&i);
                 continue;
             }
-            let mut restored = edited.clone();
-            restored.attractors[i].alpha = None;
-            restored.attractors[i].alpha_ratio = Some(ratio);
-            // Valid only where α̃ exists again.
-            if restored.validate().is_ok() {
+            // Holding the ratio needs α̃: refused (and kept parked) until it exists again.
+            let restored = edit::holding(&edited, i, edit::AlphaHold::Ratio)
+                .and_then(|held| edit::with_alpha_ratio(&held, i, ratio));
+            if let Ok(restored) = restored {
                 edited = restored;
                 parked.remove(&i);
             }
