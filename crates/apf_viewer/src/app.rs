@@ -229,9 +229,10 @@ impl App {
         self.submit(DocumentCommand::LoadText(text.to_owned()))
     }
 
-    /// Loads the scene of a share-link fragment, and its robot model where it names one; on
-    /// failure shows the message and keeps the scene, which on a `first_visit` is the paper's,
-    /// not one of the user's.
+    /// Loads the scene of a share-link fragment, and its robot model where it names one (a
+    /// model it does not know: the scene all the same, the model kept, and a line that says
+    /// so); on failure shows the message and keeps the scene, which on a `first_visit` is the
+    /// paper's, not one of the user's.
     pub fn load_fragment(&mut self, fragment: &str, first_visit: bool) {
         let result = share::link_from_fragment(fragment).and_then(|link| {
             self.load(link.scene)?;
