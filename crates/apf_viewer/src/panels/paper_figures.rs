@@ -11,7 +11,7 @@ use crate::command::{
 };
 use crate::context::ViewerContext;
 use crate::export::FigureFormat;
-use crate::math_text::{MathLabel, body_text, widget_text};
+use crate::math_text::{MathLabel, body_text};
 use crate::settings::ViewMode;
 use crate::sweep::SweepSettings;
 
@@ -84,9 +84,9 @@ impl Panel for PaperFiguresPanel {
                 let family = family.unwrap_or_default();
                 if ui
                     .small_button("Scene")
-                    .on_hover_text(widget_text(
+                    .on_hover_text(body_text(
+                        ui,
                         &format!("Open the preset {}{hint}{family}", figure.preset),
-                        &egui::TextStyle::Body.resolve(ui.style()),
                     ))
                     .clicked()
                     && let Some(scene) =

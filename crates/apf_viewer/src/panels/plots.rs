@@ -17,7 +17,7 @@ use crate::command::{CommandQueue, DocumentCommand, JobCommand, ViewCommand};
 use crate::context::ViewerContext;
 use crate::derived::{PlotData, SceneOutputs, bifurcation};
 use crate::document::DocumentEdit;
-use crate::math_text::{MathLabel, widget_text};
+use crate::math_text::{MathLabel, body_text};
 
 const HEIGHT: f32 = 170.0;
 /// A curve's legend name and its values, one per tick.
@@ -323,10 +323,7 @@ fn bifurcation_plot(
     // the bottom: the top left is clear.
     let shown = plot("bifurcation", Corner::LeftTop, reset)
         .height(HEIGHT)
-        .x_axis_label(widget_text(
-            "α/α̃",
-            &egui::TextStyle::Body.resolve(ui.style()),
-        ))
+        .x_axis_label(body_text(ui, "α/α̃"))
         .y_axis_label("x' [m]")
         .include_x(0.0)
         .include_x(bifurcation::MAX_RATIO)

@@ -11,7 +11,7 @@ use super::widgets::checked_number;
 use crate::canvas::family_color;
 use crate::command::{CommandQueue, DocumentCommand, IoCommand, JobCommand};
 use crate::context::ViewerContext;
-use crate::math_text::{MathLabel, widget_text};
+use crate::math_text::{MathLabel, body_text, widget_text};
 use crate::sweep::{SweepJob, SweepSettings, parameter_choices};
 
 const PLOT_HEIGHT: f32 = 110.0;
@@ -242,10 +242,7 @@ fn results(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, job: &SweepJob) {
         ui.add(MathLabel::new(&format!("{name} against {param}")));
         let mut plot = super::plots::readable_ticks(Plot::new(("sweep_plot", name)))
             .height(PLOT_HEIGHT)
-            .x_axis_label(widget_text(
-                &param,
-                &egui::TextStyle::Body.resolve(ui.style()),
-            ))
+            .x_axis_label(body_text(ui, &param))
             .allow_drag(false)
             .allow_scroll(false);
         if let Some(labels) = labels {

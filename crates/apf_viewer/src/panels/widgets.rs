@@ -41,8 +41,7 @@ pub fn number(
     let field = label.split("  (").next().unwrap_or(label).trim();
     let response = ui
         .horizontal(|ui| {
-            let tip =
-                crate::math_text::widget_text(tooltip, &egui::TextStyle::Body.resolve(ui.style()));
+            let tip = crate::math_text::body_text(ui, tooltip);
             let name = ui
                 .add(crate::math_text::MathLabel::new(label))
                 .on_hover_text(tip.clone());

@@ -7,7 +7,7 @@ use apf_figure::style::Symbol;
 use egui::{Align2, vec2};
 
 use super::shapes::{label, on_screen, segment_on_screen, visible_segment};
-use super::{LayerView, Painting};
+use super::{HOVER, LayerView, Painting};
 use crate::canvas::style;
 
 /// The axis's end (a quarter past the attractor) and the tangency point, in metres.
@@ -44,9 +44,6 @@ pub fn symbols(view: &LayerView<'_>) -> Vec<Symbol> {
     }
     symbols
 }
-
-/// How near the pointer must come to a tangency point, in points, for its tooltip.
-const HOVER: f32 = 9.0;
 
 /// What the tooltip says of attractor `i`'s tangency point at `at`.
 fn tooltip(i: usize, a: &AttractorReport, x_tilde: f64, at: DVec2) -> String {

@@ -7,11 +7,8 @@ use apf_figure::style::Symbol;
 use egui::vec2;
 
 use super::shapes::on_screen;
-use super::{LayerView, Painting};
+use super::{HOVER, LayerView, Painting};
 use crate::canvas::style;
-
-/// How close the pointer must be to a point for its tooltip, in screen points.
-const HOVER: f32 = 9.0;
 
 /// A point's kind in words.
 fn describe(report: &AnalysisReport, p: &CriticalPoint) -> &'static str {

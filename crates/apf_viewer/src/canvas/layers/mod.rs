@@ -70,6 +70,10 @@ pub fn colour_bar(painter: &egui::Painter, rect: egui::Rect, scale: &HeatScale) 
     colorbar::paint(painter, rect, scale, &legend::KeyMetrics::for_canvas(rect))
 }
 
+/// How close the pointer must come to a point mark (a critical point, a tangency point), in
+/// screen points, for its tooltip.
+pub const HOVER: f32 = 9.0;
+
 /// What a layer's paint function gets.
 pub struct Painting<'a> {
     /// The canvas painter, clipped to the canvas.
