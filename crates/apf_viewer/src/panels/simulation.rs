@@ -285,7 +285,10 @@ fn robot(ui: &mut egui::Ui, ctx: &ViewerContext<'_>, commands: &mut CommandQueue
                 }
             }
             None => {
-                ui.weak("along −∇U_t (drag the arrow to set)");
+                ui.add(
+                    crate::math_text::MathLabel::new("along −∇U_t (drag the arrow to set)")
+                        .color(ui.visuals().weak_text_color()),
+                );
             }
         }
     });
